@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.25)
+project(igmpc VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(IGMPC_WERROR "Treat warnings in igmpc's own code as errors" ON)
+option(IGMPC_BUILD_TESTS "Build the test suite" ON)
+option(IGMPC_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)
+
+# Warnings for the project's own targets only (generated code gets its own flags).
+add_library(igmpc_warnings INTERFACE)
+target_compile_options(igmpc_warnings INTERFACE -Wall -Wextra -Wpedantic
+                       $<$<BOOL:${IGMPC_WERROR}>:-Werror>)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(spdlog REQUIRED)
+find_package(Protobuf REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(common)
+add_subdirectory(services)
+
+if(IGMPC_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,31 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "igmpc/core/ids.h"
+#include "igmpc/models/unicycle_model.h"
+
+namespace igmpc {
+
+/// EKF-SLAM belief (Section 2.2.1): state x = (x_r, x_f1, ..., x_fm) with the robot pose in rows
+/// 0-2 and feature k (2D) in rows 3 + 2k, 4 + 2k; `features[k]` is the id of feature k.
+struct SlamBelief {
+  Eigen::VectorXd mean;
+  Eigen::MatrixXd covariance;
+  std::vector<TargetId> features;
+
+  PlanarPose pose() const { return mean.head<3>(); }
+  int rows() const { return static_cast<int>(mean.size()); }
+  /// Index k of a feature in the state, or -1 if it has not been mapped.
+  int featureIndex(TargetId id) const;
+  Eigen::Vector2d feature(int index) const { return mean.segment<2>(3 + 2 * index); }
+};
+
+/// A range-bearing measurement of a feature with known data association.
+struct RangeBearingObservation {
+  TargetId feature;
+  Eigen::Vector2d measurement;  ///< (range [m], bearing [rad]).
+};
+
+}  // namespace igmpc

@@ -1,0 +1,78 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "igmpc/core/ids.h"
+
+namespace igmpc {
+
+/// Per-step trajectory of one robot. Geolocation poses are (x, y, altitude, heading, roll),
+/// controls (roll); SPLAM poses are (x, y, heading), controls (velocity, turn_rate).
+struct RobotTrack {
+  RobotId id;
+  std::vector<std::vector<double>> poses;            ///< Steps 0..T (true poses).
+  std::vector<std::vector<double>> estimated_poses;  ///< SPLAM only: filter mean, steps 0..T.
+  std::vector<std::vector<double>> controls;         ///< Steps 0..T-1 (applied).
+};
+
+/// One target or feature: truth, per-step estimate and the final uncertainty matrix.
+struct TargetTrack {
+  TargetId id;
+  std::vector<double> truth;  ///< 3 numbers (geolocation) or 2 (SPLAM).
+  /// Per step 0..T; empty where the target was not yet detected.
+  std::vector<std::vector<double>> estimates;
+  /// Final information (geolocation) or covariance (SPLAM) block, row-major (9 or 4 numbers);
+  /// empty if never detected.
+  std::vector<double> final_matrix;
+};
+
+struct ObservationRecord {
+  int step = 0;
+  RobotId robot;
+  TargetId target;
+  std::vector<double> values;  ///< (bearing, elevation) or (range, bearing) [rad, m].
+};
+
+struct ZoneRecord {
+  TargetId target;
+  double centre_x = 0.0, centre_y = 0.0, radius = 0.0;
+};
+
+/// Everything a mission produced, written as run.json by the I/O layer (docs/run-record.md).
+struct MissionRecord {
+  std::string scenario;
+  std::string mission;  ///< "geolocation" or "splam".
+  std::string strategy;
+  int horizon = 0;
+  int options = 0;
+  std::uint64_t seed = 0;
+  int steps = 0;
+  double step_seconds = 0.0;
+  std::string matrix_kind;  ///< "information" or "covariance".
+
+  std::vector<std::string> objective_names;  ///< Objective in force at each step 0..T.
+  std::vector<double> objective_values;      ///< Its value after the update of step 0..T.
+  std::string final_objective_name;          ///< The mission's reported measure.
+  double final_objective_value = 0.0;
+
+  std::vector<double> planning_seconds;  ///< Per step 0..T-1.
+  std::vector<int> horizon_steps;        ///< Steps the plan of each step looked ahead.
+  int constraint_violations = 0;
+  int horizon_doublings = 0;
+  int planner_timeouts = 0;
+  int infeasible_steps = 0;
+  int refinements_tried = 0;
+  int refinements_accepted = 0;
+
+  double area_min_x = 0.0, area_min_y = 0.0, area_max_x = 0.0, area_max_y = 0.0;
+  std::vector<RobotTrack> robots;
+  std::vector<TargetTrack> targets;
+  std::vector<ObservationRecord> observations;
+  std::vector<ZoneRecord> initial_zones;
+  std::vector<ZoneRecord> final_zones;
+};
+
+}  // namespace igmpc

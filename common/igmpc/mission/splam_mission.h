@@ -1,0 +1,43 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "igmpc/constraints/no_go_zone.h"
+#include "igmpc/estimation/ekf_slam.h"
+#include "igmpc/mission/geolocation_mission.h"
+#include "igmpc/mission/mission_record.h"
+#include "igmpc/mission/objective_schedule.h"
+#include "igmpc/planning/strategy.h"
+#include "igmpc/simulation/splam_simulator.h"
+
+namespace igmpc {
+
+/// A whole SPLAM mission, as a scenario file describes it (Section 4.1).
+struct SplamMissionConfig {
+  std::string name = "splam";
+  double step_seconds = 0.4;
+  int steps = 1000;
+  std::uint64_t seed = 1;
+  RobotId robot{0};
+  PlanarPose initial_pose = PlanarPose::Zero();
+  Eigen::Matrix3d initial_covariance = Eigen::Matrix3d::Identity() * 1e-6;
+  double velocity = 0.5;                    ///< Forward speed of every option [m/s].
+  std::vector<double> turn_rate_options;    ///< Nw turn rates [rad/s], in tie-break order.
+  double fixed_turn_rate = 0.0;             ///< Turn rate of the fixed strategy [rad/s].
+  Eigen::Matrix2d control_noise = Eigen::Matrix2d::Identity() * 0.01;  ///< Sigma.
+  RangeBearingParameters sensor;
+  std::vector<SimulatedFeature> features;
+  double safety_distance = 0.3;             ///< Added to each feature's 95% ellipse [m].
+  WorkingArea area;
+  PlannerSettings planner;
+  std::vector<ObjectivePhase> objective_schedule{{0, Measure::kTracePerRow}};
+};
+
+/// Runs SPLAM in one process: EKF-SLAM estimation and receding-horizon planning (Section 4.1).
+MissionRecord runSplamMission(const SplamMissionConfig& config,
+                              const ProgressCallback& progress = {});
+
+}  // namespace igmpc

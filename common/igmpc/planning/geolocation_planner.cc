@@ -1,0 +1,59 @@
+#include "igmpc/planning/geolocation_planner.h"
+
+#include "igmpc/core/error.h"
+
+namespace igmpc {
+
+GeolocationPlanner::GeolocationPlanner(GeolocationPlannerConfig config,
+                                       GeolocationRefiner* refiner)
+    : config_(std::move(config)), refiner_(refiner) {
+  if (config_.fixed_rolls.size() != config_.uavs.size()) {
+    throw InvalidArgument("GeolocationPlanner: one fixed roll per UAV expected");
+  }
+  if (const std::string error = config_.settings.validate(); !error.empty()) {
+    throw InvalidArgument("GeolocationPlanner: " + error);
+  }
+}
+
+SafeRegion GeolocationPlanner::safeRegion(const GeolocationBelief& belief) const {
+  std::vector<NoGoZone> zones;
+  for (const TargetBelief& target : belief.targets()) {
+    zones.push_back(NoGoZone::fromCovariance(target.id, target.estimate.head<2>(),
+                                             target.covariance().topLeftCorner<2, 2>(),
+                                             config_.safety_distance));
+  }
+  return SafeRegion(config_.area, std::move(zones));
+}
+
+GeolocationPlanningResult GeolocationPlanner::plan(const std::vector<UavPose>& poses,
+                                                   const GeolocationBelief& belief,
+                                                   const Objective& objective,
+                                                   std::mt19937_64& random,
+                                                   const Deadline& deadline) const {
+  const GeolocationPrediction problem(config_.uavs, poses, belief, safeRegion(belief), objective,
+                                      config_.step_seconds, config_.arc_samples);
+  GeolocationPlanningResult result;
+  result.plan = planWithStrategy(problem, config_.settings, std::span(config_.fixed_rolls),
+                                 random, deadline);
+  result.seed_score = result.plan.score;
+  const bool refinable = config_.settings.refine && refiner_ != nullptr && !result.plan.empty() &&
+                         config_.settings.strategy == Strategy::kMpc &&
+                         result.plan.status != PlannerStatus::kInfeasible;
+  if (!refinable) return result;
+  result.refinement_tried = true;
+  RefinementOutcome outcome = refiner_->refine(problem, result.plan, deadline);
+  result.refinement_status = outcome.solver_status;
+  if (!outcome.controls) return result;
+  // Accept only on the true objective with every hard constraint (Section 3.3.2).
+  const auto node = problem.rollout(*outcome.controls);
+  if (!node) return result;
+  const double refined_score = problem.score(*node);
+  if (refined_score >= result.plan.score) {
+    result.plan.controls = *outcome.controls;
+    result.plan.score = refined_score;
+    result.refinement_accepted = true;
+  }
+  return result;
+}
+
+}  // namespace igmpc

@@ -1,0 +1,56 @@
+#pragma once
+
+#include <random>
+#include <vector>
+
+#include "igmpc/constraints/no_go_zone.h"
+#include "igmpc/estimation/geolocation_belief.h"
+#include "igmpc/objectives/objective.h"
+#include "igmpc/planning/geolocation_prediction.h"
+#include "igmpc/planning/plan.h"
+#include "igmpc/planning/plan_refiner.h"
+#include "igmpc/planning/strategy.h"
+
+namespace igmpc {
+
+/// Everything the centralised geolocation planner needs that does not change during a mission.
+struct GeolocationPlannerConfig {
+  std::vector<PlanningUav> uavs;
+  std::vector<double> fixed_rolls;  ///< Per UAV: the constant roll of the fixed strategy [rad].
+  WorkingArea area;
+  double safety_distance = 20.0;    ///< Added to each target's 95% ellipse major axis [m].
+  double step_seconds = 1.0;
+  int arc_samples = 4;
+  PlannerSettings settings;
+};
+
+/// Result of planning one step.
+struct GeolocationPlanningResult {
+  Plan<double> plan;
+  bool refinement_tried = false;
+  bool refinement_accepted = false;
+  double seed_score = 0.0;
+  std::string refinement_status;
+};
+
+/// Builds the N-step problem from the current belief (dynamic no-go zones from the 95% ellipses,
+/// Section 4.2.2) and solves it with the configured strategy, then refines it if asked.
+class GeolocationPlanner {
+ public:
+  GeolocationPlanner(GeolocationPlannerConfig config, GeolocationRefiner* refiner = nullptr);
+
+  const GeolocationPlannerConfig& config() const { return config_; }
+
+  /// The safe region for the current belief.
+  SafeRegion safeRegion(const GeolocationBelief& belief) const;
+
+  GeolocationPlanningResult plan(const std::vector<UavPose>& poses,
+                                 const GeolocationBelief& belief, const Objective& objective,
+                                 std::mt19937_64& random, const Deadline& deadline) const;
+
+ private:
+  GeolocationPlannerConfig config_;
+  GeolocationRefiner* refiner_;
+};
+
+}  // namespace igmpc

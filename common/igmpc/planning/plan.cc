@@ -1,0 +1,27 @@
+#include "igmpc/planning/plan.h"
+
+namespace igmpc {
+
+std::string plannerStatusName(PlannerStatus status) {
+  switch (status) {
+    case PlannerStatus::kExactSolution: return "exact";
+    case PlannerStatus::kTimeout: return "timeout";
+    case PlannerStatus::kInfeasible: return "infeasible";
+  }
+  return "unknown";
+}
+
+Deadline Deadline::in(double seconds) {
+  if (!(seconds < 1e9)) return never();
+  Deadline deadline;
+  deadline.at = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                   std::chrono::duration<double>(seconds));
+  return deadline;
+}
+
+double Deadline::secondsLeft() const {
+  if (at == Clock::time_point::max()) return std::numeric_limits<double>::infinity();
+  return std::chrono::duration<double>(at - Clock::now()).count();
+}
+
+}  // namespace igmpc

@@ -1,0 +1,51 @@
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace igmpc {
+
+/// How a planner's search ended (as OMPL's PlannerStatus).
+enum class PlannerStatus {
+  kExactSolution,  ///< The whole tree was searched: the plan is optimal among the options.
+  kTimeout,        ///< The deadline passed: the plan is the best found so far.
+  kInfeasible,     ///< No sequence of the full horizon satisfies the hard constraints; the plan
+                   ///< is the best of the longest feasible prefixes (possibly empty).
+};
+
+std::string plannerStatusName(PlannerStatus status);
+
+using Clock = std::chrono::steady_clock;
+
+/// When a planner must answer by.
+struct Deadline {
+  Clock::time_point at = Clock::time_point::max();
+
+  static Deadline never() { return {}; }
+  static Deadline in(double seconds);
+  bool passed() const { return at != Clock::time_point::max() && Clock::now() >= at; }
+  double secondsLeft() const;
+};
+
+/// An N-step plan for n robots (eq. 21). `controls[t][i]` is robot i's control at step k + t.
+template <typename Control>
+struct Plan {
+  std::vector<std::vector<Control>> controls;
+  /// Option chosen per decision and robot (a decision covers `hold_steps` steps); empty for
+  /// planners that do not choose among options.
+  std::vector<std::vector<int>> options;
+  int hold_steps = 1;     ///< Steps each decision is held (doubles with horizon doubling).
+  int doublings = 0;      ///< Horizon doublings performed before this plan was found.
+  double score = -std::numeric_limits<double>::infinity();  ///< Predicted; higher is better.
+  bool gains_information = false;  ///< Some observation is predicted along the plan.
+  PlannerStatus status = PlannerStatus::kInfeasible;
+  std::int64_t nodes_expanded = 0;
+
+  int horizonSteps() const { return static_cast<int>(controls.size()); }
+  bool empty() const { return controls.empty(); }
+};
+
+}  // namespace igmpc

@@ -1,0 +1,52 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "igmpc/constraints/no_go_zone.h"
+#include "igmpc/estimation/ekf_slam.h"
+#include "igmpc/objectives/objective.h"
+
+namespace igmpc {
+
+/// The N-step prediction of SPLAM (eqs. 24-25) under Assumptions I and II: no new features, zero
+/// innovations (the mean follows the noise-free model), visibility of mapped features predicted
+/// from the mean. A tree-search problem for ExhaustiveTreeSearch.
+class SplamPrediction {
+ public:
+  using Control = UnicycleControl;
+
+  struct Node {
+    PlanarPose pose = PlanarPose::Zero();
+    Eigen::MatrixXd covariance;
+    int observations = 0;
+  };
+
+  SplamPrediction(const EkfSlam& filter, const SlamBelief& belief,
+                  std::vector<UnicycleControl> options, SafeRegion safe_region,
+                  Objective objective, double step_seconds);
+
+  int robotCount() const { return 1; }
+  std::span<const UnicycleControl> options(int) const { return options_; }
+  const Node& root() const { return root_; }
+  bool expand(const Node& parent, std::span<const UnicycleControl> joint, int hold_steps,
+              Node* child) const;
+  double score(const Node& node) const { return objective_.score(value(node)); }
+  double value(const Node& node) const { return objective_.value(node.covariance); }
+  int observations(const Node& node) const { return node.observations; }
+
+  std::optional<Node> rollout(const std::vector<std::vector<UnicycleControl>>& controls) const;
+
+ private:
+  const EkfSlam& filter_;
+  std::vector<Eigen::Vector2d> features_;
+  std::vector<UnicycleControl> options_;
+  SafeRegion safe_region_;
+  Objective objective_;
+  double step_seconds_;
+  Node root_;
+};
+
+}  // namespace igmpc

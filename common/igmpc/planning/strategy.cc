@@ -1,0 +1,31 @@
+#include "igmpc/planning/strategy.h"
+
+namespace igmpc {
+
+std::string strategyName(Strategy strategy) {
+  switch (strategy) {
+    case Strategy::kMpc: return "mpc";
+    case Strategy::kGreedy: return "greedy";
+    case Strategy::kFixed: return "fixed";
+    case Strategy::kRandom: return "random";
+  }
+  return "unknown";
+}
+
+Strategy parseStrategy(const std::string& text) {
+  for (Strategy s : {Strategy::kMpc, Strategy::kGreedy, Strategy::kFixed, Strategy::kRandom}) {
+    if (strategyName(s) == text) return s;
+  }
+  throw InvalidArgument("unknown strategy '" + text + "': expected mpc, greedy, fixed or random");
+}
+
+std::string PlannerSettings::validate() const {
+  if (horizon < 1 || horizon > 12) return "horizon: must be in [1, 12], got " + std::to_string(horizon);
+  if (max_doublings < 0 || max_doublings > 8) {
+    return "max_doublings: must be in [0, 8], got " + std::to_string(max_doublings);
+  }
+  if (!(deadline_seconds > 0.0)) return "deadline_seconds: must be > 0";
+  return {};
+}
+
+}  // namespace igmpc

@@ -1,0 +1,48 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "igmpc/core/ids.h"
+#include "igmpc/estimation/slam_belief.h"
+#include "igmpc/models/unicycle_model.h"
+#include "igmpc/sensors/range_bearing_sensor.h"
+
+namespace igmpc {
+
+/// A point feature's true position.
+struct SimulatedFeature {
+  TargetId id;
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();
+};
+
+/// Ground truth of SPLAM: the robot moves with the commanded control plus process noise drawn
+/// from Sigma (eq. 1), the sensor measures every visible feature with noise R, all from one seeded
+/// std::mt19937_64 (motion noise first, then features in id order).
+class SplamSimulator {
+ public:
+  SplamSimulator(const UnicycleModel& motion, const RangeBearingSensor& sensor,
+                 const PlanarPose& initial_pose, std::vector<SimulatedFeature> features,
+                 double step_seconds, std::uint64_t seed);
+
+  int step() const { return step_; }
+  const PlanarPose& pose() const { return pose_; }
+  const std::vector<SimulatedFeature>& features() const { return features_; }
+
+  void advance(const UnicycleControl& control);
+  /// Measurements of the current step (after `advance`); also usable at step 0.
+  std::vector<RangeBearingObservation> observe();
+
+ private:
+  UnicycleModel motion_;
+  RangeBearingSensor sensor_;
+  PlanarPose pose_;
+  std::vector<SimulatedFeature> features_;
+  double step_seconds_;
+  int step_ = 0;
+  std::mt19937_64 random_;
+};
+
+}  // namespace igmpc
