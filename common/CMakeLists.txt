@@ -35,5 +35,10 @@ add_library(igmpc::logging ALIAS igmpc_logging)
 target_include_directories(igmpc_logging PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/logging)
 target_link_libraries(igmpc_logging PUBLIC spdlog::spdlog PRIVATE igmpc_warnings)
 
-# add_subdirectory(igmpc/scenario)
-# add_subdirectory(igmpc/refine)
+#   igmpc::report    SVG figures and the self-contained report.html of a run or experiment.
+#   igmpc::dds       the Fast DDS adapter (generated types, conversions, transports).
+foreach(layer scenario refine report dds)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/igmpc/${layer}/CMakeLists.txt)
+    add_subdirectory(igmpc/${layer})
+  endif()
+endforeach()

@@ -1,1 +1,5 @@
-# add_subdirectory(cli)
+foreach(service cli coordinator)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${service}/CMakeLists.txt)
+    add_subdirectory(${service})
+  endif()
+endforeach()

@@ -1,7 +1,8 @@
 include(GoogleTest)
 
-add_executable(igmpc_unit_tests
-  unit/smoke_test.cc
-)
-target_link_libraries(igmpc_unit_tests PRIVATE igmpc::core GTest::gtest_main igmpc_warnings)
-gtest_discover_tests(igmpc_unit_tests DISCOVERY_TIMEOUT 60)
+# One test executable per area; each area's folder owns its CMakeLists.txt.
+foreach(area unit/core unit/scenario unit/refine unit/report integration system)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+    add_subdirectory(${area})
+  endif()
+endforeach()
