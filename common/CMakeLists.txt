@@ -11,6 +11,8 @@ add_library(igmpc_core
   igmpc/estimation/geolocation_belief.cc
   igmpc/estimation/information_filter.cc
   igmpc/mission/geolocation_mission.cc
+  igmpc/mission/geolocation_recorder.cc
+  igmpc/mission/geolocation_step.cc
   igmpc/mission/objective_schedule.cc
   igmpc/mission/splam_mission.cc
   igmpc/models/uav_model.cc

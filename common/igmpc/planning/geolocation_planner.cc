@@ -1,5 +1,7 @@
 #include "igmpc/planning/geolocation_planner.h"
 
+#include <cmath>
+
 #include "igmpc/core/error.h"
 
 namespace igmpc {
@@ -23,6 +25,31 @@ SafeRegion GeolocationPlanner::safeRegion(const GeolocationBelief& belief) const
                                              config_.safety_distance));
   }
   return SafeRegion(config_.area, std::move(zones));
+}
+
+std::vector<double> GeolocationPlanner::firstControls(const GeolocationPlanningResult& result,
+                                                      const std::vector<UavPose>& poses) const {
+  if (!result.plan.empty()) return result.plan.controls.front();
+  std::vector<double> controls;
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    const std::vector<double>& options = config_.uavs[i].roll_options;
+    double best = options.front();
+    for (double option : options) {
+      if (std::abs(option - poses[i].roll) < std::abs(best - poses[i].roll)) best = option;
+    }
+    controls.push_back(best);
+  }
+  return controls;
+}
+
+bool GeolocationPlanner::feasibleStep(const std::vector<UavPose>& poses,
+                                      const GeolocationBelief& belief,
+                                      const std::vector<double>& controls) const {
+  const GeolocationPrediction problem(config_.uavs, poses, belief, safeRegion(belief),
+                                      Objective(Measure::kTrace, MatrixKind::kInformation),
+                                      config_.step_seconds, config_.arc_samples);
+  GeolocationPrediction::Node next;
+  return problem.expand(problem.root(), controls, 1, &next);
 }
 
 GeolocationPlanningResult GeolocationPlanner::plan(const std::vector<UavPose>& poses,

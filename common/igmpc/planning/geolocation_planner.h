@@ -44,6 +44,16 @@ class GeolocationPlanner {
   /// The safe region for the current belief.
   SafeRegion safeRegion(const GeolocationBelief& belief) const;
 
+  /// True if applying `controls` (one roll per UAV) for one step from `poses` satisfies every
+  /// hard constraint in force for `belief`: the check of an executed step.
+  bool feasibleStep(const std::vector<UavPose>& poses, const GeolocationBelief& belief,
+                    const std::vector<double>& controls) const;
+
+  /// The joint control to apply now: the plan's first, or, with no plan, each UAV's option
+  /// closest to its current roll.
+  std::vector<double> firstControls(const GeolocationPlanningResult& result,
+                                    const std::vector<UavPose>& poses) const;
+
   GeolocationPlanningResult plan(const std::vector<UavPose>& poses,
                                  const GeolocationBelief& belief, const Objective& objective,
                                  std::mt19937_64& random, const Deadline& deadline) const;

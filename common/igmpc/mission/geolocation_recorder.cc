@@ -1,0 +1,113 @@
+#include "igmpc/mission/geolocation_recorder.h"
+
+#include "igmpc/mission/geolocation_mission.h"
+
+namespace igmpc {
+namespace {
+
+std::vector<Eigen::Matrix3d> informationBlocks(const GeolocationBelief& belief) {
+  std::vector<Eigen::Matrix3d> blocks;
+  for (const TargetBelief& target : belief.targets()) blocks.push_back(target.information);
+  return blocks;
+}
+
+std::vector<ZoneRecord> zoneRecords(const SafeRegion& region) {
+  std::vector<ZoneRecord> zones;
+  for (const NoGoZone& zone : region.zones()) {
+    zones.push_back({zone.feature, zone.centre.x(), zone.centre.y(), zone.radius});
+  }
+  return zones;
+}
+
+}  // namespace
+
+GeolocationRecorder::GeolocationRecorder(const GeolocationMissionConfig& config)
+    : config_(config) {
+  record_.scenario = config.name;
+  record_.mission = "geolocation";
+  record_.strategy = strategyName(config.planner.strategy);
+  record_.horizon = config.planner.strategy == Strategy::kGreedy ? 1 : config.planner.horizon;
+  record_.options = config.uavs.empty() ? 0 : static_cast<int>(config.uavs[0].roll_options.size());
+  record_.seed = config.seed;
+  record_.steps = config.steps;
+  record_.step_seconds = config.step_seconds;
+  record_.matrix_kind = "information";
+  record_.area_min_x = config.area.min_corner.x();
+  record_.area_min_y = config.area.min_corner.y();
+  record_.area_max_x = config.area.max_corner.x();
+  record_.area_max_y = config.area.max_corner.y();
+  for (const GeolocationUavConfig& uav : config.uavs) record_.robots.push_back({uav.id, {}, {}, {}});
+  for (const GeolocationTargetConfig& target : config.targets) {
+    record_.targets.push_back(
+        {target.id, {target.position.x(), target.position.y(), target.position.z()}, {}, {}});
+  }
+  record_.final_objective_name =
+      Objective(config.objective_schedule.front().measure, MatrixKind::kInformation).name();
+}
+
+void GeolocationRecorder::recordState(int step, const std::vector<UavPose>& poses,
+                                      const GeolocationBelief& belief) {
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    const UavPose& pose = poses[i];
+    record_.robots[i].poses.push_back({pose.x, pose.y, pose.altitude, pose.heading, pose.roll});
+  }
+  for (TargetTrack& track : record_.targets) {
+    const TargetBelief* target = belief.find(track.id);
+    track.estimates.push_back(target == nullptr
+                                  ? std::vector<double>{}
+                                  : std::vector<double>{target->estimate.x(), target->estimate.y(),
+                                                        target->estimate.z()});
+  }
+  const Objective objective =
+      objectiveAt(config_.objective_schedule, MatrixKind::kInformation, step);
+  const std::vector<Eigen::Matrix3d> blocks = informationBlocks(belief);
+  record_.objective_names.push_back(objective.name());
+  record_.objective_values.push_back(objective.value(std::span<const Eigen::Matrix3d>(blocks)));
+}
+
+void GeolocationRecorder::recordPlanning(const GeolocationPlanningResult& result, double seconds,
+                                         bool violation) {
+  record_.planning_seconds.push_back(seconds);
+  record_.horizon_steps.push_back(result.plan.horizonSteps());
+  record_.horizon_doublings += result.plan.doublings;
+  record_.planner_timeouts += result.plan.status == PlannerStatus::kTimeout ? 1 : 0;
+  record_.infeasible_steps += result.plan.status == PlannerStatus::kInfeasible ? 1 : 0;
+  record_.refinements_tried += result.refinement_tried ? 1 : 0;
+  record_.refinements_accepted += result.refinement_accepted ? 1 : 0;
+  record_.constraint_violations += violation ? 1 : 0;
+}
+
+void GeolocationRecorder::recordControls(const std::vector<double>& rolls) {
+  for (std::size_t i = 0; i < rolls.size(); ++i) record_.robots[i].controls.push_back({rolls[i]});
+}
+
+void GeolocationRecorder::recordObservations(const std::vector<CameraObservation>& observations) {
+  for (const CameraObservation& observation : observations) {
+    record_.observations.push_back({observation.step, observation.robot, observation.target,
+                                    {observation.measurement(0), observation.measurement(1)}});
+  }
+}
+
+void GeolocationRecorder::recordInitialZones(const SafeRegion& region) {
+  record_.initial_zones = zoneRecords(region);
+}
+
+MissionRecord GeolocationRecorder::finish(const GeolocationBelief& belief,
+                                          const SafeRegion& final_region) {
+  for (TargetTrack& track : record_.targets) {
+    const TargetBelief* target = belief.find(track.id);
+    if (target == nullptr) continue;
+    track.final_matrix.clear();
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) track.final_matrix.push_back(target->information(r, c));
+    }
+  }
+  const std::vector<Eigen::Matrix3d> blocks = informationBlocks(belief);
+  record_.final_objective_value =
+      Objective(config_.objective_schedule.front().measure, MatrixKind::kInformation)
+          .value(std::span<const Eigen::Matrix3d>(blocks));
+  record_.final_zones = zoneRecords(final_region);
+  return std::move(record_);
+}
+
+}  // namespace igmpc

@@ -1,0 +1,37 @@
+#pragma once
+
+#include <vector>
+
+#include "igmpc/constraints/no_go_zone.h"
+#include "igmpc/estimation/geolocation_belief.h"
+#include "igmpc/mission/mission_record.h"
+#include "igmpc/models/uav_model.h"
+#include "igmpc/planning/geolocation_planner.h"
+#include "igmpc/simulation/geolocation_simulator.h"
+
+namespace igmpc {
+
+struct GeolocationMissionConfig;
+
+/// Builds the MissionRecord of a geolocation mission step by step, so the in-process loop and the
+/// distributed coordinator write the same run.json.
+class GeolocationRecorder {
+ public:
+  explicit GeolocationRecorder(const GeolocationMissionConfig& config);
+
+  /// Poses, estimates and objective after the update of `step` (0 = the initial state).
+  void recordState(int step, const std::vector<UavPose>& poses, const GeolocationBelief& belief);
+  void recordPlanning(const GeolocationPlanningResult& result, double seconds, bool violation);
+  void recordControls(const std::vector<double>& rolls);
+  void recordObservations(const std::vector<CameraObservation>& observations);
+  void recordInitialZones(const SafeRegion& region);
+
+  /// Final matrices, final objective and zones; the recorder should not be used afterwards.
+  MissionRecord finish(const GeolocationBelief& belief, const SafeRegion& final_region);
+
+ private:
+  const GeolocationMissionConfig& config_;
+  MissionRecord record_;
+};
+
+}  // namespace igmpc
