@@ -8,6 +8,8 @@ namespace igmpc {
 struct UnicycleControl {
   double velocity = 0.0;
   double turn_rate = 0.0;
+
+  friend bool operator==(const UnicycleControl&, const UnicycleControl&) = default;
 };
 
 /// Planar robot pose (x, y, heading) in the world frame [m, m, rad]; heading counter-clockwise

@@ -1,5 +1,7 @@
 #include "igmpc/sensors/bearing_elevation_camera.h"
 
+#include <Eigen/LU>
+
 #include "igmpc/core/angles.h"
 #include "igmpc/core/error.h"
 
