@@ -1,7 +1,7 @@
 include(GoogleTest)
 
 # One test executable per area; each area's folder owns its CMakeLists.txt.
-foreach(area unit/core unit/scenario unit/refine unit/report integration system)
+foreach(area unit/core unit/planning unit/scenario unit/refine unit/report integration system)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

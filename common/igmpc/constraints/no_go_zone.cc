@@ -50,12 +50,21 @@ bool SafeRegion::containsPath(std::span<const Eigen::Vector2d> points) const {
   for (const Eigen::Vector2d& point : points) {
     if (!area_.contains(point)) return false;  // the box is convex: vertices suffice
   }
-  for (std::size_t i = 0; i + 1 < points.size(); ++i) {
-    for (const NoGoZone& zone : zones_) {
+  if (points.empty()) return true;
+  for (const NoGoZone& zone : zones_) {
+    if (zone.contains(points[0])) {
+      double previous = (points[0] - zone.centre).squaredNorm();
+      for (std::size_t i = 1; i < points.size(); ++i) {
+        const double distance = (points[i] - zone.centre).squaredNorm();
+        if (!(distance > previous)) return false;
+        previous = distance;
+      }
+      continue;
+    }
+    for (std::size_t i = 0; i + 1 < points.size(); ++i) {
       if (zone.intersectsSegment(points[i], points[i + 1])) return false;
     }
   }
-  if (points.size() == 1) return contains(points[0]);
   return true;
 }
 

@@ -49,7 +49,10 @@ class SafeRegion {
   const std::vector<NoGoZone>& zones() const { return zones_; }
 
   bool contains(const Eigen::Vector2d& point) const;
-  /// True if the polyline through `points` stays inside the area and outside every zone.
+  /// True if the polyline through `points` stays inside the area and outside every zone. A zone
+  /// that already contains the first point (it grew or moved over the robot when the estimate
+  /// changed) only demands that the path leaves it: every point must be farther from its centre
+  /// than the previous one, so an escaping robot is never trapped.
   bool containsPath(std::span<const Eigen::Vector2d> points) const;
 
  private:

@@ -27,7 +27,9 @@ struct TreeSearchOptions {
 /// `Problem` provides: `using Node; using Control;`, `int robotCount()`,
 /// `std::span<const Control> options(int robot)`, `const Node& root()`,
 /// `bool expand(const Node& parent, std::span<const Control> joint, int hold_steps, Node* child)`
-/// (false if a hard constraint is violated), `double score(const Node&)` (higher is better) and
+/// (false if a hard constraint is violated), `bool viable(const Node&)` (a leaf from which the
+/// constraints can still be kept: recursive feasibility), `double score(const Node&)` (higher is
+/// better) and
 /// `int observations(const Node&)` (predicted observations along the path).
 template <typename Problem>
 class ExhaustiveTreeSearch {
@@ -108,6 +110,7 @@ class ExhaustiveTreeSearch {
 
   void descend(int depth) {
     const Node& parent = nodes_[depth];
+    if (depth == options_.decisions && !problem_->viable(parent)) return;
     if (depth > 0) consider(depth, parent);
     if (depth == options_.decisions || timed_out_) return;
     for (std::size_t j = 0; j < joint_options_.size(); ++j) {

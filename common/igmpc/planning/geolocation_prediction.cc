@@ -11,12 +11,14 @@ GeolocationPrediction::GeolocationPrediction(std::vector<PlanningUav> uavs,
                                              std::vector<UavPose> poses,
                                              const GeolocationBelief& belief,
                                              SafeRegion safe_region, Objective objective,
-                                             double step_seconds, int arc_samples)
+                                             double step_seconds, int arc_samples,
+                                             SafetyLookahead safety)
     : uavs_(std::move(uavs)),
       safe_region_(std::move(safe_region)),
       objective_(objective),
       step_seconds_(step_seconds),
-      arc_samples_(arc_samples) {
+      arc_samples_(arc_samples),
+      safety_(safety) {
   if (poses.size() != uavs_.size()) {
     throw InvalidArgument("GeolocationPrediction: one pose per UAV expected");
   }
@@ -34,32 +36,60 @@ GeolocationPrediction::GeolocationPrediction(std::vector<PlanningUav> uavs,
   }
 }
 
+bool GeolocationPrediction::flyStep(const PlanningUav& uav, double roll, UavPose* pose) const {
+  if (!uav.model.admissible(*pose, roll)) return false;
+  std::array<Eigen::Vector2d, 65> arc;
+  arc[0] = Eigen::Vector2d(pose->x, pose->y);
+  UavPose sample;
+  for (int s = 1; s <= arc_samples_; ++s) {
+    sample = uav.model.propagate(*pose, roll, step_seconds_ * s / arc_samples_);
+    arc[s] = Eigen::Vector2d(sample.x, sample.y);
+  }
+  if (!safe_region_.containsPath(std::span(arc.data(), arc_samples_ + 1))) return false;
+  *pose = sample;
+  return true;
+}
+
 bool GeolocationPrediction::expand(const Node& parent, std::span<const double> joint,
                                    int hold_steps, Node* child) const {
   child->poses = parent.poses;
   child->information = parent.information;
   child->observations = parent.observations;
-  std::array<Eigen::Vector2d, 65> arc;
   for (int step = 0; step < hold_steps; ++step) {
     for (std::size_t i = 0; i < uavs_.size(); ++i) {
       const PlanningUav& uav = uavs_[i];
       UavPose& pose = child->poses[i];
-      if (!uav.model.admissible(pose, joint[i])) return false;
-      arc[0] = Eigen::Vector2d(pose.x, pose.y);
-      for (int s = 1; s <= arc_samples_; ++s) {
-        const UavPose sample =
-            uav.model.propagate(pose, joint[i], step_seconds_ * s / arc_samples_);
-        arc[s] = Eigen::Vector2d(sample.x, sample.y);
-      }
-      if (!safe_region_.containsPath(std::span(arc.data(), arc_samples_ + 1))) return false;
-      pose = uav.model.propagate(pose, joint[i], step_seconds_);
+      if (!flyStep(uav, joint[i], &pose)) return false;
+      const Eigen::Matrix3d axes = cameraAxes(pose.heading, pose.roll);
+      const Eigen::Vector3d position = pose.position();
       for (std::size_t j = 0; j < estimates_.size(); ++j) {
-        if (!uav.camera.visible(pose, estimates_[j])) continue;
-        child->information[j] +=
-            InformationFilter::predictedInformation(uav.camera, pose, estimates_[j]);
+        const Eigen::Vector3d line_of_sight = estimates_[j] - position;
+        if (!uav.camera.visible(axes, line_of_sight)) continue;
+        child->information[j] += uav.camera.information(axes, line_of_sight);
         ++child->observations;
       }
     }
+  }
+  return true;
+}
+
+bool GeolocationPrediction::escapes(const PlanningUav& uav, const UavPose& pose,
+                                    int decisions_left) const {
+  if (decisions_left == 0) return true;
+  for (double roll : uav.roll_options) {
+    UavPose next = pose;
+    bool clear = true;
+    for (int step = 0; step < safety_.hold_steps && clear; ++step) {
+      clear = flyStep(uav, roll, &next);
+    }
+    if (clear && escapes(uav, next, decisions_left - 1)) return true;
+  }
+  return false;
+}
+
+bool GeolocationPrediction::viable(const Node& node) const {
+  for (std::size_t i = 0; i < uavs_.size(); ++i) {
+    if (!escapes(uavs_[i], node.poses[i], safety_.decisions)) return false;
   }
   return true;
 }

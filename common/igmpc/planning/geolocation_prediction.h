@@ -20,6 +20,15 @@ struct PlanningUav {
   std::vector<double> roll_options;  ///< [rad]
 };
 
+/// Recursive feasibility: a plan's last pose must leave each UAV a way to keep clear of every
+/// zone and the boundary for `decisions` more decisions of `hold_steps` steps each (a cheap
+/// search over positions only). Without it a short-sighted plan can fly into a pocket from which
+/// every option enters a zone. decisions = 0 switches it off.
+struct SafetyLookahead {
+  int decisions = 3;
+  int hold_steps = 2;
+};
+
 /// The N-step prediction of the geolocation mission (eq. 26) under Assumptions I and II: target
 /// estimates are held at time k, visibility is predicted from them, information accumulates
 /// H^T R^-1 H, and the safe region is fixed over the horizon. A tree-search problem for
@@ -37,7 +46,8 @@ class GeolocationPrediction {
   /// `arc_samples` is how many sub-points of each step's arc are checked against the zones.
   GeolocationPrediction(std::vector<PlanningUav> uavs, std::vector<UavPose> poses,
                         const GeolocationBelief& belief, SafeRegion safe_region,
-                        Objective objective, double step_seconds, int arc_samples = 4);
+                        Objective objective, double step_seconds, int arc_samples = 4,
+                        SafetyLookahead safety = {});
 
   int robotCount() const { return static_cast<int>(uavs_.size()); }
   int targetCount() const { return static_cast<int>(estimates_.size()); }
@@ -45,6 +55,8 @@ class GeolocationPrediction {
   const Node& root() const { return root_; }
   bool expand(const Node& parent, std::span<const double> joint, int hold_steps,
               Node* child) const;
+  /// True if every UAV can still keep clear of the zones after `node` (SafetyLookahead).
+  bool viable(const Node& node) const;
   double score(const Node& node) const { return objective_.score(value(node)); }
   double value(const Node& node) const { return objective_.value(node.information); }
   int observations(const Node& node) const { return node.observations; }
@@ -67,7 +79,12 @@ class GeolocationPrediction {
   Objective objective_;
   double step_seconds_;
   int arc_samples_;
+  SafetyLookahead safety_;
   Node root_;
+
+  /// Moves `pose` one step with `roll`; false if the arc leaves the safe region.
+  bool flyStep(const PlanningUav& uav, double roll, UavPose* pose) const;
+  bool escapes(const PlanningUav& uav, const UavPose& pose, int decisions_left) const;
 };
 
 }  // namespace igmpc

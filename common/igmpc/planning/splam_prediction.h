@@ -8,6 +8,7 @@
 #include "igmpc/constraints/no_go_zone.h"
 #include "igmpc/estimation/ekf_slam.h"
 #include "igmpc/objectives/objective.h"
+#include "igmpc/planning/geolocation_prediction.h"
 
 namespace igmpc {
 
@@ -26,13 +27,15 @@ class SplamPrediction {
 
   SplamPrediction(const EkfSlam& filter, const SlamBelief& belief,
                   std::vector<UnicycleControl> options, SafeRegion safe_region,
-                  Objective objective, double step_seconds);
+                  Objective objective, double step_seconds, SafetyLookahead safety = {});
 
   int robotCount() const { return 1; }
   std::span<const UnicycleControl> options(int) const { return options_; }
   const Node& root() const { return root_; }
   bool expand(const Node& parent, std::span<const UnicycleControl> joint, int hold_steps,
               Node* child) const;
+  /// True if the robot can still keep clear of the zones after `node` (SafetyLookahead).
+  bool viable(const Node& node) const { return escapes(node.pose, safety_.decisions); }
   double score(const Node& node) const { return objective_.score(value(node)); }
   double value(const Node& node) const { return objective_.value(node.covariance); }
   int observations(const Node& node) const { return node.observations; }
@@ -46,7 +49,12 @@ class SplamPrediction {
   SafeRegion safe_region_;
   Objective objective_;
   double step_seconds_;
+  SafetyLookahead safety_;
   Node root_;
+
+  /// Moves `pose` one noise-free step; false if the segment leaves the safe region.
+  bool driveStep(const UnicycleControl& control, PlanarPose* pose) const;
+  bool escapes(const PlanarPose& pose, int decisions_left) const;
 };
 
 }  // namespace igmpc

@@ -61,7 +61,9 @@ Plan<typename Problem::Control> planWithStrategy(
       while (true) {
         std::vector<Control> joint;
         for (int i = 0; i < problem.robotCount(); ++i) joint.push_back(problem.options(i)[digits[i]]);
-        if (problem.expand(problem.root(), joint, 1, &child)) feasible.push_back(joint);
+        if (problem.expand(problem.root(), joint, 1, &child) && problem.viable(child)) {
+          feasible.push_back(joint);
+        }
         all.push_back(std::move(joint));
         int i = problem.robotCount() - 1;
         while (i >= 0 && ++digits[i] == static_cast<int>(problem.options(i).size())) digits[i--] = 0;

@@ -16,7 +16,8 @@ BearingElevationCamera::BearingElevationCamera(const CameraParameters& parameter
     throw InvalidArgument("BearingElevationCamera: noise standard deviations must be > 0");
   }
   noise_information_ = noiseCovariance().inverse();
-  cos_half_field_of_view_ = std::cos(parameters.half_field_of_view);
+  cos2_half_field_of_view_ = std::cos(parameters.half_field_of_view) *
+                             std::cos(parameters.half_field_of_view);
 }
 
 Eigen::Vector2d BearingElevationCamera::observe(const UavPose& pose, const Eigen::Vector3d& target,
@@ -25,9 +26,7 @@ Eigen::Vector2d BearingElevationCamera::observe(const UavPose& pose, const Eigen
 }
 
 bool BearingElevationCamera::visible(const UavPose& pose, const Eigen::Vector3d& target) const {
-  const Eigen::Vector3d line_of_sight = target - pose.position();
-  const double along_axis = cameraAxes(pose.heading, pose.roll).row(0).dot(line_of_sight);
-  return along_axis > 0.0 && along_axis >= cos_half_field_of_view_ * line_of_sight.norm();
+  return visible(cameraAxes(pose.heading, pose.roll), target - pose.position());
 }
 
 Eigen::Matrix2d BearingElevationCamera::noiseCovariance() const {

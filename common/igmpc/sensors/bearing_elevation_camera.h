@@ -76,6 +76,22 @@ class BearingElevationCamera {
   /// True if the target lies inside the field of view cone (membership of J_i(k), eq. 3).
   bool visible(const UavPose& pose, const Eigen::Vector3d& target) const;
 
+  /// Visibility for a line of sight (target - uav, world) and the sensor axes of the pose
+  /// (`cameraAxes`), for callers that test many targets from one pose.
+  bool visible(const Eigen::Matrix3d& axes, const Eigen::Vector3d& line_of_sight) const {
+    const double along_axis = axes.row(0).dot(line_of_sight);
+    return along_axis > 0.0 && along_axis * along_axis >= cos2_half_field_of_view_ *
+                                                              line_of_sight.squaredNorm();
+  }
+
+  /// H^T R^-1 H for a line of sight and the pose's sensor axes (eq. 26's increment).
+  Eigen::Matrix3d information(const Eigen::Matrix3d& axes,
+                              const Eigen::Vector3d& line_of_sight) const {
+    Eigen::Matrix<double, 2, 3> H;
+    bearingElevation<double>(axes, line_of_sight, &H);
+    return H.transpose() * noise_information_ * H;
+  }
+
   /// Measurement noise covariance R.
   Eigen::Matrix2d noiseCovariance() const;
   /// R^-1, precomputed.
@@ -87,7 +103,7 @@ class BearingElevationCamera {
  private:
   CameraParameters parameters_;
   Eigen::Matrix2d noise_information_;
-  double cos_half_field_of_view_;
+  double cos2_half_field_of_view_;
 };
 
 }  // namespace igmpc

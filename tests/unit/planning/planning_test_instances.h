@@ -13,8 +13,9 @@
 namespace igmpc::testing {
 
 /// A geolocation instance: `uavs` UAVs near `targets` targets with random priors and zones.
-inline GeolocationPrediction randomGeolocationInstance(std::mt19937_64& random, int uavs,
-                                                       int targets) {
+inline GeolocationPrediction randomGeolocationInstance(
+    std::mt19937_64& random, int uavs, int targets,
+    Measure measure = Measure::kMinEigenvalue) {
   std::uniform_real_distribution<double> uniform(-1.0, 1.0);
   std::vector<PlanningUav> planning;
   std::vector<UavPose> poses;
@@ -22,7 +23,7 @@ inline GeolocationPrediction randomGeolocationInstance(std::mt19937_64& random, 
   for (int j = 0; j < targets; ++j) {
     TargetBelief target;
     target.id = TargetId(j);
-    target.estimate = Eigen::Vector3d(60.0 * uniform(random), 60.0 * uniform(random), 0.0);
+    target.estimate = Eigen::Vector3d(30.0 * uniform(random), 30.0 * uniform(random), 0.0);
     const double stddev = 4.0 + 3.0 * (1.0 + uniform(random));
     target.information = Eigen::Vector3d(1.0 / (stddev * stddev), 1.0 / (stddev * stddev), 0.04)
                              .asDiagonal();
@@ -30,16 +31,16 @@ inline GeolocationPrediction randomGeolocationInstance(std::mt19937_64& random, 
   }
   for (int i = 0; i < uavs; ++i) {
     UavParameters parameters;
-    parameters.speed = 25.0;
+    parameters.speed = 15.0;
     parameters.bank_limit = degreesToRadians(45.0);
     parameters.roll_rate_limit = degreesToRadians(uniform(random) > 0.0 ? 60.0 : 35.0);
     CameraParameters camera;
-    camera.half_field_of_view = degreesToRadians(15.0);
+    camera.half_field_of_view = degreesToRadians(30.0);  // wide, so views are common
     planning.push_back({UavModel(parameters), BearingElevationCamera(camera),
                         {0.0, degreesToRadians(-30.0), degreesToRadians(30.0)}});
     UavPose pose;
-    pose.x = 120.0 * uniform(random);
-    pose.y = 120.0 * uniform(random);
+    pose.x = 90.0 * uniform(random);
+    pose.y = 90.0 * uniform(random);
     pose.altitude = 60.0 + 20.0 * i;
     pose.heading = kPi * uniform(random);
     pose.roll = degreesToRadians(30.0) * std::round(uniform(random));
@@ -55,8 +56,7 @@ inline GeolocationPrediction randomGeolocationInstance(std::mt19937_64& random, 
   area.max_corner = Eigen::Vector2d(200.0, 200.0);
   return GeolocationPrediction(std::move(planning), std::move(poses), belief,
                                SafeRegion(area, std::move(zones)),
-                               Objective(Measure::kMinEigenvalue, MatrixKind::kInformation), 1.0,
-                               2);
+                               Objective(measure, MatrixKind::kInformation), 1.0, 2);
 }
 
 /// A SPLAM filter with an unlimited-FOV sensor of `range` metres.

@@ -18,6 +18,7 @@ template <typename Problem>
 struct BruteForceResult {
   std::optional<std::vector<int>> best;  ///< Joint option index per decision.
   double score = -std::numeric_limits<double>::infinity();
+  double worst = std::numeric_limits<double>::infinity();
   int feasible = 0;
 };
 
@@ -45,9 +46,11 @@ BruteForceResult<Problem> bruteForce(const Problem& problem, int decisions) {
   while (true) {
     std::vector<std::vector<typename Problem::Control>> controls;
     for (int index : sequence) controls.push_back(joints[index]);
-    if (const auto node = problem.rollout(controls)) {
+    const auto node = problem.rollout(controls);
+    if (node && problem.viable(*node)) {
       ++result.feasible;
       const double score = problem.score(*node);
+      result.worst = std::min(result.worst, score);
       if (!result.best || score > result.score) {
         result.best = sequence;
         result.score = score;
@@ -61,7 +64,8 @@ BruteForceResult<Problem> bruteForce(const Problem& problem, int decisions) {
 }
 
 template <typename Problem>
-void expectSearchMatchesBruteForce(const Problem& problem, int decisions, int* exact_count) {
+void expectSearchMatchesBruteForce(const Problem& problem, int decisions, int* exact_count,
+                                   int* decisive_count) {
   TreeSearchOptions options;
   options.decisions = decisions;
   options.max_doublings = 0;
@@ -72,6 +76,7 @@ void expectSearchMatchesBruteForce(const Problem& problem, int decisions, int* e
     return;
   }
   ++*exact_count;
+  if (brute.score > brute.worst) ++*decisive_count;  // the choice of sequence mattered
   ASSERT_EQ(plan.status, PlannerStatus::kExactSolution);
   EXPECT_EQ(plan.score, brute.score);  // the same arithmetic, so bit for bit
   const auto joints = jointOptions(problem);
@@ -83,31 +88,34 @@ void expectSearchMatchesBruteForce(const Problem& problem, int decisions, int* e
 
 TEST(ExhaustiveTreeSearch, GeolocationEqualsBruteForceOnRandomInstances) {
   std::mt19937_64 random(2024);
-  int exact = 0;
-  for (int instance = 0; instance < 120; ++instance) {
+  int exact = 0, decisive = 0;
+  for (int instance = 0; instance < 150; ++instance) {
     const int uavs = 1 + instance % 2;
     const int targets = 1 + instance % 3;
     const int decisions = 1 + instance % 3;
-    const auto problem = testing::randomGeolocationInstance(random, uavs, targets);
+    const Measure measure = instance % 2 == 0 ? Measure::kMinEigenvalue : Measure::kTrace;
+    const auto problem = testing::randomGeolocationInstance(random, uavs, targets, measure);
     SCOPED_TRACE(instance);
-    expectSearchMatchesBruteForce(problem, decisions, &exact);
+    expectSearchMatchesBruteForce(problem, decisions, &exact, &decisive);
   }
   EXPECT_GE(exact, 100) << "too few feasible instances to prove anything";
+  EXPECT_GE(decisive, 50) << "too few instances where the choice of sequence matters";
 }
 
 TEST(ExhaustiveTreeSearch, SplamEqualsBruteForceOnRandomInstances) {
   std::mt19937_64 random(7);
   const EkfSlam filter = testing::splamFilter(5.0);
-  int exact = 0;
+  int exact = 0, decisive = 0;
   for (int instance = 0; instance < 110; ++instance) {
     const SlamBelief belief = testing::randomSlamBelief(random, 2 + instance % 4);
     const SplamPrediction problem(filter, belief, testing::splamOptions(),
                                   testing::splamSafeRegion(belief, 0.2),
                                   Objective(Measure::kTracePerRow, MatrixKind::kCovariance), 0.4);
     SCOPED_TRACE(instance);
-    expectSearchMatchesBruteForce(problem, 1 + instance % 4, &exact);
+    expectSearchMatchesBruteForce(problem, 1 + instance % 4, &exact, &decisive);
   }
   EXPECT_GE(exact, 100);
+  EXPECT_GE(decisive, 50);
 }
 
 TEST(ExhaustiveTreeSearch, GreedyStrategyEqualsOneStepSearch) {
