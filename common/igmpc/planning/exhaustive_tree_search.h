@@ -19,18 +19,19 @@ struct TreeSearchOptions {
 
 /// EETS over the joint options of all robots: (Nw)^(N n) sequences, searched depth first with
 /// each prefix's predicted belief reused by all its children. Hard constraints prune branches
-/// inside `Problem::expand`. When no sequence gains information the decision length is doubled
-/// (each control held for twice as many steps) and the search repeats, up to
-/// `max_doublings` times. Ties keep the first sequence in enumeration order, so results are
-/// reproducible.
+/// inside `Problem::expand`; leaves must also be `viable` (checked lazily, only for a leaf that
+/// would become the best, which gives the same answer as checking every leaf). When no sequence
+/// gains information, i.e. no leaf improves the objective over the root, the decision length is
+/// doubled (each control held for twice as many steps) and the search repeats, up to
+/// `max_doublings` times (Section 3.3.1). Ties keep the first sequence in enumeration order, so
+/// results are reproducible.
 ///
 /// `Problem` provides: `using Node; using Control;`, `int robotCount()`,
 /// `std::span<const Control> options(int robot)`, `const Node& root()`,
 /// `bool expand(const Node& parent, std::span<const Control> joint, int hold_steps, Node* child)`
 /// (false if a hard constraint is violated), `bool viable(const Node&)` (a leaf from which the
 /// constraints can still be kept: recursive feasibility), `double score(const Node&)` (higher is
-/// better) and
-/// `int observations(const Node&)` (predicted observations along the path).
+/// better).
 template <typename Problem>
 class ExhaustiveTreeSearch {
  public:
@@ -86,6 +87,7 @@ class ExhaustiveTreeSearch {
     hold_ = hold;
     deadline_ = &deadline;
     problem_ = &problem;
+    root_score_ = problem.score(problem.root());
     descend(0);
 
     Plan<Control> plan;
@@ -110,7 +112,6 @@ class ExhaustiveTreeSearch {
 
   void descend(int depth) {
     const Node& parent = nodes_[depth];
-    if (depth == options_.decisions && !problem_->viable(parent)) return;
     if (depth > 0) consider(depth, parent);
     if (depth == options_.decisions || timed_out_) return;
     for (std::size_t j = 0; j < joint_options_.size(); ++j) {
@@ -126,13 +127,15 @@ class ExhaustiveTreeSearch {
     }
   }
 
-  /// Keeps the best node among the deepest reached: full-depth leaves win over prefixes.
+  /// Keeps the best node among the deepest reached: viable full-depth leaves win over prefixes.
   void consider(int depth, const Node& node) {
     if (depth < best_depth_) return;
     const double score = problem_->score(node);
-    const bool gains = problem_->observations(node) > 0;
-    if (depth == options_.decisions) any_gain_ = any_gain_ || gains;
+    const bool gains = score > root_score_;
+    const bool leaf = depth == options_.decisions;
+    if (leaf) any_gain_ = any_gain_ || gains;
     if (depth > best_depth_ || score > best_score_) {
+      if (leaf && !problem_->viable(node)) return;
       best_depth_ = depth;
       best_score_ = score;
       best_gains_ = gains;
@@ -148,6 +151,7 @@ class ExhaustiveTreeSearch {
   std::vector<int> best_path_;
   int best_depth_ = -1;
   double best_score_ = 0.0;
+  double root_score_ = 0.0;
   bool best_gains_ = false;
   bool any_gain_ = false;
   bool timed_out_ = false;
