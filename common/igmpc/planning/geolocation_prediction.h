@@ -24,9 +24,11 @@ struct PlanningUav {
 /// zone and the boundary for `decisions` more decisions of `hold_steps` steps each (a cheap
 /// search over positions only). Without it a short-sighted plan can fly into a pocket from which
 /// every option enters a zone. decisions = 0 switches it off.
+/// The default (3 decisions of 4 steps) covers a half turn of a UAV at its bank limit for the
+/// shipped scenarios; SPLAM uses the same count of its shorter steps.
 struct SafetyLookahead {
   int decisions = 3;
-  int hold_steps = 2;
+  int hold_steps = 4;
 };
 
 /// The N-step prediction of the geolocation mission (eq. 26) under Assumptions I and II: target
