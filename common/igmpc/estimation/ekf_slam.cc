@@ -97,7 +97,12 @@ SlamBelief EkfSlam::update(const SlamBelief& belief,
     next.covariance -= K * S * K.transpose();
     next.covariance = 0.5 * (next.covariance + next.covariance.transpose()).eval();
   }
-  for (const RangeBearingObservation* observation : fresh) next = augment(next, *observation);
+  for (const RangeBearingObservation* observation : fresh) {
+    // A new feature seen twice in one batch is mapped by its first observation; the others
+    // update it, so the state never holds the same feature twice.
+    next = next.featureIndex(observation->feature) >= 0 ? update(next, std::span(observation, 1))
+                                                        : augment(next, *observation);
+  }
   return next;
 }
 

@@ -21,7 +21,8 @@ class EkfSlam {
   SlamBelief predict(const SlamBelief& belief, const UnicycleControl& control, double dt) const;
 
   /// Update with observations of mapped features (eqs. 13-14, one batch), then augmentation of
-  /// the state with every feature seen for the first time.
+  /// the state with every feature seen for the first time (a new feature observed twice in the
+  /// batch is mapped by its first observation and updated by the others).
   SlamBelief update(const SlamBelief& belief,
                     std::span<const RangeBearingObservation> observations) const;
 

@@ -26,7 +26,9 @@ GeolocationRecorder::GeolocationRecorder(const GeolocationMissionConfig& config)
   record_.scenario = config.name;
   record_.mission = "geolocation";
   record_.strategy = strategyName(config.planner.strategy);
-  record_.horizon = config.planner.strategy == Strategy::kGreedy ? 1 : config.planner.horizon;
+  record_.horizon = config.planner.strategy == Strategy::kGreedy ? 1
+                    : config.planner.strategy == Strategy::kMpc   ? config.planner.horizon
+                                                                  : 0;
   record_.options = config.uavs.empty() ? 0 : static_cast<int>(config.uavs[0].roll_options.size());
   record_.seed = config.seed;
   record_.steps = config.steps;

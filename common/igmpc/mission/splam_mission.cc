@@ -49,7 +49,9 @@ MissionRecord runSplamMission(const SplamMissionConfig& config, const ProgressCa
   record.scenario = config.name;
   record.mission = "splam";
   record.strategy = strategyName(config.planner.strategy);
-  record.horizon = config.planner.strategy == Strategy::kGreedy ? 1 : config.planner.horizon;
+  record.horizon = config.planner.strategy == Strategy::kGreedy ? 1
+                   : config.planner.strategy == Strategy::kMpc   ? config.planner.horizon
+                                                                 : 0;
   record.options = static_cast<int>(options.size());
   record.seed = config.seed;
   record.steps = config.steps;

@@ -7,15 +7,24 @@
 namespace igmpc {
 
 /// run.json: the MissionRecord as the Protobuf message igmpc.proto.RunRecord printed as JSON with
-/// snake_case field names (docs/run-record.md). `include_timing` false drops the timing fields
-/// (planning_seconds) so two runs of one seed compare equal.
+/// snake_case field names and every field present (docs/run-record.md). Per-step poses, controls
+/// and estimates become flat row-major lists with their width beside them; doubles print with
+/// enough digits to read back exactly. `include_timing` false drops the timing fields
+/// (planning_seconds is written empty) so two runs of one seed compare equal.
+/// Throws InvalidArgument if a track's rows differ in width (they cannot be flattened).
 std::string runRecordToJson(const MissionRecord& record, bool include_timing = true);
 
-/// Parses run.json back (for experiments and reports). Throws std::runtime_error naming the file.
+/// Parses run.json back (for experiments and reports): exactly the record that was written.
+/// Unknown fields, another format version or inconsistent sizes throw std::runtime_error whose
+/// message starts with `source`.
 MissionRecord runRecordFromJson(const std::string& json, const std::string& source);
 
-/// Writes run.json to `path` atomically (temporary file, then rename). Throws on I/O failure.
+/// Writes run.json (with timing) to `path` atomically: a temporary sibling is written, flushed
+/// to disk and renamed over `path`. The folder must exist. Throws std::runtime_error
+/// "PATH: cannot write: <reason>" on I/O failure.
 void writeRunRecord(const MissionRecord& record, const std::string& path);
+
+/// Reads a run.json written by writeRunRecord. Throws std::runtime_error naming the file.
 MissionRecord readRunRecord(const std::string& path);
 
 }  // namespace igmpc

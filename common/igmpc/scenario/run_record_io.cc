@@ -1,0 +1,320 @@
+#include "igmpc/scenario/run_record_io.h"
+
+#include <google/protobuf/util/json_util.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <stdexcept>
+
+#include "igmpc/core/error.h"
+#include "igmpc/scenario/run_record.pb.h"
+
+namespace igmpc {
+namespace {
+
+namespace pb = igmpc::proto;
+
+/// The run.json format this code writes and reads (RunRecord.version).
+constexpr int kRunRecordVersion = 1;
+
+/// Width shared by every row of `rows`, which must be non-empty and equal; 0 if there are none.
+int rowWidth(const std::vector<std::vector<double>>& rows, const std::string& what) {
+  if (rows.empty()) return 0;
+  const std::size_t width = rows.front().size();
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    if (rows[k].empty() || rows[k].size() != width) {
+      throw InvalidArgument("runRecordToJson: " + what + "[" + std::to_string(k) + "] has " +
+                            std::to_string(rows[k].size()) + " numbers, expected " +
+                            std::to_string(width) + " as in row 0 (rows must be equal, non-empty)");
+    }
+  }
+  return static_cast<int>(width);
+}
+
+template <typename Repeated>
+void appendRows(const std::vector<std::vector<double>>& rows, Repeated* flat) {
+  for (const std::vector<double>& row : rows) flat->Add(row.begin(), row.end());
+}
+
+pb::Zone zoneMessage(const ZoneRecord& zone) {
+  pb::Zone message;
+  message.set_target(zone.target.value);
+  message.set_centre_x(zone.centre_x);
+  message.set_centre_y(zone.centre_y);
+  message.set_radius(zone.radius);
+  return message;
+}
+
+ZoneRecord zoneRecord(const pb::Zone& message) {
+  return {TargetId(message.target()), message.centre_x(), message.centre_y(), message.radius()};
+}
+
+pb::RunRecord toMessage(const MissionRecord& record, bool include_timing) {
+  pb::RunRecord message;
+  message.set_version(kRunRecordVersion);
+  message.set_scenario(record.scenario);
+  message.set_mission(record.mission);
+  message.set_strategy(record.strategy);
+  message.set_horizon(record.horizon);
+  message.set_options(record.options);
+  message.set_seed(record.seed);
+  message.set_steps(record.steps);
+  message.set_step_seconds(record.step_seconds);
+  message.set_matrix_kind(record.matrix_kind);
+  for (const std::string& name : record.objective_names) message.add_objective_names(name);
+  message.mutable_objective_values()->Add(record.objective_values.begin(),
+                                          record.objective_values.end());
+  message.set_final_objective_name(record.final_objective_name);
+  message.set_final_objective_value(record.final_objective_value);
+  if (include_timing) {
+    message.mutable_planning_seconds()->Add(record.planning_seconds.begin(),
+                                            record.planning_seconds.end());
+  }
+  message.mutable_horizon_steps()->Add(record.horizon_steps.begin(), record.horizon_steps.end());
+  message.set_constraint_violations(record.constraint_violations);
+  message.set_horizon_doublings(record.horizon_doublings);
+  message.set_planner_timeouts(record.planner_timeouts);
+  message.set_infeasible_steps(record.infeasible_steps);
+  message.set_refinements_tried(record.refinements_tried);
+  message.set_refinements_accepted(record.refinements_accepted);
+  message.set_area_min_x(record.area_min_x);
+  message.set_area_min_y(record.area_min_y);
+  message.set_area_max_x(record.area_max_x);
+  message.set_area_max_y(record.area_max_y);
+
+  for (std::size_t r = 0; r < record.robots.size(); ++r) {
+    const RobotTrack& track = record.robots[r];
+    const std::string name = "robots[" + std::to_string(r) + "]";
+    const int pose_size = rowWidth(track.poses, name + ".poses");
+    const int estimated_size = rowWidth(track.estimated_poses, name + ".estimated_poses");
+    if (pose_size != 0 && estimated_size != 0 && pose_size != estimated_size) {
+      throw InvalidArgument("runRecordToJson: " + name + ": estimated poses have " +
+                            std::to_string(estimated_size) + " numbers, poses " +
+                            std::to_string(pose_size) + " (they must match)");
+    }
+    pb::RobotTrack* out = message.add_robots();
+    out->set_id(track.id.value);
+    out->set_pose_size(pose_size != 0 ? pose_size : estimated_size);
+    appendRows(track.poses, out->mutable_poses());
+    appendRows(track.estimated_poses, out->mutable_estimated_poses());
+    out->set_control_size(rowWidth(track.controls, name + ".controls"));
+    appendRows(track.controls, out->mutable_controls());
+  }
+
+  for (std::size_t t = 0; t < record.targets.size(); ++t) {
+    const TargetTrack& track = record.targets[t];
+    const std::string name = "targets[" + std::to_string(t) + "]";
+    pb::TargetTrack* out = message.add_targets();
+    out->set_id(track.id.value);
+    out->mutable_truth()->Add(track.truth.begin(), track.truth.end());
+    std::size_t estimate_size = 0;
+    for (std::size_t k = 0; k < track.estimates.size(); ++k) {
+      const std::vector<double>& estimate = track.estimates[k];
+      out->add_has_estimate(!estimate.empty());
+      if (estimate.empty()) continue;
+      if (estimate_size == 0) estimate_size = estimate.size();
+      if (estimate.size() != estimate_size) {
+        throw InvalidArgument("runRecordToJson: " + name + ".estimates[" + std::to_string(k) +
+                              "] has " + std::to_string(estimate.size()) + " numbers, expected " +
+                              std::to_string(estimate_size));
+      }
+      out->mutable_estimates()->Add(estimate.begin(), estimate.end());
+    }
+    out->set_estimate_size(static_cast<int>(estimate_size));
+    int rows = 0;
+    while (rows * rows < static_cast<int>(track.final_matrix.size())) ++rows;
+    if (rows * rows != static_cast<int>(track.final_matrix.size())) {
+      throw InvalidArgument("runRecordToJson: " + name + ".final_matrix has " +
+                            std::to_string(track.final_matrix.size()) +
+                            " numbers, expected a square matrix");
+    }
+    out->set_final_matrix_rows(rows);
+    out->mutable_final_matrix()->Add(track.final_matrix.begin(), track.final_matrix.end());
+  }
+
+  for (const ObservationRecord& observation : record.observations) {
+    pb::Observation* out = message.add_observations();
+    out->set_step(observation.step);
+    out->set_robot(observation.robot.value);
+    out->set_target(observation.target.value);
+    out->mutable_values()->Add(observation.values.begin(), observation.values.end());
+  }
+  for (const ZoneRecord& zone : record.initial_zones)
+    *message.add_initial_zones() = zoneMessage(zone);
+  for (const ZoneRecord& zone : record.final_zones) *message.add_final_zones() = zoneMessage(zone);
+  return message;
+}
+
+/// Splits a flat row-major list into rows of `width`; throws naming the field if it does not
+/// divide evenly.
+template <typename Repeated>
+std::vector<std::vector<double>> rows(const Repeated& flat, int width, const std::string& what,
+                                      const std::string& source) {
+  std::vector<std::vector<double>> result;
+  if (flat.empty()) return result;
+  if (width <= 0 || flat.size() % width != 0) {
+    throw std::runtime_error(source + ": " + what + ": " + std::to_string(flat.size()) +
+                             " numbers do not form rows of " + std::to_string(width));
+  }
+  for (int start = 0; start < flat.size(); start += width) {
+    result.emplace_back(flat.begin() + start, flat.begin() + start + width);
+  }
+  return result;
+}
+
+MissionRecord fromMessage(const pb::RunRecord& message, const std::string& source) {
+  if (message.version() != kRunRecordVersion) {
+    throw std::runtime_error(source + ": version: must be " + std::to_string(kRunRecordVersion) +
+                             " (the run.json format this igmpc reads), got " +
+                             std::to_string(message.version()));
+  }
+  MissionRecord record;
+  record.scenario = message.scenario();
+  record.mission = message.mission();
+  record.strategy = message.strategy();
+  record.horizon = message.horizon();
+  record.options = message.options();
+  record.seed = message.seed();
+  record.steps = message.steps();
+  record.step_seconds = message.step_seconds();
+  record.matrix_kind = message.matrix_kind();
+  record.objective_names.assign(message.objective_names().begin(), message.objective_names().end());
+  record.objective_values.assign(message.objective_values().begin(),
+                                 message.objective_values().end());
+  record.final_objective_name = message.final_objective_name();
+  record.final_objective_value = message.final_objective_value();
+  record.planning_seconds.assign(message.planning_seconds().begin(),
+                                 message.planning_seconds().end());
+  record.horizon_steps.assign(message.horizon_steps().begin(), message.horizon_steps().end());
+  record.constraint_violations = message.constraint_violations();
+  record.horizon_doublings = message.horizon_doublings();
+  record.planner_timeouts = message.planner_timeouts();
+  record.infeasible_steps = message.infeasible_steps();
+  record.refinements_tried = message.refinements_tried();
+  record.refinements_accepted = message.refinements_accepted();
+  record.area_min_x = message.area_min_x();
+  record.area_min_y = message.area_min_y();
+  record.area_max_x = message.area_max_x();
+  record.area_max_y = message.area_max_y();
+
+  for (int r = 0; r < message.robots_size(); ++r) {
+    const pb::RobotTrack& in = message.robots(r);
+    const std::string name = "robots[" + std::to_string(r) + "]";
+    RobotTrack track;
+    track.id = RobotId(in.id());
+    track.poses = rows(in.poses(), in.pose_size(), name + ".poses", source);
+    track.estimated_poses =
+        rows(in.estimated_poses(), in.pose_size(), name + ".estimated_poses", source);
+    track.controls = rows(in.controls(), in.control_size(), name + ".controls", source);
+    record.robots.push_back(std::move(track));
+  }
+  for (int t = 0; t < message.targets_size(); ++t) {
+    const pb::TargetTrack& in = message.targets(t);
+    const std::string name = "targets[" + std::to_string(t) + "]";
+    TargetTrack track;
+    track.id = TargetId(in.id());
+    track.truth.assign(in.truth().begin(), in.truth().end());
+    const std::vector<std::vector<double>> estimates =
+        rows(in.estimates(), in.estimate_size(), name + ".estimates", source);
+    std::size_t next = 0;
+    for (bool present : in.has_estimate()) {
+      if (!present) {
+        track.estimates.emplace_back();
+        continue;
+      }
+      if (next == estimates.size()) break;
+      track.estimates.push_back(estimates[next++]);
+    }
+    if (next != estimates.size() ||
+        track.estimates.size() != static_cast<std::size_t>(in.has_estimate_size())) {
+      throw std::runtime_error(source + ": " + name + ": " + std::to_string(estimates.size()) +
+                               " estimates do not match the steps marked in has_estimate");
+    }
+    if (in.final_matrix_size() != in.final_matrix_rows() * in.final_matrix_rows()) {
+      throw std::runtime_error(source + ": " + name +
+                               ".final_matrix: " + std::to_string(in.final_matrix_size()) +
+                               " numbers, expected " + std::to_string(in.final_matrix_rows()) +
+                               " x " + std::to_string(in.final_matrix_rows()));
+    }
+    track.final_matrix.assign(in.final_matrix().begin(), in.final_matrix().end());
+    record.targets.push_back(std::move(track));
+  }
+  for (const pb::Observation& in : message.observations()) {
+    record.observations.push_back({in.step(), RobotId(in.robot()), TargetId(in.target()),
+                                   std::vector<double>(in.values().begin(), in.values().end())});
+  }
+  for (const pb::Zone& zone : message.initial_zones())
+    record.initial_zones.push_back(zoneRecord(zone));
+  for (const pb::Zone& zone : message.final_zones()) record.final_zones.push_back(zoneRecord(zone));
+  return record;
+}
+
+using File = std::unique_ptr<std::FILE, int (*)(std::FILE*)>;
+
+}  // namespace
+
+std::string runRecordToJson(const MissionRecord& record, bool include_timing) {
+  google::protobuf::util::JsonPrintOptions options;
+  options.preserve_proto_field_names = true;
+  options.always_print_primitive_fields = true;
+  std::string json;
+  const auto status = google::protobuf::util::MessageToJsonString(toMessage(record, include_timing),
+                                                                  &json, options);
+  if (!status.ok()) {
+    throw std::runtime_error("runRecordToJson: cannot print the record: " +
+                             std::string(status.message()));
+  }
+  json += '\n';
+  return json;
+}
+
+MissionRecord runRecordFromJson(const std::string& json, const std::string& source) {
+  google::protobuf::util::JsonParseOptions options;
+  options.ignore_unknown_fields = false;
+  pb::RunRecord message;
+  const auto status = google::protobuf::util::JsonStringToMessage(json, &message, options);
+  if (!status.ok()) {
+    throw std::runtime_error(source + ": not a run record: " + std::string(status.message()));
+  }
+  return fromMessage(message, source);
+}
+
+void writeRunRecord(const MissionRecord& record, const std::string& path) {
+  const std::string json = runRecordToJson(record);
+  // Readers never see a half-written run.json: write a sibling, flush it to disk, rename it.
+  const std::string temporary = path + ".tmp." + std::to_string(::getpid());
+  auto failure = [&](const std::string& what) {
+    const std::string reason = std::strerror(errno);
+    std::remove(temporary.c_str());
+    return std::runtime_error(path + ": cannot " + what + ": " + reason);
+  };
+  {
+    File file(std::fopen(temporary.c_str(), "wb"), &std::fclose);
+    if (!file) throw failure("write");
+    if (std::fwrite(json.data(), 1, json.size(), file.get()) != json.size() ||
+        std::fflush(file.get()) != 0 || ::fsync(::fileno(file.get())) != 0) {
+      throw failure("write");
+    }
+    if (std::fclose(file.release()) != 0) throw failure("write");
+  }
+  if (std::rename(temporary.c_str(), path.c_str()) != 0) throw failure("rename into place");
+}
+
+MissionRecord readRunRecord(const std::string& path) {
+  errno = 0;
+  File file(std::fopen(path.c_str(), "rb"), &std::fclose);
+  if (!file) throw std::runtime_error(path + ": cannot open: " + std::strerror(errno));
+  std::string json;
+  char buffer[65536];
+  std::size_t read = 0;
+  while ((read = std::fread(buffer, 1, sizeof(buffer), file.get())) > 0) json.append(buffer, read);
+  if (std::ferror(file.get())) {
+    throw std::runtime_error(path + ": cannot read: " + std::strerror(errno));
+  }
+  return runRecordFromJson(json, path);
+}
+
+}  // namespace igmpc

@@ -1,0 +1,29 @@
+#pragma once
+
+#include <cstdint>
+#include <optional>
+
+#include "igmpc/planning/strategy.h"
+#include "igmpc/scenario/scenario.h"
+
+namespace igmpc {
+
+/// Values that replace a scenario's own, as `igmpc run` flags and experiment sweeps set them.
+/// An empty optional keeps the scenario's value.
+struct ScenarioOverrides {
+  std::optional<Strategy> strategy;  ///< --strategy
+  std::optional<int> horizon;        ///< --horizon: N decisions, in [1, 12].
+  /// --options K: keep the first K options of every robot (roll or turn-rate options, in the
+  /// file's tie-break order); K must not exceed any robot's count.
+  std::optional<int> options;
+  std::optional<bool> refine;         ///< --refine ipopt (true) or none (false).
+  std::optional<int> steps;           ///< --steps: mission length T_0, >= 1.
+  std::optional<std::uint64_t> seed;  ///< --seed
+};
+
+/// The scenario with `overrides` applied and checked. Throws ScenarioError with one line naming
+/// the flag, for example "scenarios/x.textproto: --options: must be in [1, 3] (the options of
+/// geolocation.robots[0]), got 5"; the input is left unchanged.
+Scenario applyOverrides(const Scenario& scenario, const ScenarioOverrides& overrides);
+
+}  // namespace igmpc

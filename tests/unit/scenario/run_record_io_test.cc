@@ -1,0 +1,255 @@
+#include "igmpc/scenario/run_record_io.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <string>
+
+#include "igmpc/core/angles.h"
+#include "igmpc/mission/geolocation_mission.h"
+#include "igmpc/scenario/scenario.h"
+
+namespace igmpc {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// A record full of doubles that print badly with too few digits.
+MissionRecord awkwardRecord() {
+  MissionRecord record;
+  record.scenario = "awkward";
+  record.mission = "geolocation";
+  record.strategy = "mpc";
+  record.horizon = 5;
+  record.options = 3;
+  record.seed = std::numeric_limits<std::uint64_t>::max();
+  record.steps = 2;
+  record.step_seconds = 0.1 + 0.2;
+  record.matrix_kind = "information";
+  record.objective_names = {"min_eig(information)", "min_eig(information)", "trace(information)"};
+  record.objective_values = {1.0 / 3.0, 5e-324, std::numeric_limits<double>::infinity()};
+  record.final_objective_name = "min_eig(information)";
+  record.final_objective_value = -std::numeric_limits<double>::infinity();
+  record.planning_seconds = {1.2345678901234567e-3, 2.0 / 3.0};
+  record.horizon_steps = {5, 10};
+  record.constraint_violations = 1;
+  record.horizon_doublings = 2;
+  record.planner_timeouts = 3;
+  record.infeasible_steps = 4;
+  record.refinements_tried = 5;
+  record.refinements_accepted = 6;
+  record.area_min_x = -1e18;
+  record.area_min_y = -kPi;
+  record.area_max_x = 1e18;
+  record.area_max_y = std::nextafter(1.0, 2.0);
+  record.robots.push_back(
+      {RobotId(3),
+       {{1.0 / 7.0, 2, 100, kPi / 3, -0.0}, {1, 2, 100, 4, 5}, {6, 7, 100, 8, 9}},
+       {},
+       {{0.1}, {-0.7}}});
+  record.robots.push_back({RobotId(8),
+                           {{0, 0, 0}, {1, 1, 1}, {2, 2, 2}},
+                           {{0.5, 0.5, 0.1}, {1, 1, 1}, {2, 2, 2}},
+                           {{0.5, 0.1}, {0.5, -0.1}}});
+  record.targets.push_back(
+      {TargetId(0), {1, 2, 3}, {{}, {1.1, 2.2, 3.3}, {1e-300, 2, 3}}, {1, 0, 0, 0, 2, 0, 0, 0, 3}});
+  record.targets.push_back({TargetId(9), {4, 5, 6}, {{}, {}, {}}, {}});
+  record.observations.push_back({1, RobotId(3), TargetId(0), {0.01, -0.02}});
+  record.observations.push_back({2, RobotId(8), TargetId(0), {123.456, 1e-17}});
+  record.initial_zones.push_back({TargetId(0), 1.5, -2.5, 47.0 + 1.0 / 3.0});
+  record.final_zones.push_back({TargetId(0), 1.25, -2.75, 10.000000000000002});
+  return record;
+}
+
+/// Field-by-field, exact comparison (doubles with ==).
+void expectSameRecord(const MissionRecord& actual, const MissionRecord& expected) {
+  EXPECT_EQ(actual.scenario, expected.scenario);
+  EXPECT_EQ(actual.mission, expected.mission);
+  EXPECT_EQ(actual.strategy, expected.strategy);
+  EXPECT_EQ(actual.horizon, expected.horizon);
+  EXPECT_EQ(actual.options, expected.options);
+  EXPECT_EQ(actual.seed, expected.seed);
+  EXPECT_EQ(actual.steps, expected.steps);
+  EXPECT_EQ(actual.step_seconds, expected.step_seconds);
+  EXPECT_EQ(actual.matrix_kind, expected.matrix_kind);
+  EXPECT_EQ(actual.objective_names, expected.objective_names);
+  EXPECT_EQ(actual.objective_values, expected.objective_values);
+  EXPECT_EQ(actual.final_objective_name, expected.final_objective_name);
+  EXPECT_EQ(actual.final_objective_value, expected.final_objective_value);
+  EXPECT_EQ(actual.planning_seconds, expected.planning_seconds);
+  EXPECT_EQ(actual.horizon_steps, expected.horizon_steps);
+  EXPECT_EQ(actual.constraint_violations, expected.constraint_violations);
+  EXPECT_EQ(actual.horizon_doublings, expected.horizon_doublings);
+  EXPECT_EQ(actual.planner_timeouts, expected.planner_timeouts);
+  EXPECT_EQ(actual.infeasible_steps, expected.infeasible_steps);
+  EXPECT_EQ(actual.refinements_tried, expected.refinements_tried);
+  EXPECT_EQ(actual.refinements_accepted, expected.refinements_accepted);
+  EXPECT_EQ(actual.area_min_x, expected.area_min_x);
+  EXPECT_EQ(actual.area_min_y, expected.area_min_y);
+  EXPECT_EQ(actual.area_max_x, expected.area_max_x);
+  EXPECT_EQ(actual.area_max_y, expected.area_max_y);
+  ASSERT_EQ(actual.robots.size(), expected.robots.size());
+  for (std::size_t i = 0; i < actual.robots.size(); ++i) {
+    EXPECT_EQ(actual.robots[i].id, expected.robots[i].id);
+    EXPECT_EQ(actual.robots[i].poses, expected.robots[i].poses);
+    EXPECT_EQ(actual.robots[i].estimated_poses, expected.robots[i].estimated_poses);
+    EXPECT_EQ(actual.robots[i].controls, expected.robots[i].controls);
+  }
+  ASSERT_EQ(actual.targets.size(), expected.targets.size());
+  for (std::size_t i = 0; i < actual.targets.size(); ++i) {
+    EXPECT_EQ(actual.targets[i].id, expected.targets[i].id);
+    EXPECT_EQ(actual.targets[i].truth, expected.targets[i].truth);
+    EXPECT_EQ(actual.targets[i].estimates, expected.targets[i].estimates);
+    EXPECT_EQ(actual.targets[i].final_matrix, expected.targets[i].final_matrix);
+  }
+  ASSERT_EQ(actual.observations.size(), expected.observations.size());
+  for (std::size_t i = 0; i < actual.observations.size(); ++i) {
+    EXPECT_EQ(actual.observations[i].step, expected.observations[i].step);
+    EXPECT_EQ(actual.observations[i].robot, expected.observations[i].robot);
+    EXPECT_EQ(actual.observations[i].target, expected.observations[i].target);
+    EXPECT_EQ(actual.observations[i].values, expected.observations[i].values);
+  }
+  auto expectSameZones = [](const std::vector<ZoneRecord>& a, const std::vector<ZoneRecord>& b) {
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      EXPECT_EQ(a[i].target, b[i].target);
+      EXPECT_EQ(a[i].centre_x, b[i].centre_x);
+      EXPECT_EQ(a[i].centre_y, b[i].centre_y);
+      EXPECT_EQ(a[i].radius, b[i].radius);
+    }
+  };
+  expectSameZones(actual.initial_zones, expected.initial_zones);
+  expectSameZones(actual.final_zones, expected.final_zones);
+}
+
+/// A fresh empty folder under the system's temporary directory.
+fs::path freshDirectory(const std::string& name) {
+  const fs::path directory =
+      fs::temp_directory_path() / ("igmpc_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(directory);
+  fs::create_directories(directory);
+  return directory;
+}
+
+TEST(RunRecordJson, RoundTripIsExactForAwkwardDoubles) {
+  const MissionRecord record = awkwardRecord();
+  const std::string json = runRecordToJson(record);
+  expectSameRecord(runRecordFromJson(json, "test"), record);
+}
+
+TEST(RunRecordJson, RoundTripIsExactForARealMission) {
+  Scenario scenario =
+      loadScenario(std::string(IGMPC_SCENARIOS_DIR) + "/geolocation_paper.textproto");
+  auto& mission = std::get<GeolocationMissionConfig>(scenario.mission);
+  mission.steps = 4;
+  mission.planner.horizon = 2;
+  const MissionRecord record = runGeolocationMission(mission);
+  const std::string json = runRecordToJson(record);
+  const MissionRecord back = runRecordFromJson(json, "test");
+  expectSameRecord(back, record);
+  EXPECT_EQ(runRecordToJson(back), json);
+}
+
+TEST(RunRecordJson, UsesSnakeCaseNamesAndPrintsEveryField) {
+  MissionRecord record;
+  record.mission = "splam";
+  const std::string json = runRecordToJson(record);
+  EXPECT_NE(json.find("\"final_objective_value\":0"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"constraint_violations\":0"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"planning_seconds\":[]"), std::string::npos) << json;
+  EXPECT_EQ(json.find("finalObjectiveValue"), std::string::npos) << json;
+}
+
+TEST(RunRecordJson, WritesMatricesAsFlatRowMajorLists) {
+  const std::string json = runRecordToJson(awkwardRecord());
+  EXPECT_NE(json.find("\"pose_size\":3,\"poses\":[0,0,0,1,1,1,2,2,2]"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"has_estimate\":[false,true,true]"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"final_matrix_rows\":3,\"final_matrix\":[1,0,0,0,2,0,0,0,3]"),
+            std::string::npos)
+      << json;
+}
+
+TEST(RunRecordJson, WithoutTimingDropsPlanningSeconds) {
+  MissionRecord first = awkwardRecord();
+  MissionRecord second = awkwardRecord();
+  second.planning_seconds = {9.0, 8.0};
+  const std::string json = runRecordToJson(first, /*include_timing=*/false);
+  EXPECT_EQ(json, runRecordToJson(second, /*include_timing=*/false));
+  EXPECT_NE(runRecordToJson(first), runRecordToJson(second));
+  EXPECT_TRUE(runRecordFromJson(json, "test").planning_seconds.empty());
+  EXPECT_NE(json.find("\"planning_seconds\":[]"), std::string::npos);
+}
+
+TEST(RunRecordJson, RaggedRowsCannotBeWritten) {
+  MissionRecord record = awkwardRecord();
+  record.robots[0].poses[1].pop_back();
+  EXPECT_THROW(runRecordToJson(record), InvalidArgument);
+}
+
+TEST(RunRecordJson, BadJsonNamesTheSource) {
+  try {
+    runRecordFromJson("{\"version\":1,\"colour\":\"red\"}", "runs/x/run.json");
+    FAIL() << "an unknown field was accepted";
+  } catch (const std::runtime_error& error) {
+    EXPECT_EQ(std::string(error.what()).rfind("runs/x/run.json: not a run record: ", 0), 0u)
+        << error.what();
+  }
+  try {
+    runRecordFromJson("{\"version\":2}", "runs/x/run.json");
+    FAIL() << "another version was accepted";
+  } catch (const std::runtime_error& error) {
+    EXPECT_STREQ(error.what(),
+                 "runs/x/run.json: version: must be 1 (the run.json format this igmpc reads), "
+                 "got 2");
+  }
+}
+
+TEST(RunRecordJson, InconsistentSizesAreRejected) {
+  std::string json = runRecordToJson(awkwardRecord());
+  const std::string from = "\"pose_size\":3";
+  json.replace(json.find(from), from.size(), "\"pose_size\":4");
+  EXPECT_THROW(runRecordFromJson(json, "test"), std::runtime_error);
+}
+
+TEST(RunRecordFile, WriteThenReadGivesTheSameRecordAndLeavesNoTemporaryFile) {
+  const fs::path directory = freshDirectory("run_record_file");
+  const std::string path = (directory / "run.json").string();
+  writeRunRecord(awkwardRecord(), path);
+  MissionRecord changed = awkwardRecord();
+  changed.steps = 99;
+  writeRunRecord(changed, path);  // Replaces the first file whole.
+  expectSameRecord(readRunRecord(path), changed);
+  int files = 0;
+  for (const fs::directory_entry& entry : fs::directory_iterator(directory)) {
+    ++files;
+    EXPECT_EQ(entry.path().filename(), "run.json");
+  }
+  EXPECT_EQ(files, 1);
+  fs::remove_all(directory);
+}
+
+TEST(RunRecordFile, WritingIntoAMissingFolderThrowsNamingThePath) {
+  try {
+    writeRunRecord(awkwardRecord(), "/nonexistent/folder/run.json");
+    FAIL() << "writing into a missing folder succeeded";
+  } catch (const std::runtime_error& error) {
+    EXPECT_STREQ(error.what(),
+                 "/nonexistent/folder/run.json: cannot write: No such file or directory");
+  }
+}
+
+TEST(RunRecordFile, ReadingAMissingFileThrowsNamingIt) {
+  try {
+    readRunRecord("/nonexistent/run.json");
+    FAIL() << "reading a missing file succeeded";
+  } catch (const std::runtime_error& error) {
+    EXPECT_STREQ(error.what(), "/nonexistent/run.json: cannot open: No such file or directory");
+  }
+}
+
+}  // namespace
+}  // namespace igmpc

@@ -1,0 +1,329 @@
+#include "igmpc/scenario/scenario.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "igmpc/core/angles.h"
+
+namespace igmpc {
+namespace {
+
+const std::string kScenarios = IGMPC_SCENARIOS_DIR;
+
+/// A small valid geolocation scenario; tests change one thing in it.
+const std::string kGeolocation = R"scenario(name: "small"
+geolocation {
+  step_seconds: 1
+  steps: 10
+  seed: 7
+  robots {
+    id: 0
+    initial_pose { x: -100 y: -50 heading_deg: 90 roll_deg: 10 }
+    altitude: 100
+    speed: 25
+    bank_limit_deg: 45
+    roll_rate_limit_deg_per_step: 60
+    camera { half_field_of_view_deg: 15 bearing_stddev_deg: 1 elevation_stddev_deg: 2 }
+    roll_options_deg: [0, -30, 30]
+    fixed_roll_deg: 15
+  }
+  robots {
+    id: 1
+    initial_pose { x: 100 y: 50 }
+    altitude: 120
+    roll_options_deg: [0, 20]
+  }
+  targets { id: 0 x: 0 y: 0 z: 0 }
+  targets { id: 4 x: 30 y: 40 z: 2 known_at_start: false prior_stddev_horizontal: 12 }
+  area { min_x: -500 min_y: -500 max_x: 500 max_y: 500 }
+}
+)scenario";
+
+/// A small valid SPLAM scenario.
+const std::string kSplam = R"scenario(name: "small_splam"
+splam {
+  robot {
+    initial_pose { x: 10 y: 10 heading_deg: 90 }
+    initial_pose_stddev { x: 0.01 y: 0.02 heading_deg: 0.5 }
+    velocity: 0.5
+    turn_rate_options_deg_per_s: [0, -20, 20]
+    fixed_turn_rate_deg_per_s: 10
+    control_noise { velocity_variance: 0.03 turn_rate_stddev_deg_per_s: 3 }
+  }
+  sensor { max_range: 5 half_field_of_view_deg: 22.5 range_stddev: 0.5 bearing_stddev_deg: 1 }
+  features { id: 0 x: 5 y: 5 }
+  features { id: 1 x: 15 y: 5 }
+  area { min_x: 0 min_y: 0 max_x: 20 max_y: 20 }
+}
+)scenario";
+
+/// `text` with the first `from` replaced by `to` (the test fails if `from` is absent).
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const std::size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << "test text lacks: " << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+/// The message parseScenario throws for `text` (named "test.textproto"), or "" if it loads.
+std::string errorOf(const std::string& text) {
+  try {
+    parseScenario(text, "test.textproto");
+  } catch (const ScenarioError& error) {
+    return error.what();
+  }
+  return "";
+}
+
+TEST(Scenario, ShippedGeolocationPaperLoadsWithThePaperValues) {
+  const Scenario scenario = loadScenario(kScenarios + "/geolocation_paper.textproto");
+  ASSERT_TRUE(std::holds_alternative<GeolocationMissionConfig>(scenario.mission));
+  const auto& mission = std::get<GeolocationMissionConfig>(scenario.mission);
+  EXPECT_EQ(mission.name, "geolocation_paper");
+  EXPECT_EQ(mission.steps, 50);
+  ASSERT_EQ(mission.uavs.size(), 2u);
+  ASSERT_EQ(mission.targets.size(), 3u);
+  EXPECT_DOUBLE_EQ(mission.uavs[0].camera.half_field_of_view, degreesToRadians(15.0));
+  EXPECT_DOUBLE_EQ(mission.uavs[1].initial_pose.altitude, 130.0);
+  EXPECT_DOUBLE_EQ(mission.uavs[1].fixed_roll, degreesToRadians(-15.0));
+  EXPECT_EQ(mission.planner.strategy, Strategy::kMpc);
+  EXPECT_EQ(mission.planner.horizon, 5);
+  EXPECT_FALSE(mission.planner.refine);
+  ASSERT_EQ(mission.objective_schedule.size(), 1u);
+  EXPECT_EQ(mission.objective_schedule[0].measure, Measure::kMinEigenvalue);
+}
+
+TEST(Scenario, ShippedSplamPaperLoadsWithThePaperValues) {
+  const Scenario scenario = loadScenario(kScenarios + "/splam_paper.textproto");
+  ASSERT_TRUE(std::holds_alternative<SplamMissionConfig>(scenario.mission));
+  const auto& mission = std::get<SplamMissionConfig>(scenario.mission);
+  EXPECT_EQ(mission.steps, 1000);
+  EXPECT_DOUBLE_EQ(mission.step_seconds, 0.4);
+  EXPECT_EQ(mission.features.size(), 20u);
+  EXPECT_DOUBLE_EQ(mission.sensor.max_range, 5.0);
+  EXPECT_DOUBLE_EQ(mission.sensor.half_field_of_view, degreesToRadians(22.5));
+  EXPECT_EQ(mission.turn_rate_options.size(), 3u);
+  EXPECT_EQ(mission.objective_schedule[0].measure, Measure::kTracePerRow);
+  // The features keep clear of the start and inside [2, 18]^2, as the file promises.
+  for (const SimulatedFeature& feature : mission.features) {
+    EXPECT_GE((feature.position - mission.initial_pose.head<2>()).norm(), 1.5);
+    EXPECT_GE(feature.position.minCoeff(), 2.0);
+    EXPECT_LE(feature.position.maxCoeff(), 18.0);
+  }
+}
+
+TEST(Scenario, ShippedSplamTable1HasAnUnlimitedSensor) {
+  const Scenario scenario = loadScenario(kScenarios + "/splam_table1.textproto");
+  const auto& mission = std::get<SplamMissionConfig>(scenario.mission);
+  EXPECT_TRUE(std::isinf(mission.sensor.max_range));
+  EXPECT_GE(mission.sensor.half_field_of_view, kPi);
+  EXPECT_EQ(mission.turn_rate_options.size(), 3u);
+}
+
+TEST(Scenario, AnglesInDegreesBecomeRadians) {
+  const Scenario scenario = parseScenario(kGeolocation, "test.textproto");
+  const auto& uav = std::get<GeolocationMissionConfig>(scenario.mission).uavs[0];
+  EXPECT_DOUBLE_EQ(uav.initial_pose.heading, kPi / 2);
+  EXPECT_DOUBLE_EQ(uav.initial_pose.roll, degreesToRadians(10.0));
+  EXPECT_DOUBLE_EQ(uav.model.bank_limit, kPi / 4);
+  EXPECT_DOUBLE_EQ(uav.model.roll_rate_limit, kPi / 3);
+  EXPECT_DOUBLE_EQ(uav.camera.half_field_of_view, kPi / 12);
+  EXPECT_DOUBLE_EQ(uav.camera.bearing_stddev, kPi / 180);
+  EXPECT_DOUBLE_EQ(uav.camera.elevation_stddev, kPi / 90);
+  ASSERT_EQ(uav.roll_options.size(), 3u);
+  EXPECT_DOUBLE_EQ(uav.roll_options[0], 0.0);
+  EXPECT_DOUBLE_EQ(uav.roll_options[1], -kPi / 6);
+  EXPECT_DOUBLE_EQ(uav.roll_options[2], kPi / 6);
+  EXPECT_DOUBLE_EQ(uav.fixed_roll, kPi / 12);
+
+  const Scenario splam = parseScenario(kSplam, "test.textproto");
+  const auto& mission = std::get<SplamMissionConfig>(splam.mission);
+  EXPECT_DOUBLE_EQ(mission.initial_pose(2), kPi / 2);
+  EXPECT_DOUBLE_EQ(mission.turn_rate_options[2], degreesToRadians(20.0));
+  EXPECT_DOUBLE_EQ(mission.fixed_turn_rate, degreesToRadians(10.0));
+  EXPECT_DOUBLE_EQ(mission.sensor.half_field_of_view, kPi / 8);
+  EXPECT_DOUBLE_EQ(mission.sensor.bearing_stddev, kPi / 180);
+  // Stddevs become a diagonal covariance; the turn-rate noise is squared after conversion.
+  EXPECT_DOUBLE_EQ(mission.initial_covariance(0, 0), 0.01 * 0.01);
+  EXPECT_DOUBLE_EQ(mission.initial_covariance(1, 1), 0.02 * 0.02);
+  EXPECT_DOUBLE_EQ(mission.initial_covariance(2, 2), std::pow(degreesToRadians(0.5), 2));
+  EXPECT_DOUBLE_EQ(mission.initial_covariance(0, 1), 0.0);
+  EXPECT_DOUBLE_EQ(mission.control_noise(0, 0), 0.03);
+  EXPECT_DOUBLE_EQ(mission.control_noise(1, 1), std::pow(degreesToRadians(3.0), 2));
+}
+
+TEST(Scenario, UnsetFieldsKeepTheCoreDefaults) {
+  const Scenario scenario = parseScenario(kGeolocation, "test.textproto");
+  const auto& mission = std::get<GeolocationMissionConfig>(scenario.mission);
+  const GeolocationUavConfig& plain = mission.uavs[1];
+  EXPECT_DOUBLE_EQ(plain.model.speed, UavParameters{}.speed);
+  EXPECT_DOUBLE_EQ(plain.model.bank_limit, UavParameters{}.bank_limit);
+  EXPECT_TRUE(std::isinf(plain.model.roll_rate_limit));
+  EXPECT_DOUBLE_EQ(plain.camera.half_field_of_view, CameraParameters{}.half_field_of_view);
+  EXPECT_TRUE(mission.targets[0].known_at_start);
+  EXPECT_FALSE(mission.targets[1].known_at_start);
+  EXPECT_DOUBLE_EQ(mission.targets[1].prior_stddev_horizontal, 12.0);
+  EXPECT_DOUBLE_EQ(mission.targets[1].prior_stddev_vertical,
+                   GeolocationTargetConfig{}.prior_stddev_vertical);
+  EXPECT_EQ(mission.targets[1].id, TargetId(4));
+  EXPECT_EQ(mission.arc_samples, GeolocationMissionConfig{}.arc_samples);
+  EXPECT_EQ(mission.planner.strategy, Strategy::kMpc);
+  ASSERT_EQ(mission.objective_schedule.size(), 1u);
+  EXPECT_EQ(mission.objective_schedule[0].measure, Measure::kMinEigenvalue);
+  EXPECT_EQ(mission.seed, 7u);
+}
+
+TEST(Scenario, ObjectiveScheduleKeepsItsPhasesInOrder) {
+  const Scenario scenario = parseScenario(
+      replaced(kGeolocation, "  area {",
+               "  objective_schedule { from_step: 0 measure: \"trace\" }\n"
+               "  objective_schedule { from_step: 20 measure: \"log_det\" }\n  area {"),
+      "test.textproto");
+  const auto& schedule = std::get<GeolocationMissionConfig>(scenario.mission).objective_schedule;
+  ASSERT_EQ(schedule.size(), 2u);
+  EXPECT_EQ(schedule[0].measure, Measure::kTrace);
+  EXPECT_EQ(schedule[1].from_step, 20);
+  EXPECT_EQ(schedule[1].measure, Measure::kLogDeterminant);
+}
+
+// --- One test per class of error, each with its exact message. ---------------------------------
+
+TEST(ScenarioError, SyntaxErrorGivesOneBasedLineAndColumn) {
+  EXPECT_EQ(errorOf("name: \"x\"\ngeolocation {\n  steps: ten\n}\n"),
+            "test.textproto:3:10: Expected integer, got: ten");
+}
+
+// Positions are the parser's own (the token after the offending name), made 1-based.
+TEST(ScenarioError, UnknownFieldIsAnErrorWithItsPosition) {
+  EXPECT_EQ(errorOf(replaced(kGeolocation, "    speed: 25", "    colour: 25")),
+            "test.textproto:10:11: Message type \"igmpc.proto.Uav\" has no field named "
+            "\"colour\".");
+}
+
+TEST(ScenarioError, NanIsRejected) {
+  EXPECT_EQ(errorOf(replaced(kGeolocation, "speed: 25", "speed: nan")),
+            "test.textproto: geolocation.robots[0].speed: must be a finite number, got nan");
+}
+
+TEST(ScenarioError, InfinityIsRejected) {
+  EXPECT_EQ(errorOf(replaced(kGeolocation, "targets { id: 0 x: 0", "targets { id: 0 x: -inf")),
+            "test.textproto: geolocation.targets[0].x: must be a finite number, got -inf");
+}
+
+TEST(ScenarioError, OutOfRangeNamesTheFieldAndTheValue) {
+  EXPECT_EQ(errorOf(replaced(kGeolocation, "roll_options_deg: [0, 20]",
+                             "roll_options_deg: [0, 20] bank_limit_deg: 120")),
+            "test.textproto: geolocation.robots[1].bank_limit_deg: must be in (0, 90), got 120");
+}
+
+TEST(ScenarioError, DuplicateIdNamesTheFirstHolder) {
+  EXPECT_EQ(errorOf(replaced(kGeolocation, "targets { id: 4", "targets { id: 0")),
+            "test.textproto: geolocation.targets[1].id: must be unique (geolocation.targets[0] "
+            "has it too), got 0");
+}
+
+TEST(ScenarioError, EmptyListIsRejected) {
+  EXPECT_EQ(errorOf(replaced(kSplam, "turn_rate_options_deg_per_s: [0, -20, 20]", "")),
+            "test.textproto: splam.robot.turn_rate_options_deg_per_s: must list at least one "
+            "option, got none");
+}
+
+TEST(ScenarioError, RollOptionBeyondTheBankLimitIsRejected) {
+  EXPECT_EQ(errorOf(replaced(kGeolocation, "[0, -30, 30]", "[0, -30, 50]")),
+            "test.textproto: geolocation.robots[0].roll_options_deg[2]: must be in [-45, 45] "
+            "(the bank limit), got 50");
+}
+
+TEST(ScenarioError, RobotOutsideTheWorkingAreaIsRejected) {
+  EXPECT_EQ(errorOf(replaced(kGeolocation, "initial_pose { x: 100 y: 50 }",
+                             "initial_pose { x: 600 y: 50 }")),
+            "test.textproto: geolocation.robots[1].initial_pose: must be inside the working area "
+            "[-500, 500] x [-500, 500], got (600, 50)");
+}
+
+TEST(ScenarioError, ScheduleMustStartAtStepZero) {
+  EXPECT_EQ(errorOf(replaced(kGeolocation, "  area {",
+                             "  objective_schedule { from_step: 3 measure: \"trace\" }\n  area {")),
+            "test.textproto: geolocation.objective_schedule[0].from_step: must be 0 (the schedule "
+            "starts at step 0), got 3");
+}
+
+TEST(ScenarioError, ScheduleMustBeSorted) {
+  EXPECT_EQ(errorOf(replaced(kGeolocation, "  area {",
+                             "  objective_schedule { from_step: 0 measure: \"trace\" }\n"
+                             "  objective_schedule { from_step: 0 measure: \"min_eig\" }\n"
+                             "  area {")),
+            "test.textproto: geolocation.objective_schedule[1].from_step: must be > 0 (phases "
+            "sorted by from_step), got 0");
+}
+
+TEST(ScenarioError, MissingMissionIsRejected) {
+  EXPECT_EQ(errorOf("name: \"nothing\"\n"),
+            "test.textproto: mission: must be one of geolocation { ... } or splam { ... }, got "
+            "neither");
+}
+
+TEST(ScenarioError, TwoMissionsAreASyntaxError) {
+  EXPECT_EQ(errorOf("name: \"both\"\ngeolocation {}\nsplam {}\n"),
+            "test.textproto:3:7: Field \"splam\" is specified along with field \"geolocation\", "
+            "another member of oneof \"mission\".");
+}
+
+TEST(ScenarioError, MissingFileSaysWhy) {
+  try {
+    loadScenario("/nonexistent/scenario.textproto");
+    FAIL() << "loadScenario accepted a missing file";
+  } catch (const ScenarioError& error) {
+    EXPECT_STREQ(error.what(),
+                 "/nonexistent/scenario.textproto: cannot open: No such file or directory");
+  }
+}
+
+TEST(ScenarioError, PlannerSettingsAreValidated) {
+  EXPECT_EQ(errorOf(replaced(kGeolocation, "  area {", "  planner { horizon: 13 }\n  area {")),
+            "test.textproto: geolocation.planner.horizon: must be in [1, 12], got 13");
+  EXPECT_EQ(
+      errorOf(replaced(kGeolocation, "  area {", "  planner { strategy: \"clever\" }\n  area {")),
+      "test.textproto: geolocation.planner.strategy: must be mpc, greedy, fixed or random, "
+      "got \"clever\"");
+}
+
+TEST(ScenarioError, SplamCannotBeRefined) {
+  EXPECT_EQ(errorOf(replaced(kSplam, "  area {", "  planner { refine: \"ipopt\" }\n  area {")),
+            "test.textproto: splam.planner.refine: must be none (only geolocation plans can be "
+            "refined), got \"ipopt\"");
+}
+
+TEST(ScenarioError, UnlimitedSensorTakesNoLimits) {
+  EXPECT_EQ(
+      errorOf(replaced(kSplam, "sensor { max_range: 5", "sensor { unlimited: true max_range: 5")),
+      "test.textproto: splam.sensor.max_range: must not be set when unlimited is true, got "
+      "5");
+}
+
+TEST(ScenarioError, UavsMustFlyAtDifferentAltitudes) {
+  EXPECT_EQ(errorOf(replaced(kGeolocation, "altitude: 120", "altitude: 100")),
+            "test.textproto: geolocation.robots[1].altitude: must differ from "
+            "geolocation.robots[0].altitude (UAVs are separated by altitude; the planner does not "
+            "avoid collisions), got 100");
+}
+
+TEST(ScenarioError, QuotedValuesAreEscapedSoTheMessageStaysOneLine) {
+  EXPECT_EQ(errorOf("name: \"two\\nlines\"\nsplam {}\n"),
+            "test.textproto: name: must use only letters, digits, '-', '_' and '.' (it names the "
+            "run's output folder), got \"two\\nlines\"");
+}
+
+TEST(ScenarioError, ErrorMessagesAreOneLine) {
+  for (const std::string& text :
+       {errorOf("name: \"x\"\ngeolocation {\n  steps: ten\n}\n"), errorOf("name: \"nothing\"\n"),
+        errorOf(replaced(kGeolocation, "speed: 25", "speed: nan"))}) {
+    EXPECT_FALSE(text.empty());
+    EXPECT_EQ(text.find('\n'), std::string::npos) << text;
+  }
+}
+
+}  // namespace
+}  // namespace igmpc
