@@ -33,6 +33,12 @@ bool NoGoZone::intersectsSegment(const Eigen::Vector2d& a, const Eigen::Vector2d
   return contains(a + t * direction);
 }
 
+double WorkingArea::distanceOutside(const Eigen::Vector2d& point) const {
+  const Eigen::Vector2d below = (min_corner - point).cwiseMax(0.0);
+  const Eigen::Vector2d above = (point - max_corner).cwiseMax(0.0);
+  return (below + above).norm();
+}
+
 bool WorkingArea::contains(const Eigen::Vector2d& point) const {
   return (point.array() >= min_corner.array()).all() && (point.array() <= max_corner.array()).all();
 }
@@ -47,16 +53,26 @@ bool SafeRegion::contains(const Eigen::Vector2d& point) const {
 }
 
 bool SafeRegion::containsPath(std::span<const Eigen::Vector2d> points) const {
-  for (const Eigen::Vector2d& point : points) {
-    if (!area_.contains(point)) return false;  // the box is convex: vertices suffice
-  }
   if (points.empty()) return true;
+  if (area_.contains(points[0])) {
+    for (const Eigen::Vector2d& point : points) {
+      if (!area_.contains(point)) return false;  // the box is convex: vertices suffice
+    }
+  } else {
+    // Pushed outside (process noise, a corrected estimate): it must not go farther out.
+    double previous = area_.distanceOutside(points[0]);
+    for (std::size_t i = 1; i < points.size(); ++i) {
+      const double distance = area_.distanceOutside(points[i]);
+      if (distance > previous) return false;
+      previous = distance;
+    }
+  }
   for (const NoGoZone& zone : zones_) {
     if (zone.contains(points[0])) {
       double previous = (points[0] - zone.centre).squaredNorm();
       for (std::size_t i = 1; i < points.size(); ++i) {
         const double distance = (points[i] - zone.centre).squaredNorm();
-        if (!(distance > previous)) return false;
+        if (distance < previous) return false;
         previous = distance;
       }
       continue;

@@ -36,6 +36,8 @@ struct WorkingArea {
   Eigen::Vector2d max_corner = Eigen::Vector2d::Constant(1e18);
 
   bool contains(const Eigen::Vector2d& point) const;
+  /// Euclidean distance from the point to the box; 0 inside.
+  double distanceOutside(const Eigen::Vector2d& point) const;
 };
 
 /// The hard state constraints X(k+1) of eq. 2 for a planning step: the working area and every
@@ -49,9 +51,10 @@ class SafeRegion {
   const std::vector<NoGoZone>& zones() const { return zones_; }
 
   bool contains(const Eigen::Vector2d& point) const;
-  /// True if the polyline through `points` stays inside the area and outside every zone. A zone
+  /// True if the polyline through `points` stays inside the area and outside every zone. A path
+  /// that starts outside the area must not get farther from it. A zone
   /// that already contains the first point (it grew or moved over the robot when the estimate
-  /// changed) only demands that the path leaves it: every point must be farther from its centre
+  /// changed) only demands that the path does not go deeper: no point may be nearer its centre
   /// than the previous one, so an escaping robot is never trapped.
   bool containsPath(std::span<const Eigen::Vector2d> points) const;
 

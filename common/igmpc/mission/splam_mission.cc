@@ -40,6 +40,14 @@ MissionRecord runSplamMission(const SplamMissionConfig& config, const ProgressCa
   std::vector<UnicycleControl> options;
   for (double turn_rate : config.turn_rate_options) options.push_back({config.velocity, turn_rate});
   const UnicycleControl fixed{config.velocity, config.fixed_turn_rate};
+  // With no feasible option at all (a zone appeared around the robot, facing its centre), the
+  // robot turns in place at its fastest option's rate: it goes no deeper and rotates until an
+  // option leads out.
+  double fastest_turn = 0.0;
+  for (double turn_rate : config.turn_rate_options) {
+    if (std::abs(turn_rate) > std::abs(fastest_turn)) fastest_turn = turn_rate;
+  }
+  const UnicycleControl escapeControl{0.0, fastest_turn != 0.0 ? std::abs(fastest_turn) : 0.5};
 
   SlamBelief belief;
   belief.mean = config.initial_pose;
@@ -108,7 +116,7 @@ MissionRecord runSplamMission(const SplamMissionConfig& config, const ProgressCa
     record.horizon_doublings += plan.doublings;
     record.planner_timeouts += plan.status == PlannerStatus::kTimeout ? 1 : 0;
     record.infeasible_steps += plan.status == PlannerStatus::kInfeasible ? 1 : 0;
-    const UnicycleControl control = plan.empty() ? options.front() : plan.controls.front().front();
+    const UnicycleControl control = plan.empty() ? escapeControl : plan.controls.front().front();
     SplamPrediction::Node next;
     if (!problem.expand(problem.root(), std::span(&control, 1), 1, &next)) {
       ++record.constraint_violations;

@@ -48,32 +48,37 @@ Plan<typename Problem::Control> planWithStrategy(
       return ExhaustiveTreeSearch<Problem>(options).solve(problem, deadline);
     }
     case Strategy::kFixed: {
+      // The constant control, unless its next step breaks a hard constraint: then no plan, and
+      // the mission's safety fallback acts (as the paper's random robot stops and turns at the
+      // border).
       Plan<Control> plan;
-      plan.controls.emplace_back(fixed_controls.begin(), fixed_controls.end());
+      std::vector<Control> joint(fixed_controls.begin(), fixed_controls.end());
+      typename Problem::Node child;
+      if (!problem.expand(problem.root(), joint, 1, &child)) return plan;
+      plan.controls.push_back(std::move(joint));
       plan.status = PlannerStatus::kExactSolution;
       return plan;
     }
     case Strategy::kRandom: {
-      // Uniform over the joint options whose first step is feasible (over all if none is).
-      std::vector<std::vector<Control>> feasible, all;
+      // Uniform over the joint options whose first step is feasible and viable.
+      std::vector<std::vector<Control>> feasible;
       std::vector<int> digits(problem.robotCount(), 0);
       typename Problem::Node child;
       while (true) {
         std::vector<Control> joint;
         for (int i = 0; i < problem.robotCount(); ++i) joint.push_back(problem.options(i)[digits[i]]);
         if (problem.expand(problem.root(), joint, 1, &child) && problem.viable(child)) {
-          feasible.push_back(joint);
+          feasible.push_back(std::move(joint));
         }
-        all.push_back(std::move(joint));
         int i = problem.robotCount() - 1;
         while (i >= 0 && ++digits[i] == static_cast<int>(problem.options(i).size())) digits[i--] = 0;
         if (i < 0) break;
       }
-      const auto& pool = feasible.empty() ? all : feasible;
-      std::uniform_int_distribution<std::size_t> pick(0, pool.size() - 1);
-      Plan<Control> plan;
-      plan.controls.push_back(pool[pick(random)]);
-      plan.status = feasible.empty() ? PlannerStatus::kInfeasible : PlannerStatus::kExactSolution;
+      Plan<Control> plan;  // empty when nothing is feasible: the mission's fallback acts
+      if (feasible.empty()) return plan;
+      std::uniform_int_distribution<std::size_t> pick(0, feasible.size() - 1);
+      plan.controls.push_back(feasible[pick(random)]);
+      plan.status = PlannerStatus::kExactSolution;
       return plan;
     }
   }

@@ -1,0 +1,21 @@
+#pragma once
+
+#include <string>
+
+#include "igmpc/mission/mission_record.h"
+#include "igmpc/report/line_chart.h"
+
+namespace igmpc {
+
+/// The objective value after the update of each step 0..T (MissionRecord::objective_values),
+/// y axis labelled with the objective's name. `y_scale` kAuto switches to log10 when the values
+/// are positive and span more than two decades (information grows by orders of magnitude).
+/// When an objective schedule changes the objective mid-mission, each phase is its own series,
+/// named for its objective. Throws InvalidArgument if objective_names and objective_values are
+/// both non-empty but of different lengths.
+std::string objectiveFigureSvg(const MissionRecord& record, AxisScale y_scale = AxisScale::kAuto);
+
+/// The chart objectiveFigureSvg() draws, for callers that want to restyle it.
+LineChart objectiveChart(const MissionRecord& record, AxisScale y_scale = AxisScale::kAuto);
+
+}  // namespace igmpc

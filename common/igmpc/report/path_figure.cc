@@ -1,0 +1,474 @@
+#include "igmpc/report/path_figure.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "igmpc/core/error.h"
+#include "igmpc/report/axis_ticks.h"
+#include "igmpc/report/number_format.h"
+#include "igmpc/report/plot_bounds.h"
+#include "igmpc/report/svg_writer.h"
+#include "igmpc/report/target_uncertainty.h"
+#include "igmpc/report/text_escaping.h"
+#include "igmpc/report/uncertainty_ellipse.h"
+
+namespace igmpc::report {
+namespace {
+
+using PixelPath = std::vector<std::pair<double, double>>;
+
+// Colours: robots from a palette without the zones' green; estimates and their ellipses purple.
+const std::vector<std::string>& robotPalette() {
+  static const std::vector<std::string> palette = {"#0072B2", "#D55E00", "#E69F00", "#56B4E9",
+                                                   "#000000", "#8C564B", "#CC79A7"};
+  return palette;
+}
+constexpr const char* kEstimateColour = "#6A3D9A";
+constexpr const char* kZoneColour = "#009E73";
+constexpr const char* kAreaColour = "#555555";
+constexpr const char* kTruthColour = "#000000";
+
+constexpr double kLeftMargin = 66.0;
+constexpr double kTopMargin = 60.0;
+constexpr double kBottomMargin = 50.0;
+constexpr double kLegendGap = 18.0;
+constexpr double kRightMargin = 12.0;
+constexpr double kTickFont = 11.0;
+constexpr double kLabelFont = 13.0;
+
+bool isGeolocation(const MissionRecord& record) { return record.mission == "geolocation"; }
+
+std::vector<std::pair<double, double>> planarPoints(const std::vector<std::vector<double>>& poses,
+                                                    RobotId robot, const char* what) {
+  std::vector<std::pair<double, double>> points;
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    if (poses[k].size() < 2) {
+      throw InvalidArgument("pathFigureSvg: robot " + std::to_string(robot.value) + " " + what +
+                            " pose " + std::to_string(k) + " has " +
+                            std::to_string(poses[k].size()) + " numbers; expected at least (x, y)");
+    }
+    if (std::isfinite(poses[k][0]) && std::isfinite(poses[k][1])) {
+      points.emplace_back(poses[k][0], poses[k][1]);
+    }
+  }
+  return points;
+}
+
+void checkTruth(const TargetTrack& target) {
+  if (target.truth.size() < 2) {
+    throw InvalidArgument("pathFigureSvg: target " + std::to_string(target.id.value) +
+                          " has a truth of " + std::to_string(target.truth.size()) +
+                          " numbers; expected at least (x, y)");
+  }
+}
+
+bool finiteArea(const MissionRecord& record) {
+  const double limit = 1e15;
+  const double values[] = {record.area_min_x, record.area_min_y, record.area_max_x,
+                           record.area_max_y};
+  for (double value : values) {
+    if (!std::isfinite(value) || std::abs(value) >= limit) return false;
+  }
+  return record.area_max_x > record.area_min_x && record.area_max_y > record.area_min_y;
+}
+
+/// Bounds of everything but zones and the area: paths, truths and final estimates.
+PlotBounds coreBounds(const MissionRecord& record) {
+  PlotBounds bounds;
+  for (const RobotTrack& robot : record.robots) {
+    for (const auto& [x, y] : planarPoints(robot.poses, robot.id, "true")) bounds.include(x, y);
+    for (const auto& [x, y] : planarPoints(robot.estimated_poses, robot.id, "estimated")) {
+      bounds.include(x, y);
+    }
+  }
+  for (const TargetTrack& target : record.targets) {
+    checkTruth(target);
+    bounds.include(target.truth[0], target.truth[1]);
+    if (const std::optional<std::vector<double>> estimate = finalEstimate(target);
+        estimate && estimate->size() >= 2) {
+      bounds.include((*estimate)[0], (*estimate)[1]);
+    }
+  }
+  return bounds;
+}
+
+/// Points `distance` [px] apart along `path` (arc length), each with the direction of travel
+/// there, for the arrowheads.
+std::vector<std::pair<std::pair<double, double>, double>> arrowPlaces(const PixelPath& path,
+                                                                      double spacing) {
+  std::vector<std::pair<std::pair<double, double>, double>> places;
+  double travelled = 0.0;
+  double next = spacing;
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const double dx = path[i].first - path[i - 1].first;
+    const double dy = path[i].second - path[i - 1].second;
+    const double length = std::hypot(dx, dy);
+    if (length <= 0.0) continue;
+    while (travelled + length >= next) {
+      const double t = (next - travelled) / length;
+      places.push_back(
+          {{path[i - 1].first + t * dx, path[i - 1].second + t * dy}, std::atan2(dy, dx)});
+      next += spacing;
+    }
+    travelled += length;
+  }
+  return places;
+}
+
+double pathLength(const PixelPath& path) {
+  double total = 0.0;
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    total += std::hypot(path[i].first - path[i - 1].first, path[i].second - path[i - 1].second);
+  }
+  return total;
+}
+
+/// Heading of the last segment of non-zero length, if any.
+std::optional<double> finalDirection(const PixelPath& path) {
+  for (std::size_t i = path.size(); i-- > 1;) {
+    const double dx = path[i].first - path[i - 1].first;
+    const double dy = path[i].second - path[i - 1].second;
+    if (std::hypot(dx, dy) > 1e-6) return std::atan2(dy, dx);
+  }
+  return std::nullopt;
+}
+
+void drawArrowhead(SvgWriter& svg, double x, double y, double direction, const std::string& colour,
+                   double length) {
+  const double c = std::cos(direction), s = std::sin(direction);
+  const double half_width = 0.45 * length;
+  // Tip at (x, y) + half the length ahead, so the arrowhead sits centred on the path point.
+  const double tip_x = x + 0.5 * length * c, tip_y = y + 0.5 * length * s;
+  const double back_x = tip_x - length * c, back_y = tip_y - length * s;
+  svg.polygon({{tip_x, tip_y},
+               {back_x - half_width * s, back_y + half_width * c},
+               {back_x + 0.3 * length * c, back_y + 0.3 * length * s},
+               {back_x + half_width * s, back_y - half_width * c}},
+              "class=\"direction-arrow\" fill=\"" + colour + "\" stroke=\"none\"");
+}
+
+std::string robotName(const MissionRecord& record, RobotId id) {
+  return (isGeolocation(record) ? "UAV " : "robot ") + std::to_string(id.value);
+}
+
+std::string targetPrefix(const MissionRecord& record) { return isGeolocation(record) ? "T" : "F"; }
+
+}  // namespace
+
+PathFigureView pathFigureView(const MissionRecord& record, const PathFigureLayout& layout) {
+  const PlotBounds core = coreBounds(record);
+  const double core_size = std::max({core.width(), core.height(), layout.minimum_margin});
+  PlotBounds bounds = core;
+  for (const auto* zones : {&record.initial_zones, &record.final_zones}) {
+    for (const ZoneRecord& zone : *zones) {
+      if (2.0 * zone.radius <= layout.zone_size_factor * core_size || core.empty()) {
+        bounds.includeDisc(zone.centre_x, zone.centre_y, zone.radius);
+      } else {
+        bounds.include(zone.centre_x, zone.centre_y);
+      }
+    }
+  }
+  PathFigureView view;
+  if (finiteArea(record)) {
+    const double width = record.area_max_x - record.area_min_x;
+    const double height = record.area_max_y - record.area_min_y;
+    const double limit = layout.area_size_factor * std::max(core_size, bounds.width());
+    if (core.empty() || (width <= limit && height <= limit)) {
+      view.shows_area = true;
+      bounds.include(record.area_min_x, record.area_min_y);
+      bounds.include(record.area_max_x, record.area_max_y);
+    }
+  }
+  const PlotBounds padded = bounds.padded(layout.margin_fraction, layout.minimum_margin);
+  view.min_x = padded.min_x;
+  view.min_y = padded.min_y;
+  view.max_x = padded.max_x;
+  view.max_y = padded.max_y;
+  return view;
+}
+
+namespace {
+
+std::string renderPathFigure(const MissionRecord& record) {
+  const PathFigureView framed = pathFigureView(record);
+  const PlotBounds bounds{framed.min_x, framed.min_y, framed.max_x, framed.max_y};
+  const EqualAspectView view(bounds, 380.0, 600.0, 300.0, 600.0);
+  const PlotBounds& visible = view.visible();
+  const bool geolocation = isGeolocation(record);
+
+  // Legend first: its size decides the figure's width.
+  std::vector<LegendEntry> legend;
+  for (std::size_t i = 0; i < record.robots.size(); ++i) {
+    const std::string& colour = robotPalette()[i % robotPalette().size()];
+    const RobotTrack& robot = record.robots[i];
+    const bool estimated = !robot.estimated_poses.empty();
+    LegendEntry entry;
+    entry.label = robotName(record, robot.id) + (estimated ? " true path" : " path");
+    entry.colour = colour;
+    entry.line = true;
+    legend.push_back(entry);
+    if (estimated) {
+      LegendEntry dashed;
+      dashed.label = robotName(record, robot.id) + " estimated";
+      dashed.colour = colour;
+      dashed.line = true;
+      dashed.dash = "6 4";
+      legend.push_back(dashed);
+    }
+  }
+  if (!record.robots.empty()) {
+    LegendEntry start;
+    start.label = "start";
+    start.colour = "#333333";
+    start.marker = true;
+    start.shape = MarkerShape::kCircle;
+    start.filled = false;
+    legend.push_back(start);
+  }
+  int detected = 0, with_ellipse = 0;
+  for (const TargetTrack& target : record.targets) {
+    if (finalEstimate(target)) ++detected;
+    if (!target.final_matrix.empty() && horizontalCovariance(target, record.matrix_kind)) {
+      ++with_ellipse;
+    }
+  }
+  const std::string thing = geolocation ? "target" : "feature";
+  if (!record.targets.empty()) {
+    LegendEntry truth;
+    truth.label = "true " + thing;
+    truth.colour = kTruthColour;
+    truth.marker = true;
+    truth.shape = MarkerShape::kCross;
+    legend.push_back(truth);
+  }
+  if (detected > 0) {
+    LegendEntry estimate;
+    estimate.label = "final estimate";
+    estimate.colour = kEstimateColour;
+    estimate.marker = true;
+    estimate.shape = MarkerShape::kDot;
+    legend.push_back(estimate);
+  }
+  if (with_ellipse > 0) {
+    LegendEntry ellipse;
+    ellipse.label = "95% ellipse (x, y)";
+    ellipse.colour = kEstimateColour;
+    ellipse.ellipse = true;
+    legend.push_back(ellipse);
+  }
+  if (!record.initial_zones.empty()) {
+    LegendEntry zone;
+    zone.label = "initial no-go zone";
+    zone.colour = kZoneColour;
+    zone.circle = true;
+    zone.dash = "5 4";
+    legend.push_back(zone);
+  }
+  if (!record.final_zones.empty()) {
+    LegendEntry zone;
+    zone.label = "final no-go zone";
+    zone.colour = kZoneColour;
+    zone.circle = true;
+    legend.push_back(zone);
+  }
+  if (framed.shows_area) {
+    LegendEntry area;
+    area.label = "working area";
+    area.colour = kAreaColour;
+    area.box = true;
+    legend.push_back(area);
+  }
+
+  const double plot_left = kLeftMargin;
+  const double plot_top = kTopMargin;
+  const double legend_left = plot_left + view.width() + kLegendGap;
+  const double width = legend_left + legendWidth(legend) + kRightMargin;
+  const double height = plot_top + std::max(view.height(), legendHeight(legend)) + kBottomMargin;
+  auto px = [&](double x) { return plot_left + view.pixelX(x); };
+  auto py = [&](double y) { return plot_top + view.pixelY(y); };
+
+  const std::string title = record.scenario.empty() ? std::string("mission") : record.scenario;
+  const std::string heading = title + ": " + (record.strategy.empty() ? "?" : record.strategy) +
+                              ", N = " + std::to_string(record.horizon);
+  SvgWriter svg(width, height, "path-figure", "Paths of " + heading);
+
+  svg.text(plot_left, 22.0, truncateText(heading, static_cast<int>((width - plot_left) / 9.6)),
+           16.0, "start", "font-weight=\"bold\"");
+  std::string subtitle =
+      (record.mission.empty() ? std::string("mission") : record.mission) + ", " +
+      std::to_string(record.steps) + " steps, " + std::to_string(record.robots.size()) +
+      (record.robots.size() == 1 ? " robot, " : " robots, ") +
+      std::to_string(record.targets.size()) + " " + thing +
+      (record.targets.size() == 1 ? "" : "s") + ", " + std::to_string(record.options) +
+      " options, seed " + std::to_string(record.seed);
+  svg.text(plot_left, 42.0, truncateText(subtitle, static_cast<int>((width - plot_left) / 7.2)),
+           12.0, "start", "fill=\"#444444\"");
+
+  // Grid and ticks: one step for both axes, since they share a scale.
+  const double step = niceTickStep(std::max(visible.width(), visible.height()), 7);
+  const std::vector<double> x_ticks = linearTicks(visible.min_x, visible.max_x, step);
+  const std::vector<double> y_ticks = linearTicks(visible.min_y, visible.max_y, step);
+  svg.openGroup("class=\"grid\" stroke=\"#e3e3e3\" stroke-width=\"0.8\"");
+  for (double tick : x_ticks) svg.line(px(tick), plot_top, px(tick), plot_top + view.height(), "");
+  for (double tick : y_ticks) svg.line(plot_left, py(tick), plot_left + view.width(), py(tick), "");
+  svg.closeGroup();
+
+  svg.openClippedGroup(plot_left, plot_top, view.width(), view.height());
+  if (framed.shows_area) {
+    svg.rect(px(record.area_min_x), py(record.area_max_y),
+             view.pixels(record.area_max_x - record.area_min_x),
+             view.pixels(record.area_max_y - record.area_min_y),
+             std::string("class=\"working-area\" fill=\"none\" stroke=\"") + kAreaColour +
+                 "\" stroke-width=\"2.5\"");
+  }
+  for (const ZoneRecord& zone : record.initial_zones) {
+    svg.circle(px(zone.centre_x), py(zone.centre_y), view.pixels(zone.radius),
+               std::string("class=\"zone-initial\" fill=\"none\" stroke=\"") + kZoneColour +
+                   "\" stroke-width=\"1.4\" stroke-dasharray=\"6 4\"" +
+                   attribute("data-target", std::to_string(zone.target.value)));
+  }
+  for (const ZoneRecord& zone : record.final_zones) {
+    svg.circle(px(zone.centre_x), py(zone.centre_y), view.pixels(zone.radius),
+               std::string("class=\"zone-final\" fill=\"") + kZoneColour +
+                   "\" fill-opacity=\"0.06\" stroke=\"" + kZoneColour + "\" stroke-width=\"1.6\"" +
+                   attribute("data-target", std::to_string(zone.target.value)));
+  }
+  for (const TargetTrack& target : record.targets) {
+    const std::optional<std::vector<double>> estimate = finalEstimate(target);
+    if (!estimate || estimate->size() < 2 || target.final_matrix.empty()) continue;
+    const std::optional<Eigen::Matrix2d> covariance =
+        horizontalCovariance(target, record.matrix_kind);
+    if (!covariance) continue;
+    const UncertaintyEllipse ellipse = UncertaintyEllipse::fromCovariance(
+        Eigen::Vector2d((*estimate)[0], (*estimate)[1]), *covariance);
+    // Keep a hairline ellipse visible; clip absurd ones so the renderer is not asked for 1e12 px.
+    const double limit = 50.0 * std::max(view.width(), view.height());
+    svg.ellipse(px(ellipse.centre.x()), py(ellipse.centre.y()),
+                std::min(std::max(view.pixels(ellipse.semi_major), 0.5), limit),
+                std::min(std::max(view.pixels(ellipse.semi_minor), 0.5), limit),
+                -ellipse.angle * 180.0 / std::numbers::pi,
+                std::string("class=\"uncertainty-ellipse\" fill=\"") + kEstimateColour +
+                    "\" fill-opacity=\"0.10\" stroke=\"" + kEstimateColour +
+                    "\" stroke-width=\"1.3\"" +
+                    attribute("data-target", std::to_string(target.id.value)));
+  }
+
+  std::vector<PixelPath> true_paths;
+  for (std::size_t i = 0; i < record.robots.size(); ++i) {
+    const RobotTrack& robot = record.robots[i];
+    const std::string& colour = robotPalette()[i % robotPalette().size()];
+    PixelPath estimated;
+    for (const auto& [x, y] : planarPoints(robot.estimated_poses, robot.id, "estimated")) {
+      estimated.emplace_back(px(x), py(y));
+    }
+    if (!robot.estimated_poses.empty()) {
+      svg.path(estimated, "class=\"estimated-path\" fill=\"none\" stroke=\"" + colour +
+                              "\" stroke-width=\"1.4\" stroke-dasharray=\"6 4\" "
+                              "stroke-opacity=\"0.85\" stroke-linejoin=\"round\"" +
+                              attribute("data-robot", std::to_string(robot.id.value)));
+    }
+    PixelPath path;
+    for (const auto& [x, y] : planarPoints(robot.poses, robot.id, "true")) {
+      path.emplace_back(px(x), py(y));
+    }
+    svg.path(path, "class=\"robot-path\" fill=\"none\" stroke=\"" + colour +
+                       "\" stroke-width=\"2\" stroke-linejoin=\"round\" stroke-linecap=\"round\"" +
+                       attribute("data-robot", std::to_string(robot.id.value)));
+    true_paths.push_back(std::move(path));
+  }
+  for (std::size_t i = 0; i < true_paths.size(); ++i) {
+    const PixelPath& path = true_paths[i];
+    const std::string& colour = robotPalette()[i % robotPalette().size()];
+    const double total = pathLength(path);
+    // Arrowheads along the path, but never two on top of each other where it loops (a UAV
+    // circling a target passes the same place many times), nor one beside the final arrow.
+    std::vector<std::pair<double, double>> placed;
+    auto crowded = [&](double x, double y) {
+      return std::any_of(placed.begin(), placed.end(), [&](const auto& other) {
+        return std::hypot(other.first - x, other.second - y) < 28.0;
+      });
+    };
+    const std::optional<double> final_direction = finalDirection(path);
+    if (final_direction) placed.push_back(path.back());
+    if (total > 30.0) {
+      for (const auto& [point, direction] : arrowPlaces(path, std::max(total / 7.0, 60.0))) {
+        if (crowded(point.first, point.second)) continue;
+        drawArrowhead(svg, point.first, point.second, direction, colour, 11.0);
+        placed.push_back(point);
+      }
+    }
+    if (final_direction) {
+      drawArrowhead(svg, path.back().first, path.back().second, *final_direction, colour, 12.0);
+    }
+    if (!path.empty()) {
+      svg.circle(
+          path.front().first, path.front().second, 5.5,
+          "class=\"path-start\" fill=\"#ffffff\" stroke=\"" + colour + "\" stroke-width=\"2\"");
+    }
+  }
+
+  for (const TargetTrack& target : record.targets) {
+    svg.openGroup("class=\"target-truth\"" +
+                  attribute("data-target", std::to_string(target.id.value)));
+    drawMarker(svg, MarkerShape::kCross, px(target.truth[0]), py(target.truth[1]), 9.0,
+               kTruthColour, true);
+    svg.closeGroup();
+  }
+  for (const TargetTrack& target : record.targets) {
+    const std::optional<std::vector<double>> estimate = finalEstimate(target);
+    if (!estimate || estimate->size() < 2) continue;
+    svg.circle(px((*estimate)[0]), py((*estimate)[1]), 3.2,
+               std::string("class=\"target-estimate\" fill=\"") + kEstimateColour +
+                   "\" stroke=\"#ffffff\" stroke-width=\"0.8\"" +
+                   attribute("data-target", std::to_string(target.id.value)));
+  }
+  if (record.targets.size() <= 40) {
+    svg.openGroup(
+        "class=\"target-labels\" fill=\"#222222\" stroke=\"#ffffff\" "
+        "stroke-width=\"3\" paint-order=\"stroke\" stroke-linejoin=\"round\"");
+    for (const TargetTrack& target : record.targets) {
+      svg.text(px(target.truth[0]) + 6.0, py(target.truth[1]) - 6.0,
+               targetPrefix(record) + std::to_string(target.id.value), 10.5, "start");
+    }
+    svg.closeGroup();
+  }
+  svg.closeGroup();  // Clipped plot content.
+
+  // Frame, ticks and labels on top of the content.
+  svg.rect(plot_left, plot_top, view.width(), view.height(),
+           "fill=\"none\" stroke=\"#333333\" stroke-width=\"1\"");
+  svg.openGroup("class=\"ticks\" fill=\"#222222\"");
+  const double bottom = plot_top + view.height();
+  for (double tick : x_ticks) {
+    svg.line(px(tick), bottom, px(tick), bottom + 5.0, "stroke=\"#333333\"");
+    svg.text(px(tick), bottom + 18.0, formatTick(tick, step), kTickFont, "middle");
+  }
+  for (double tick : y_ticks) {
+    svg.line(plot_left - 5.0, py(tick), plot_left, py(tick), "stroke=\"#333333\"");
+    svg.text(plot_left - 8.0, py(tick) + 4.0, formatTick(tick, step), kTickFont, "end");
+  }
+  svg.closeGroup();
+  svg.text(plot_left + view.width() / 2.0, bottom + 40.0, geolocation ? "x (east) [m]" : "x [m]",
+           kLabelFont, "middle");
+  svg.verticalText(16.0, plot_top + view.height() / 2.0, geolocation ? "y (north) [m]" : "y [m]",
+                   kLabelFont);
+  if (record.robots.empty() && record.targets.empty()) {
+    svg.text(plot_left + view.width() / 2.0, plot_top + view.height() / 2.0, "no paths recorded",
+             14.0, "middle", "fill=\"#777777\"");
+  }
+  drawLegend(svg, legend, legend_left, plot_top);
+  return svg.finish();
+}
+
+}  // namespace
+}  // namespace igmpc::report
+
+namespace igmpc {
+
+std::string pathFigureSvg(const MissionRecord& record) { return report::renderPathFigure(record); }
+
+}  // namespace igmpc

@@ -1,0 +1,19 @@
+# igmpc: the command-line front end (build/bin/igmpc). Each subcommand is one file that registers
+# itself with the SubcommandRegistry; list new command files here.
+add_executable(igmpc
+  experiment_command.cc
+  main.cc
+  paper_tables.cc
+  run_command.cc
+  subcommand_registry.cc
+  trial_runner.cc
+)
+target_include_directories(igmpc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(igmpc PRIVATE igmpc::core igmpc::scenario igmpc::report igmpc::logging CLI11::CLI11
+                      igmpc_warnings)
+# --refine ipopt needs the refiner layer; without it the flag fails with a clear error.
+if(TARGET igmpc::refine AND
+   EXISTS ${PROJECT_SOURCE_DIR}/common/igmpc/refine/ipopt_geolocation_refiner.h)
+  target_link_libraries(igmpc PRIVATE igmpc::refine)
+  target_compile_definitions(igmpc PRIVATE IGMPC_HAVE_IPOPT_REFINER=1)
+endif()

@@ -1,0 +1,86 @@
+// `igmpc experiment table1|table2`: the paper's Tables 1 and 2 from one command each.
+#include <CLI/CLI.hpp>
+
+#include <memory>
+#include <thread>
+
+#include "igmpc/scenario/scenario.h"
+#include "paper_tables.h"
+#include "subcommand_registry.h"
+
+namespace igmpc::cli {
+namespace {
+
+/// Adds one table's subcommand with its defaults; `run` is runTable1 or runTable2.
+void addTable(CLI::App* experiment, const std::string& name, const std::string& description,
+              ExperimentOptions defaults, int steps_max, void (*run)(const ExperimentOptions&)) {
+  auto options = std::make_shared<ExperimentOptions>(std::move(defaults));
+  CLI::App* table = experiment->add_subcommand(name, description);
+  table->add_option("--scenario", options->scenario, "Base scenario file")->capture_default_str();
+  table->add_option("--trials", options->trials, "Trials per cell (seeds SEED..SEED+trials-1)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000));
+  table->add_option("--seed", options->base_seed, "Seed of trial 0")->capture_default_str();
+  table->add_option("--jobs", options->jobs, "Trials run in parallel (default: the cores)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 256));
+  table->add_option("--horizons", options->horizons, "MPC horizons N, comma separated")
+      ->delimiter(',')
+      ->capture_default_str()
+      ->check(CLI::Range(2, 12));
+  table
+      ->add_option("--steps", options->steps,
+                   steps_max == 1 ? "Mission length T0"
+                                  : "Steps at which Info is read, comma separated (one run of "
+                                    "the longest)")
+      ->delimiter(',')
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000));
+  table->add_option("--out", options->out, "Output directory; rerun the same command to resume")
+      ->capture_default_str();
+  table->callback([options, run, steps_max, name]() {
+    if (steps_max == 1 && options->steps.size() != 1) {
+      throw CommandFailure(2, "igmpc experiment " + name + ": --steps takes one value");
+    }
+    try {
+      run(*options);
+    } catch (const ScenarioError& error) {
+      throw CommandFailure(2, error.what());
+    } catch (const std::exception& error) {
+      throw CommandFailure(1, "igmpc experiment " + name + ": " + error.what());
+    }
+  });
+}
+
+void addExperimentCommand(CLI::App& app) {
+  CLI::App* experiment = app.add_subcommand(
+      "experiment",
+      "Reproduce the paper's tables: results.csv, table.md, SVG figures and report.html");
+  experiment->require_subcommand(1);
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+
+  ExperimentOptions table1;
+  table1.scenario = "scenarios/splam_table1.textproto";
+  table1.out = "runs/table1";
+  table1.jobs = cores;
+  table1.horizons = {3, 5, 7};
+  table1.steps = {1000};
+  addTable(experiment, "table1",
+           "Table 1: SPLAM with the sensor limits removed, Nw = 3, four process-noise levels",
+           table1, 1, runTable1);
+
+  ExperimentOptions table2;
+  table2.scenario = "scenarios/geolocation_paper.textproto";
+  table2.out = "runs/table2";
+  table2.jobs = cores;
+  table2.horizons = {2, 3, 4, 5};
+  table2.steps = {50, 500};
+  addTable(experiment, "table2",
+           "Table 2: geolocation, 2 UAVs, 3 targets, Nw = 3, Info at 50 and 500 steps", table2, 2,
+           runTable2);
+}
+
+const SubcommandRegistration kRegistration("experiment", addExperimentCommand);
+
+}  // namespace
+}  // namespace igmpc::cli

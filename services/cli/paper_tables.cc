@@ -1,0 +1,404 @@
+#include "paper_tables.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <numeric>
+#include <stdexcept>
+
+#include "igmpc/core/angles.h"
+#include "igmpc/logging.h"
+#include "igmpc/mission/geolocation_mission.h"
+#include "igmpc/mission/splam_mission.h"
+#include "igmpc/report/experiment_report.h"
+#include "igmpc/report/line_chart.h"
+#include "igmpc/report/path_figure.h"
+#include "igmpc/report/text_file.h"
+#include "igmpc/scenario/run_record_io.h"
+#include "igmpc/scenario/scenario.h"
+#include "trial_runner.h"
+
+namespace igmpc::cli {
+namespace {
+
+/// A row of a paper table: a strategy and its horizon (0 = fixed control, 1 = greedy).
+struct Variant {
+  Strategy strategy;
+  int horizon;
+  std::string label() const {
+    if (strategy == Strategy::kFixed) return "0 (fixed ctrl)";
+    if (strategy == Strategy::kGreedy) return "1 (greedy)";
+    return std::to_string(horizon);
+  }
+};
+
+std::vector<Variant> variantsFor(const std::vector<int>& horizons) {
+  std::vector<Variant> variants{{Strategy::kFixed, 0}, {Strategy::kGreedy, 1}};
+  for (int horizon : horizons) variants.push_back({Strategy::kMpc, horizon});
+  return variants;
+}
+
+std::string format(const char* pattern, double value) {
+  char text[64];
+  std::snprintf(text, sizeof(text), pattern, value);
+  return text;
+}
+
+double mean(const std::vector<double>& values) {
+  return values.empty() ? std::nan("")
+                        : std::accumulate(values.begin(), values.end(), 0.0) / values.size();
+}
+
+/// Keeps the first `count` options of every robot (Nw of the tables).
+template <typename Options>
+void keepOptions(Options* options, std::size_t count, const std::string& what) {
+  if (options->size() < count) {
+    throw std::runtime_error(what + ": the scenario has " + std::to_string(options->size()) +
+                             " options, the table needs " + std::to_string(count));
+  }
+  options->resize(count);
+}
+
+/// Index of `variant`'s rows; rows are labelled (..., strategy, horizon, trial).
+std::string variantKey(const Variant& variant) {
+  return strategyName(variant.strategy) + "/" + std::to_string(variant.horizon);
+}
+
+void writeMarkdown(const std::string& path, const std::string& text) { writeTextFile(path, text); }
+
+std::string markdownTable(const ReportTable& table) {
+  std::string text;
+  if (!table.caption.empty()) text += "**" + table.caption + "**\n\n";
+  text += "|";
+  for (const std::string& cell : table.header) text += " " + cell + " |";
+  text += "\n|";
+  for (std::size_t i = 0; i < table.header.size(); ++i) text += "---|";
+  text += "\n";
+  for (const auto& row : table.rows) {
+    text += "|";
+    for (const std::string& cell : row) text += " " + cell + " |";
+    text += "\n";
+  }
+  return text + "\n";
+}
+
+// The paper's numbers, for the side-by-side tables.
+struct PaperTable2Row {
+  double info50, ratio50, info500, ratio500;
+};
+const std::map<int, PaperTable2Row> kPaperTable2{
+    {0, {0.0080, 0.84, 0.0212, 0.53}}, {1, {0.0095, 1.00, 0.0403, 1.00}},
+    {2, {0.0179, 1.88, 0.0535, 1.33}}, {3, {0.0219, 2.31, 0.0561, 1.39}},
+    {4, {0.0333, 3.51, 0.0584, 1.45}}, {5, {0.0405, 4.26, 0.0596, 1.48}}};
+// Table 1: Trc and R per noise level (columns) for N = 0, 1, 3, 5, 7. The paper prints 0.106
+// for N = 5 at the highest noise, evidently 0.0106 (R = 0.91).
+const std::map<int, std::vector<std::pair<double, double>>> kPaperTable1{
+    {0, {{0.0065, 1.14}, {0.0084, 1.17}, {0.0111, 1.22}, {0.0153, 1.31}}},
+    {1, {{0.0057, 1.00}, {0.0072, 1.00}, {0.0091, 1.00}, {0.0117, 1.00}}},
+    {3, {{0.0052, 0.92}, {0.0067, 0.93}, {0.0085, 0.94}, {0.0112, 0.96}}},
+    {5, {{0.0047, 0.83}, {0.0061, 0.85}, {0.0080, 0.88}, {0.0106, 0.91}}},
+    {7, {{0.0042, 0.73}, {0.0055, 0.77}, {0.0075, 0.83}, {0.0107, 0.92}}}};
+
+/// Table 1's process-noise levels: velocity variance [(m/s)^2] and turn-rate variance [(deg/s)^2]
+/// (the paper's "sigma^2 Turn noise 3 deg", read as a variance in (deg/s)^2).
+const std::vector<std::pair<double, double>> kNoiseLevels{
+    {0.03, 3.0}, {0.04, 4.0}, {0.05, 5.0}, {0.06, 6.0}};
+
+void saveTrialRecord(const ExperimentOptions& options, const std::string& name,
+                     const MissionRecord& record) {
+  std::filesystem::create_directories(options.out + "/runs");
+  writeRunRecord(record, options.out + "/runs/" + name + ".json");
+}
+
+}  // namespace
+
+void runTable2(const ExperimentOptions& options) {
+  const Scenario scenario = loadScenario(options.scenario);
+  const auto* base = std::get_if<GeolocationMissionConfig>(&scenario.mission);
+  if (base == nullptr)
+    throw std::runtime_error(options.scenario + ": table2 needs a geolocation scenario");
+  std::vector<int> checkpoints = options.steps;
+  std::sort(checkpoints.begin(), checkpoints.end());
+  const int steps = checkpoints.back();
+  const std::vector<Variant> variants = variantsFor(options.horizons);
+
+  std::vector<std::string> metrics;
+  for (int checkpoint : checkpoints) metrics.push_back("info_at_" + std::to_string(checkpoint));
+  for (const char* name : {"constraint_violations", "horizon_doublings", "targets_observed",
+                           "mean_planning_ms", "max_planning_ms"}) {
+    metrics.push_back(name);
+  }
+  TrialRunner runner(options.out + "/results.csv", {"strategy", "horizon", "trial", "seed"},
+                     metrics);
+  std::vector<TrialSpec> trials;
+  for (const Variant& variant : variants) {
+    for (int trial = 0; trial < options.trials; ++trial) {
+      trials.push_back({{strategyName(variant.strategy), std::to_string(variant.horizon),
+                         std::to_string(trial), std::to_string(options.base_seed + trial)}});
+    }
+  }
+  const auto rows = runner.run(
+      trials,
+      [&](const TrialSpec& spec) {
+        GeolocationMissionConfig config = *base;
+        config.planner.strategy = parseStrategy(spec.labels[0]);
+        config.planner.horizon = std::max(1, std::stoi(spec.labels[1]));
+        config.planner.refine = false;
+        config.steps = steps;
+        config.seed = std::stoull(spec.labels[3]);
+        for (GeolocationUavConfig& uav : config.uavs) {
+          keepOptions(&uav.roll_options, 3, options.scenario);
+        }
+        const MissionRecord record = runGeolocationMission(config);
+        if (spec.labels[2] == "0") {
+          saveTrialRecord(options, spec.labels[0] + "-N" + spec.labels[1] + "-trial0", record);
+        }
+        std::vector<double> values;
+        for (int checkpoint : checkpoints) values.push_back(record.objective_values.at(checkpoint));
+        int observed = 0;
+        for (const TargetTrack& target : record.targets) {
+          observed +=
+              std::any_of(record.observations.begin(), record.observations.end(),
+                          [&](const ObservationRecord& o) { return o.target == target.id; });
+        }
+        const auto& seconds = record.planning_seconds;
+        values.push_back(record.constraint_violations);
+        values.push_back(record.horizon_doublings);
+        values.push_back(observed);
+        values.push_back(1000.0 * mean(seconds));
+        values.push_back(1000.0 * *std::max_element(seconds.begin(), seconds.end()));
+        return values;
+      },
+      options.jobs, "table2");
+
+  // Means per variant and checkpoint; Ratio = mean Info / mean Info(greedy), as in the paper.
+  std::map<std::string, std::vector<std::vector<double>>> by_variant;
+  for (const TrialRow& row : rows) {
+    by_variant[row.labels[0] + "/" + row.labels[1]].push_back(row.metrics);
+  }
+  auto metricMean = [&](const Variant& variant, std::size_t column) {
+    std::vector<double> values;
+    for (const auto& metric : by_variant[variantKey(variant)]) values.push_back(metric[column]);
+    return mean(values);
+  };
+  const Variant greedy{Strategy::kGreedy, 1};
+  ReportTable table;
+  table.caption = "Table 2: Info = min eig(I(T0)) averaged over " + std::to_string(options.trials) +
+                  " trials; Ratio = Info / Info(greedy)";
+  table.header = {"N",          "Loop",        "Nw",         "Info",          "Ratio",
+                  "paper Info", "paper Ratio", "violations", "mean plan [ms]"};
+  std::vector<LineSeries> series;
+  for (std::size_t c = 0; c < checkpoints.size(); ++c) {
+    LineSeries line{"Loop " + std::to_string(checkpoints[c]), {}, true};
+    const double greedy_info = metricMean(greedy, c);
+    for (const Variant& variant : variants) {
+      const double info = metricMean(variant, c);
+      const double ratio = info / greedy_info;
+      std::string paper_info = "", paper_ratio = "";
+      if (auto it = kPaperTable2.find(variant.horizon); it != kPaperTable2.end()) {
+        if (checkpoints[c] == 50) {
+          paper_info = format("%.4f", it->second.info50);
+          paper_ratio = format("%.2f", it->second.ratio50);
+        } else if (checkpoints[c] == 500) {
+          paper_info = format("%.4f", it->second.info500);
+          paper_ratio = format("%.2f", it->second.ratio500);
+        }
+      }
+      table.rows.push_back({variant.label(), std::to_string(checkpoints[c]),
+                            variant.strategy == Strategy::kFixed ? "NA" : "3", format("%.4f", info),
+                            format("%.2f", ratio), paper_info, paper_ratio,
+                            format("%.0f", metricMean(variant, checkpoints.size())),
+                            format("%.1f", metricMean(variant, checkpoints.size() + 3))});
+      line.points.emplace_back(variant.horizon, ratio);
+    }
+    series.push_back(line);
+  }
+  // Section 4.2.1's check of the fixed path.
+  const Variant fixed{Strategy::kFixed, 0};
+  const double fixed_violations = metricMean(fixed, checkpoints.size());
+  const double fixed_observed = metricMean(fixed, checkpoints.size() + 2);
+  std::string check = "Fixed path check (Section 4.2.1): mean no-go-zone/boundary violations " +
+                      format("%.1f", fixed_violations) + ", mean targets observed " +
+                      format("%.1f", fixed_observed) + " of " +
+                      std::to_string(base->targets.size()) + ".";
+
+  LineChart chart;
+  chart.title = "Table 2: Ratio against N";
+  chart.x_label = "horizon N (0 = fixed, 1 = greedy)";
+  chart.y_label = "Ratio = Info / Info(greedy)";
+  chart.series = series;
+  chart.reference_y = 1.0;
+  chart.reference_label = "Ratio = 1";
+  const std::string ratio_svg = lineChartSvg(chart);
+  writeTextFile(options.out + "/ratio_vs_horizon.svg", ratio_svg);
+
+  std::vector<ReportFigure> figures{{"Ratio against N at each Loop", ratio_svg}};
+  for (const Variant& variant : variants) {
+    const std::string name =
+        strategyName(variant.strategy) + "-N" + std::to_string(variant.horizon) + "-trial0";
+    const std::string path = options.out + "/runs/" + name + ".json";
+    if (!std::filesystem::exists(path)) continue;
+    const std::string svg = pathFigureSvg(readRunRecord(path));
+    writeTextFile(options.out + "/paths-" + name + ".svg", svg);
+    figures.push_back({"Flight paths, " + variant.label() + ", trial 0 (Figure 3)", svg});
+  }
+  const std::string markdown = "# Table 2 (geolocation)\n\nScenario: `" + options.scenario +
+                               "`, trials " + std::to_string(options.trials) + ", seeds " +
+                               std::to_string(options.base_seed) + ".." +
+                               std::to_string(options.base_seed + options.trials - 1) + "\n\n" +
+                               markdownTable(table) + check + "\n";
+  writeMarkdown(options.out + "/table.md", markdown);
+  const ReportParameters parameters{{"scenario", options.scenario},
+                                    {"trials", std::to_string(options.trials)},
+                                    {"base seed", std::to_string(options.base_seed)},
+                                    {"fixed path check", check}};
+  writeTextFile(
+      options.out + "/report.html",
+      experimentReportHtml("Table 2: multi-robot geolocation", parameters, {table}, figures));
+  std::printf("%s", markdown.c_str());
+  std::printf("\nreport: %s/report.html\n", options.out.c_str());
+}
+
+void runTable1(const ExperimentOptions& options) {
+  const Scenario scenario = loadScenario(options.scenario);
+  const auto* base = std::get_if<SplamMissionConfig>(&scenario.mission);
+  if (base == nullptr)
+    throw std::runtime_error(options.scenario + ": table1 needs a SPLAM scenario");
+  const int steps = options.steps.front();
+  const std::vector<Variant> variants = variantsFor(options.horizons);
+  TrialRunner runner(options.out + "/results.csv",
+                     {"noise_level", "strategy", "horizon", "trial", "seed"},
+                     {"trc", "constraint_violations", "horizon_doublings", "features_mapped",
+                      "mean_planning_ms", "max_planning_ms"});
+  std::vector<TrialSpec> trials;
+  for (std::size_t level = 0; level < kNoiseLevels.size(); ++level) {
+    for (const Variant& variant : variants) {
+      for (int trial = 0; trial < options.trials; ++trial) {
+        trials.push_back({{std::to_string(level), strategyName(variant.strategy),
+                           std::to_string(variant.horizon), std::to_string(trial),
+                           std::to_string(options.base_seed + trial)}});
+      }
+    }
+  }
+  const auto rows = runner.run(
+      trials,
+      [&](const TrialSpec& spec) {
+        SplamMissionConfig config = *base;
+        const auto& [velocity_variance, turn_variance_deg2] =
+            kNoiseLevels.at(std::stoi(spec.labels[0]));
+        config.control_noise =
+            Eigen::Vector2d(velocity_variance,
+                            turn_variance_deg2 * degreesToRadians(1.0) * degreesToRadians(1.0))
+                .asDiagonal();
+        config.planner.strategy = parseStrategy(spec.labels[1]);
+        config.planner.horizon = std::max(1, std::stoi(spec.labels[2]));
+        config.steps = steps;
+        config.seed = std::stoull(spec.labels[4]);
+        keepOptions(&config.turn_rate_options, 3, options.scenario);
+        const MissionRecord record = runSplamMission(config);
+        if (spec.labels[3] == "0") {
+          saveTrialRecord(
+              options,
+              "noise" + spec.labels[0] + "-" + spec.labels[1] + "-N" + spec.labels[2] + "-trial0",
+              record);
+        }
+        int mapped = 0;
+        for (const TargetTrack& target : record.targets) mapped += !target.final_matrix.empty();
+        const auto& seconds = record.planning_seconds;
+        return std::vector<double>{record.final_objective_value,
+                                   static_cast<double>(record.constraint_violations),
+                                   static_cast<double>(record.horizon_doublings),
+                                   static_cast<double>(mapped),
+                                   1000.0 * mean(seconds),
+                                   1000.0 * *std::max_element(seconds.begin(), seconds.end())};
+      },
+      options.jobs, "table1");
+
+  std::map<std::string, std::vector<std::vector<double>>> cells;  // level/strategy/horizon
+  for (const TrialRow& row : rows) {
+    cells[row.labels[0] + "/" + row.labels[1] + "/" + row.labels[2]].push_back(row.metrics);
+  }
+  auto cellMean = [&](std::size_t level, const Variant& variant, std::size_t column) {
+    std::vector<double> values;
+    for (const auto& metric : cells[std::to_string(level) + "/" + variantKey(variant)]) {
+      values.push_back(metric[column]);
+    }
+    return mean(values);
+  };
+  ReportTable table;
+  table.caption = "Table 1: Trc = mean trace(P)/rows over " + std::to_string(options.trials) +
+                  " trials after " + std::to_string(steps) +
+                  " steps; R = Trc / Trc(greedy); paper values in brackets";
+  table.header = {"N"};
+  for (const auto& [velocity, turn] : kNoiseLevels) {
+    const std::string level = format("%.2f", velocity) + "/" + format("%.0f", turn);
+    table.header.push_back("Trc " + level);
+    table.header.push_back("R " + level);
+  }
+  table.header.push_back("violations");
+  std::vector<LineSeries> series;
+  for (std::size_t level = 0; level < kNoiseLevels.size(); ++level) {
+    series.push_back({"noise " + format("%.2f", kNoiseLevels[level].first), {}, true});
+  }
+  const Variant greedy{Strategy::kGreedy, 1};
+  for (const Variant& variant : variants) {
+    std::vector<std::string> row{variant.label()};
+    double violations = 0.0;
+    for (std::size_t level = 0; level < kNoiseLevels.size(); ++level) {
+      const double trc = cellMean(level, variant, 0);
+      const double ratio = trc / cellMean(level, greedy, 0);
+      std::string paper_trc, paper_ratio;
+      if (auto it = kPaperTable1.find(variant.horizon); it != kPaperTable1.end()) {
+        paper_trc = " (" + format("%.4f", it->second[level].first) + ")";
+        paper_ratio = " (" + format("%.2f", it->second[level].second) + ")";
+      }
+      row.push_back(format("%.5f", trc) + paper_trc);
+      row.push_back(format("%.2f", ratio) + paper_ratio);
+      violations += cellMean(level, variant, 1);
+      series[level].points.emplace_back(variant.horizon, ratio);
+    }
+    row.push_back(format("%.1f", violations));
+    table.rows.push_back(row);
+  }
+  LineChart chart;
+  chart.title = "Table 1: R against N per process-noise level";
+  chart.x_label = "horizon N (0 = fixed, 1 = greedy)";
+  chart.y_label = "R = Trc / Trc(greedy)";
+  chart.series = series;
+  chart.reference_y = 1.0;
+  chart.reference_label = "R = 1";
+  const std::string ratio_svg = lineChartSvg(chart);
+  writeTextFile(options.out + "/ratio_vs_horizon.svg", ratio_svg);
+  std::vector<ReportFigure> figures{{"R against N per noise level", ratio_svg}};
+  for (const Variant& variant : variants) {
+    const std::string name = "noise0-" + strategyName(variant.strategy) + "-N" +
+                             std::to_string(variant.horizon) + "-trial0";
+    const std::string path = options.out + "/runs/" + name + ".json";
+    if (!std::filesystem::exists(path)) continue;
+    const std::string svg = pathFigureSvg(readRunRecord(path));
+    writeTextFile(options.out + "/paths-" + name + ".svg", svg);
+    figures.push_back(
+        {"Robot path, lowest noise, " + variant.label() + ", trial 0 (Figure 1)", svg});
+  }
+  const std::string markdown = "# Table 1 (SPLAM)\n\nScenario: `" + options.scenario +
+                               "`, trials " + std::to_string(options.trials) + ", steps " +
+                               std::to_string(steps) + "\n\n" + markdownTable(table);
+  writeMarkdown(options.out + "/table.md", markdown);
+  const ReportParameters parameters{{"scenario", options.scenario},
+                                    {"trials", std::to_string(options.trials)},
+                                    {"steps", std::to_string(steps)},
+                                    {"base seed", std::to_string(options.base_seed)},
+                                    {"noise levels",
+                                     "velocity variance (m/s)^2 / turn-rate "
+                                     "variance (deg/s)^2"}};
+  writeTextFile(options.out + "/report.html",
+                experimentReportHtml("Table 1: SPLAM under increasing process noise", parameters,
+                                     {table}, figures));
+  std::printf("%s", markdown.c_str());
+  std::printf("\nreport: %s/report.html\n", options.out.c_str());
+}
+
+}  // namespace igmpc::cli

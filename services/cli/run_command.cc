@@ -1,0 +1,313 @@
+#include "run_command.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <numeric>
+#include <optional>
+#include <string>
+#include <system_error>
+
+#include "igmpc/core/angles.h"
+#include "igmpc/logging.h"
+#include "igmpc/report/objective_figure.h"
+#include "igmpc/report/path_figure.h"
+#include "igmpc/report/run_report.h"
+#include "igmpc/report/text_file.h"
+#include "igmpc/mission/geolocation_mission.h"
+#include "igmpc/mission/splam_mission.h"
+#include "igmpc/scenario/run_record_io.h"
+#include "igmpc/scenario/scenario.h"
+#include "igmpc/scenario/scenario_overrides.h"
+#include "subcommand_registry.h"
+
+#if defined(IGMPC_HAVE_IPOPT_REFINER)
+#include "igmpc/refine/ipopt_geolocation_refiner.h"
+#endif
+
+namespace igmpc::cli {
+namespace {
+
+/// What `igmpc run` was asked to do; the Option pointers tell which flags were given.
+struct RunRequest {
+  std::string scenario_path;
+  std::string strategy;
+  int horizon = 0;
+  int options = 0;
+  std::string refine;
+  int steps = 0;
+  std::uint64_t seed = 0;
+  std::string out;
+  std::string log_level = "info";
+  CLI::Option* strategy_flag = nullptr;
+  CLI::Option* horizon_flag = nullptr;
+  CLI::Option* options_flag = nullptr;
+  CLI::Option* refine_flag = nullptr;
+  CLI::Option* steps_flag = nullptr;
+  CLI::Option* seed_flag = nullptr;
+};
+
+using Seconds = std::chrono::duration<double>;
+
+/// "0.8 s", "12.3 s", "4m05s", "2h07m".
+std::string durationText(double seconds) {
+  char text[32];
+  if (seconds < 60.0) {
+    std::snprintf(text, sizeof(text), "%.1f s", seconds);
+  } else if (seconds < 3600.0) {
+    const int whole = static_cast<int>(seconds);
+    std::snprintf(text, sizeof(text), "%dm%02ds", whole / 60, whole % 60);
+  } else {
+    const int minutes = static_cast<int>(seconds / 60.0);
+    std::snprintf(text, sizeof(text), "%dh%02dm", minutes / 60, minutes % 60);
+  }
+  return text;
+}
+
+/// Progress on stderr: one line rewritten in place (at most 10 times a second) when stderr is a
+/// terminal, otherwise an info log line at every tenth of the mission. Silent when the log level
+/// is above info.
+class ProgressReporter {
+ public:
+  explicit ProgressReporter(std::string label)
+      : label_(std::move(label)),
+        terminal_(::isatty(STDERR_FILENO) == 1),
+        enabled_(log()->should_log(spdlog::level::info)),
+        start_(std::chrono::steady_clock::now()) {}
+
+  void operator()(int done, int total) {
+    if (!enabled_ || total <= 0) return;
+    const auto now = std::chrono::steady_clock::now();
+    const double elapsed = Seconds(now - start_).count();
+    const double eta = done > 0 ? elapsed * (total - done) / done : 0.0;
+    char counts[64];
+    std::snprintf(counts, sizeof(counts), "step %d/%d (%d%%)", done, total,
+                  static_cast<int>(100.0 * done / total));
+    const std::string line = label_ + ": " + counts + ", elapsed " + durationText(elapsed) +
+                             ", ETA " + durationText(eta);
+    if (terminal_) {
+      if (done < total && now - last_draw_ < std::chrono::milliseconds(100)) return;
+      last_draw_ = now;
+      std::fprintf(stderr, "\r\033[K%s%s", line.c_str(), done == total ? "\n" : "");
+      std::fflush(stderr);
+      return;
+    }
+    const int tenth = 10 * done / total;
+    if (tenth > last_tenth_) {
+      last_tenth_ = tenth;
+      log()->info("{}", line);
+    }
+  }
+
+ private:
+  std::string label_;
+  bool terminal_;
+  bool enabled_;
+  std::chrono::steady_clock::time_point start_;
+  std::chrono::steady_clock::time_point last_draw_{};
+  int last_tenth_ = 0;
+};
+
+ScenarioOverrides overridesOf(const RunRequest& request) {
+  ScenarioOverrides overrides;
+  if (request.strategy_flag->count() > 0) overrides.strategy = parseStrategy(request.strategy);
+  if (request.horizon_flag->count() > 0) overrides.horizon = request.horizon;
+  if (request.options_flag->count() > 0) overrides.options = request.options;
+  if (request.refine_flag->count() > 0) overrides.refine = request.refine == "ipopt";
+  if (request.steps_flag->count() > 0) overrides.steps = request.steps;
+  if (request.seed_flag->count() > 0) overrides.seed = request.seed;
+  return overrides;
+}
+
+std::unique_ptr<GeolocationRefiner> makeRefiner(const Scenario& scenario) {
+  const auto* mission = std::get_if<GeolocationMissionConfig>(&scenario.mission);
+  if (mission == nullptr || !mission->planner.refine) return nullptr;
+#if defined(IGMPC_HAVE_IPOPT_REFINER)
+  return std::make_unique<IpoptGeolocationRefiner>();
+#else
+  throw CommandFailure(2, scenario.source +
+                              ": refine ipopt: this igmpc was built without the Ipopt refiner "
+                              "(igmpc::refine); use --refine none");
+#endif
+}
+
+std::uint64_t seedOf(const Scenario& scenario) {
+  return std::visit([](const auto& mission) { return mission.seed; }, scenario.mission);
+}
+
+/// The scenario's key parameters for the report's "Parameters" table.
+ReportParameters scenarioParameters(const Scenario& scenario) {
+  ReportParameters parameters{{"scenario file", scenario.source}};
+  const PlannerSettings& settings = plannerSettings(scenario);
+  parameters.emplace_back("planner", strategyName(settings.strategy) + ", N = " +
+                                         std::to_string(settings.horizon) + ", max doublings " +
+                                         std::to_string(settings.max_doublings) +
+                                         (settings.refine ? ", Ipopt refinement" : ""));
+  if (const auto* geolocation = std::get_if<GeolocationMissionConfig>(&scenario.mission)) {
+    parameters.emplace_back("step", std::to_string(geolocation->step_seconds) + " s, " +
+                                        std::to_string(geolocation->steps) + " steps");
+    for (const GeolocationUavConfig& uav : geolocation->uavs) {
+      char text[256];
+      std::snprintf(text, sizeof(text),
+                    "start (%.0f, %.0f) m, altitude %.0f m, heading %.0f deg, speed %.0f m/s, "
+                    "bank limit %.0f deg, half FOV %.1f deg, noise %.2f/%.2f deg",
+                    uav.initial_pose.x, uav.initial_pose.y, uav.initial_pose.altitude,
+                    radiansToDegrees(uav.initial_pose.heading), uav.model.speed,
+                    radiansToDegrees(uav.model.bank_limit),
+                    radiansToDegrees(uav.camera.half_field_of_view),
+                    radiansToDegrees(uav.camera.bearing_stddev),
+                    radiansToDegrees(uav.camera.elevation_stddev));
+      parameters.emplace_back("UAV " + std::to_string(uav.id.value), text);
+    }
+    parameters.emplace_back("safety distance", std::to_string(geolocation->safety_distance) + " m");
+  } else {
+    const auto& splam = std::get<SplamMissionConfig>(scenario.mission);
+    parameters.emplace_back("step", std::to_string(splam.step_seconds) + " s, " +
+                                        std::to_string(splam.steps) + " steps");
+    parameters.emplace_back("features", std::to_string(splam.features.size()));
+    parameters.emplace_back("sensor", "range " + std::to_string(splam.sensor.max_range) +
+                                          " m, half FOV " +
+                                          std::to_string(radiansToDegrees(
+                                              splam.sensor.half_field_of_view)) +
+                                          " deg");
+  }
+  return parameters;
+}
+
+void printSummary(const MissionRecord& record, const std::string& run_json, double wall_seconds) {
+  const std::vector<double>& planning = record.planning_seconds;
+  const double total = std::accumulate(planning.begin(), planning.end(), 0.0);
+  const double mean = planning.empty() ? 0.0 : total / static_cast<double>(planning.size());
+  const double max = planning.empty() ? 0.0 : *std::max_element(planning.begin(), planning.end());
+  std::printf("scenario     %s (%s)\n", record.scenario.c_str(), record.mission.c_str());
+  std::printf("strategy     %s, horizon %d, %d options, seed %llu\n", record.strategy.c_str(),
+              record.horizon, record.options, static_cast<unsigned long long>(record.seed));
+  std::printf("steps        %d of %g s\n", record.steps, record.step_seconds);
+  std::printf("final        %s = %.6g\n", record.final_objective_name.c_str(),
+              record.final_objective_value);
+  std::printf("violations   %d constraint violations, %d infeasible steps, %d planner timeouts\n",
+              record.constraint_violations, record.infeasible_steps, record.planner_timeouts);
+  std::printf("doublings    %d\n", record.horizon_doublings);
+  if (record.refinements_tried > 0) {
+    std::printf("refinements  %d tried, %d accepted\n", record.refinements_tried,
+                record.refinements_accepted);
+  }
+  std::printf("planning     mean %.3f ms, max %.3f ms per step (wall %s)\n", 1e3 * mean, 1e3 * max,
+              durationText(wall_seconds).c_str());
+  std::printf("run record   %s\n", run_json.c_str());
+}
+
+void run(const RunRequest& request) {
+  setLogLevel(request.log_level);
+  Scenario scenario;
+  try {
+    scenario = applyOverrides(loadScenario(request.scenario_path), overridesOf(request));
+  } catch (const ScenarioError& error) {
+    throw CommandFailure(2, error.what());
+  }
+  const std::unique_ptr<GeolocationRefiner> refiner = makeRefiner(scenario);
+  const PlannerSettings& settings = plannerSettings(scenario);
+
+  // The folder is made before the run so a long mission cannot fail only at its end.
+  const std::filesystem::path out =
+      request.out.empty() ? std::filesystem::path("runs") /
+                                (scenarioName(scenario) + "-" + strategyName(settings.strategy) +
+                                 "-" + std::to_string(seedOf(scenario)))
+                          : std::filesystem::path(request.out);
+  std::error_code error;
+  std::filesystem::create_directories(out, error);
+  if (error) throw CommandFailure(1, out.string() + ": cannot create: " + error.message());
+  const std::string run_json = (out / "run.json").string();
+
+  log()->info("running {} ({}) with {}, writing {}", scenarioName(scenario), missionKind(scenario),
+              strategyName(settings.strategy), run_json);
+  ProgressReporter progress(scenarioName(scenario) + " " + strategyName(settings.strategy));
+  const auto start = std::chrono::steady_clock::now();
+  MissionRecord record;
+  if (const auto* geolocation = std::get_if<GeolocationMissionConfig>(&scenario.mission)) {
+    record = runGeolocationMission(*geolocation, refiner.get(), std::ref(progress));
+  } else {
+    record = runSplamMission(std::get<SplamMissionConfig>(scenario.mission), std::ref(progress));
+  }
+  const double wall = Seconds(std::chrono::steady_clock::now() - start).count();
+  try {
+    writeRunRecord(record, run_json);
+    // Figures a person would rather look at than read (Figures 1 and 3 of the paper).
+    writeTextFile((out / "paths.svg").string(), pathFigureSvg(record));
+    writeTextFile((out / "objective.svg").string(), objectiveFigureSvg(record));
+    writeTextFile((out / "report.html").string(),
+                  runReportHtml(record, {scenarioParameters(scenario), {}, {}, ""}));
+  } catch (const std::runtime_error& failure) {
+    throw CommandFailure(1, failure.what());
+  }
+  printSummary(record, run_json, wall);
+  std::printf("report       %s\n", (out / "report.html").string().c_str());
+}
+
+}  // namespace
+
+void addRunCommand(CLI::App& app) {
+  auto request = std::make_shared<RunRequest>();
+  CLI::App* command = app.add_subcommand(
+      "run",
+      "Run one scenario in this process and write DIR/run.json (docs/run-record.md). Flags "
+      "override the scenario file's values.");
+  command
+      ->add_option("scenario", request->scenario_path,
+                   "Scenario file in Protobuf text format (docs/scenarios.md)")
+      ->required()
+      ->type_name("SCENARIO");
+  request->strategy_flag =
+      command->add_option("--strategy", request->strategy, "Control strategy (Section 4)")
+          ->type_name("NAME")
+          ->check(CLI::IsMember({"mpc", "greedy", "fixed", "random"}));
+  request->horizon_flag = command
+                              ->add_option("--horizon", request->horizon,
+                                           "Planning horizon N in decisions, 1 to 12 (mpc only)")
+                              ->type_name("N");
+  request->options_flag = command
+                              ->add_option("--options", request->options,
+                                           "Keep the first K control options (Nw) of every robot, "
+                                           "in the file's order; K must not "
+                                           "exceed any robot's count")
+                              ->type_name("K");
+  request->refine_flag =
+      command
+          ->add_option("--refine", request->refine,
+                       "Refine each EETS plan with Ipopt (Section 3.3.2; geolocation only)")
+          ->type_name("NAME")
+          ->check(CLI::IsMember({"ipopt", "none"}));
+  request->steps_flag =
+      command->add_option("--steps", request->steps, "Mission length T_0 in steps (>= 1)")
+          ->type_name("T");
+  request->seed_flag =
+      command->add_option("--seed", request->seed, "Seed of every random stream of the run")
+          ->type_name("S");
+  command
+      ->add_option("--out", request->out,
+                   "Output folder (created if missing); default "
+                   "runs/<scenario-name>-<strategy>-<seed>")
+      ->type_name("DIR");
+  command
+      ->add_option("--log-level", request->log_level,
+                   "Log level on stderr; above info also silences the progress line")
+      ->type_name("L")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}))
+      ->capture_default_str();
+  command->footer(
+      "Prints a summary on stdout and progress on stderr. Exit codes: 0 done, 2 bad scenario or "
+      "flag (one line on stderr), 1 failure while running or writing.");
+  command->callback([request] { run(*request); });
+}
+
+namespace {
+const SubcommandRegistration kRunRegistration("run", &addRunCommand);
+}  // namespace
+
+}  // namespace igmpc::cli
