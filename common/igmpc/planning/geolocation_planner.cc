@@ -42,6 +42,33 @@ std::vector<double> GeolocationPlanner::firstControls(const GeolocationPlanningR
   return controls;
 }
 
+std::vector<double> GeolocationPlanner::safeFallback(const std::vector<UavPose>& poses,
+                                                     const GeolocationBelief& belief) const {
+  // Constraints bind each UAV alone, so each takes its first option that is feasible and leaves
+  // an escape, or else the option nearest its current roll.
+  const SafeRegion region = safeRegion(belief);
+  std::vector<double> controls;
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    const GeolocationPrediction alone({config_.uavs[i]}, {poses[i]}, belief, region,
+                                      Objective(Measure::kTrace, MatrixKind::kInformation),
+                                      config_.step_seconds, config_.arc_samples);
+    const std::vector<double>& options = config_.uavs[i].roll_options;
+    double chosen = options.front();
+    for (double option : options) {
+      if (std::abs(option - poses[i].roll) < std::abs(chosen - poses[i].roll)) chosen = option;
+    }
+    GeolocationPrediction::Node next;
+    for (double option : options) {
+      if (alone.expand(alone.root(), std::span(&option, 1), 1, &next) && alone.viable(next)) {
+        chosen = option;
+        break;
+      }
+    }
+    controls.push_back(chosen);
+  }
+  return controls;
+}
+
 bool GeolocationPlanner::feasibleStep(const std::vector<UavPose>& poses,
                                       const GeolocationBelief& belief,
                                       const std::vector<double>& controls) const {
@@ -62,6 +89,7 @@ GeolocationPlanningResult GeolocationPlanner::plan(const std::vector<UavPose>& p
   GeolocationPlanningResult result;
   result.plan = planWithStrategy(problem, config_.settings, std::span(config_.fixed_rolls),
                                  random, deadline);
+  if (result.plan.empty()) result.plan.controls.push_back(safeFallback(poses, belief));
   result.seed_score = result.plan.score;
   const bool refinable = config_.settings.refine && refiner_ != nullptr && !result.plan.empty() &&
                          config_.settings.strategy == Strategy::kMpc &&
@@ -71,9 +99,10 @@ GeolocationPlanningResult GeolocationPlanner::plan(const std::vector<UavPose>& p
   RefinementOutcome outcome = refiner_->refine(problem, result.plan, deadline);
   result.refinement_status = outcome.solver_status;
   if (!outcome.controls) return result;
-  // Accept only on the true objective with every hard constraint (Section 3.3.2).
+  // Accept only on the true objective with every hard constraint (Section 3.3.2), ending in a
+  // state from which the UAVs can keep clear, as the EETS demands of its own leaves.
   const auto node = problem.rollout(*outcome.controls);
-  if (!node) return result;
+  if (!node || !problem.viable(*node)) return result;
   const double refined_score = problem.score(*node);
   if (refined_score >= result.plan.score) {
     result.plan.controls = *outcome.controls;

@@ -54,6 +54,12 @@ class GeolocationPlanner {
   std::vector<double> firstControls(const GeolocationPlanningResult& result,
                                     const std::vector<UavPose>& poses) const;
 
+  /// The joint control when the strategy found no plan at all: per UAV, its first option that
+  /// is feasible and viable, else the option nearest its current roll. plan() uses it, so a
+  /// result's plan is never empty.
+  std::vector<double> safeFallback(const std::vector<UavPose>& poses,
+                                   const GeolocationBelief& belief) const;
+
   GeolocationPlanningResult plan(const std::vector<UavPose>& poses,
                                  const GeolocationBelief& belief, const Objective& objective,
                                  std::mt19937_64& random, const Deadline& deadline) const;

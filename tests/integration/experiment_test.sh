@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Runs tiny versions of `igmpc experiment table1` and `table2` and checks their files and
+# invariants: every trial present, Ratio(greedy) = 1, no constraint violation, figures and a
+# report with inline SVG. Usage: experiment_test.sh IGMPC SOURCE_DIR
+set -euo pipefail
+igmpc=$1
+cd "$2"
+out=$(mktemp -d /tmp/igmpc-experiment-test.XXXXXX)
+trap 'rm -rf "$out"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+"$igmpc" experiment table2 --trials 2 --steps 4,8 --horizons 2 --jobs 2 --out "$out/t2" >"$out/t2.log" 2>&1 \
+  || { cat "$out/t2.log"; fail "table2 exited non-zero"; }
+"$igmpc" experiment table1 --trials 2 --steps 12 --horizons 3 --jobs 2 --out "$out/t1" >"$out/t1.log" 2>&1 \
+  || { cat "$out/t1.log"; fail "table1 exited non-zero"; }
+
+for dir in t1 t2; do
+  for file in results.csv table.md report.html ratio_vs_horizon.svg; do
+    [ -s "$out/$dir/$file" ] || fail "$dir/$file missing or empty"
+  done
+  grep -q "<svg" "$out/$dir/report.html" || fail "$dir/report.html has no figure"
+  ls "$out/$dir"/paths-*.svg >/dev/null 2>&1 || fail "$dir has no path figures"
+done
+# table2: 3 variants (fixed, greedy, N=2) x 2 trials; table1: 4 noise levels x 3 variants x 2.
+[ "$(($(wc -l <"$out/t2/results.csv") - 1))" -eq 6 ] || fail "table2 results.csv rows"
+[ "$(($(wc -l <"$out/t1/results.csv") - 1))" -eq 24 ] || fail "table1 results.csv rows"
+grep -E '^\| 1 \(greedy\) \| 4 \| 3 \| [0-9.]+ \| 1\.00 \|' "$out/t2/table.md" >/dev/null \
+  || fail "table2: greedy ratio is not 1.00"
+grep -E '^\| 1 \(greedy\) \|' "$out/t1/table.md" | grep -qE '\| 1\.00( |\|)' \
+  || fail "table1: greedy R is not 1.00"
+# No trial violated a constraint (the violations column of results.csv is all zero).
+awk -F, 'NR>1 && $7 != 0 {bad=1} END {exit bad}' "$out/t2/results.csv" \
+  || fail "table2: a trial violated a constraint"
+awk -F, 'NR>1 && $7 != 0 {bad=1} END {exit bad}' "$out/t1/results.csv" \
+  || fail "table1: a trial violated a constraint"
+# Resume: a second run reuses every trial and runs none again.
+"$igmpc" experiment table2 --trials 2 --steps 4,8 --horizons 2 --out "$out/t2" >"$out/t2b.log" 2>&1
+grep -q "6 of 6 trials already in" "$out/t2b.log" || fail "table2 did not resume"
+[ "$(($(wc -l <"$out/t2/results.csv") - 1))" -eq 6 ] || fail "resume duplicated rows"
+echo "experiment files and invariants: 2 passed, 0 failed"

@@ -1,0 +1,102 @@
+#include <gtest/gtest.h>
+
+#include <string>
+#include <variant>
+
+#include "igmpc/mission/geolocation_mission.h"
+#include "igmpc/mission/splam_mission.h"
+#include "igmpc/scenario/run_record_io.h"
+#include "igmpc/scenario/scenario.h"
+#include "igmpc/scenario/scenario_overrides.h"
+
+namespace igmpc {
+namespace {
+
+Scenario shipped(const std::string& name) {
+  return loadScenario(std::string(IGMPC_SOURCE_DIR) + "/scenarios/" + name);
+}
+
+MissionRecord runScenario(const Scenario& scenario) {
+  if (const auto* geolocation = std::get_if<GeolocationMissionConfig>(&scenario.mission)) {
+    return runGeolocationMission(*geolocation);
+  }
+  return runSplamMission(std::get<SplamMissionConfig>(scenario.mission));
+}
+
+TEST(Mission, SameSeedGivesTheSameRunRecordApartFromTiming) {
+  for (const char* name : {"geolocation_paper.textproto", "splam_paper.textproto"}) {
+    ScenarioOverrides overrides;
+    overrides.steps = 15;
+    overrides.horizon = 3;
+    const Scenario scenario = applyOverrides(shipped(name), overrides);
+    const std::string first = runRecordToJson(runScenario(scenario), false);
+    const std::string second = runRecordToJson(runScenario(scenario), false);
+    EXPECT_EQ(first, second) << name;
+    overrides.seed = 12345;  // and another seed really changes the record
+    const std::string other = runRecordToJson(runScenario(applyOverrides(scenario, overrides)),
+                                              false);
+    EXPECT_NE(first, other) << name;
+  }
+}
+
+struct StrategyCase {
+  const char* scenario;
+  Strategy strategy;
+  int steps;
+};
+
+class EveryStrategy : public ::testing::TestWithParam<StrategyCase> {};
+
+TEST_P(EveryStrategy, NoExecutedStepViolatesAHardConstraint) {
+  ScenarioOverrides overrides;
+  overrides.strategy = GetParam().strategy;
+  overrides.steps = GetParam().steps;
+  overrides.horizon = 3;
+  for (std::uint64_t seed : {1, 2, 3}) {
+    overrides.seed = seed;
+    const MissionRecord record = runScenario(applyOverrides(shipped(GetParam().scenario), overrides));
+    EXPECT_EQ(record.constraint_violations, 0) << "seed " << seed;
+    ASSERT_EQ(static_cast<int>(record.objective_values.size()), GetParam().steps + 1);
+    // Bank limit of every applied roll (geolocation) is part of the violation check; check it
+    // directly too.
+    if (record.mission == "geolocation") {
+      for (const RobotTrack& robot : record.robots) {
+        for (const auto& control : robot.controls) EXPECT_LE(std::abs(control[0]), 0.7854 + 1e-9);
+      }
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    ShippedScenarios, EveryStrategy,
+    ::testing::Values(StrategyCase{"geolocation_paper.textproto", Strategy::kMpc, 40},
+                      StrategyCase{"geolocation_paper.textproto", Strategy::kGreedy, 40},
+                      StrategyCase{"geolocation_paper.textproto", Strategy::kRandom, 40},
+                      StrategyCase{"geolocation_paper.textproto", Strategy::kFixed, 40},
+                      StrategyCase{"splam_paper.textproto", Strategy::kMpc, 300},
+                      StrategyCase{"splam_paper.textproto", Strategy::kGreedy, 300},
+                      StrategyCase{"splam_paper.textproto", Strategy::kRandom, 300},
+                      StrategyCase{"splam_paper.textproto", Strategy::kFixed, 300},
+                      StrategyCase{"splam_table1.textproto", Strategy::kMpc, 200},
+                      StrategyCase{"splam_table1.textproto", Strategy::kFixed, 200}),
+    [](const auto& info) {
+      std::string name = std::string(info.param.scenario);
+      name = name.substr(0, name.find('.')) + "_" + strategyName(info.param.strategy);
+      return name;
+    });
+
+TEST(Mission, ObjectiveScheduleSwitchesTheObjectiveMidMission) {
+  Scenario scenario = shipped("geolocation_paper.textproto");
+  auto& config = std::get<GeolocationMissionConfig>(scenario.mission);
+  config.steps = 6;
+  config.planner.horizon = 2;
+  config.objective_schedule = {{0, Measure::kMinEigenvalue}, {3, Measure::kTrace}};
+  const MissionRecord record = runGeolocationMission(config);
+  ASSERT_EQ(record.objective_names.size(), 7u);
+  EXPECT_EQ(record.objective_names[2], "min_eig(information)");
+  EXPECT_EQ(record.objective_names[3], "trace(information)");
+  EXPECT_EQ(record.final_objective_name, "min_eig(information)");
+}
+
+}  // namespace
+}  // namespace igmpc
