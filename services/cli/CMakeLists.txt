@@ -4,6 +4,7 @@ add_executable(igmpc
   experiment_command.cc
   main.cc
   paper_tables.cc
+  report_command.cc
   run_command.cc
   subcommand_registry.cc
   trial_runner.cc
