@@ -10,8 +10,9 @@ PACKAGES=(
   coinor-libipopt-dev
   libfastrtps-dev libfastcdr-dev fastdds-tools fastddsgen
   libgtest-dev libgmock-dev libbenchmark-dev
-  chromium
+  chromium libxml2-utils
   iproute2 procps
+  docker-compose nlohmann-json3-dev nftables
 )
 
 missing=()

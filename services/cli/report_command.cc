@@ -23,8 +23,8 @@ struct ReportRequest {
 
 void addReportCommand(CLI::App& app) {
   auto request = std::make_shared<ReportRequest>();
-  CLI::App* command = app.add_subcommand(
-      "report", "Write paths.svg, objective.svg and report.html for a run.json");
+  CLI::App* command =
+      app.add_subcommand("report", "Write paths.svg, objective.svg and report.html for a run.json");
   command->add_option("RUN_JSON", request->run_json, "A run record (docs/run-record.md)")
       ->required()
       ->check(CLI::ExistingFile);
@@ -36,9 +36,9 @@ void addReportCommand(CLI::App& app) {
     } catch (const std::exception& error) {
       throw CommandFailure(2, error.what());
     }
-    const std::filesystem::path out =
-        request->out.empty() ? std::filesystem::path(request->run_json).parent_path()
-                             : std::filesystem::path(request->out);
+    const std::filesystem::path out = request->out.empty()
+                                          ? std::filesystem::path(request->run_json).parent_path()
+                                          : std::filesystem::path(request->out);
     try {
       writeTextFile((out / "paths.svg").string(), pathFigureSvg(record));
       writeTextFile((out / "objective.svg").string(), objectiveFigureSvg(record));

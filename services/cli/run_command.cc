@@ -16,12 +16,12 @@
 
 #include "igmpc/core/angles.h"
 #include "igmpc/logging.h"
+#include "igmpc/mission/geolocation_mission.h"
+#include "igmpc/mission/splam_mission.h"
 #include "igmpc/report/objective_figure.h"
 #include "igmpc/report/path_figure.h"
 #include "igmpc/report/run_report.h"
 #include "igmpc/report/text_file.h"
-#include "igmpc/mission/geolocation_mission.h"
-#include "igmpc/mission/splam_mission.h"
 #include "igmpc/scenario/run_record_io.h"
 #include "igmpc/scenario/scenario.h"
 #include "igmpc/scenario/scenario_overrides.h"
@@ -145,10 +145,10 @@ std::uint64_t seedOf(const Scenario& scenario) {
 ReportParameters scenarioParameters(const Scenario& scenario) {
   ReportParameters parameters{{"scenario file", scenario.source}};
   const PlannerSettings& settings = plannerSettings(scenario);
-  parameters.emplace_back("planner", strategyName(settings.strategy) + ", N = " +
-                                         std::to_string(settings.horizon) + ", max doublings " +
-                                         std::to_string(settings.max_doublings) +
-                                         (settings.refine ? ", Ipopt refinement" : ""));
+  parameters.emplace_back(
+      "planner", strategyName(settings.strategy) + ", N = " + std::to_string(settings.horizon) +
+                     ", max doublings " + std::to_string(settings.max_doublings) +
+                     (settings.refine ? ", Ipopt refinement" : ""));
   if (const auto* geolocation = std::get_if<GeolocationMissionConfig>(&scenario.mission)) {
     parameters.emplace_back("step", std::to_string(geolocation->step_seconds) + " s, " +
                                         std::to_string(geolocation->steps) + " steps");
@@ -171,11 +171,9 @@ ReportParameters scenarioParameters(const Scenario& scenario) {
     parameters.emplace_back("step", std::to_string(splam.step_seconds) + " s, " +
                                         std::to_string(splam.steps) + " steps");
     parameters.emplace_back("features", std::to_string(splam.features.size()));
-    parameters.emplace_back("sensor", "range " + std::to_string(splam.sensor.max_range) +
-                                          " m, half FOV " +
-                                          std::to_string(radiansToDegrees(
-                                              splam.sensor.half_field_of_view)) +
-                                          " deg");
+    parameters.emplace_back(
+        "sensor", "range " + std::to_string(splam.sensor.max_range) + " m, half FOV " +
+                      std::to_string(radiansToDegrees(splam.sensor.half_field_of_view)) + " deg");
   }
   return parameters;
 }

@@ -33,8 +33,8 @@ TEST(Mission, SameSeedGivesTheSameRunRecordApartFromTiming) {
     const std::string second = runRecordToJson(runScenario(scenario), false);
     EXPECT_EQ(first, second) << name;
     overrides.seed = 12345;  // and another seed really changes the record
-    const std::string other = runRecordToJson(runScenario(applyOverrides(scenario, overrides)),
-                                              false);
+    const std::string other =
+        runRecordToJson(runScenario(applyOverrides(scenario, overrides)), false);
     EXPECT_NE(first, other) << name;
   }
 }
@@ -54,7 +54,8 @@ TEST_P(EveryStrategy, NoExecutedStepViolatesAHardConstraint) {
   overrides.horizon = 3;
   for (std::uint64_t seed : {1, 2, 3}) {
     overrides.seed = seed;
-    const MissionRecord record = runScenario(applyOverrides(shipped(GetParam().scenario), overrides));
+    const MissionRecord record =
+        runScenario(applyOverrides(shipped(GetParam().scenario), overrides));
     EXPECT_EQ(record.constraint_violations, 0) << "seed " << seed;
     ASSERT_EQ(static_cast<int>(record.objective_values.size()), GetParam().steps + 1);
     // Bank limit of every applied roll (geolocation) is part of the violation check; check it

@@ -25,8 +25,8 @@ void EkfSlam::predictCovarianceInPlace(const PlanarPose& pose, const UnicycleCon
   Eigen::MatrixXd& P = *covariance;
   const int n = static_cast<int>(P.rows());
   const Eigen::Matrix3d Prr = P.topLeftCorner<3, 3>();
-  P.topLeftCorner<3, 3>() = F1 * Prr * F1.transpose() + F2 * motion_.controlNoiseCovariance() *
-                                                             F2.transpose();
+  P.topLeftCorner<3, 3>() =
+      F1 * Prr * F1.transpose() + F2 * motion_.controlNoiseCovariance() * F2.transpose();
   if (n > 3) {
     const Eigen::MatrixXd Prm = F1 * P.topRightCorner(3, n - 3);
     P.topRightCorner(3, n - 3) = Prm;
@@ -56,8 +56,8 @@ void EkfSlam::updateCovarianceInPlace(const PlanarPose& pose, const Eigen::Vecto
     // P h for the sparse row h = [J_pose(row), 0 ..., J_feature(row), 0 ...].
     Ph.noalias() = P.leftCols<3>() * J_pose.row(row).transpose() +
                    P.middleCols<2>(f) * J_feature.row(row).transpose();
-    const double s = J_pose.row(row).dot(Ph.head<3>()) + J_feature.row(row).dot(Ph.segment<2>(f)) +
-                     R(row, row);
+    const double s =
+        J_pose.row(row).dot(Ph.head<3>()) + J_feature.row(row).dot(Ph.segment<2>(f)) + R(row, row);
     P.noalias() -= (Ph / s) * Ph.transpose();
   }
 }

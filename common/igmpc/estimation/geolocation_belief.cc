@@ -38,7 +38,9 @@ const TargetBelief& GeolocationBelief::at(TargetId id) const {
   return *target;
 }
 
-TargetBelief& GeolocationBelief::mutableAt(TargetId id) { return const_cast<TargetBelief&>(at(id)); }
+TargetBelief& GeolocationBelief::mutableAt(TargetId id) {
+  return const_cast<TargetBelief&>(at(id));
+}
 
 void GeolocationBelief::insert(const TargetBelief& target) {
   if (contains(target.id)) {

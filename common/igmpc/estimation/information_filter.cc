@@ -79,8 +79,7 @@ TargetBelief InformationFilter::initialise(const BearingElevationCamera& camera,
   target.estimate = pose.position() + ray * (drop / ray.z());
   target.information = predictedInformation(camera, pose, target.estimate) +
                        settings.regulariser * Eigen::Matrix3d::Identity();
-  target.information(2, 2) +=
-      1.0 / (settings.ground_height_stddev * settings.ground_height_stddev);
+  target.information(2, 2) += 1.0 / (settings.ground_height_stddev * settings.ground_height_stddev);
   return target;
 }
 

@@ -26,7 +26,7 @@ struct InformationContribution {
 
 /// Settings for initialising a target from its first observation.
 struct TargetInitialisation {
-  double ground_height = 0.0;   ///< Height of the ground plane the ray is cut with [m].
+  double ground_height = 0.0;  ///< Height of the ground plane the ray is cut with [m].
   /// Standard deviation of the ground-height prior [m]: the documented regulariser that makes the
   /// rank-2 first observation invertible (information 1/sigma^2 on z).
   double ground_height_stddev = 10.0;
@@ -46,8 +46,7 @@ class InformationFilter {
 
   /// Information-only contribution H^T R^-1 H at the estimate (eq. 26: what planning predicts).
   static Eigen::Matrix3d predictedInformation(const BearingElevationCamera& camera,
-                                              const UavPose& pose,
-                                              const Eigen::Vector3d& estimate);
+                                              const UavPose& pose, const Eigen::Vector3d& estimate);
 
   /// Fuses contributions into a new belief (eq. 16). Order of `contributions` does not matter.
   /// Throws InvalidArgument for a contribution about an unknown target.

@@ -9,9 +9,7 @@
 #include "igmpc/mission/geolocation_step.h"
 
 namespace igmpc {
-namespace {
-
-}  // namespace
+namespace {}  // namespace
 
 MissionSeeds MissionSeeds::from(std::uint64_t seed) {
   std::seed_seq sequence{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32)};
@@ -68,8 +66,7 @@ GeolocationSimulator geolocationSimulator(const GeolocationMissionConfig& config
 }
 
 MissionRecord runGeolocationMission(const GeolocationMissionConfig& config,
-                                    GeolocationRefiner* refiner,
-                                    const ProgressCallback& progress) {
+                                    GeolocationRefiner* refiner, const ProgressCallback& progress) {
   const GeolocationPlanner planner(geolocationPlannerConfig(config), refiner);
   GeolocationSimulator simulator = geolocationSimulator(config);
   GeolocationBelief belief = initialGeolocationBelief(config);

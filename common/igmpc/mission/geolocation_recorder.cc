@@ -21,14 +21,13 @@ std::vector<ZoneRecord> zoneRecords(const SafeRegion& region) {
 
 }  // namespace
 
-GeolocationRecorder::GeolocationRecorder(const GeolocationMissionConfig& config)
-    : config_(config) {
+GeolocationRecorder::GeolocationRecorder(const GeolocationMissionConfig& config) : config_(config) {
   record_.scenario = config.name;
   record_.mission = "geolocation";
   record_.strategy = strategyName(config.planner.strategy);
   record_.horizon = config.planner.strategy == Strategy::kGreedy ? 1
-                    : config.planner.strategy == Strategy::kMpc   ? config.planner.horizon
-                                                                  : 0;
+                    : config.planner.strategy == Strategy::kMpc  ? config.planner.horizon
+                                                                 : 0;
   record_.options = config.uavs.empty() ? 0 : static_cast<int>(config.uavs[0].roll_options.size());
   record_.seed = config.seed;
   record_.steps = config.steps;
@@ -38,7 +37,8 @@ GeolocationRecorder::GeolocationRecorder(const GeolocationMissionConfig& config)
   record_.area_min_y = config.area.min_corner.y();
   record_.area_max_x = config.area.max_corner.x();
   record_.area_max_y = config.area.max_corner.y();
-  for (const GeolocationUavConfig& uav : config.uavs) record_.robots.push_back({uav.id, {}, {}, {}});
+  for (const GeolocationUavConfig& uav : config.uavs)
+    record_.robots.push_back({uav.id, {}, {}, {}});
   for (const GeolocationTargetConfig& target : config.targets) {
     record_.targets.push_back(
         {target.id, {target.position.x(), target.position.y(), target.position.z()}, {}, {}});
@@ -85,7 +85,9 @@ void GeolocationRecorder::recordControls(const std::vector<double>& rolls) {
 
 void GeolocationRecorder::recordObservations(const std::vector<CameraObservation>& observations) {
   for (const CameraObservation& observation : observations) {
-    record_.observations.push_back({observation.step, observation.robot, observation.target,
+    record_.observations.push_back({observation.step,
+                                    observation.robot,
+                                    observation.target,
                                     {observation.measurement(0), observation.measurement(1)}});
   }
 }

@@ -12,9 +12,9 @@ SafeRegion splamSafeRegion(const SlamBelief& belief, const SplamMissionConfig& c
   std::vector<NoGoZone> zones;
   for (std::size_t k = 0; k < belief.features.size(); ++k) {
     const int row = 3 + 2 * static_cast<int>(k);
-    zones.push_back(NoGoZone::fromCovariance(belief.features[k], belief.feature(static_cast<int>(k)),
-                                             belief.covariance.block<2, 2>(row, row),
-                                             config.safety_distance));
+    zones.push_back(
+        NoGoZone::fromCovariance(belief.features[k], belief.feature(static_cast<int>(k)),
+                                 belief.covariance.block<2, 2>(row, row), config.safety_distance));
   }
   return SafeRegion(config.area, std::move(zones));
 }
@@ -58,8 +58,8 @@ MissionRecord runSplamMission(const SplamMissionConfig& config, const ProgressCa
   record.mission = "splam";
   record.strategy = strategyName(config.planner.strategy);
   record.horizon = config.planner.strategy == Strategy::kGreedy ? 1
-                   : config.planner.strategy == Strategy::kMpc   ? config.planner.horizon
-                                                                 : 0;
+                   : config.planner.strategy == Strategy::kMpc  ? config.planner.horizon
+                                                                : 0;
   record.options = static_cast<int>(options.size());
   record.seed = config.seed;
   record.steps = config.steps;
@@ -79,7 +79,9 @@ MissionRecord runSplamMission(const SplamMissionConfig& config, const ProgressCa
   auto observeAndUpdate = [&]() {
     const std::vector<RangeBearingObservation> observations = simulator.observe();
     for (const RangeBearingObservation& observation : observations) {
-      record.observations.push_back({simulator.step(), config.robot, observation.feature,
+      record.observations.push_back({simulator.step(),
+                                     config.robot,
+                                     observation.feature,
                                      {observation.measurement(0), observation.measurement(1)}});
     }
     belief = filter.update(belief, observations);
@@ -90,12 +92,12 @@ MissionRecord runSplamMission(const SplamMissionConfig& config, const ProgressCa
     record.robots[0].estimated_poses.push_back({belief.mean(0), belief.mean(1), belief.mean(2)});
     for (TargetTrack& track : record.targets) {
       const int index = belief.featureIndex(track.id);
-      track.estimates.push_back(index < 0 ? std::vector<double>{}
-                                          : std::vector<double>{belief.feature(index).x(),
-                                                                belief.feature(index).y()});
+      track.estimates.push_back(
+          index < 0 ? std::vector<double>{}
+                    : std::vector<double>{belief.feature(index).x(), belief.feature(index).y()});
     }
-    const Objective objective = objectiveAt(config.objective_schedule, MatrixKind::kCovariance,
-                                            step);
+    const Objective objective =
+        objectiveAt(config.objective_schedule, MatrixKind::kCovariance, step);
     record.objective_names.push_back(objective.name());
     record.objective_values.push_back(objective.value(belief.covariance));
   };

@@ -24,13 +24,13 @@ struct SplamMissionConfig {
   RobotId robot{0};
   PlanarPose initial_pose = PlanarPose::Zero();
   Eigen::Matrix3d initial_covariance = Eigen::Matrix3d::Identity() * 1e-6;
-  double velocity = 0.5;                    ///< Forward speed of every option [m/s].
-  std::vector<double> turn_rate_options;    ///< Nw turn rates [rad/s], in tie-break order.
-  double fixed_turn_rate = 0.0;             ///< Turn rate of the fixed strategy [rad/s].
+  double velocity = 0.5;                  ///< Forward speed of every option [m/s].
+  std::vector<double> turn_rate_options;  ///< Nw turn rates [rad/s], in tie-break order.
+  double fixed_turn_rate = 0.0;           ///< Turn rate of the fixed strategy [rad/s].
   Eigen::Matrix2d control_noise = Eigen::Matrix2d::Identity() * 0.01;  ///< Sigma.
   RangeBearingParameters sensor;
   std::vector<SimulatedFeature> features;
-  double safety_distance = 0.3;             ///< Added to each feature's 95% ellipse [m].
+  double safety_distance = 0.3;  ///< Added to each feature's 95% ellipse [m].
   WorkingArea area;
   PlannerSettings planner;
   std::vector<ObjectivePhase> objective_schedule{{0, Measure::kTracePerRow}};

@@ -21,7 +21,7 @@ struct UavPose {
 
 /// Limits and constants of one UAV (Section 4.2).
 struct UavParameters {
-  double speed = 30.0;  ///< Constant airspeed V [m/s].
+  double speed = 30.0;         ///< Constant airspeed V [m/s].
   double bank_limit = 0.5236;  ///< |roll| <= bank_limit [rad].
   /// Largest change of roll between consecutive steps [rad per step]; infinity means none.
   double roll_rate_limit = std::numeric_limits<double>::infinity();

@@ -5,8 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include "igmpc/core/error.h"
+#include "igmpc/core/symmetric_eigen3.h"
 
 namespace igmpc {
 
@@ -14,11 +16,16 @@ Objective::Objective(Measure measure, MatrixKind kind) : measure_(measure), kind
 
 std::string measureName(Measure measure) {
   switch (measure) {
-    case Measure::kTrace: return "trace";
-    case Measure::kTracePerRow: return "trace_per_row";
-    case Measure::kMinEigenvalue: return "min_eig";
-    case Measure::kMaxEigenvalue: return "max_eig";
-    case Measure::kLogDeterminant: return "log_det";
+    case Measure::kTrace:
+      return "trace";
+    case Measure::kTracePerRow:
+      return "trace_per_row";
+    case Measure::kMinEigenvalue:
+      return "min_eig";
+    case Measure::kMaxEigenvalue:
+      return "max_eig";
+    case Measure::kLogDeterminant:
+      return "log_det";
   }
   return "unknown";
 }
@@ -37,6 +44,22 @@ std::string Objective::name() const {
          (kind_ == MatrixKind::kInformation ? "(information)" : "(covariance)");
 }
 
+namespace {
+
+/// Ascending eigenvalues; 3x3 blocks (one per geolocation target, evaluated at every node of the
+/// planning tree) in closed form.
+template <typename Block>
+auto eigenvalues(const Block& block) {
+  if constexpr (std::is_same_v<Block, Eigen::Matrix3d>) {
+    return symmetricEigenvalues3(block);
+  } else {
+    return Eigen::VectorXd(
+        Eigen::SelfAdjointEigenSolver<Block>(block, Eigen::EigenvaluesOnly).eigenvalues());
+  }
+}
+
+}  // namespace
+
 template <typename Block>
 double Objective::combine(std::span<const Block> blocks) const {
   double total = 0.0;
@@ -50,32 +73,31 @@ double Objective::combine(std::span<const Block> blocks) const {
       case Measure::kTracePerRow:
         total += block.trace();
         break;
-      case Measure::kMinEigenvalue: {
-        Eigen::SelfAdjointEigenSolver<Block> solver(block, Eigen::EigenvaluesOnly);
-        extreme = std::min(extreme, solver.eigenvalues()(0));
+      case Measure::kMinEigenvalue:
+        extreme = std::min(extreme, eigenvalues(block)(0));
         break;
-      }
-      case Measure::kMaxEigenvalue: {
-        Eigen::SelfAdjointEigenSolver<Block> solver(block, Eigen::EigenvaluesOnly);
-        extreme = std::max(extreme, solver.eigenvalues()(block.rows() - 1));
+      case Measure::kMaxEigenvalue:
+        extreme = std::max(extreme, eigenvalues(block)(block.rows() - 1));
         break;
-      }
       case Measure::kLogDeterminant: {
         Eigen::LDLT<Block> factor(block);
         const auto diagonal = factor.vectorD();
         for (int i = 0; i < diagonal.size(); ++i) {
-          total += diagonal(i) > 0.0 ? std::log(diagonal(i))
-                                     : -std::numeric_limits<double>::infinity();
+          total +=
+              diagonal(i) > 0.0 ? std::log(diagonal(i)) : -std::numeric_limits<double>::infinity();
         }
         break;
       }
     }
   }
   switch (measure_) {
-    case Measure::kTracePerRow: return rows > 0.0 ? total / rows : 0.0;
+    case Measure::kTracePerRow:
+      return rows > 0.0 ? total / rows : 0.0;
     case Measure::kMinEigenvalue:
-    case Measure::kMaxEigenvalue: return blocks.empty() ? 0.0 : extreme;
-    default: return total;
+    case Measure::kMaxEigenvalue:
+      return blocks.empty() ? 0.0 : extreme;
+    default:
+      return total;
   }
 }
 

@@ -1,7 +1,17 @@
 #pragma once
 
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <concepts>
 #include <cstdint>
+#include <exception>
+#include <limits>
+#include <memory>
+#include <mutex>
 #include <span>
+#include <thread>
+#include <utility>
 #include <vector>
 
 #include "igmpc/core/error.h"
@@ -13,9 +23,86 @@ namespace igmpc {
 struct TreeSearchOptions {
   int decisions = 5;      ///< N: decisions per plan (the horizon before any doubling).
   int max_doublings = 3;  ///< How often the horizon may be doubled when nothing is gained.
-  /// Nodes between two looks at the clock.
+  /// Nodes between two looks at the clock (per thread).
   int deadline_check_interval = 256;
+  /// Skip subtrees whose upper bound shows they cannot hold a better plan than the best found
+  /// (problems with search tables only). The plan is the same as without it.
+  bool branch_and_bound = true;
+  /// Expand nodes through the problem's per-search tables when it has them (same nodes, cheaper).
+  bool search_tables = true;
+  /// Threads searching the tree (the subtrees below the first levels are shared out). The plan is
+  /// the same for any count; with branch and bound, nodes_expanded may vary from run to run.
+  int threads = 1;
 };
+
+/// A problem that can precompute, once per search, what makes its nodes cheap and bounded:
+/// `SearchTables Problem::searchTables(int decisions, int hold_steps) const`, where
+///   `bool valid()`: false if the tables were not built (too large); the search then uses
+///     `Problem::expand` and no bound;
+///   `bool expand(const Node& parent, int depth, std::span<const int> sequences, Node* child)`:
+///     the child of `parent` (at `depth`) whose robots' own option sequences are `sequences`
+///     (length depth + 1, see below); must equal `Problem::expand` with that joint option,
+///     bit for bit;
+///   `double upperBound(const Node& node, int depth, std::span<const int> sequences)`: at least
+///     the score of every full-depth leaf below `node`, -infinity if none can exist.
+/// Robot i's own sequence index after d decisions is the base-|options(i)| number of its option
+/// indices, the first decision most significant.
+template <typename Problem>
+concept HasSearchTables = requires(const Problem& problem,
+                                   const typename Problem::SearchTables& tables,
+                                   const typename Problem::Node& node,
+                                   typename Problem::Node* child, std::span<const int> sequences,
+                                   int depth) {
+  { problem.searchTables(depth, depth) } -> std::same_as<typename Problem::SearchTables>;
+  { tables.valid() } -> std::convertible_to<bool>;
+  { tables.expand(node, depth, sequences, child) } -> std::convertible_to<bool>;
+  { tables.upperBound(node, depth, sequences) } -> std::convertible_to<double>;
+};
+
+/// A problem that can tell cheaply that no sequence of `steps` steps observes anything, so that
+/// every leaf scores exactly as the root: `bool canObserveWithin(int steps)`. A horizon that may
+/// still be doubled is then skipped without a search (its plan would be discarded).
+template <typename Problem>
+concept HasObservationReach = requires(const Problem& problem, int steps) {
+  { problem.canObserveWithin(steps) } -> std::convertible_to<bool>;
+};
+
+namespace tree_search_detail {
+
+struct NoTables {};
+
+template <typename Problem>
+struct TablesOf {
+  using type = NoTables;
+};
+
+template <HasSearchTables Problem>
+struct TablesOf<Problem> {
+  using type = typename Problem::SearchTables;
+};
+
+/// A node reached by the search: deeper beats shallower (a full plan beats a prefix), then a
+/// higher score, then the earlier path in enumeration order (robot 0's option varies slowest).
+/// This is the plain depth-first search's rule, so any visiting order finds the same best.
+struct Candidate {
+  int depth = -1;
+  double score = -std::numeric_limits<double>::infinity();
+  std::vector<int> path;  ///< Joint option index per decision.
+
+  bool beatenBy(int other_depth, double other_score, std::span<const int> other_path) const {
+    if (other_depth != depth) return other_depth > depth;
+    if (other_score != score) return other_score > score;
+    return std::lexicographical_compare(other_path.begin(), other_path.end(), path.begin(),
+                                        path.end());
+  }
+  void assign(int new_depth, double new_score, std::span<const int> new_path) {
+    depth = new_depth;
+    score = new_score;
+    path.assign(new_path.begin(), new_path.end());
+  }
+};
+
+}  // namespace tree_search_detail
 
 /// EETS over the joint options of all robots: (Nw)^(N n) sequences, searched depth first with
 /// each prefix's predicted belief reused by all its children. Hard constraints prune branches
@@ -26,12 +113,19 @@ struct TreeSearchOptions {
 /// `max_doublings` times (Section 3.3.1). Ties keep the first sequence in enumeration order, so
 /// results are reproducible.
 ///
+/// Branch and bound (for problems with search tables, on by default) returns the same plan: an
+/// incumbent is seeded by a greedy rollout, children are visited best bound first, and a subtree
+/// is skipped only when its upper bound is below the incumbent's score, or equal to it with every
+/// leaf later in enumeration order than the incumbent. With more than one thread the subtrees
+/// below the first levels are shared out and the incumbent is shared; the plan is the same.
+///
 /// `Problem` provides: `using Node; using Control;`, `int robotCount()`,
 /// `std::span<const Control> options(int robot)`, `const Node& root()`,
 /// `bool expand(const Node& parent, std::span<const Control> joint, int hold_steps, Node* child)`
 /// (false if a hard constraint is violated), `bool viable(const Node&)` (a leaf from which the
 /// constraints can still be kept: recursive feasibility), `double score(const Node&)` (higher is
-/// better).
+/// better); optionally search tables (HasSearchTables). All of them must be safe to call from
+/// several threads at once (they are const).
 template <typename Problem>
 class ExhaustiveTreeSearch {
  public:
@@ -43,25 +137,339 @@ class ExhaustiveTreeSearch {
     if (options.max_doublings < 0) {
       throw InvalidArgument("TreeSearchOptions.max_doublings must be >= 0");
     }
+    if (options.deadline_check_interval < 1) {
+      throw InvalidArgument("TreeSearchOptions.deadline_check_interval must be >= 1");
+    }
+    if (options.threads < 1 || options.threads > 256) {
+      throw InvalidArgument("TreeSearchOptions.threads must be in [1, 256]");
+    }
   }
 
   Plan<Control> solve(const Problem& problem, const Deadline& deadline) {
     setUp(problem);
     Plan<Control> plan;
     for (int doubling = 0, hold = 1; doubling <= options_.max_doublings; ++doubling, hold *= 2) {
-      plan = searchOnce(problem, hold, deadline);
+      if constexpr (HasObservationReach<Problem>) {
+        if (doubling < options_.max_doublings &&
+            !problem.canObserveWithin(options_.decisions * hold)) {
+          continue;  // nothing can be gained: this horizon would be doubled anyway
+        }
+      }
+      bool any_gain = false;
+      plan = searchOnce(problem, hold, deadline, &any_gain);
       plan.doublings = doubling;
       if (plan.gains_information || plan.status == PlannerStatus::kTimeout) break;
-      if (any_gain_) break;
+      if (any_gain) break;
     }
     return plan;
   }
 
  private:
+  using Tables = typename tree_search_detail::TablesOf<Problem>::type;
+  using Candidate = tree_search_detail::Candidate;
+  static constexpr bool kHasTables = HasSearchTables<Problem>;
+  /// Above this many joint options a level's children are expanded again when descended into
+  /// rather than all kept (memory stays O(N) nodes for large teams).
+  static constexpr int kMaxStoredChildren = 256;
+  /// How long branch and bound runs on one thread before the others join.
+  static constexpr std::chrono::microseconds kHelperDelay{1000};
+
+  /// What every thread of one search shares.
+  struct Shared {
+    const Problem* problem = nullptr;
+    const Tables* tables = nullptr;  ///< Null: expand through the problem.
+    const std::vector<std::vector<Control>>* joint_options = nullptr;
+    const std::vector<std::vector<int>>* joint_indices = nullptr;
+    std::vector<int> option_counts;
+    const Deadline* deadline = nullptr;
+    int decisions = 1;
+    int hold = 1;
+    int check_interval = 256;
+    bool branch_and_bound = false;
+    double root_score = 0.0;
+    // Read at every node by every thread: kept off the cache line the incumbent's writes touch.
+    alignas(64) std::atomic<bool> timed_out{false};
+    alignas(64) std::atomic<std::uint64_t> incumbent_version{0};
+    /// The best viable full-depth leaf found by any thread.
+    alignas(64) std::mutex mutex;
+    Candidate incumbent;
+  };
+
+  /// A depth-first searcher with its own preallocated stack of nodes. Cache-line aligned, and
+  /// built on the thread that uses it (its own malloc arena), so no two threads write one line.
+  class alignas(64) Worker {
+   public:
+    explicit Worker(Shared& shared) : shared_(shared) {
+      const int decisions = shared.decisions;
+      const int joints = static_cast<int>(shared.joint_options->size());
+      const int robots = static_cast<int>(shared.option_counts.size());
+      stack_.assign(decisions + 1, shared.problem->root());
+      leaf_ = shared.problem->root();
+      path_.assign(decisions, 0);
+      sequences_.assign((decisions + 1) * robots, 0);
+      entries_.resize(decisions);
+      for (auto& entries : entries_) entries.reserve(joints);
+      store_children_ = shared.branch_and_bound && joints <= kMaxStoredChildren;
+      if (store_children_) {
+        children_.resize(decisions + 1);
+        for (int depth = 1; depth < decisions; ++depth) {
+          children_[depth].assign(joints, shared.problem->root());
+        }
+      }
+    }
+
+    std::int64_t nodesExpanded() const { return nodes_expanded_; }
+    bool anyGain() const { return any_gain_; }
+    const Candidate& bestPrefix() const { return best_prefix_; }
+
+    /// Searches below `node`, which sits at `depth` with the given path and robot sequences.
+    void searchBelow(const Node& node, int depth, std::span<const int> path,
+                     std::span<const int> sequences) {
+      std::copy(path.begin(), path.end(), path_.begin());
+      if (shared_.tables != nullptr) {
+        std::copy(sequences.begin(), sequences.end(), sequenceAt(depth).begin());
+      }
+      descend(depth, node);
+    }
+
+    /// Greedy rollout from the root: the best-scoring child at every depth; every viable leaf
+    /// among the last children can become the incumbent.
+    void greedy() {
+      const Node* parent = &shared_.problem->root();
+      const int joints = static_cast<int>(shared_.joint_options->size());
+      for (int depth = 0; depth < shared_.decisions; ++depth) {
+        const bool last = depth + 1 == shared_.decisions;
+        int chosen = -1;
+        double chosen_score = 0.0;
+        for (int j = 0; j < joints; ++j) {
+          if (!tick()) return;
+          if (!expandChild(*parent, depth, j, &leaf_)) continue;
+          path_[depth] = j;
+          const double score = shared_.problem->score(leaf_);
+          if (last) {
+            considerLeaf(leaf_, score);
+          } else if (chosen < 0 || score > chosen_score) {
+            chosen = j;
+            chosen_score = score;
+          }
+        }
+        if (last || chosen < 0) return;
+        expandChild(*parent, depth, chosen, &stack_[depth + 1]);
+        path_[depth] = chosen;
+        parent = &stack_[depth + 1];
+      }
+    }
+
+    /// Expands every child of the nodes in `frontier` (all at `depth`), in enumeration order,
+    /// considering each; returns the feasible children that are not leaves.
+    struct Task {
+      Node node;
+      std::vector<int> path;
+      std::vector<int> sequences;
+      double bound = std::numeric_limits<double>::infinity();
+    };
+    std::vector<Task> expandFrontier(const std::vector<Task>& frontier, int depth) {
+      std::vector<Task> next;
+      const int joints = static_cast<int>(shared_.joint_options->size());
+      for (const Task& task : frontier) {
+        std::copy(task.path.begin(), task.path.end(), path_.begin());
+        if (shared_.tables != nullptr) {
+          std::copy(task.sequences.begin(), task.sequences.end(), sequenceAt(depth).begin());
+        }
+        for (int j = 0; j < joints; ++j) {
+          if (!tick()) return next;
+          if (!expandChild(task.node, depth, j, &leaf_)) continue;
+          path_[depth] = j;
+          if (depth + 1 == shared_.decisions) {
+            considerLeaf(leaf_, shared_.problem->score(leaf_));
+            continue;
+          }
+          considerPrefix(depth + 1, leaf_);
+          Task child{leaf_, std::vector<int>(path_.begin(), path_.begin() + depth + 1), {}, 0.0};
+          if (shared_.tables != nullptr) {
+            const std::span<const int> sequences = sequenceAt(depth + 1);
+            child.sequences.assign(sequences.begin(), sequences.end());
+            if (shared_.branch_and_bound) {
+              if constexpr (kHasTables) {
+                child.bound = shared_.tables->upperBound(leaf_, depth + 1, sequences);
+              }
+            }
+          }
+          next.push_back(std::move(child));
+        }
+      }
+      return next;
+    }
+
+    /// True if nothing below a node at `depth` with path path_[0..depth) and `bound` can beat
+    /// the incumbent.
+    bool prunable(double bound, int depth) {
+      refreshIncumbent();
+      if (incumbent_.depth != shared_.decisions) return false;
+      if (bound < incumbent_.score) return true;
+      return bound == incumbent_.score &&
+             std::lexicographical_compare(incumbent_.path.begin(), incumbent_.path.begin() + depth,
+                                          path_.begin(), path_.begin() + depth);
+    }
+    double incumbentScore() const { return incumbent_.score; }
+    std::span<int> path() { return path_; }
+
+   private:
+    struct Entry {
+      double bound;
+      int joint;
+    };
+
+    std::span<int> sequenceAt(int depth) {
+      const std::size_t robots = shared_.option_counts.size();
+      return std::span<int>(sequences_).subspan(depth * robots, robots);
+    }
+
+    bool tick() {
+      if (++nodes_expanded_ % shared_.check_interval == 0 && shared_.deadline->passed()) {
+        shared_.timed_out.store(true, std::memory_order_relaxed);
+      }
+      return !shared_.timed_out.load(std::memory_order_relaxed);
+    }
+
+    /// The child of `parent` (at `depth`) under joint option `joint`; sets the child's robot
+    /// sequences when the search uses tables.
+    bool expandChild(const Node& parent, int depth, int joint, Node* child) {
+      if constexpr (kHasTables) {
+        if (shared_.tables != nullptr) {
+          const std::span<int> from = sequenceAt(depth);
+          const std::span<int> to = sequenceAt(depth + 1);
+          const std::vector<int>& digits = (*shared_.joint_indices)[joint];
+          for (std::size_t i = 0; i < to.size(); ++i) {
+            to[i] = from[i] * shared_.option_counts[i] + digits[i];
+          }
+          return shared_.tables->expand(parent, depth, to, child);
+        }
+      }
+      return shared_.problem->expand(parent, (*shared_.joint_options)[joint], shared_.hold, child);
+    }
+
+    void descend(int depth, const Node& parent) {
+      const int joints = static_cast<int>(shared_.joint_options->size());
+      if (depth + 1 == shared_.decisions) {
+        for (int j = 0; j < joints; ++j) {
+          if (!tick()) return;
+          if (!expandChild(parent, depth, j, &leaf_)) continue;
+          path_[depth] = j;
+          considerLeaf(leaf_, shared_.problem->score(leaf_));
+        }
+        return;
+      }
+      Node& next = stack_[depth + 1];
+      if (!shared_.branch_and_bound) {
+        for (int j = 0; j < joints; ++j) {
+          if (!tick()) return;
+          if (!expandChild(parent, depth, j, &next)) continue;
+          path_[depth] = j;
+          considerPrefix(depth + 1, next);
+          descend(depth + 1, next);
+          if (shared_.timed_out.load(std::memory_order_relaxed)) return;
+        }
+        return;
+      }
+      std::vector<Entry>& entries = entries_[depth];
+      entries.clear();
+      for (int j = 0; j < joints; ++j) {
+        if (!tick()) return;
+        Node& child = store_children_ ? children_[depth + 1][j] : next;
+        if (!expandChild(parent, depth, j, &child)) continue;
+        path_[depth] = j;
+        considerPrefix(depth + 1, child);
+        if constexpr (kHasTables) {
+          entries.push_back(
+              {shared_.tables->upperBound(child, depth + 1, sequenceAt(depth + 1)), j});
+        }
+      }
+      std::stable_sort(entries.begin(), entries.end(),
+                       [](const Entry& a, const Entry& b) { return a.bound > b.bound; });
+      for (const Entry& entry : entries) {
+        path_[depth] = entry.joint;
+        if (prunable(entry.bound, depth + 1)) {
+          if (entry.bound < incumbent_.score) return;  // the rest are bounded lower still
+          continue;
+        }
+        if (store_children_) {
+          setSequences(depth, entry.joint);
+          descend(depth + 1, children_[depth + 1][entry.joint]);
+        } else {
+          expandChild(parent, depth, entry.joint, &next);  // again, uncounted
+          descend(depth + 1, next);
+        }
+        if (shared_.timed_out.load(std::memory_order_relaxed)) return;
+      }
+    }
+
+    void setSequences(int depth, int joint) {
+      if (shared_.tables == nullptr) return;
+      const std::span<int> from = sequenceAt(depth);
+      const std::span<int> to = sequenceAt(depth + 1);
+      const std::vector<int>& digits = (*shared_.joint_indices)[joint];
+      for (std::size_t i = 0; i < to.size(); ++i) {
+        to[i] = from[i] * shared_.option_counts[i] + digits[i];
+      }
+    }
+
+    /// Prefixes matter only while no full-depth plan exists (the infeasible case).
+    void considerPrefix(int depth, const Node& node) {
+      if (incumbent_.depth == shared_.decisions) return;
+      const double score = shared_.problem->score(node);
+      const std::span<const int> path(path_.data(), depth);
+      if (best_prefix_.beatenBy(depth, score, path)) best_prefix_.assign(depth, score, path);
+    }
+
+    void considerLeaf(const Node& leaf, double score) {
+      if (score > shared_.root_score) any_gain_ = true;
+      refreshIncumbent();
+      const int depth = shared_.decisions;
+      if (!incumbent_.beatenBy(depth, score, path_)) return;
+      if (!shared_.problem->viable(leaf)) return;
+      std::lock_guard<std::mutex> lock(shared_.mutex);
+      if (shared_.incumbent.beatenBy(depth, score, path_)) {
+        shared_.incumbent.assign(depth, score, path_);
+        shared_.incumbent_version.fetch_add(1, std::memory_order_release);
+      }
+      incumbent_ = shared_.incumbent;
+      incumbent_version_ = shared_.incumbent_version.load(std::memory_order_relaxed);
+    }
+
+    void refreshIncumbent() {
+      const std::uint64_t version = shared_.incumbent_version.load(std::memory_order_acquire);
+      if (version == incumbent_version_) return;
+      std::lock_guard<std::mutex> lock(shared_.mutex);
+      incumbent_ = shared_.incumbent;
+      incumbent_version_ = shared_.incumbent_version.load(std::memory_order_relaxed);
+    }
+
+    Shared& shared_;
+    std::vector<Node> stack_;
+    std::vector<std::vector<Node>> children_;  ///< Per depth, every child (branch and bound).
+    Node leaf_;
+    std::vector<int> path_;
+    std::vector<int> sequences_;  ///< Per depth, one sequence index per robot.
+    std::vector<std::vector<Entry>> entries_;
+    bool store_children_ = false;
+    Candidate incumbent_;  ///< This thread's copy of the shared incumbent.
+    std::uint64_t incumbent_version_ = 0;
+    Candidate best_prefix_;
+    bool any_gain_ = false;
+    std::int64_t nodes_expanded_ = 0;
+  };
+
   void setUp(const Problem& problem) {
     const int robots = problem.robotCount();
     joint_options_.clear();
     joint_indices_.clear();
+    option_counts_.assign(robots, 0);
+    for (int i = 0; i < robots; ++i) {
+      option_counts_[i] = static_cast<int>(problem.options(i).size());
+      if (option_counts_[i] < 1)
+        throw InvalidArgument("ExhaustiveTreeSearch: a robot has no options");
+    }
     std::vector<int> digits(robots, 0);
     while (true) {
       std::vector<Control> joint;
@@ -69,96 +477,161 @@ class ExhaustiveTreeSearch {
       joint_options_.push_back(std::move(joint));
       joint_indices_.push_back(digits);
       int i = robots - 1;  // robot 0 varies slowest
-      while (i >= 0 && ++digits[i] == static_cast<int>(problem.options(i).size())) digits[i--] = 0;
+      while (i >= 0 && ++digits[i] == option_counts_[i]) digits[i--] = 0;
       if (i < 0) break;
     }
   }
 
-  Plan<Control> searchOnce(const Problem& problem, int hold, const Deadline& deadline) {
-    nodes_.assign(options_.decisions + 1, problem.root());
-    path_.assign(options_.decisions, -1);
-    best_path_.clear();
-    best_depth_ = -1;
-    best_score_ = -std::numeric_limits<double>::infinity();
-    best_gains_ = false;
-    any_gain_ = false;
-    timed_out_ = false;
-    nodes_expanded_ = 0;
-    hold_ = hold;
-    deadline_ = &deadline;
-    problem_ = &problem;
-    root_score_ = problem.score(problem.root());
-    descend(0);
+  /// Depth of the levels expanded before the threads start: enough subtrees for an even share
+  /// of a plain tree; fewer for branch and bound, whose subtrees are uneven anyway and whose
+  /// first levels are best searched best-first.
+  int splitDepth(bool branch_and_bound) const {
+    if (options_.threads == 1) return branch_and_bound ? 1 : 0;
+    const double joints = static_cast<double>(joint_options_.size());
+    const double wanted = (branch_and_bound ? 4.0 : 8.0) * options_.threads;
+    int depth = 1;
+    double subtrees = joints;
+    while (depth < options_.decisions && subtrees < wanted && subtrees * joints <= 4096.0) {
+      subtrees *= joints;
+      ++depth;
+    }
+    return std::min(depth, options_.decisions);
+  }
 
+  Plan<Control> searchOnce(const Problem& problem, int hold, const Deadline& deadline,
+                           bool* any_gain) {
+    const Clock::time_point search_started = Clock::now();
+    Tables tables;
+    Shared shared;
+    shared.problem = &problem;
+    shared.joint_options = &joint_options_;
+    shared.joint_indices = &joint_indices_;
+    shared.option_counts = option_counts_;
+    shared.deadline = &deadline;
+    shared.decisions = options_.decisions;
+    shared.hold = hold;
+    shared.check_interval = options_.deadline_check_interval;
+    if constexpr (kHasTables) {
+      if (options_.search_tables || options_.branch_and_bound) {
+        tables = problem.searchTables(options_.decisions, hold);
+        if (tables.valid()) {
+          shared.tables = &tables;
+          shared.branch_and_bound = options_.branch_and_bound;
+        }
+      }
+    }
+    shared.root_score = problem.score(problem.root());
+
+    std::vector<std::unique_ptr<Worker>> workers;
+    workers.push_back(std::make_unique<Worker>(shared));
+    Worker& main = *workers.front();
+    if (shared.branch_and_bound) main.greedy();
+
+    const int split = splitDepth(shared.branch_and_bound);
+    if (split == 0) {
+      main.searchBelow(problem.root(), 0, {}, std::vector<int>(option_counts_.size(), 0));
+    } else {
+      using Task = typename Worker::Task;
+      std::vector<Task> tasks{{problem.root(),
+                               {},
+                               std::vector<int>(option_counts_.size(), 0),
+                               std::numeric_limits<double>::infinity()}};
+      for (int depth = 0; depth < split && !shared.timed_out; ++depth) {
+        tasks = main.expandFrontier(tasks, depth);
+      }
+      if (shared.branch_and_bound) {
+        std::stable_sort(tasks.begin(), tasks.end(),
+                         [](const Task& a, const Task& b) { return a.bound > b.bound; });
+      }
+      std::atomic<std::size_t> next_task{0};
+      // Takes the next subtree; false when none is left.
+      auto runTask = [&](Worker& worker) {
+        const std::size_t index = next_task.fetch_add(1);
+        if (index >= tasks.size()) return false;
+        const Task& task = tasks[index];
+        if (shared.branch_and_bound) {
+          std::copy(task.path.begin(), task.path.end(), worker.path().begin());
+          if (worker.prunable(task.bound, split)) return true;
+        }
+        worker.searchBelow(task.node, split, task.path, task.sequences);
+        return true;
+      };
+      auto work = [&](Worker& worker) {
+        while (!shared.timed_out.load(std::memory_order_relaxed) && runTask(worker)) {
+        }
+      };
+      const int helpers = std::min<int>(options_.threads - 1, static_cast<int>(tasks.size()));
+      workers.resize(1 + helpers);
+      std::vector<std::exception_ptr> errors(helpers + 1);
+      std::vector<std::thread> threads;
+      auto startHelpers = [&] {
+        for (int t = 1; t <= helpers; ++t) {
+          threads.emplace_back([&, t] {
+            try {
+              workers[t] = std::make_unique<Worker>(shared);
+              work(*workers[t]);
+            } catch (...) {
+              errors[t] = std::current_exception();
+              shared.timed_out = true;
+            }
+          });
+        }
+      };
+      // A plain tree is large: share it out at once. Branch and bound often ends within a few
+      // subtrees; helpers join only if it is still running after kHelperDelay.
+      if (!shared.branch_and_bound) startHelpers();
+      try {
+        while (!shared.timed_out.load(std::memory_order_relaxed)) {
+          if (threads.empty() && helpers > 0 && next_task.load() < tasks.size() &&
+              Clock::now() - search_started > kHelperDelay) {
+            startHelpers();
+          }
+          if (!runTask(main)) break;
+        }
+      } catch (...) {
+        errors[0] = std::current_exception();
+        shared.timed_out = true;
+      }
+      for (std::thread& thread : threads) thread.join();
+      for (const std::exception_ptr& error : errors) {
+        if (error) std::rethrow_exception(error);
+      }
+    }
+
+    Candidate best = shared.incumbent;
     Plan<Control> plan;
     plan.hold_steps = hold;
-    plan.nodes_expanded = nodes_expanded_;
-    plan.score = best_score_;
-    plan.gains_information = best_gains_;
-    if (timed_out_) {
+    *any_gain = false;
+    for (const std::unique_ptr<Worker>& worker : workers) {
+      if (!worker) continue;  // a helper that never started
+      plan.nodes_expanded += worker->nodesExpanded();
+      *any_gain = *any_gain || worker->anyGain();
+      const Candidate& prefix = worker->bestPrefix();
+      if (prefix.depth >= 0 && best.beatenBy(prefix.depth, prefix.score, prefix.path)) {
+        best = prefix;
+      }
+    }
+    plan.score = best.score;
+    plan.gains_information = best.depth >= 1 && best.score > shared.root_score;
+    if (shared.timed_out) {
       plan.status = PlannerStatus::kTimeout;
-    } else if (best_depth_ == options_.decisions) {
+    } else if (best.depth == options_.decisions) {
       plan.status = PlannerStatus::kExactSolution;
     } else {
       plan.status = PlannerStatus::kInfeasible;
     }
-    for (int index : best_path_) {
+    for (int index : best.path) {
       plan.options.push_back(joint_indices_[index]);
       for (int s = 0; s < hold; ++s) plan.controls.push_back(joint_options_[index]);
     }
-    any_gain_ = any_gain_ || best_gains_;
+    *any_gain = *any_gain || plan.gains_information;
     return plan;
-  }
-
-  void descend(int depth) {
-    const Node& parent = nodes_[depth];
-    if (depth > 0) consider(depth, parent);
-    if (depth == options_.decisions || timed_out_) return;
-    for (std::size_t j = 0; j < joint_options_.size(); ++j) {
-      if (++nodes_expanded_ % options_.deadline_check_interval == 0 && deadline_->passed()) {
-        timed_out_ = true;
-        return;
-      }
-      Node& child = nodes_[depth + 1];
-      if (!problem_->expand(parent, joint_options_[j], hold_, &child)) continue;
-      path_[depth] = static_cast<int>(j);
-      descend(depth + 1);
-      if (timed_out_) return;
-    }
-  }
-
-  /// Keeps the best node among the deepest reached: viable full-depth leaves win over prefixes.
-  void consider(int depth, const Node& node) {
-    if (depth < best_depth_) return;
-    const double score = problem_->score(node);
-    const bool gains = score > root_score_;
-    const bool leaf = depth == options_.decisions;
-    if (leaf) any_gain_ = any_gain_ || gains;
-    if (depth > best_depth_ || score > best_score_) {
-      if (leaf && !problem_->viable(node)) return;
-      best_depth_ = depth;
-      best_score_ = score;
-      best_gains_ = gains;
-      best_path_.assign(path_.begin(), path_.begin() + depth);
-    }
   }
 
   TreeSearchOptions options_;
   std::vector<std::vector<Control>> joint_options_;
   std::vector<std::vector<int>> joint_indices_;
-  std::vector<Node> nodes_;
-  std::vector<int> path_;
-  std::vector<int> best_path_;
-  int best_depth_ = -1;
-  double best_score_ = 0.0;
-  double root_score_ = 0.0;
-  bool best_gains_ = false;
-  bool any_gain_ = false;
-  bool timed_out_ = false;
-  std::int64_t nodes_expanded_ = 0;
-  int hold_ = 1;
-  const Deadline* deadline_ = nullptr;
-  const Problem* problem_ = nullptr;
+  std::vector<int> option_counts_;
 };
 
 }  // namespace igmpc

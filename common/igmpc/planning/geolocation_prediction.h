@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <optional>
 #include <span>
 #include <vector>
@@ -34,7 +35,9 @@ struct SafetyLookahead {
 /// The N-step prediction of the geolocation mission (eq. 26) under Assumptions I and II: target
 /// estimates are held at time k, visibility is predicted from them, information accumulates
 /// H^T R^-1 H, and the safe region is fixed over the horizon. A tree-search problem for
-/// ExhaustiveTreeSearch (see there for the interface).
+/// ExhaustiveTreeSearch (see there for the interface), with search tables: the UAVs fly
+/// independently of each other, so each UAV's own option tree (Nw^N leaves, not Nw^(N n)) is
+/// flown once per search and the joint tree only adds the precomputed information increments.
 class GeolocationPrediction {
  public:
   using Control = double;  ///< Roll command [rad].
@@ -43,6 +46,64 @@ class GeolocationPrediction {
     std::vector<UavPose> poses;
     std::vector<Eigen::Matrix3d> information;  ///< Per target, in belief order.
     int observations = 0;
+    /// Caches that expand() keeps up to date; callers never need to set them. Per UAV, the
+    /// (cos, sin) of its heading (one sincos per step); empty means "compute".
+    std::vector<Eigen::Vector2d> heading_directions;
+    /// Per target, the ascending eigenvalues of its block, kept by the search tables for the
+    /// eigenvalue objectives; empty means "not cached".
+    std::vector<Eigen::Vector3d> eigenvalues;
+  };
+
+  /// Per-search precomputation (see HasSearchTables in exhaustive_tree_search.h): every UAV's own
+  /// option tree, flown once, with the information each decision adds, and for every node of it
+  /// the most any continuation can add to each target (for the branch-and-bound upper bound).
+  class SearchTables {
+   public:
+    SearchTables() = default;
+    bool valid() const { return problem_ != nullptr; }
+    /// The child whose UAVs' own option sequences are `sequences`; equals expand() bit for bit.
+    bool expand(const Node& parent, int depth, std::span<const int> sequences, Node* child) const;
+    /// At least the score of every full-depth leaf below `node` (-infinity if there is none). For
+    /// min eig, per target j with node block A and the most any continuation adds, L (sum of the
+    /// largest eigenvalues of the increments) and T (sum of their traces):
+    ///   lambda_min(A + D) <= min(lambda_1(A) + L, (lambda_1 + lambda_2 + T) / 2, (tr A + T) / 3)
+    /// (Weyl's inequality, and the Ky Fan bound on the mean of the k smallest eigenvalues). The
+    /// analogous bounds are used for max eig, trace and log det of the information.
+    double upperBound(const Node& node, int depth, std::span<const int> sequences) const;
+
+   private:
+    friend class GeolocationPrediction;
+
+    /// The information one UAV adds about one target at one step of a decision.
+    struct Increment {
+      int step = 0;
+      int target = 0;
+      Eigen::Matrix3d information;
+    };
+    /// One UAV's decision from its node at depth d to a node at depth d + 1.
+    struct Edge {
+      bool feasible = false;
+      UavPose pose;
+      Eigen::Vector2d heading_direction = Eigen::Vector2d::Zero();
+      int first_increment = 0;
+      int increment_count = 0;
+    };
+    /// A UAV's own option tree; node (d, s) is stored at level_offsets[d] + s.
+    struct RobotTree {
+      int option_count = 0;
+      std::vector<int> level_offsets;
+      std::vector<Edge> edges;  ///< By the node the decision leads to (entry 0, the root, unused).
+      std::vector<Increment> increments;
+      std::vector<char> alive;  ///< Some continuation of the node reaches full depth feasibly.
+      /// Per node and target: (sum of largest eigenvalues, sum of traces) of the increments of
+      /// the best continuation for each, 2 * targets numbers per node.
+      std::vector<double> gains;
+    };
+
+    const GeolocationPrediction* problem_ = nullptr;
+    int decisions_ = 0;
+    int hold_steps_ = 0;
+    std::vector<RobotTree> robots_;
   };
 
   /// `arc_samples` is how many sub-points of each step's arc are checked against the zones.
@@ -55,13 +116,21 @@ class GeolocationPrediction {
   int targetCount() const { return static_cast<int>(estimates_.size()); }
   std::span<const double> options(int robot) const { return uavs_[robot].roll_options; }
   const Node& root() const { return root_; }
-  bool expand(const Node& parent, std::span<const double> joint, int hold_steps,
-              Node* child) const;
+  bool expand(const Node& parent, std::span<const double> joint, int hold_steps, Node* child) const;
   /// True if every UAV can still keep clear of the zones after `node` (SafetyLookahead).
   bool viable(const Node& node) const;
   double score(const Node& node) const { return objective_.score(value(node)); }
-  double value(const Node& node) const { return objective_.value(node.information); }
+  double value(const Node& node) const;
   int observations(const Node& node) const { return node.observations; }
+
+  /// False only if no sequence of `steps` steps can see any target: each is farther from every
+  /// UAV than the UAV can fly plus the ground footprint of its camera at its widest roll option.
+  /// No plan can then change the objective (the search skips such a horizon when it may double).
+  bool canObserveWithin(int steps) const;
+
+  /// Tables for a search of `decisions` decisions of `hold_steps` steps; invalid (the search then
+  /// expands nodes one by one) if the UAVs' own trees would be too large to hold.
+  SearchTables searchTables(int decisions, int hold_steps) const;
 
   /// Rolls out a whole control sequence `controls[t][i]` from the root; nullopt if any hard
   /// constraint (bank, roll rate, area, no-go zone) is violated. The true objective of a plan.
@@ -75,6 +144,37 @@ class GeolocationPrediction {
   int arcSamples() const { return arc_samples_; }
 
  private:
+  static constexpr int kMaxArcSamples = 64;
+
+  /// One step at a constant roll, in the body frame of the step's start pose: a step from any
+  /// pose is this arc rotated by the heading (no trigonometry per sub-sample).
+  struct Arc {
+    double roll = 0.0;
+    double cos_roll = 1.0;
+    double sin_roll = 0.0;
+    double swept = 0.0;  ///< Heading change over the step [rad].
+    double cos_swept = 1.0;
+    double sin_swept = 0.0;
+    /// (forward, left) of sub-samples 1..arc_samples [m].
+    std::array<Eigen::Vector2d, kMaxArcSamples> points;
+  };
+
+  Arc makeArc(const UavModel& model, double roll) const;
+  /// The UAV's precomputed arc for `roll` if it is one of its options, else `scratch` filled.
+  const Arc& arcFor(int uav, double roll, Arc* scratch) const;
+  /// Moves `pose` one step along `arc`; false if the roll is inadmissible or the arc leaves the
+  /// safe region. `direction` is (cos, sin) of the heading, updated with it.
+  bool flyStep(int uav, const Arc& arc, UavPose* pose, Eigen::Vector2d* direction) const;
+  /// SafeRegion::containsPath with zones out of reach of the step skipped.
+  bool pathClear(int uav, std::span<const Eigen::Vector2d> points) const;
+  /// Calls visit(target, H^T R^-1 H) for every target the UAV sees from `pose`.
+  template <typename Visit>
+  void observe(int uav, const UavPose& pose, const Eigen::Vector2d& direction, const Arc& arc,
+               Visit&& visit) const;
+  bool escapes(int uav, const UavPose& pose, const Eigen::Vector2d& direction,
+               int decisions_left) const;
+  bool cachesEigenvalues() const;
+
   std::vector<PlanningUav> uavs_;
   std::vector<Eigen::Vector3d> estimates_;
   SafeRegion safe_region_;
@@ -83,10 +183,8 @@ class GeolocationPrediction {
   int arc_samples_;
   SafetyLookahead safety_;
   Node root_;
-
-  /// Moves `pose` one step with `roll`; false if the arc leaves the safe region.
-  bool flyStep(const PlanningUav& uav, double roll, UavPose* pose) const;
-  bool escapes(const PlanningUav& uav, const UavPose& pose, int decisions_left) const;
+  std::vector<std::vector<Arc>> arcs_;  ///< Per UAV and roll option.
+  std::vector<double> reach_;           ///< Per UAV: farthest a sub-point gets in a step [m].
 };
 
 }  // namespace igmpc

@@ -26,8 +26,8 @@ class SplamPrediction {
   };
 
   SplamPrediction(const EkfSlam& filter, const SlamBelief& belief,
-                  std::vector<UnicycleControl> options, SafeRegion safe_region,
-                  Objective objective, double step_seconds, SafetyLookahead safety = {});
+                  std::vector<UnicycleControl> options, SafeRegion safe_region, Objective objective,
+                  double step_seconds, SafetyLookahead safety = {});
 
   int robotCount() const { return 1; }
   std::span<const UnicycleControl> options(int) const { return options_; }
@@ -42,6 +42,8 @@ class SplamPrediction {
 
   std::optional<Node> rollout(const std::vector<std::vector<UnicycleControl>>& controls) const;
 
+  const Objective& objective() const { return objective_; }
+
  private:
   const EkfSlam& filter_;
   std::vector<Eigen::Vector2d> features_;
@@ -51,9 +53,17 @@ class SplamPrediction {
   double step_seconds_;
   SafetyLookahead safety_;
   Node root_;
+  double far_squared_ = 0.0;  ///< Squared distance beyond which no feature is visible [m^2].
+  Eigen::Vector2d noise_variances_ = Eigen::Vector2d::Zero();  ///< Diagonal of R.
 
   /// Moves `pose` one noise-free step; false if the segment leaves the safe region.
   bool driveStep(const UnicycleControl& control, PlanarPose* pose) const;
+  bool segmentClear(const PlanarPose& from, const PlanarPose& to) const;
+  /// Covariance prediction with the motion Jacobians F1, F2 of the step (eq. 24).
+  void predictInPlace(const Eigen::Matrix3d& F1, const Eigen::Matrix<double, 3, 2>& F2,
+                      Eigen::MatrixXd* covariance) const;
+  /// Covariance update for an observation of mapped feature `index` from `pose` (eq. 24).
+  void updateInPlace(const PlanarPose& pose, int index, Eigen::MatrixXd* covariance) const;
   bool escapes(const PlanarPose& pose, int decisions_left) const;
 };
 

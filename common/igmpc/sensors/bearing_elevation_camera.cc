@@ -16,8 +16,8 @@ BearingElevationCamera::BearingElevationCamera(const CameraParameters& parameter
     throw InvalidArgument("BearingElevationCamera: noise standard deviations must be > 0");
   }
   noise_information_ = noiseCovariance().inverse();
-  cos2_half_field_of_view_ = std::cos(parameters.half_field_of_view) *
-                             std::cos(parameters.half_field_of_view);
+  cos2_half_field_of_view_ =
+      std::cos(parameters.half_field_of_view) * std::cos(parameters.half_field_of_view);
 }
 
 Eigen::Vector2d BearingElevationCamera::observe(const UavPose& pose, const Eigen::Vector3d& target,

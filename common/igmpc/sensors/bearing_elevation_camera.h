@@ -53,7 +53,7 @@ Eigen::Matrix<T, 2, 1> bearingElevation(const Eigen::Matrix<T, 3, 3>& axes,
   Eigen::Matrix<T, 2, 1> z(atan2(s(1), s(0)), atan2(s(2), planar));
   if (H != nullptr) {
     const T range2 = planar2 + s(2) * s(2);
-    Eigen::Matrix<T, 2, 3> ds;  // d(bearing, elevation)/d(a, b, c)
+    Eigen::Matrix<T, 2, 3> ds;                      // d(bearing, elevation)/d(a, b, c)
     ds << -s(1) / planar2, s(0) / planar2, T(0.0),  //
         -s(2) * s(0) / (planar * range2), -s(2) * s(1) / (planar * range2), planar / range2;
     *H = ds * axes;
@@ -80,8 +80,8 @@ class BearingElevationCamera {
   /// (`cameraAxes`), for callers that test many targets from one pose.
   bool visible(const Eigen::Matrix3d& axes, const Eigen::Vector3d& line_of_sight) const {
     const double along_axis = axes.row(0).dot(line_of_sight);
-    return along_axis > 0.0 && along_axis * along_axis >= cos2_half_field_of_view_ *
-                                                              line_of_sight.squaredNorm();
+    return along_axis > 0.0 &&
+           along_axis * along_axis >= cos2_half_field_of_view_ * line_of_sight.squaredNorm();
   }
 
   /// H^T R^-1 H for a line of sight and the pose's sensor axes (eq. 26's increment).

@@ -9,10 +9,10 @@ namespace igmpc {
 /// Range-bearing sensor of the SPLAM robot (Section 4.1). A limit set to infinity (range) or to
 /// pi or more (field of view) is removed, as in Section 4.1.2.
 struct RangeBearingParameters {
-  double max_range = 5.0;               ///< [m].
-  double half_field_of_view = 0.3927;   ///< [rad]; the paper's +-22.5 degrees.
-  double range_stddev = 0.5;            ///< [m]; large, so the sensor is close to bearing-only.
-  double bearing_stddev = 0.0175;       ///< [rad].
+  double max_range = 5.0;              ///< [m].
+  double half_field_of_view = 0.3927;  ///< [rad]; the paper's +-22.5 degrees.
+  double range_stddev = 0.5;           ///< [m]; large, so the sensor is close to bearing-only.
+  double bearing_stddev = 0.0175;      ///< [rad].
 };
 
 /// z = (range, bearing) of a point feature from a planar pose; bearing relative to the heading,

@@ -7,7 +7,9 @@ namespace igmpc {
 GeolocationSimulator::GeolocationSimulator(std::vector<SimulatedUav> uavs,
                                            std::vector<SimulatedTarget> targets,
                                            double step_seconds, std::uint64_t seed)
-    : uavs_(std::move(uavs)), targets_(std::move(targets)), step_seconds_(step_seconds),
+    : uavs_(std::move(uavs)),
+      targets_(std::move(targets)),
+      step_seconds_(step_seconds),
       random_(seed) {
   for (const SimulatedUav& uav : uavs_) {
     models_.emplace_back(uav.model);

@@ -10,8 +10,12 @@ SplamSimulator::SplamSimulator(const UnicycleModel& motion, const RangeBearingSe
                                const PlanarPose& initial_pose,
                                std::vector<SimulatedFeature> features, double step_seconds,
                                std::uint64_t seed)
-    : motion_(motion), sensor_(sensor), pose_(initial_pose), features_(std::move(features)),
-      step_seconds_(step_seconds), random_(seed) {}
+    : motion_(motion),
+      sensor_(sensor),
+      pose_(initial_pose),
+      features_(std::move(features)),
+      step_seconds_(step_seconds),
+      random_(seed) {}
 
 void SplamSimulator::advance(const UnicycleControl& control) {
   std::normal_distribution<double> normal(0.0, 1.0);

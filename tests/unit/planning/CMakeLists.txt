@@ -1,5 +1,11 @@
 add_executable(igmpc_planning_tests
+  allocation_test.cc
+  branch_and_bound_test.cc
   exhaustive_tree_search_test.cc
+  geolocation_prediction_test.cc
+  parallel_tree_search_test.cc
+  splam_prediction_test.cc
+  symmetric_eigen3_test.cc
 )
 target_link_libraries(igmpc_planning_tests PRIVATE igmpc::core GTest::gtest_main igmpc_warnings)
 gtest_discover_tests(igmpc_planning_tests DISCOVERY_TIMEOUT 60)

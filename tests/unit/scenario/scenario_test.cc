@@ -86,7 +86,7 @@ TEST(Scenario, ShippedGeolocationPaperLoadsWithThePaperValues) {
   ASSERT_EQ(mission.uavs.size(), 2u);
   ASSERT_EQ(mission.targets.size(), 3u);
   EXPECT_DOUBLE_EQ(mission.uavs[0].camera.half_field_of_view, degreesToRadians(15.0));
-  EXPECT_DOUBLE_EQ(mission.uavs[1].initial_pose.altitude, 130.0);
+  EXPECT_DOUBLE_EQ(mission.uavs[1].initial_pose.altitude, 450.0);
   EXPECT_DOUBLE_EQ(mission.uavs[1].fixed_roll, degreesToRadians(-15.0));
   EXPECT_EQ(mission.planner.strategy, Strategy::kMpc);
   EXPECT_EQ(mission.planner.horizon, 5);

@@ -1,0 +1,20 @@
+# Benchmarks: Google Benchmark micro-benchmarks of the planner's inner pieces, and planning time
+# per step of every planner variant on closed-loop missions (docs/performance.md).
+find_package(benchmark REQUIRED)
+
+add_library(igmpc_bench_workloads STATIC workloads.cc)
+target_include_directories(igmpc_bench_workloads PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(igmpc_bench_workloads PUBLIC igmpc::core PRIVATE igmpc::scenario
+                      igmpc_warnings)
+
+add_executable(igmpc_micro_benchmarks micro_benchmarks.cc)
+target_link_libraries(igmpc_micro_benchmarks PRIVATE igmpc_bench_workloads igmpc::core
+                      benchmark::benchmark igmpc_warnings)
+target_compile_definitions(igmpc_micro_benchmarks PRIVATE
+                           IGMPC_SCENARIO_DIRECTORY="${PROJECT_SOURCE_DIR}/scenarios")
+
+add_executable(igmpc_planning_benchmark planning_benchmark.cc)
+target_link_libraries(igmpc_planning_benchmark PRIVATE igmpc_bench_workloads igmpc::core
+                      CLI11::CLI11 Threads::Threads igmpc_warnings)
+target_compile_definitions(igmpc_planning_benchmark PRIVATE
+                           IGMPC_SCENARIO_DIRECTORY="${PROJECT_SOURCE_DIR}/scenarios")

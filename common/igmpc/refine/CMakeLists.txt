@@ -1,0 +1,11 @@
+# igmpc::refine: the Ipopt refiner behind the core's GeolocationRefiner interface. Ipopt headers
+# stay in ipopt_geolocation_refiner.cc; the NLP formulation is solver independent.
+add_library(igmpc_refine
+  geolocation_refinement_nlp.cc
+  ipopt_geolocation_refiner.cc
+)
+add_library(igmpc::refine ALIAS igmpc_refine)
+target_include_directories(igmpc_refine PUBLIC ${PROJECT_SOURCE_DIR}/common)
+target_link_libraries(igmpc_refine
+  PUBLIC igmpc::core
+  PRIVATE PkgConfig::IPOPT igmpc::logging igmpc_warnings)

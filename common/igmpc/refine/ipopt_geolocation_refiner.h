@@ -1,0 +1,71 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "igmpc/planning/plan_refiner.h"
+#include "igmpc/refine/geolocation_refinement_nlp.h"
+
+namespace igmpc {
+
+/// Settings of the Ipopt refinement. Defaults are what docs/refinement.md measured.
+struct IpoptRefinerOptions {
+  RefinementNlpSettings nlp;  ///< Smoothing and clearances of the NLP.
+  int max_iterations = 40;    ///< Ipopt's max_iter, per solve (stage).
+  /// Upper bound [s] on one solve's CPU time; the deadline's time left caps it further.
+  double max_seconds = 5.0;
+  double tolerance = 1e-6;  ///< Ipopt's (scaled) convergence tolerance `tol`.
+  int memory = 6;  ///< Pairs kept by the limited-memory quasi-Newton Hessian approximation.
+  /// Ipopt's bound_push and bound_frac: how far inside the bank limits the seed is moved before
+  /// the first iteration [relative]. Small keeps the start close to the seed's extreme rolls.
+  double bound_push = 1e-4;
+  double initial_barrier = 1e-3;  ///< Ipopt's mu_init.
+  /// Ipopt's mumps_mem_percent: MUMPS's extra workspace [%]. Ipopt's default (1000) allocates
+  /// ten times what these small systems need; 100 cut the CPU time per solve by a quarter.
+  int mumps_memory_percent = 100;
+  /// Return the iterate with the best true objective (exact visibility, all hard constraints,
+  /// GeolocationPrediction::rollout) among all points Ipopt evaluated, rather than only Ipopt's
+  /// last point. The smooth surrogate's optimum is not always the true one's.
+  bool keep_best_iterate = true;
+  /// Further solves after the first, each with this field-of-view softness [rad] and started
+  /// from the best true plan so far (continuation from a soft to a sharper surrogate).
+  std::vector<double> continuation_softness{0.03};
+
+  /// Empty if valid, else the first bad field and why.
+  std::string validate() const;
+};
+
+/// Continuous refinement of an EETS plan with Ipopt (Section 3.3.2; the paper's SQP): maximise
+/// the epigraph variable s of the smallest eigenvalue of every target's predicted information
+/// over the rolls of every UAV at every step of the seed, under the bank, roll-rate, area and
+/// no-go-zone constraints (GeolocationRefinementNlp gives the exact formulation). Exact
+/// gradients come from AutoDiff; the Hessian from Ipopt's limited-memory quasi-Newton update.
+/// A first solve with a soft field-of-view weight (nlp.field_of_view_softness) is followed by
+/// one solve per continuation_softness value, each started from the best true plan so far and
+/// all within the same deadline.
+///
+/// Only Measure::kMinEigenvalue on information is refined; any other objective returns no
+/// controls and solver_status "unsupported objective". The outcome carries controls only if they
+/// pass the exact rollout, end in a viable state (GeolocationPrediction::viable, the recursive
+/// feasibility the EETS demands of its leaves) and have a true objective strictly above the
+/// seed's, so a caller that accepts "at least as good" never swaps an equal plan. solver_status
+/// is the last solve's Ipopt status, with " (no improvement on the seed)" appended when no
+/// controls are returned. Ipopt 3.11 is not thread-safe: every
+/// solve in the process is serialised by one mutex (time waiting for it counts against the
+/// deadline). Never reads ./ipopt.opt and never prints.
+class IpoptGeolocationRefiner final : public GeolocationRefiner {
+ public:
+  IpoptGeolocationRefiner();
+  /// Throws InvalidArgument naming the bad field if `options` is invalid.
+  explicit IpoptGeolocationRefiner(const IpoptRefinerOptions& options);
+
+  const IpoptRefinerOptions& options() const { return options_; }
+
+  RefinementOutcome refine(const GeolocationPrediction& problem, const Plan<double>& seed,
+                           const Deadline& deadline) override;
+
+ private:
+  IpoptRefinerOptions options_;
+};
+
+}  // namespace igmpc
