@@ -1,4 +1,7 @@
 foreach(service cli coordinator)
+  if(service STREQUAL "coordinator" AND NOT IGMPC_BUILD_RUNTIME)
+    continue()
+  endif()
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${service}/CMakeLists.txt)
     add_subdirectory(${service})
   endif()

@@ -1,0 +1,16 @@
+# igmpc-agent: one robot of the distributed runtime. The logic is in igmpc_agent_node (tests run
+# it over the in-process transport); main.cc only wires.
+find_package(nlohmann_json 3 REQUIRED)
+
+add_library(igmpc_agent_node
+  geolocation_agent_node.cc
+  splam_agent_node.cc
+)
+target_include_directories(igmpc_agent_node PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(igmpc_agent_node
+  PUBLIC igmpc::dds igmpc::core
+  PRIVATE nlohmann_json::nlohmann_json igmpc_warnings)
+
+add_executable(igmpc-agent main.cc)
+target_link_libraries(igmpc-agent PRIVATE igmpc_agent_node igmpc::dds_cli igmpc::scenario
+                      igmpc_warnings)

@@ -1,0 +1,309 @@
+#include "agents/geolocation_agent_node.h"
+
+#include <algorithm>
+#include <chrono>
+#include <nlohmann/json.hpp>
+
+#include "igmpc/core/error.h"
+#include "igmpc/dds/heartbeat_sender.h"
+#include "igmpc/dds/report_file.h"
+#include "igmpc/dds/stop_signal.h"
+#include "igmpc/logging.h"
+#include "igmpc/mission/geolocation_step.h"
+
+namespace igmpc::runtime {
+namespace {
+
+constexpr auto kPollPeriod = std::chrono::milliseconds(100);
+
+Clock::duration seconds(double value) {
+  return std::chrono::duration_cast<Clock::duration>(
+      std::chrono::duration<double>(std::min(value, 1e9)));
+}
+
+dds::MissionIds missionIds(const GeolocationMissionConfig& config) {
+  dds::MissionIds ids;
+  for (const GeolocationUavConfig& uav : config.uavs) ids.robots.push_back(uav.id);
+  for (const GeolocationTargetConfig& target : config.targets) ids.targets.push_back(target.id);
+  ids.steps = config.steps;
+  return ids;
+}
+
+std::size_t uavIndex(const GeolocationMissionConfig& config, RobotId robot) {
+  for (std::size_t i = 0; i < config.uavs.size(); ++i) {
+    if (config.uavs[i].id == robot) return i;
+  }
+  throw InvalidArgument("agent: robot " + std::to_string(robot.value) +
+                        " is not a UAV of scenario " + config.name);
+}
+
+// The agent's own planner: this UAV alone, greedy, no refinement.
+GeolocationPlannerConfig fallbackPlannerConfig(const GeolocationMissionConfig& config,
+                                               std::size_t index) {
+  const GeolocationPlannerConfig all = geolocationPlannerConfig(config);
+  GeolocationPlannerConfig own = all;
+  own.uavs = {all.uavs[index]};
+  own.fixed_rolls = {all.fixed_rolls[index]};
+  own.settings.strategy = Strategy::kGreedy;
+  own.settings.refine = false;
+  return own;
+}
+
+}  // namespace
+
+std::string AgentNodeOptions::validate() const {
+  if (robot.value < 0) return "robot: must be >= 0";
+  if (!(plan_timeout_seconds > 0.0)) return "plan_timeout_seconds: must be > 0";
+  if (!(absent_coordinator_seconds >= 0.0)) return "absent_coordinator_seconds: must be >= 0";
+  if (!(startup_grace_seconds >= 0.0)) return "startup_grace_seconds: must be >= 0";
+  if (!(real_time_plan_fraction > 0.0 && real_time_plan_fraction < 1.0)) {
+    return "real_time_plan_fraction: must be in (0, 1)";
+  }
+  if (!(simulator_timeout_seconds > 0.0)) return "simulator_timeout_seconds: must be > 0";
+  if (!(liveliness_timeout_seconds > 0.0)) return "liveliness_timeout_seconds: must be > 0";
+  if (!(heartbeat_period_seconds > 0.0 && heartbeat_period_seconds < liveliness_timeout_seconds)) {
+    return "heartbeat_period_seconds: must be in (0, liveliness_timeout_seconds)";
+  }
+  return {};
+}
+
+GeolocationAgentNode::GeolocationAgentNode(const GeolocationMissionConfig& config,
+                                           dds::Transport& transport, AgentNodeOptions options)
+    : config_(config),
+      options_(options),
+      index_(uavIndex(config, options.robot)),
+      planner_config_(fallbackPlannerConfig(config, index_)),
+      fallback_planner_(planner_config_),
+      random_(MissionSeeds::from(config.seed).planner ^
+              (0x9e3779b97f4a7c15ULL * static_cast<std::uint64_t>(options.robot.value + 1))),
+      endpoint_(transport, missionIds(config)),
+      local_belief_(initialGeolocationBelief(config)) {
+  if (const std::string error = options_.validate(); !error.empty()) {
+    throw InvalidArgument("AgentNodeOptions: " + error);
+  }
+  report_.robot = options_.robot;
+}
+
+bool GeolocationAgentNode::coordinatorLive() const {
+  return peers_.live(dds::Role::kCoordinator, RobotId(-1), Clock::now(),
+                     options_.liveliness_timeout_seconds);
+}
+
+void GeolocationAgentNode::handle(const dds::Sample& sample) {
+  const RobotId own = options_.robot;
+  if (const auto* heartbeat = std::get_if<dds::HeartbeatSample>(&sample)) {
+    peers_.record(*heartbeat, Clock::now());
+  } else if (const auto* pose = std::get_if<dds::UavPoseSample>(&sample)) {
+    if (pose->robot != own) return;
+    poses_[pose->step] = pose->pose;
+    pose_arrivals_.try_emplace(pose->step, Clock::now());
+  } else if (const auto* camera = std::get_if<dds::CameraObservationsSample>(&sample)) {
+    if (camera->robot == own) observations_[camera->step] = camera->observations;
+  } else if (const auto* fused = std::get_if<dds::FusedEstimateSample>(&sample)) {
+    fused_[fused->step] = fused->belief;
+  } else if (const auto* plan = std::get_if<dds::PlanSample>(&sample)) {
+    if (plan->robot != own) return;
+    if (plan->step < finished_plans_before_) {
+      ++report_.late_plans;
+      log()->warn("agent {}: the plan for step {} arrived after the agent fell back",
+                  own.value, plan->step);
+      return;
+    }
+    plans_[plan->step] = plan->rolls;
+  }
+}
+
+template <typename Done>
+bool GeolocationAgentNode::waitFor(Done done, Clock::time_point until) {
+  while (!done()) {
+    if (dds::stopRequested() || Clock::now() >= until) return false;
+    if (auto sample = endpoint_.next(std::min(until, Clock::now() + kPollPeriod))) {
+      handle(*sample);
+    }
+  }
+  return true;
+}
+
+Clock::time_point GeolocationAgentNode::planDeadline(Clock::time_point pose_arrival) const {
+  if (options_.mode == dds::StepMode::kRealTime) {
+    return pose_arrival + seconds(options_.real_time_plan_fraction * config_.step_seconds);
+  }
+  if (coordinatorLive()) return pose_arrival + seconds(options_.plan_timeout_seconds);
+  return std::max(pose_arrival + seconds(options_.absent_coordinator_seconds),
+                  started_ + seconds(options_.startup_grace_seconds));
+}
+
+void GeolocationAgentNode::publishContributions(int step) {
+  AgentStepRecord& record = report_.steps.back();
+  // Linearise at the coordinator's estimate of the step before, as runGeolocationMission does;
+  // without it (coordinator absent or late) at the agent's own belief.
+  const Clock::time_point arrival = pose_arrivals_.at(step);
+  const bool have_estimate = waitFor(
+      [&] { return fused_.contains(step - 1); },
+      options_.mode == dds::StepMode::kRealTime ? arrival + seconds(0.3 * config_.step_seconds)
+                                                : planDeadline(arrival));
+  if (have_estimate) {
+    local_belief_ = fused_.at(step - 1);
+  } else if (!dds::stopRequested()) {
+    record.fused_estimate = false;
+    log()->warn("agent {}: no fused estimate of step {}; contributions linearised at own belief",
+                options_.robot.value, step - 1);
+  }
+  const BearingElevationCamera& camera = planner_config_.uavs.front().camera;
+  const UavPose& pose = poses_.at(step);
+  const RobotStepOutput output =
+      robotStepOutput(camera, pose, local_belief_, observations_.at(step));
+  const std::int64_t first = next_sequence_number_;
+  for (const InformationContribution& contribution : output.contributions) {
+    endpoint_.publish(dds::ContributionSample{next_sequence_number_++, contribution});
+  }
+  for (const CameraObservation& detection : output.detections) {
+    endpoint_.publish(dds::DetectionSample{next_sequence_number_++, detection});
+  }
+  endpoint_.publish(dds::StepReportSample{options_.robot, step, first, next_sequence_number_});
+  record.contributions = static_cast<int>(output.contributions.size());
+  record.detections = static_cast<int>(output.detections.size());
+  // The agent's own view of the step, for its fallback: what it knew plus what it saw.
+  const std::map<int, RobotView> views{{options_.robot.value, {&camera, pose}}};
+  local_belief_ = fuseStep(local_belief_, output.contributions, output.detections, views,
+                           config_.initialisation);
+}
+
+double GeolocationAgentNode::fallbackRoll(int step, AgentStepRecord* record) {
+  const auto fused = fused_.find(step);
+  const GeolocationBelief& belief = fused != fused_.end() ? fused->second : local_belief_;
+  const std::vector<UavPose> poses{poses_.at(step)};
+  const Objective objective = objectiveAt(config_.objective_schedule, MatrixKind::kInformation,
+                                          step);
+  const Deadline deadline =
+      options_.mode == dds::StepMode::kRealTime
+          ? Deadline::in(std::max(0.01, (1.0 - options_.real_time_plan_fraction) *
+                                            config_.step_seconds * 0.5))
+          : Deadline::in(config_.planner.deadline_seconds);
+  const GeolocationPlanningResult result =
+      fallback_planner_.plan(poses, belief, objective, random_, deadline);
+  const double roll = fallback_planner_.firstControls(result, poses).front();
+  record->feasible = fallback_planner_.feasibleStep(poses, belief, {roll});
+  record->fallback = true;
+  ++report_.fallback_steps;
+  if (!record->feasible) ++report_.infeasible_fallbacks;
+  log()->warn("agent {}: no plan for step {} by the deadline; fallback greedy roll {:.4f} rad ({})",
+              options_.robot.value, step, roll,
+              record->feasible ? "within every constraint" : "no feasible option: closest roll");
+  return roll;
+}
+
+AgentReport GeolocationAgentNode::run() {
+  started_ = Clock::now();
+  for (dds::Topic topic : {dds::Topic::kUavPose, dds::Topic::kCameraObservations,
+                           dds::Topic::kFusedEstimate, dds::Topic::kPlan, dds::Topic::kHeartbeat}) {
+    endpoint_.subscribe(topic);
+  }
+  for (dds::Topic topic : {dds::Topic::kContribution, dds::Topic::kDetection,
+                           dds::Topic::kStepReport, dds::Topic::kCommand}) {
+    endpoint_.advertise(topic);
+  }
+  dds::HeartbeatSender heartbeat(
+      endpoint_.transport(),
+      {dds::Role::kAgent, options_.robot, 0, dds::NodeState::kRunning, config_.name},
+      options_.heartbeat_period_seconds);
+  log()->info("agent {}: {} in {} mode", options_.robot.value, config_.name,
+              dds::stepModeName(options_.mode));
+
+  // A finished simulator still heartbeats until its peers are done; only silence or a stop
+  // means it is gone.
+  auto simulatorGone = [&] {
+    if (!peers_.seen(dds::Role::kSimulator)) {
+      return Clock::now() - started_ > seconds(options_.simulator_timeout_seconds);
+    }
+    return peers_.state(dds::Role::kSimulator) == dds::NodeState::kStopping ||
+           !peers_.heardWithin(dds::Role::kSimulator, RobotId(-1), Clock::now(),
+                               options_.simulator_timeout_seconds);
+  };
+
+  for (int k = 0; k <= config_.steps; ++k) {
+    endpoint_.validator().setOldestStep(dds::Topic::kUavPose, k);
+    endpoint_.validator().setOldestStep(dds::Topic::kCameraObservations, k);
+    // The pose (and, after step 0, the observations) of step k.
+    bool ready = false;
+    while (!ready && !dds::stopRequested() && !simulatorGone()) {
+      ready = waitFor([&] { return poses_.contains(k) && (k == 0 || observations_.contains(k)); },
+                      Clock::now() + std::chrono::seconds(1));
+    }
+    if (!ready) break;
+    heartbeat.update(k, dds::NodeState::kRunning);
+    report_.steps.push_back({});
+    AgentStepRecord& record = report_.steps.back();
+    record.step = k;
+    if (k > 0) publishContributions(k);
+    if (dds::stopRequested()) break;
+    if (k == config_.steps) {
+      report_.steps_done = k;
+      break;
+    }
+
+    // The plan of step k, or the fallback.
+    const Clock::time_point arrival = pose_arrivals_.at(k);
+    bool have_plan = false;
+    while (!dds::stopRequested()) {
+      // Re-evaluated while waiting: the coordinator may appear or vanish meanwhile.
+      const Clock::time_point deadline = planDeadline(arrival);
+      if (waitFor([&] { return plans_.contains(k); },
+                  std::min(deadline, Clock::now() + std::chrono::milliseconds(200)))) {
+        have_plan = true;
+        break;
+      }
+      if (Clock::now() >= planDeadline(arrival)) break;
+    }
+    if (dds::stopRequested()) break;
+    finished_plans_before_ = k + 1;
+    const double roll = have_plan ? plans_.at(k).front() : fallbackRoll(k, &record);
+    record.roll = roll;
+    endpoint_.publish(dds::CommandSample{options_.robot, k, roll, !have_plan});
+    // Forget what no later step needs.
+    plans_.erase(plans_.begin(), plans_.upper_bound(k));
+    if (fused_.size() > 4) fused_.erase(fused_.begin(), fused_.lower_bound(k - 2));
+    report_.steps_done = k + 1;
+  }
+  report_.completed = report_.steps_done == config_.steps && !report_.steps.empty() &&
+                      report_.steps.back().step == config_.steps;
+  report_.stopped = dds::stopRequested();
+  heartbeat.update(report_.steps_done,
+                   report_.completed ? dds::NodeState::kFinished : dds::NodeState::kStopping);
+  // The coordinator must receive the last contributions before this writer goes away.
+  // (A stopped agent does not wait long: its peers are stopping too.)
+  endpoint_.transport().flush(report_.completed ? std::chrono::milliseconds(10000)
+                                                : std::chrono::milliseconds(500));
+  report_.counts = endpoint_.counts();
+  report_.drops = endpoint_.drops();
+  log()->info("agent {}: {} steps, {} on the fallback", options_.robot.value, report_.steps_done,
+              report_.fallback_steps);
+  return report_;
+}
+
+void writeAgentReport(const AgentReport& report, const std::string& path) {
+  nlohmann::json json;
+  json["robot"] = report.robot.value;
+  json["steps_done"] = report.steps_done;
+  json["completed"] = report.completed;
+  json["stopped"] = report.stopped;
+  json["fallback_steps"] = report.fallback_steps;
+  json["infeasible_fallbacks"] = report.infeasible_fallbacks;
+  json["late_plans"] = report.late_plans;
+  nlohmann::json steps = nlohmann::json::array();
+  for (const AgentStepRecord& step : report.steps) {
+    steps.push_back({{"step", step.step},
+                     {"roll", step.roll},
+                     {"fallback", step.fallback},
+                     {"feasible", step.feasible},
+                     {"fused_estimate", step.fused_estimate},
+                     {"contributions", step.contributions},
+                     {"detections", step.detections}});
+  }
+  json["steps"] = steps;
+  json["messages"] = nlohmann::json::parse(report.counts.toJson());
+  json["drops"] = nlohmann::json::parse(report.drops.toJson());
+  dds::writeFileAtomically(path, json.dump(2) + "\n");
+}
+
+}  // namespace igmpc::runtime

@@ -1,0 +1,114 @@
+#pragma once
+
+#include <map>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "igmpc/dds/node_endpoint.h"
+#include "igmpc/dds/peer_table.h"
+#include "igmpc/dds/step_mode.h"
+#include "igmpc/dds/transport.h"
+#include "igmpc/mission/geolocation_mission.h"
+#include "igmpc/planning/geolocation_planner.h"
+
+namespace igmpc::runtime {
+
+/// Timing and identity of one agent process.
+struct AgentNodeOptions {
+  RobotId robot;
+  dds::StepMode mode = dds::StepMode::kLockstep;
+  /// Lockstep with a live coordinator: wait this long for the step's plan before falling back [s].
+  double plan_timeout_seconds = 100.0;
+  /// With no live coordinator: fall back this long after the step's pose arrived [s].
+  double absent_coordinator_seconds = 0.5;
+  /// The coordinator counts as absent only once the agent has run this long [s] (it may still
+  /// be starting).
+  double startup_grace_seconds = 5.0;
+  /// Real time: the plan must arrive within this fraction of the step after the pose.
+  double real_time_plan_fraction = 0.7;
+  /// Give up when the simulator has not been heard of for this long [s].
+  double simulator_timeout_seconds = 60.0;
+  double liveliness_timeout_seconds = 10.0;
+  double heartbeat_period_seconds = 0.25;
+
+  std::string validate() const;
+};
+
+/// One step of an agent, as its report lists it.
+struct AgentStepRecord {
+  int step = 0;
+  double roll = 0.0;  ///< Commanded roll [rad] (SPLAM: the commanded turn rate [rad/s]).
+  bool fallback = false;         ///< Chosen by the agent's own greedy plan.
+  /// The command satisfies every hard constraint of the agent's belief (working area, no-go
+  /// zones, bank and roll-rate limits) for the step.
+  bool feasible = true;
+  bool fused_estimate = true;    ///< Contributions were linearised at the coordinator's estimate.
+  int contributions = 0;
+  int detections = 0;
+};
+
+/// What an agent did, written as agent-<id>.json.
+struct AgentReport {
+  RobotId robot;
+  int steps_done = 0;
+  bool completed = false;
+  bool stopped = false;
+  int fallback_steps = 0;
+  int infeasible_fallbacks = 0;  ///< Fallback commands that violate a constraint (none found).
+  int late_plans = 0;            ///< Plans that arrived after the agent had fallen back.
+  std::vector<AgentStepRecord> steps;
+  dds::MessageCounts counts;
+  dds::DropCounters drops;
+};
+
+/// The agent of one UAV (issue 5): receives its pose and camera observations, computes its
+/// contributions (eqs. 16-17) at the latest fused estimate and publishes them with its sequence
+/// numbers, then forwards the first roll of its plan as its command. If no plan arrives by the
+/// step deadline it falls back to its own greedy plan on its last known belief (a
+/// GeolocationPlanner with this UAV alone), within every constraint, and logs it. Without a
+/// coordinator it also fuses its own contributions, so its belief and no-go zones still evolve.
+class GeolocationAgentNode {
+ public:
+  GeolocationAgentNode(const GeolocationMissionConfig& config, dds::Transport& transport,
+                       AgentNodeOptions options);
+
+  AgentReport run();
+
+ private:
+  void handle(const dds::Sample& sample);
+  /// Handles samples until `done()` or `until`; false if it stopped for another reason.
+  template <typename Done>
+  bool waitFor(Done done, Clock::time_point until);
+  bool coordinatorLive() const;
+  Clock::time_point planDeadline(Clock::time_point pose_arrival) const;
+  void publishContributions(int step);
+  double fallbackRoll(int step, AgentStepRecord* record);
+
+  const GeolocationMissionConfig& config_;
+  AgentNodeOptions options_;
+  std::size_t index_ = 0;  // of the UAV in the scenario
+  GeolocationPlannerConfig planner_config_;
+  GeolocationPlanner fallback_planner_;
+  std::mt19937_64 random_;
+  dds::NodeEndpoint endpoint_;
+  dds::PeerTable peers_;
+  Clock::time_point started_;
+
+  std::map<int, UavPose> poses_;
+  std::map<int, Clock::time_point> pose_arrivals_;
+  std::map<int, std::vector<CameraObservation>> observations_;
+  std::map<int, GeolocationBelief> fused_;
+  std::map<int, std::vector<double>> plans_;
+  int finished_plans_before_ = 0;  // plans for steps already commanded arrive late
+  /// The agent's own belief after the latest step it processed: the fused estimate it used plus
+  /// its own contributions of the step.
+  GeolocationBelief local_belief_;
+  std::int64_t next_sequence_number_ = 0;
+  AgentReport report_;
+};
+
+void writeAgentReport(const AgentReport& report, const std::string& path);
+
+}  // namespace igmpc::runtime

@@ -1,0 +1,48 @@
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "agents/geolocation_agent_node.h"
+#include "igmpc/dds/node_endpoint.h"
+#include "igmpc/dds/peer_table.h"
+#include "igmpc/dds/transport.h"
+#include "igmpc/mission/mission_record.h"
+#include "igmpc/mission/splam_mission.h"
+
+namespace igmpc::runtime {
+
+/// The SPLAM agent (issue 5): one robot running its own EKF-SLAM and planner, with no
+/// coordinator. It receives the range-bearing observations of every step, updates its filter,
+/// plans (EETS over its turn-rate options under the dynamic no-go zones, Section 4.1) and sends
+/// the first control as its command. It records the mission as runSplamMission does (the true
+/// pose comes from the simulator's pose_truth topic, for the record only), so in lockstep its
+/// run record equals `igmpc run`'s.
+class SplamAgentNode {
+ public:
+  SplamAgentNode(const SplamMissionConfig& config, dds::Transport& transport,
+                 AgentNodeOptions options);
+
+  AgentReport run();
+  /// The run record; complete only if run() reported `completed`.
+  const MissionRecord& record() const { return record_; }
+
+ private:
+  void handle(const dds::Sample& sample);
+  template <typename Done>
+  bool waitFor(Done done, Clock::time_point until);
+  bool simulatorGone() const;
+
+  const SplamMissionConfig& config_;
+  AgentNodeOptions options_;
+  dds::NodeEndpoint endpoint_;
+  dds::PeerTable peers_;
+  Clock::time_point started_;
+  std::map<int, PlanarPose> truths_;
+  std::map<int, std::vector<RangeBearingObservation>> observations_;
+  MissionRecord record_;
+  AgentReport report_;
+};
+
+}  // namespace igmpc::runtime

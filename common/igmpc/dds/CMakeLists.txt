@@ -1,0 +1,73 @@
+# igmpc::dds: the Fast DDS adapter. The ONLY target (with the generated code) that includes Fast
+# DDS headers: wire types generated from idl/igmpc.idl, toMsg/fromMsg conversions, the Transport
+# interface with its Fast DDS and in-process implementations, sample validation and the small
+# runtime helpers (inbox, heartbeats, peers, exactly-once ledger, stop signals).
+find_package(fastcdr REQUIRED)
+find_package(fastrtps 2.9 REQUIRED)
+find_program(FASTDDSGEN fastddsgen REQUIRED)
+
+set(IGMPC_IDL ${PROJECT_SOURCE_DIR}/idl/igmpc.idl)
+set(IGMPC_DDS_GENERATED_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
+set(IGMPC_DDS_GENERATED
+  ${IGMPC_DDS_GENERATED_DIR}/igmpc.h
+  ${IGMPC_DDS_GENERATED_DIR}/igmpc.cxx
+  ${IGMPC_DDS_GENERATED_DIR}/igmpcPubSubTypes.h
+  ${IGMPC_DDS_GENERATED_DIR}/igmpcPubSubTypes.cxx)
+# -replace: without it fastddsgen silently keeps stale files and exits 0.
+add_custom_command(
+  OUTPUT ${IGMPC_DDS_GENERATED}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${IGMPC_DDS_GENERATED_DIR}
+  COMMAND ${FASTDDSGEN} -replace -d ${IGMPC_DDS_GENERATED_DIR} ${IGMPC_IDL} > fastddsgen.log
+  DEPENDS ${IGMPC_IDL}
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+  COMMENT "fastddsgen idl/igmpc.idl"
+  VERBATIM)
+
+# Generated code is not ours to fix: compiled without igmpc_warnings (so without -Werror).
+add_library(igmpc_dds_types STATIC
+  ${IGMPC_DDS_GENERATED_DIR}/igmpc.cxx
+  ${IGMPC_DDS_GENERATED_DIR}/igmpcPubSubTypes.cxx)
+set_target_properties(igmpc_dds_types PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(igmpc_dds_types PUBLIC ${IGMPC_DDS_GENERATED_DIR})
+target_link_libraries(igmpc_dds_types PUBLIC fastrtps fastcdr)
+
+# The QoS profiles built into every binary (used when no file is named).
+file(READ ${PROJECT_SOURCE_DIR}/deploy/fastdds_profiles.xml IGMPC_DDS_PROFILES_XML)
+configure_file(default_profiles.cc.in ${CMAKE_CURRENT_BINARY_DIR}/default_profiles.cc @ONLY)
+
+add_library(igmpc_dds
+  contribution_ledger.cc
+  drop_counters.cc
+  fastdds_factory.cc
+  fastdds_transport.cc
+  fault_injector.cc
+  heartbeat_sender.cc
+  in_process_transport.cc
+  inbox.cc
+  msg_conversions.cc
+  node_endpoint.cc
+  peer_table.cc
+  report_file.cc
+  sample_validator.cc
+  samples.cc
+  step_mode.cc
+  stop_signal.cc
+  ${CMAKE_CURRENT_BINARY_DIR}/default_profiles.cc
+)
+add_library(igmpc::dds ALIAS igmpc_dds)
+target_include_directories(igmpc_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../..)
+# Fast DDS and the generated types stay PRIVATE: no other target can include them.
+target_link_libraries(igmpc_dds
+  PUBLIC igmpc::core igmpc::logging Threads::Threads
+  PRIVATE igmpc_dds_types igmpc_warnings)
+
+# The command-line flags every runtime process shares (scenario, domain, QoS, mode, overrides):
+# only the runtimes' main files use it.
+find_package(nlohmann_json 3 REQUIRED)
+if(TARGET igmpc::scenario)
+  add_library(igmpc_dds_cli cli/runtime_flags.cc)
+  add_library(igmpc::dds_cli ALIAS igmpc_dds_cli)
+  target_link_libraries(igmpc_dds_cli
+    PUBLIC igmpc::dds igmpc::scenario CLI11::CLI11
+    PRIVATE igmpc_warnings)
+endif()

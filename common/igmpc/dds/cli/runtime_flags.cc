@@ -1,0 +1,92 @@
+#include "igmpc/dds/cli/runtime_flags.h"
+
+#include <cstdlib>
+
+#include "igmpc/core/error.h"
+#include "igmpc/dds/stop_signal.h"
+#include "igmpc/logging.h"
+#include "igmpc/scenario/scenario_overrides.h"
+
+namespace igmpc::dds {
+
+void addRuntimeFlags(CLI::App& app, RuntimeFlags& flags) {
+  app.add_option("scenario", flags.scenario_path,
+                 "Scenario file in Protobuf text format (docs/scenarios.md)")
+      ->required();
+  app.add_option("--domain", flags.domain,
+                 "DDS domain id in [0, 232]; default $IGMPC_DDS_DOMAIN, else 0. Every process of "
+                 "one mission must use the same")
+      ->check(CLI::Range(0, 232));
+  app.add_option("--qos", flags.qos,
+                 "Fast DDS XML QoS profiles (deploy/fastdds_profiles.xml); default "
+                 "$FASTRTPS_DEFAULT_PROFILES_FILE, else the copy built into the binary")
+      ->check(CLI::ExistingFile);
+  app.add_option("--network", flags.network,
+                 "shm: shared memory between processes of this host plus UDP; udp: UDPv4 only "
+                 "(network namespaces, several hosts)")
+      ->check(CLI::IsMember({"shm", "udp"}))
+      ->capture_default_str();
+  app.add_option("--mode", flags.mode,
+                 "lockstep: deterministic, the same run as `igmpc run`; realtime: a fixed step "
+                 "period (the scenario's step length)")
+      ->check(CLI::IsMember({"lockstep", "realtime"}))
+      ->capture_default_str();
+  app.add_option("--out", flags.out, "Output folder for this process's files (created if missing)");
+  app.add_option("--log-level", flags.log_level, "Log level on stderr")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}))
+      ->capture_default_str();
+  flags.strategy_flag =
+      app.add_option("--strategy", flags.strategy, "Override the control strategy (Section 4)")
+          ->check(CLI::IsMember({"mpc", "greedy", "fixed", "random"}));
+  flags.horizon_flag =
+      app.add_option("--horizon", flags.horizon, "Override the horizon N (decisions, 1 to 12)");
+  flags.options_flag = app.add_option(
+      "--options", flags.options, "Keep the first K control options of every robot (Nw)");
+  flags.steps_flag = app.add_option("--steps", flags.steps, "Override the mission length T_0");
+  flags.seed_flag = app.add_option("--seed", flags.seed, "Override the seed of every random stream");
+}
+
+Scenario loadRuntimeScenario(const RuntimeFlags& flags) {
+  ScenarioOverrides overrides;
+  if (flags.strategy_flag->count() > 0) overrides.strategy = parseStrategy(flags.strategy);
+  if (flags.horizon_flag->count() > 0) overrides.horizon = flags.horizon;
+  if (flags.options_flag->count() > 0) overrides.options = flags.options;
+  if (flags.steps_flag->count() > 0) overrides.steps = flags.steps;
+  if (flags.seed_flag->count() > 0) overrides.seed = flags.seed;
+  return applyOverrides(loadScenario(flags.scenario_path), overrides);
+}
+
+FastDdsOptions fastDdsOptions(const RuntimeFlags& flags, const std::string& participant_name) {
+  FastDdsOptions options;
+  options.domain_id = flags.domain;
+  if (options.domain_id < 0) {
+    const char* domain = std::getenv("IGMPC_DDS_DOMAIN");
+    options.domain_id = domain == nullptr ? 0 : std::atoi(domain);
+  }
+  options.profiles_file = flags.qos;
+  options.participant_profile =
+      flags.network == "udp" ? "igmpc_participant_udp" : "igmpc_participant";
+  options.participant_name = participant_name;
+  return options;
+}
+
+StepMode stepMode(const RuntimeFlags& flags) { return parseStepMode(flags.mode); }
+
+int runProcess(const RuntimeFlags& flags, const std::function<int()>& body) {
+  try {
+    setLogLevel(flags.log_level);
+    installStopSignalHandlers();
+    return body();
+  } catch (const ScenarioError& error) {
+    log()->error("{}", error.what());
+    return 2;
+  } catch (const InvalidArgument& error) {
+    log()->error("{}", error.what());
+    return 2;
+  } catch (const std::exception& error) {
+    log()->error("{}", error.what());
+    return 1;
+  }
+}
+
+}  // namespace igmpc::dds

@@ -1,0 +1,54 @@
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "igmpc/dds/fastdds_transport.h"
+#include "igmpc/dds/step_mode.h"
+#include "igmpc/scenario/scenario.h"
+
+namespace igmpc::dds {
+
+/// Flags every runtime process takes: the scenario, the DDS domain and QoS, the step mode, the
+/// output folder, and the scenario overrides of `igmpc run` (so a distributed run and
+/// `igmpc run` with the same flags are the same mission).
+struct RuntimeFlags {
+  std::string scenario_path;
+  int domain = -1;  ///< -1: $IGMPC_DDS_DOMAIN, else 0.
+  std::string qos;  ///< QoS profiles file; empty: $FASTRTPS_DEFAULT_PROFILES_FILE or built-in.
+  std::string network = "shm";  ///< "shm" (shared memory + UDP) or "udp" (UDPv4 only).
+  std::string mode = "lockstep";
+  std::string out;  ///< Output folder; empty: none written.
+  std::string log_level = "info";
+
+  std::string strategy;
+  int horizon = 0;
+  int options = 0;
+  int steps = 0;
+  std::uint64_t seed = 0;
+  CLI::Option* strategy_flag = nullptr;
+  CLI::Option* horizon_flag = nullptr;
+  CLI::Option* options_flag = nullptr;
+  CLI::Option* steps_flag = nullptr;
+  CLI::Option* seed_flag = nullptr;
+};
+
+/// Adds the positional SCENARIO and the common flags to `app`.
+void addRuntimeFlags(CLI::App& app, RuntimeFlags& flags);
+
+/// The scenario with the override flags applied. Throws ScenarioError.
+Scenario loadRuntimeScenario(const RuntimeFlags& flags);
+
+/// How to join the domain, named `participant_name` in discovery tools.
+FastDdsOptions fastDdsOptions(const RuntimeFlags& flags, const std::string& participant_name);
+
+StepMode stepMode(const RuntimeFlags& flags);
+
+/// Runs a process's body after setting the log level and the SIGINT/SIGTERM handlers, and turns
+/// what escapes it into an exit code with one line on stderr: 2 for a bad scenario or flag
+/// (ScenarioError, InvalidArgument), 1 for anything else.
+int runProcess(const RuntimeFlags& flags, const std::function<int()>& body);
+
+}  // namespace igmpc::dds

@@ -1,0 +1,49 @@
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <set>
+#include <vector>
+
+#include "igmpc/core/ids.h"
+#include "igmpc/dds/samples.h"
+
+namespace igmpc::dds {
+
+/// Exactly-once bookkeeping of the contributions and detections the coordinator fuses. Each
+/// carries its robot's sequence number (one counter per robot for both kinds, from 0 without
+/// gaps); a step report says which numbers belong to a step. A duplicate (robot, number) is
+/// refused; numbers skipped between two reports, or missing when a step is fused, are gaps.
+class ContributionLedger {
+ public:
+  /// True the first time (robot, number) is seen; false for a duplicate, which must be ignored.
+  bool admit(RobotId robot, std::int64_t sequence_number);
+
+  /// Records a step report; returns how many numbers it skips after the robot's previous report
+  /// (0 when contiguous). A second report of the same robot and step is ignored (returns 0).
+  std::int64_t report(const StepReportSample& report);
+
+  bool hasReport(RobotId robot, int step) const;
+  /// True when the report of (robot, step) arrived and every number it names was admitted.
+  bool complete(RobotId robot, int step) const;
+  /// The numbers of (robot, step)'s report not admitted yet (empty without a report).
+  std::vector<std::int64_t> missing(RobotId robot, int step) const;
+
+  std::int64_t duplicates() const { return duplicates_; }
+  /// Sequence numbers found missing: skipped between reports, or absent at fusion (noteGaps).
+  std::int64_t gaps() const { return gaps_; }
+  /// Adds `count` numbers found missing when a step had to be fused without them.
+  void noteGaps(std::int64_t count) { gaps_ += count; }
+
+ private:
+  struct Range {
+    std::int64_t first = 0;
+    std::int64_t end = 0;
+  };
+  std::map<int, std::set<std::int64_t>> admitted_;              // robot -> numbers
+  std::map<int, std::map<int, Range>> reports_;                 // robot -> step -> numbers
+  std::int64_t duplicates_ = 0;
+  std::int64_t gaps_ = 0;
+};
+
+}  // namespace igmpc::dds

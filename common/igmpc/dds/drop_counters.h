@@ -1,0 +1,49 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <mutex>
+#include <string>
+#include <string_view>
+
+#include "igmpc/dds/samples.h"
+
+namespace igmpc::dds {
+
+/// Why an incoming sample was not used.
+enum class DropReason {
+  kWrongSize,     ///< A sequence has the wrong length (for example 8 information numbers).
+  kNonFinite,     ///< A NaN or infinite number.
+  kUnknownId,     ///< A robot or target id the scenario does not have.
+  kStaleStep,     ///< A step older than the receiver expects (a replay), or beyond the mission.
+  kInconsistent,  ///< Fields that contradict each other (an observation of another robot).
+  kDuplicate,     ///< A sequence number already fused: ignored, exactly-once delivery.
+  kHandlerError,  ///< The receiving handler threw; the exception was caught and logged.
+};
+inline constexpr int kDropReasonCount = 7;
+std::string_view dropReasonName(DropReason reason);
+
+/// Thread-safe counts of dropped samples per topic and reason.
+class DropCounters {
+ public:
+  DropCounters() = default;
+  DropCounters(const DropCounters& other);
+  DropCounters& operator=(const DropCounters& other);
+
+  /// Counts one dropped sample.
+  void record(Topic topic, DropReason reason);
+  std::int64_t count(Topic topic, DropReason reason) const;
+  std::int64_t total(DropReason reason) const;
+  /// Every drop except duplicates: the samples that were bad.
+  std::int64_t totalInvalid() const;
+  /// Adds another set of counts (for the report of a process with several sources).
+  void add(const DropCounters& other);
+  /// {"contribution": {"non_finite": 1, ...}, ...}, topics and reasons with zero counts left out.
+  std::string toJson() const;
+
+ private:
+  mutable std::mutex mutex_;
+  std::array<std::array<std::int64_t, kDropReasonCount>, kTopicCount> counts_{};
+};
+
+}  // namespace igmpc::dds

@@ -1,0 +1,385 @@
+#include "igmpc/dds/fastdds_transport.h"
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/log/Log.hpp>
+#include <fastdds/dds/publisher/DataWriter.hpp>
+#include <fastdds/dds/publisher/DataWriterListener.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/DataReader.hpp>
+#include <fastdds/dds/subscriber/DataReaderListener.hpp>
+#include <fastdds/dds/subscriber/SampleInfo.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/dds/topic/TypeSupport.hpp>
+
+#include <array>
+#include <map>
+#include <chrono>
+#include <cstdlib>
+#include <mutex>
+#include <stdexcept>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include "igmpc/core/error.h"
+#include "igmpc/dds/fastdds_factory.h"
+#include "igmpc/dds/invalid_sample.h"
+#include "igmpc/dds/msg_conversions.h"
+#include "igmpc/logging.h"
+#include "igmpcPubSubTypes.h"
+
+namespace igmpc::dds {
+namespace {
+
+namespace fdds = eprosima::fastdds::dds;
+using eprosima::fastrtps::types::ReturnCode_t;
+
+// The wire type of each sample type.
+template <typename SampleType>
+struct Wire;
+#define IGMPC_WIRE(SAMPLE, MESSAGE)              \
+  template <>                                     \
+  struct Wire<SAMPLE> {                           \
+    using Message = msg::MESSAGE;                 \
+    using PubSubType = msg::MESSAGE##PubSubType;  \
+  }
+IGMPC_WIRE(StepClockSample, StepClock);
+IGMPC_WIRE(UavPoseSample, UavPose);
+IGMPC_WIRE(CameraObservationsSample, CameraObservations);
+IGMPC_WIRE(ContributionSample, InformationContribution);
+IGMPC_WIRE(DetectionSample, Detection);
+IGMPC_WIRE(StepReportSample, StepReport);
+IGMPC_WIRE(FusedEstimateSample, FusedEstimate);
+IGMPC_WIRE(PlanSample, Plan);
+IGMPC_WIRE(CommandSample, Command);
+IGMPC_WIRE(HeartbeatSample, Heartbeat);
+IGMPC_WIRE(PlanarPoseTruthSample, PlanarPoseTruth);
+IGMPC_WIRE(RangeBearingObservationsSample, RangeBearingObservations);
+IGMPC_WIRE(UnicycleCommandSample, UnicycleCommand);
+#undef IGMPC_WIRE
+
+// Calls f(std::type_identity<SampleType>{}) for the sample type of `topic`.
+template <typename F, std::size_t... I>
+void withSampleType(Topic topic, F&& f, std::index_sequence<I...>) {
+  (void)((static_cast<std::size_t>(topic) == I
+              ? (f(std::type_identity<std::variant_alternative_t<I, Sample>>{}), true)
+              : false) ||
+         ...);
+}
+template <typename F>
+void withSampleType(Topic topic, F&& f) {
+  withSampleType(topic, std::forward<F>(f), std::make_index_sequence<kTopicCount>{});
+}
+
+// A subscription's listener; disable() ends it (the reader itself lives until the transport
+// goes, so no callback can race with its deletion).
+class SubscriptionListener : public fdds::DataReaderListener {
+ public:
+  /// When this returns the handler is not running and never runs again.
+  void disable() {
+    const std::lock_guard lock(handler_mutex_);
+    enabled_ = false;
+  }
+
+ protected:
+  std::mutex handler_mutex_;
+  bool enabled_ = true;
+};
+
+// Counts and logs a sample the wire checks refused, or a handler's exception.
+template <typename Message, typename SampleType>
+class ReaderListener final : public SubscriptionListener {
+ public:
+  ReaderListener(Topic topic, SampleHandler handler, DropCounters* drops)
+      : topic_(topic), handler_(std::move(handler)), drops_(drops) {}
+
+  void on_data_available(fdds::DataReader* reader) override {
+    try {
+      Message message;
+      fdds::SampleInfo info;
+      while (reader->take_next_sample(&message, &info) == ReturnCode_t::RETCODE_OK) {
+        if (!info.valid_data) continue;
+        deliver(message);
+      }
+    } catch (const std::exception& error) {
+      log()->error("{} reader: {}", topicShortName(topic_), error.what());
+    } catch (...) {
+      log()->error("{} reader: a non-standard exception", topicShortName(topic_));
+    }
+  }
+
+  void on_requested_incompatible_qos(fdds::DataReader*,
+                                     const fdds::RequestedIncompatibleQosStatus& status) override {
+    log()->warn("{} reader: a writer offers incompatible QoS (policy id {})",
+                topicShortName(topic_), static_cast<int>(status.last_policy_id));
+  }
+
+  void on_sample_lost(fdds::DataReader*, const fdds::SampleLostStatus& status) override {
+    log()->warn("{} reader: {} samples lost in total", topicShortName(topic_),
+                status.total_count);
+  }
+
+ private:
+  void deliver(const Message& message) {
+    const std::lock_guard lock(handler_mutex_);
+    if (!enabled_) return;
+    SampleType sample;
+    try {
+      sample = fromMsg(message);
+    } catch (const InvalidSample& invalid) {
+      drops_->record(topic_, invalid.reason());
+      log()->warn("dropped a {} sample ({}): {}", topicShortName(topic_),
+                  dropReasonName(invalid.reason()), invalid.what());
+      return;
+    }
+    try {
+      handler_(Sample(std::move(sample)));
+    } catch (const std::exception& error) {
+      drops_->record(topic_, DropReason::kHandlerError);
+      log()->error("{} handler threw: {}", topicShortName(topic_), error.what());
+    } catch (...) {
+      drops_->record(topic_, DropReason::kHandlerError);
+      log()->error("{} handler threw a non-standard exception", topicShortName(topic_));
+    }
+  }
+
+  Topic topic_;
+  SampleHandler handler_;
+  DropCounters* drops_;
+};
+
+class WriterListener final : public fdds::DataWriterListener {
+ public:
+  explicit WriterListener(Topic topic) : topic_(topic) {}
+  void on_offered_incompatible_qos(fdds::DataWriter*,
+                                   const fdds::OfferedIncompatibleQosStatus& status) override {
+    log()->warn("{} writer: a reader requests incompatible QoS (policy id {})",
+                topicShortName(topic_), static_cast<int>(status.last_policy_id));
+  }
+
+ private:
+  Topic topic_;
+};
+
+}  // namespace
+
+std::string FastDdsOptions::validate() const {
+  if (domain_id < 0 || domain_id > 232) {
+    return "domain_id: must be in [0, 232], got " + std::to_string(domain_id);
+  }
+  if (participant_profile != "igmpc_participant" && participant_profile != "igmpc_participant_udp") {
+    return "participant_profile: expected igmpc_participant or igmpc_participant_udp, got '" +
+           participant_profile + "'";
+  }
+  if (participant_name.empty()) return "participant_name: must not be empty";
+  return {};
+}
+
+struct FastDdsTransport::Impl {
+  struct TopicEntities {
+    fdds::TypeSupport type;
+    fdds::Topic* topic = nullptr;
+    fdds::DataWriter* writer = nullptr;
+    std::unique_ptr<WriterListener> writer_listener;
+    std::vector<fdds::DataReader*> readers;
+    std::vector<std::unique_ptr<SubscriptionListener>> reader_listeners;
+  };
+
+  fdds::DomainParticipant* participant = nullptr;
+  fdds::Publisher* publisher = nullptr;
+  fdds::Subscriber* subscriber = nullptr;
+  std::array<TopicEntities, kTopicCount> topics;
+  std::map<SubscriptionId, SubscriptionListener*> subscriptions;
+  SubscriptionId next_subscription = 1;
+  mutable std::mutex mutex;
+  DropCounters drops;
+
+  // The topic of `topic`, created with its type on first use. Caller holds `mutex`.
+  template <typename SampleType>
+  TopicEntities& entities(Topic topic) {
+    TopicEntities& entry = topics[static_cast<int>(topic)];
+    if (entry.topic != nullptr) return entry;
+    entry.type = fdds::TypeSupport(new typename Wire<SampleType>::PubSubType());
+    if (entry.type.register_type(participant) != ReturnCode_t::RETCODE_OK) {
+      throw std::runtime_error("FastDdsTransport: cannot register the type of " +
+                               std::string(topicName(topic)));
+    }
+    entry.topic = participant->create_topic(std::string(topicName(topic)),
+                                            entry.type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
+    if (entry.topic == nullptr) {
+      throw std::runtime_error("FastDdsTransport: cannot create topic " +
+                               std::string(topicName(topic)));
+    }
+    return entry;
+  }
+
+  template <typename SampleType>
+  fdds::DataWriter* writer(Topic topic) {
+    TopicEntities& entry = entities<SampleType>(topic);
+    if (entry.writer != nullptr) return entry.writer;
+    entry.writer_listener = std::make_unique<WriterListener>(topic);
+    entry.writer = publisher->create_datawriter_with_profile(
+        entry.topic, std::string(topicName(topic)), entry.writer_listener.get(),
+        fdds::StatusMask::offered_incompatible_qos());
+    if (entry.writer == nullptr) {
+      throw std::runtime_error("FastDdsTransport: no writer for " + std::string(topicName(topic)) +
+                               " (is its data_writer profile in the QoS profiles?)");
+    }
+    return entry.writer;
+  }
+};
+
+FastDdsTransport::FastDdsTransport(const FastDdsOptions& options)
+    : impl_(std::make_unique<Impl>()) {
+  if (const std::string error = options.validate(); !error.empty()) {
+    throw InvalidArgument("FastDdsOptions: " + error);
+  }
+  prepareFastDdsFactory(options.profiles_file);
+  fdds::DomainParticipantFactory* factory = fdds::DomainParticipantFactory::get_instance();
+  fdds::DomainParticipantQos qos;
+  if (factory->get_participant_qos_from_profile(options.participant_profile, qos) !=
+      ReturnCode_t::RETCODE_OK) {
+    throw std::runtime_error("FastDdsTransport: no participant profile '" +
+                             options.participant_profile + "' in the QoS profiles");
+  }
+  qos.name(options.participant_name);
+  impl_->participant = factory->create_participant(options.domain_id, qos);
+  if (impl_->participant == nullptr) {
+    throw std::runtime_error("FastDdsTransport: cannot create a participant in domain " +
+                             std::to_string(options.domain_id));
+  }
+  impl_->publisher = impl_->participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+  impl_->subscriber = impl_->participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+  if (impl_->publisher == nullptr || impl_->subscriber == nullptr) {
+    factory->delete_participant(impl_->participant);
+    throw std::runtime_error("FastDdsTransport: cannot create the publisher and subscriber");
+  }
+}
+
+FastDdsTransport::~FastDdsTransport() {
+  const std::lock_guard lock(impl_->mutex);
+  // Readers first, so no listener runs while the rest goes away.
+  for (Impl::TopicEntities& entry : impl_->topics) {
+    for (fdds::DataReader* reader : entry.readers) {
+      reader->set_listener(nullptr);
+      impl_->subscriber->delete_datareader(reader);
+    }
+    entry.readers.clear();
+  }
+  impl_->participant->delete_contained_entities();
+  fdds::DomainParticipantFactory::get_instance()->delete_participant(impl_->participant);
+}
+
+void FastDdsTransport::advertise(Topic topic) {
+  const std::lock_guard lock(impl_->mutex);
+  const auto start = std::chrono::steady_clock::now();
+  withSampleType(topic, [&](auto type) {
+    using SampleType = typename decltype(type)::type;
+    impl_->writer<SampleType>(topic);
+  });
+  log()->debug("fastdds: writer of {} ready in {:.1f} ms", topicName(topic),
+               std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                   .count());
+}
+
+void FastDdsTransport::publish(const Sample& sample) {
+  const Topic topic = topicOf(sample);
+  std::visit(
+      [&](const auto& value) {
+        using SampleType = std::decay_t<decltype(value)>;
+        typename Wire<SampleType>::Message message = toMsg(value);
+        fdds::DataWriter* writer = nullptr;
+        {
+          const std::lock_guard lock(impl_->mutex);
+          writer = impl_->writer<SampleType>(topic);
+        }
+        if (!writer->write(&message)) {
+          throw std::runtime_error("FastDdsTransport: write refused on " +
+                                   std::string(topicName(topic)));
+        }
+      },
+      sample);
+}
+
+SubscriptionId FastDdsTransport::subscribe(Topic topic, SampleHandler handler) {
+  const std::lock_guard lock(impl_->mutex);
+  const SubscriptionId id = impl_->next_subscription++;
+  withSampleType(topic, [&](auto type) {
+    using SampleType = typename decltype(type)::type;
+    using Message = typename Wire<SampleType>::Message;
+    Impl::TopicEntities& entry = impl_->entities<SampleType>(topic);
+    auto listener = std::make_unique<ReaderListener<Message, SampleType>>(
+        topic, std::move(handler), &impl_->drops);
+    fdds::DataReader* reader = impl_->subscriber->create_datareader_with_profile(
+        entry.topic, std::string(topicName(topic)), listener.get(),
+        fdds::StatusMask::data_available() << fdds::StatusMask::requested_incompatible_qos()
+                                           << fdds::StatusMask::sample_lost());
+    if (reader == nullptr) {
+      throw std::runtime_error("FastDdsTransport: no reader for " + std::string(topicName(topic)) +
+                               " (is its data_reader profile in the QoS profiles?)");
+    }
+    const fdds::DataReaderQos qos = reader->get_qos();
+    log()->debug("fastdds: reader of {}: {}, {}, {} {}", topicName(topic),
+                 qos.reliability().kind == fdds::RELIABLE_RELIABILITY_QOS ? "reliable"
+                                                                          : "best effort",
+                 qos.durability().kind == fdds::TRANSIENT_LOCAL_DURABILITY_QOS ? "transient local"
+                                                                               : "volatile",
+                 qos.history().kind == fdds::KEEP_ALL_HISTORY_QOS ? "keep all" : "keep last",
+                 qos.history().depth);
+    entry.readers.push_back(reader);
+    impl_->subscriptions[id] = listener.get();
+    entry.reader_listeners.push_back(std::move(listener));
+  });
+  log()->debug("fastdds: reader of {} ready", topicName(topic));
+  return id;
+}
+
+void FastDdsTransport::unsubscribe(SubscriptionId subscription) {
+  SubscriptionListener* listener = nullptr;
+  {
+    const std::lock_guard lock(impl_->mutex);
+    const auto found = impl_->subscriptions.find(subscription);
+    if (found == impl_->subscriptions.end()) return;
+    listener = found->second;
+    impl_->subscriptions.erase(found);
+  }
+  listener->disable();
+}
+
+bool FastDdsTransport::flush(std::chrono::milliseconds timeout) {
+  std::vector<fdds::DataWriter*> writers;
+  {
+    const std::lock_guard lock(impl_->mutex);
+    for (const Impl::TopicEntities& entry : impl_->topics) {
+      if (entry.writer != nullptr) writers.push_back(entry.writer);
+    }
+  }
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  bool acknowledged = true;
+  for (fdds::DataWriter* writer : writers) {
+    const auto left = std::chrono::duration_cast<std::chrono::nanoseconds>(
+        until - std::chrono::steady_clock::now());
+    const std::int64_t nanoseconds = std::max<std::int64_t>(0, left.count());
+    const eprosima::fastrtps::Duration_t wait(static_cast<std::int32_t>(nanoseconds / 1'000'000'000),
+                                              static_cast<std::uint32_t>(nanoseconds % 1'000'000'000));
+    if (writer->get_qos().reliability().kind != fdds::RELIABLE_RELIABILITY_QOS) continue;
+    acknowledged = writer->wait_for_acknowledgments(wait) == ReturnCode_t::RETCODE_OK &&
+                   acknowledged;
+  }
+  return acknowledged;
+}
+
+const DropCounters& FastDdsTransport::drops() const { return impl_->drops; }
+
+int FastDdsTransport::matchedReaders(Topic topic) const {
+  const std::lock_guard lock(impl_->mutex);
+  const Impl::TopicEntities& entry = impl_->topics[static_cast<int>(topic)];
+  if (entry.writer == nullptr) return 0;
+  fdds::PublicationMatchedStatus status;
+  entry.writer->get_publication_matched_status(status);
+  return status.current_count;
+}
+
+}  // namespace igmpc::dds

@@ -1,0 +1,38 @@
+#pragma once
+
+#include <chrono>
+#include <memory>
+
+#include "igmpc/dds/fastdds_transport.h"
+#include "igmpc/dds/samples.h"
+
+namespace igmpc::dds {
+
+/// Test support: publishes contributions on the real Fast DDS topic, including ones no correct
+/// agent sends (wrong sizes the core types cannot even hold), to prove that receivers count and
+/// drop them. Its own participant, with the topic's QoS profile.
+class FaultInjector {
+ public:
+  explicit FaultInjector(const FastDdsOptions& options);
+  FaultInjector(const FaultInjector&) = delete;
+  FaultInjector& operator=(const FaultInjector&) = delete;
+  ~FaultInjector();
+
+  /// Publishes `sample` as it is (NaN, unknown ids and old steps are representable).
+  void publishContribution(const ContributionSample& sample);
+  /// Publishes `sample` with its information truncated or padded to `information_numbers`
+  /// numbers instead of 9 (at most 9: the wire bound).
+  void publishContributionWithInformationSize(const ContributionSample& sample,
+                                              int information_numbers);
+
+  /// Waits until `count` readers matched the contribution writer, at most `timeout`.
+  bool waitForReaders(int count, std::chrono::milliseconds timeout);
+  /// Waits until every matched reader acknowledged, at most `timeout`.
+  bool flush(std::chrono::milliseconds timeout);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace igmpc::dds

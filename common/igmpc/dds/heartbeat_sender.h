@@ -1,0 +1,38 @@
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <mutex>
+#include <string>
+#include <thread>
+
+#include "igmpc/dds/samples.h"
+#include "igmpc/dds/transport.h"
+
+namespace igmpc::dds {
+
+/// Publishes a process's heartbeat every `period_seconds` from its own thread, so a long planning
+/// step does not make the process look dead. Stops (after one last heartbeat) on destruction.
+class HeartbeatSender {
+ public:
+  HeartbeatSender(Transport& transport, HeartbeatSample heartbeat, double period_seconds);
+  HeartbeatSender(const HeartbeatSender&) = delete;
+  HeartbeatSender& operator=(const HeartbeatSender&) = delete;
+  ~HeartbeatSender();
+
+  /// Updates what the next heartbeat says and sends it now.
+  void update(int step, NodeState state);
+
+ private:
+  void sendLocked();
+
+  Transport& transport_;
+  double period_seconds_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  HeartbeatSample heartbeat_;
+  bool stopping_ = false;
+  std::thread thread_;
+};
+
+}  // namespace igmpc::dds

@@ -1,0 +1,61 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "igmpc/dds/drop_counters.h"
+#include "igmpc/dds/inbox.h"
+#include "igmpc/dds/sample_validator.h"
+#include "igmpc/dds/transport.h"
+
+namespace igmpc::dds {
+
+/// Samples sent and received per topic, for the runtime reports and the scale test.
+struct MessageCounts {
+  std::array<std::int64_t, kTopicCount> published{};
+  std::array<std::int64_t, kTopicCount> received{};
+
+  std::int64_t totalPublished() const;
+  std::int64_t totalReceived() const;
+  /// {"published": {"contribution": 12, ...}, "received": {...}} without zero entries.
+  std::string toJson() const;
+};
+
+/// One runtime's side of the transport: what it subscribed to arrives in its inbox; next()
+/// returns the next sample that passes the validator (others are counted and logged, never
+/// returned), and publish() counts what it sends. Used from the runtime's own thread.
+class NodeEndpoint {
+ public:
+  NodeEndpoint(Transport& transport, MissionIds ids);
+  NodeEndpoint(const NodeEndpoint&) = delete;
+  NodeEndpoint& operator=(const NodeEndpoint&) = delete;
+  /// Ends the subscriptions first: no transport thread touches the inbox afterwards.
+  ~NodeEndpoint();
+
+  void subscribe(Topic topic);
+  void advertise(Topic topic) { transport_.advertise(topic); }
+  void publish(const Sample& sample);
+
+  /// The next valid sample, waiting until `until` at most.
+  std::optional<Sample> next(Clock::time_point until);
+
+  SampleValidator& validator() { return validator_; }
+  const SampleValidator& validator() const { return validator_; }
+  /// Drops by the validator here and by the transport (wire checks, handler errors).
+  DropCounters drops() const;
+  const MessageCounts& counts() const { return counts_; }
+  Transport& transport() { return transport_; }
+
+ private:
+  Transport& transport_;
+  SampleValidator validator_;
+  Inbox inbox_;
+  std::vector<SubscriptionId> subscriptions_;
+  DropCounters drops_;
+  MessageCounts counts_;
+};
+
+}  // namespace igmpc::dds

@@ -1,0 +1,17 @@
+#include "igmpc/dds/step_mode.h"
+
+#include "igmpc/core/error.h"
+
+namespace igmpc::dds {
+
+std::string_view stepModeName(StepMode mode) {
+  return mode == StepMode::kLockstep ? "lockstep" : "realtime";
+}
+
+StepMode parseStepMode(const std::string& text) {
+  if (text == "lockstep") return StepMode::kLockstep;
+  if (text == "realtime") return StepMode::kRealTime;
+  throw InvalidArgument("step mode: expected lockstep or realtime, got '" + text + "'");
+}
+
+}  // namespace igmpc::dds

@@ -1,0 +1,22 @@
+#pragma once
+
+#include <string>
+#include <string_view>
+
+namespace igmpc::dds {
+
+/// How the distributed mission advances.
+enum class StepMode {
+  /// The simulator advances step k + 1 only when every live agent's command for step k arrived
+  /// (or the step deadline passed): deterministic, the same run as `igmpc run`.
+  kLockstep,
+  /// A fixed period (the scenario's step length); late plans are replaced by the agents'
+  /// fallback, late steps are counted.
+  kRealTime,
+};
+
+std::string_view stepModeName(StepMode mode);
+/// Parses "lockstep" or "realtime"; throws InvalidArgument otherwise.
+StepMode parseStepMode(const std::string& text);
+
+}  // namespace igmpc::dds

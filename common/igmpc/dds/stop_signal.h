@@ -1,0 +1,18 @@
+#pragma once
+
+namespace igmpc::dds {
+
+/// Installs SIGINT and SIGTERM handlers that only raise a flag, so every runtime loop can end
+/// cleanly (close its DDS entities, flush, write its files) instead of dying mid-step.
+void installStopSignalHandlers();
+
+/// True once SIGINT or SIGTERM arrived, or requestStop() was called.
+bool stopRequested();
+
+/// Raises the flag from code (tests, or a runtime that decides to end).
+void requestStop();
+
+/// Lowers the flag again (tests that run several missions in one process).
+void resetStop();
+
+}  // namespace igmpc::dds

@@ -1,0 +1,210 @@
+#!/usr/bin/env bash
+# Runs one mission distributed over Fast DDS on this host: the simulator, the coordinator
+# (geolocation only) and one agent per robot of the scenario, each a separate process. Waits for
+# the end, collects every log and output file into one run directory and prints a summary. On
+# Ctrl-C (SIGINT) or SIGTERM it stops every process it started and removes the shared-memory
+# files Fast DDS leaves behind, so nothing of the run survives it. docs/runtime.md describes the
+# processes and topics.
+#
+# Usage: deploy/launch-local.sh SCENARIO [flags]
+#   --out DIR            run directory (default runs/distributed-<scenario>-<date>-<pid>)
+#   --mode MODE          lockstep (default; deterministic) or realtime
+#   --domain N           DDS domain id (default: derived from this script's PID, so parallel
+#                        launches do not cross-talk)
+#   --network NET        shm (default) or udp (UDPv4 only)
+#   --no-coordinator     geolocation without the coordinator: agents fly on their fallback
+#   --refine R           ipopt or none (coordinator)
+#   --steps N, --seed S, --strategy S, --horizon N, --options K
+#                        scenario overrides, given to every process (as `igmpc run` takes them)
+#   --timeout SECONDS    stop everything after this long (exit 124); default none
+#   --bin DIR            where the igmpc-* binaries are (default build/bin)
+#   --qos FILE           QoS profiles (default deploy/fastdds_profiles.xml)
+#   --core-netns NS      run the simulator and coordinator inside network namespace NS
+#   --agent-netns NS     run the agents inside network namespace NS
+#   --simulator-arg A, --coordinator-arg A, --agent-arg A
+#                        one extra argument for those processes (repeatable)
+#   --log-level L        trace, debug, info (default), warn, error
+#   --quiet              no summary table
+# Exit status: 0 when every process finished its mission, 124 on --timeout, 130 on Ctrl-C,
+# otherwise 1.
+set -uo pipefail
+
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+usage() { sed -n '2,/^set -uo/p' "${BASH_SOURCE[0]}" | sed '$d' | sed 's/^# \{0,1\}//'; }
+
+scenario=""
+out=""
+mode="lockstep"
+domain=""
+network="shm"
+coordinator=1
+bin="$root/build/bin"
+qos="$root/deploy/fastdds_profiles.xml"
+timeout=""
+core_netns=""
+agent_netns=""
+log_level="info"
+quiet=0
+overrides=()
+simulator_args=()
+coordinator_args=()
+agent_args=()
+
+while [ $# -gt 0 ]; do
+  case "$1" in
+    -h|--help) usage; exit 0 ;;
+    --out) out="$2"; shift 2 ;;
+    --mode) mode="$2"; shift 2 ;;
+    --domain) domain="$2"; shift 2 ;;
+    --network) network="$2"; shift 2 ;;
+    --no-coordinator) coordinator=0; shift ;;
+    --refine) coordinator_args+=(--refine "$2"); shift 2 ;;
+    --steps|--seed|--strategy|--horizon|--options) overrides+=("$1" "$2"); shift 2 ;;
+    --timeout) timeout="$2"; shift 2 ;;
+    --bin) bin="$2"; shift 2 ;;
+    --qos) qos="$2"; shift 2 ;;
+    --core-netns) core_netns="$2"; shift 2 ;;
+    --agent-netns) agent_netns="$2"; shift 2 ;;
+    --simulator-arg) simulator_args+=("$2"); shift 2 ;;
+    --coordinator-arg) coordinator_args+=("$2"); shift 2 ;;
+    --agent-arg) agent_args+=("$2"); shift 2 ;;
+    --log-level) log_level="$2"; shift 2 ;;
+    --quiet) quiet=1; shift ;;
+    -*) echo "launch-local: unknown flag $1 (see --help)" >&2; exit 2 ;;
+    *)
+      if [ -n "$scenario" ]; then echo "launch-local: one scenario expected" >&2; exit 2; fi
+      scenario="$1"; shift ;;
+  esac
+done
+[ -n "$scenario" ] || { echo "launch-local: SCENARIO missing (see --help)" >&2; exit 2; }
+[ -f "$scenario" ] || { echo "launch-local: $scenario: no such file" >&2; exit 2; }
+for tool in igmpc-simulator igmpc-agent igmpc-coordinator; do
+  [ -x "$bin/$tool" ] || { echo "launch-local: $bin/$tool missing: build first" >&2; exit 2; }
+done
+case "$mode" in lockstep|realtime) ;; *) echo "launch-local: --mode lockstep|realtime" >&2; exit 2 ;; esac
+[ -n "$domain" ] || domain=$(( ($$ % 200) + 20 ))
+
+# The mission kind and its robots, with the overrides applied.
+if ! robots_line=$("$bin/igmpc-simulator" "$scenario" "${overrides[@]}" --list-robots \
+                   --log-level error); then
+  echo "launch-local: $scenario does not load" >&2
+  exit 2
+fi
+read -r kind robots <<<"$robots_line"
+name=$(basename "$scenario"); name=${name%%.*}
+[ -n "$out" ] || out="$root/runs/distributed-$name-$(date +%Y%m%d-%H%M%S)-$$"
+mkdir -p "$out" || { echo "launch-local: cannot create $out" >&2; exit 1; }
+out=$(cd "$out" && pwd)
+
+common=("$scenario" --domain "$domain" --network "$network" --mode "$mode" --qos "$qos"
+        --out "$out" --log-level "$log_level" "${overrides[@]}")
+core_prefix=(); [ -z "$core_netns" ] || core_prefix=(ip netns exec "$core_netns")
+agent_prefix=(); [ -z "$agent_netns" ] || agent_prefix=(ip netns exec "$agent_netns")
+
+pids=()
+names=()
+start_process() {  # start_process NAME COMMAND...
+  local process=$1; shift
+  "$@" >"$out/$process.log" 2>&1 &
+  pids+=($!)
+  names+=("$process")
+}
+
+stopping=0
+stop_all() {  # SIGTERM to everything still running, SIGKILL after 10 s, then clean /dev/shm.
+  local signal_status=$1
+  stopping=1
+  trap '' INT TERM
+  for pid in "${pids[@]}"; do kill -TERM "$pid" 2>/dev/null; done
+  local waited=0
+  while [ $waited -lt 100 ]; do
+    local alive=0
+    for pid in "${pids[@]}"; do kill -0 "$pid" 2>/dev/null && alive=1; done
+    [ $alive -eq 0 ] && break
+    sleep 0.1; waited=$((waited + 1))
+  done
+  for pid in "${pids[@]}"; do kill -KILL "$pid" 2>/dev/null; done
+  wait 2>/dev/null
+  fastdds shm clean >/dev/null 2>&1
+  echo "launch-local: stopped; logs in $out" >&2
+  exit "$signal_status"
+}
+trap 'stop_all 130' INT
+trap 'stop_all 143' TERM
+
+coordinator_flags=()
+[ "$coordinator" -eq 1 ] || coordinator_flags=(--no-coordinator)
+start_process simulator "${core_prefix[@]}" "$bin/igmpc-simulator" "${common[@]}" \
+  "${coordinator_flags[@]}" "${simulator_args[@]}"
+if [ "$kind" = geolocation ] && [ "$coordinator" -eq 1 ]; then
+  start_process coordinator "${core_prefix[@]}" "$bin/igmpc-coordinator" "${common[@]}" \
+    "${coordinator_args[@]}"
+fi
+for robot in $robots; do
+  start_process "agent-$robot" "${agent_prefix[@]}" "$bin/igmpc-agent" "${common[@]}" \
+    --robot "$robot" "${agent_args[@]}"
+done
+{
+  echo "scenario $scenario"
+  echo "mission $kind"
+  echo "robots $robots"
+  echo "mode $mode"
+  echo "domain $domain"
+  echo "network $network"
+  echo "overrides ${overrides[*]}"
+} >"$out/launch.txt"
+[ "$quiet" -eq 1 ] || echo "launch-local: $kind mission '$name' ($mode, domain $domain): ${names[*]} -> $out" >&2
+
+# Wait for every process (or the timeout). `wait` returns early when a trapped signal arrives.
+started=$SECONDS
+statuses=()
+for i in "${!pids[@]}"; do statuses[$i]=""; done
+while :; do
+  running=0
+  for i in "${!pids[@]}"; do
+    [ -n "${statuses[$i]}" ] && continue
+    if kill -0 "${pids[$i]}" 2>/dev/null; then
+      running=1
+    else
+      wait "${pids[$i]}"; statuses[$i]=$?
+    fi
+  done
+  [ $running -eq 0 ] && break
+  if [ -n "$timeout" ] && [ $((SECONDS - started)) -ge "$timeout" ]; then
+    echo "launch-local: --timeout $timeout s reached" >&2
+    stop_all 124
+  fi
+  sleep 0.2
+done
+trap - INT TERM
+fastdds shm clean >/dev/null 2>&1
+
+# A number from a JSON file written by the runtimes: json_number FILE KEY.
+json_number() {
+  grep -o "\"$2\": *[-0-9.eE+]*" "$1" 2>/dev/null | head -n 1 | sed 's/.*: *//'
+}
+
+failed=0
+for i in "${!pids[@]}"; do [ "${statuses[$i]}" = 0 ] || failed=1; done
+if [ "$quiet" -eq 0 ]; then
+  printf '%-14s %-6s %s\n' process exit summary
+  for i in "${!pids[@]}"; do
+    process=${names[$i]}
+    summary=""
+    case "$process" in
+      simulator)
+        summary="steps $(json_number "$out/simulator.json" steps_done), missing commands $(json_number "$out/simulator.json" missing_commands), fallback commands $(json_number "$out/simulator.json" fallback_commands)" ;;
+      coordinator)
+        summary="steps fused $(json_number "$out/coordinator.json" steps_fused), invalid samples $(json_number "$out/coordinator.json" invalid_samples), duplicates $(json_number "$out/coordinator.json" duplicates), gaps $(json_number "$out/coordinator.json" gaps)" ;;
+      agent-*)
+        summary="steps $(json_number "$out/$process.json" steps_done), fallback steps $(json_number "$out/$process.json" fallback_steps)" ;;
+    esac
+    printf '%-14s %-6s %s\n' "$process" "${statuses[$i]}" "$summary"
+  done
+  if [ -f "$out/run.json" ]; then
+    echo "final objective: $(grep -o '"final_objective_name": *"[^"]*"' "$out/run.json" | sed 's/.*: *//') = $(json_number "$out/run.json" final_objective_value)"
+    echo "run record: $out/run.json"
+  fi
+  echo "logs: $out"
+fi
+exit $failed

@@ -1,0 +1,18 @@
+# igmpc-coordinator: the fusion centre and central planner of the distributed runtime. The
+# logic is in igmpc_coordinator_node (tests run it over the in-process transport).
+find_package(nlohmann_json 3 REQUIRED)
+
+add_library(igmpc_coordinator_node geolocation_coordinator_node.cc)
+target_include_directories(igmpc_coordinator_node PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(igmpc_coordinator_node
+  PUBLIC igmpc::dds igmpc::core
+  PRIVATE nlohmann_json::nlohmann_json igmpc_warnings)
+
+add_executable(igmpc-coordinator main.cc)
+target_link_libraries(igmpc-coordinator PRIVATE igmpc_coordinator_node igmpc::dds_cli
+                      igmpc::scenario igmpc_warnings)
+if(TARGET igmpc::refine AND
+   EXISTS ${PROJECT_SOURCE_DIR}/common/igmpc/refine/ipopt_geolocation_refiner.h)
+  target_link_libraries(igmpc-coordinator PRIVATE igmpc::refine)
+  target_compile_definitions(igmpc-coordinator PRIVATE IGMPC_HAVE_IPOPT_REFINER=1)
+endif()

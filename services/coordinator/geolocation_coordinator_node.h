@@ -1,0 +1,105 @@
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "igmpc/dds/contribution_ledger.h"
+#include "igmpc/dds/node_endpoint.h"
+#include "igmpc/dds/peer_table.h"
+#include "igmpc/dds/step_mode.h"
+#include "igmpc/dds/transport.h"
+#include "igmpc/mission/geolocation_mission.h"
+#include "igmpc/mission/mission_record.h"
+#include "igmpc/planning/plan_refiner.h"
+
+namespace igmpc::runtime {
+
+/// Timing of the coordinator process.
+struct CoordinatorNodeOptions {
+  dds::StepMode mode = dds::StepMode::kLockstep;
+  /// Lockstep: fuse a step without the contributions still missing after this long [s].
+  double contribution_timeout_seconds = 120.0;
+  /// Real time: fuse this fraction of a step after the step's poses arrived, with what came.
+  double real_time_fusion_fraction = 0.25;
+  /// Real time: the planning budget, as a fraction of a step (the scenario's deadline may be
+  /// shorter).
+  double real_time_plan_fraction = 0.4;
+  /// Agents not heard of this long after the start are not waited for [s].
+  double startup_grace_seconds = 5.0;
+  /// Give up when the simulator has not been heard of for this long [s].
+  double simulator_timeout_seconds = 60.0;
+  double liveliness_timeout_seconds = 10.0;
+  double heartbeat_period_seconds = 0.25;
+
+  std::string validate() const;
+};
+
+/// What the coordinator did besides the run record, written as coordinator.json.
+struct CoordinatorReport {
+  bool completed = false;
+  bool stopped = false;
+  int steps_fused = 0;
+  /// Steps fused without every robot's full contributions (deadline passed or agent absent).
+  int incomplete_fusions = 0;
+  /// Real time: plans that took longer than the planning budget.
+  int late_plans = 0;
+  std::int64_t contributions_fused = 0;
+  std::int64_t detections_fused = 0;
+  std::int64_t duplicates = 0;  ///< Contributions or detections already fused: ignored.
+  std::int64_t gaps = 0;        ///< Sequence numbers found missing.
+  std::vector<double> planning_wall_seconds;  ///< Per step: planning only.
+  /// Per step k >= 1: from the plan of step k - 1 published to the fused estimate of step k
+  /// published (the time the distributed loop takes around the plan).
+  std::vector<double> loop_wall_seconds;
+  dds::MessageCounts counts;
+  dds::DropCounters drops;
+};
+
+/// The fusion centre and central planner (issue 5): fuses each contribution exactly once
+/// (dedupe by robot and sequence number, gaps logged) with fuseStep, publishes the fused
+/// estimates, plans with GeolocationPlanner (EETS, refined if a refiner is given) and publishes
+/// each robot's plan. It records the mission with GeolocationRecorder, so its run record is the
+/// one `igmpc run` writes: in lockstep, the same numbers.
+class GeolocationCoordinatorNode {
+ public:
+  GeolocationCoordinatorNode(const GeolocationMissionConfig& config, dds::Transport& transport,
+                             CoordinatorNodeOptions options, GeolocationRefiner* refiner = nullptr);
+
+  /// Runs the mission to its end or until dds::stopRequested().
+  CoordinatorReport run();
+
+  /// The run record; complete only if run() reported `completed`.
+  const MissionRecord& record() const { return record_; }
+
+ private:
+  void handle(const dds::Sample& sample);
+  template <typename Done>
+  bool waitFor(Done done, Clock::time_point until);
+  bool simulatorGone() const;
+  bool agentAbsent(RobotId robot) const;
+  bool stepObserved(int step) const;
+  bool contributionsComplete(int step) const;
+  void publishPlans(int step, const GeolocationPlanningResult& result,
+                    const std::vector<double>& first_controls);
+
+  const GeolocationMissionConfig& config_;
+  CoordinatorNodeOptions options_;
+  GeolocationRefiner* refiner_;
+  dds::NodeEndpoint endpoint_;
+  dds::PeerTable peers_;
+  dds::ContributionLedger ledger_;
+  dds::DropCounters duplicates_;
+  Clock::time_point started_;
+
+  std::map<int, std::map<int, UavPose>> poses_;                              // step -> robot
+  std::map<int, std::map<int, std::vector<CameraObservation>>> observations_;  // step -> robot
+  std::map<int, std::vector<InformationContribution>> contributions_;          // step
+  std::map<int, std::vector<CameraObservation>> detections_;                  // step
+  MissionRecord record_;
+  CoordinatorReport report_;
+};
+
+void writeCoordinatorReport(const CoordinatorReport& report, const std::string& path);
+
+}  // namespace igmpc::runtime

@@ -1,0 +1,70 @@
+// igmpc-coordinator: the fusion centre and central planner of a distributed geolocation mission
+// (docs/runtime.md).
+#include <CLI/CLI.hpp>
+#include <filesystem>
+#include <memory>
+
+#include "igmpc/dds/cli/runtime_flags.h"
+#include "igmpc/dds/fastdds_transport.h"
+#include "igmpc/logging.h"
+#include "igmpc/scenario/run_record_io.h"
+#include "services/coordinator/geolocation_coordinator_node.h"
+
+#if defined(IGMPC_HAVE_IPOPT_REFINER)
+#include "igmpc/refine/ipopt_geolocation_refiner.h"
+#endif
+
+int main(int argc, char** argv) {
+  using namespace igmpc;
+  CLI::App app{
+      "igmpc-coordinator: fuses every agent's contributions exactly once, publishes the fused "
+      "estimates, plans centrally (EETS, optionally refined by Ipopt) and publishes each robot's "
+      "plan; writes DIR/run.json as `igmpc run` does."};
+  dds::RuntimeFlags flags;
+  dds::addRuntimeFlags(app, flags);
+  std::string refine;
+  app.add_option("--refine", refine,
+                 "Refine each EETS plan with Ipopt (Section 3.3.2); default: the scenario's")
+      ->check(CLI::IsMember({"ipopt", "none"}));
+  runtime::CoordinatorNodeOptions options;
+  app.add_option("--contribution-timeout", options.contribution_timeout_seconds,
+                 "Lockstep: fuse a step without the contributions still missing after this "
+                 "long [s]")
+      ->capture_default_str();
+  app.add_option("--liveliness-timeout", options.liveliness_timeout_seconds,
+                 "A process silent for this long is not live [s]")
+      ->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+
+  return dds::runProcess(flags, [&] {
+    Scenario scenario = dds::loadRuntimeScenario(flags);
+    auto* mission = std::get_if<GeolocationMissionConfig>(&scenario.mission);
+    if (mission == nullptr) {
+      throw InvalidArgument(scenario.source +
+                            ": the coordinator serves geolocation missions; a SPLAM mission runs "
+                            "with the simulator and one agent only");
+    }
+    if (!refine.empty()) mission->planner.refine = refine == "ipopt";
+    std::unique_ptr<GeolocationRefiner> refiner;
+    if (mission->planner.refine) {
+#if defined(IGMPC_HAVE_IPOPT_REFINER)
+      refiner = std::make_unique<IpoptGeolocationRefiner>();
+#else
+      throw InvalidArgument("--refine ipopt: built without the Ipopt refiner (igmpc::refine)");
+#endif
+    }
+    options.mode = dds::stepMode(flags);
+    dds::FastDdsTransport transport(dds::fastDdsOptions(flags, "igmpc-coordinator"));
+    runtime::GeolocationCoordinatorNode node(*mission, transport, options, refiner.get());
+    const runtime::CoordinatorReport report = node.run();
+    if (!flags.out.empty()) {
+      const std::filesystem::path out(flags.out);
+      runtime::writeCoordinatorReport(report, out / "coordinator.json");
+      if (report.completed) {
+        writeRunRecord(node.record(), out / "run.json");
+        log()->info("coordinator: wrote {}", (out / "run.json").string());
+      }
+    }
+    return report.completed ? 0 : 3;
+  });
+}

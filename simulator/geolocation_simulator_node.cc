@@ -1,0 +1,245 @@
+#include "simulator/geolocation_simulator_node.h"
+
+#include <algorithm>
+#include <chrono>
+#include <nlohmann/json.hpp>
+
+#include "igmpc/core/error.h"
+#include "igmpc/dds/heartbeat_sender.h"
+#include "igmpc/dds/report_file.h"
+#include "igmpc/dds/stop_signal.h"
+#include "igmpc/logging.h"
+
+namespace igmpc::runtime {
+namespace {
+
+constexpr auto kPollPeriod = std::chrono::milliseconds(100);
+
+dds::MissionIds missionIds(const GeolocationMissionConfig& config) {
+  dds::MissionIds ids;
+  for (const GeolocationUavConfig& uav : config.uavs) ids.robots.push_back(uav.id);
+  for (const GeolocationTargetConfig& target : config.targets) ids.targets.push_back(target.id);
+  ids.steps = config.steps;
+  return ids;
+}
+
+std::vector<double> poseNumbers(const UavPose& pose) {
+  return {pose.x, pose.y, pose.altitude, pose.heading, pose.roll};
+}
+
+Clock::time_point after(double seconds) {
+  return Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                            std::chrono::duration<double>(std::min(seconds, 1e9)));
+}
+
+}  // namespace
+
+std::string SimulatorNodeOptions::validate() const {
+  if (!(startup_timeout_seconds >= 0.0)) return "startup_timeout_seconds: must be >= 0";
+  if (!(command_timeout_seconds > 0.0)) return "command_timeout_seconds: must be > 0";
+  if (!(liveliness_timeout_seconds > 0.0)) return "liveliness_timeout_seconds: must be > 0";
+  if (!(heartbeat_period_seconds > 0.0 && heartbeat_period_seconds < liveliness_timeout_seconds)) {
+    return "heartbeat_period_seconds: must be in (0, liveliness_timeout_seconds)";
+  }
+  if (!(finish_timeout_seconds >= 0.0)) return "finish_timeout_seconds: must be >= 0";
+  return {};
+}
+
+GeolocationSimulatorNode::GeolocationSimulatorNode(const GeolocationMissionConfig& config,
+                                                   dds::Transport& transport,
+                                                   SimulatorNodeOptions options)
+    : config_(config),
+      options_(options),
+      simulator_(geolocationSimulator(config)),
+      endpoint_(transport, missionIds(config)) {
+  if (const std::string error = options_.validate(); !error.empty()) {
+    throw InvalidArgument("SimulatorNodeOptions: " + error);
+  }
+}
+
+bool GeolocationSimulatorNode::agentLive(RobotId robot) const {
+  return peers_.live(dds::Role::kAgent, robot, Clock::now(), options_.liveliness_timeout_seconds);
+}
+
+void GeolocationSimulatorNode::handle(const dds::Sample& sample, int current_step) {
+  if (const auto* heartbeat = std::get_if<dds::HeartbeatSample>(&sample)) {
+    peers_.record(*heartbeat, Clock::now());
+  } else if (const auto* command = std::get_if<dds::CommandSample>(&sample)) {
+    if (command->step < current_step) {
+      ++report_.late_commands;
+      log()->warn("command of robot {} for step {} arrived after that step was simulated",
+                  command->robot.value, command->step);
+      return;
+    }
+    commands_[command->step][command->robot.value] = *command;
+  }
+}
+
+void GeolocationSimulatorNode::pollOnce(Clock::time_point until, int current_step) {
+  if (auto sample = endpoint_.next(std::min(until, Clock::now() + kPollPeriod))) {
+    handle(*sample, current_step);
+  }
+}
+
+bool GeolocationSimulatorNode::commandsComplete(int step) const {
+  const auto step_commands = commands_.find(step);
+  for (const GeolocationUavConfig& uav : config_.uavs) {
+    const bool arrived =
+        step_commands != commands_.end() && step_commands->second.contains(uav.id.value);
+    if (!arrived && agentLive(uav.id)) return false;
+  }
+  return true;
+}
+
+void GeolocationSimulatorNode::publishStep(const std::vector<CameraObservation>& observations,
+                                           bool finished) {
+  const int step = simulator_.step();
+  for (std::size_t i = 0; i < config_.uavs.size(); ++i) {
+    endpoint_.publish(dds::UavPoseSample{config_.uavs[i].id, step, simulator_.poses()[i]});
+  }
+  if (step > 0) {  // As in runGeolocationMission, nothing is observed at step 0.
+    for (const GeolocationUavConfig& uav : config_.uavs) {
+      dds::CameraObservationsSample own{uav.id, step, {}};
+      for (const CameraObservation& observation : observations) {
+        if (observation.robot == uav.id) own.observations.push_back(observation);
+      }
+      endpoint_.publish(own);
+    }
+  }
+  endpoint_.publish(dds::StepClockSample{step, config_.steps, finished,
+                                         options_.mode == dds::StepMode::kRealTime});
+  std::vector<std::vector<double>> poses;
+  for (const UavPose& pose : simulator_.poses()) poses.push_back(poseNumbers(pose));
+  report_.poses.push_back(poses);
+}
+
+SimulatorReport GeolocationSimulatorNode::run() {
+  endpoint_.subscribe(dds::Topic::kCommand);
+  endpoint_.subscribe(dds::Topic::kHeartbeat);
+  endpoint_.advertise(dds::Topic::kStepClock);
+  endpoint_.advertise(dds::Topic::kUavPose);
+  endpoint_.advertise(dds::Topic::kCameraObservations);
+  dds::HeartbeatSender heartbeat(
+      endpoint_.transport(),
+      {dds::Role::kSimulator, RobotId(-1), 0, dds::NodeState::kStarting, config_.name},
+      options_.heartbeat_period_seconds);
+
+  // Wait for the peers, so the lockstep run does not start without them.
+  const Clock::time_point startup_deadline = after(options_.startup_timeout_seconds);
+  auto everyoneSeen = [&] {
+    for (const GeolocationUavConfig& uav : config_.uavs) {
+      if (!peers_.seen(dds::Role::kAgent, uav.id)) return false;
+    }
+    return !options_.expect_coordinator || peers_.seen(dds::Role::kCoordinator);
+  };
+  while (!dds::stopRequested() && !everyoneSeen() && Clock::now() < startup_deadline) {
+    pollOnce(startup_deadline, 0);
+  }
+  for (const GeolocationUavConfig& uav : config_.uavs) {
+    if (!peers_.seen(dds::Role::kAgent, uav.id)) {
+      log()->warn("simulator: agent {} did not appear; its UAV holds its roll", uav.id.value);
+    }
+  }
+  if (options_.expect_coordinator && !peers_.seen(dds::Role::kCoordinator)) {
+    log()->warn("simulator: the coordinator did not appear; agents fly on their fallback");
+  }
+
+  log()->info("simulator: {} in {} mode, {} UAVs, {} targets, {} steps", config_.name,
+              dds::stepModeName(options_.mode), config_.uavs.size(), config_.targets.size(),
+              config_.steps);
+  heartbeat.update(0, dds::NodeState::kRunning);
+  const Clock::time_point start = Clock::now();
+  auto step_start = start;
+  publishStep({}, config_.steps == 0);
+  for (int k = 0; k < config_.steps && !dds::stopRequested(); ++k) {
+    const Clock::time_point tick =
+        options_.mode == dds::StepMode::kLockstep
+            ? after(options_.command_timeout_seconds)
+            : start + std::chrono::duration_cast<Clock::duration>(
+                          std::chrono::duration<double>((k + 1) * config_.step_seconds));
+    while (!dds::stopRequested() && Clock::now() < tick) {
+      if (options_.mode == dds::StepMode::kLockstep && commandsComplete(k)) break;
+      pollOnce(tick, k);
+    }
+    if (dds::stopRequested()) break;
+
+    std::vector<double> rolls;
+    bool late = false;
+    for (std::size_t i = 0; i < config_.uavs.size(); ++i) {
+      const RobotId id = config_.uavs[i].id;
+      const auto step_commands = commands_.find(k);
+      if (step_commands != commands_.end() && step_commands->second.contains(id.value)) {
+        const dds::CommandSample& command = step_commands->second.at(id.value);
+        rolls.push_back(command.roll);
+        report_.fallback_commands += command.fallback ? 1 : 0;
+      } else {
+        rolls.push_back(simulator_.poses()[i].roll);
+        ++report_.missing_commands;
+        late = late || agentLive(id);
+        log()->warn("simulator: no command of robot {} for step {}; holding roll {:.4f}",
+                    id.value, k, rolls.back());
+      }
+    }
+    report_.late_steps += late && options_.mode == dds::StepMode::kRealTime ? 1 : 0;
+    commands_.erase(k);
+
+    simulator_.advance(rolls);
+    const std::vector<CameraObservation> observations = simulator_.observe();
+    publishStep(observations, k + 1 == config_.steps);
+    const Clock::time_point now = Clock::now();
+    report_.step_wall_seconds.push_back(std::chrono::duration<double>(now - step_start).count());
+    step_start = now;
+    report_.steps_done = k + 1;
+    heartbeat.update(k + 1, dds::NodeState::kRunning);
+    log()->debug("simulator: step {} published", k + 1);
+  }
+  report_.completed = report_.steps_done == config_.steps;
+  report_.stopped = dds::stopRequested();
+  heartbeat.update(report_.steps_done,
+                   report_.completed ? dds::NodeState::kFinished : dds::NodeState::kStopping);
+
+  // Keep the transient-local samples available until every peer is done with them.
+  if (report_.completed) {
+    const Clock::time_point finish_deadline = after(options_.finish_timeout_seconds);
+    auto peersDone = [&] {
+      const Clock::time_point now = Clock::now();
+      if (peers_.live(dds::Role::kCoordinator, RobotId(-1), now,
+                      options_.liveliness_timeout_seconds)) {
+        return false;
+      }
+      for (const GeolocationUavConfig& uav : config_.uavs) {
+        if (agentLive(uav.id)) return false;
+      }
+      return true;
+    };
+    while (!dds::stopRequested() && !peersDone() && Clock::now() < finish_deadline) {
+      pollOnce(finish_deadline, config_.steps);
+    }
+  }
+  endpoint_.transport().flush(report_.completed ? std::chrono::milliseconds(2000)
+                                                : std::chrono::milliseconds(500));
+  report_.counts = endpoint_.counts();
+  report_.drops = endpoint_.drops();
+  log()->info("simulator: {} of {} steps, {} missing commands, {} fallback commands",
+              report_.steps_done, config_.steps, report_.missing_commands,
+              report_.fallback_commands);
+  return report_;
+}
+
+void writeSimulatorReport(const SimulatorReport& report, const std::string& path) {
+  nlohmann::json json;
+  json["steps_done"] = report.steps_done;
+  json["completed"] = report.completed;
+  json["stopped"] = report.stopped;
+  json["missing_commands"] = report.missing_commands;
+  json["late_commands"] = report.late_commands;
+  json["fallback_commands"] = report.fallback_commands;
+  json["late_steps"] = report.late_steps;
+  json["step_wall_seconds"] = report.step_wall_seconds;
+  json["poses"] = report.poses;
+  json["messages"] = nlohmann::json::parse(report.counts.toJson());
+  json["drops"] = nlohmann::json::parse(report.drops.toJson());
+  dds::writeFileAtomically(path, json.dump(2) + "\n");
+}
+
+}  // namespace igmpc::runtime

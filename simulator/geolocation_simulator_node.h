@@ -1,0 +1,85 @@
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "igmpc/dds/node_endpoint.h"
+#include "igmpc/dds/peer_table.h"
+#include "igmpc/dds/step_mode.h"
+#include "igmpc/dds/transport.h"
+#include "igmpc/mission/geolocation_mission.h"
+
+namespace igmpc::runtime {
+
+/// Timing of the simulator process.
+struct SimulatorNodeOptions {
+  dds::StepMode mode = dds::StepMode::kLockstep;
+  /// Before step 0, wait at most this long for every agent (and the coordinator) [s].
+  double startup_timeout_seconds = 60.0;
+  /// Wait for the coordinator's heartbeat before step 0 (false: agents fly on their fallback).
+  bool expect_coordinator = true;
+  /// Lockstep step deadline: advance without the commands still missing after this long [s].
+  double command_timeout_seconds = 120.0;
+  /// A peer whose last heartbeat is older than this is not live [s].
+  double liveliness_timeout_seconds = 10.0;
+  double heartbeat_period_seconds = 0.25;
+  /// After the last step, keep the samples available until the peers finished, at most [s].
+  double finish_timeout_seconds = 30.0;
+
+  /// Empty if valid, else the first bad field and why.
+  std::string validate() const;
+};
+
+/// What the simulator did, written as simulator.json.
+struct SimulatorReport {
+  int steps_done = 0;
+  bool completed = false;  ///< All T steps were simulated.
+  bool stopped = false;    ///< SIGINT/SIGTERM ended the run early.
+  /// (robot, step) pairs advanced without that robot's command: the UAV held its roll.
+  int missing_commands = 0;
+  int late_commands = 0;      ///< Commands that arrived after their step was simulated.
+  int fallback_commands = 0;  ///< Commands the agents chose with their own fallback planner.
+  /// Real time: steps at whose tick some live agent's command had not arrived.
+  int late_steps = 0;
+  std::vector<double> step_wall_seconds;  ///< From publishing step k to publishing step k + 1.
+  /// True poses per step 0..T and UAV (scenario order): x, y, altitude, heading, roll.
+  std::vector<std::vector<std::vector<double>>> poses;
+  dds::MessageCounts counts;
+  dds::DropCounters drops;
+};
+
+/// The geolocation simulator process (issue 5): owns the ground truth (GeolocationSimulator),
+/// publishes the step clock, each UAV's GPS pose and its camera observations, and flies the
+/// UAVs with the commands the agents send. In lockstep it advances step k + 1 only when every
+/// live agent's command for step k arrived or the step deadline passed; in real time every
+/// step_seconds. A missing command holds the UAV's roll.
+class GeolocationSimulatorNode {
+ public:
+  GeolocationSimulatorNode(const GeolocationMissionConfig& config, dds::Transport& transport,
+                           SimulatorNodeOptions options);
+
+  /// Runs the mission to its end or until dds::stopRequested().
+  SimulatorReport run();
+
+ private:
+  void handle(const dds::Sample& sample, int current_step);
+  /// Handles at most one sample, waiting until `until` or one poll period at most.
+  void pollOnce(Clock::time_point until, int current_step);
+  bool commandsComplete(int step) const;
+  bool agentLive(RobotId robot) const;
+  void publishStep(const std::vector<CameraObservation>& observations, bool finished);
+
+  const GeolocationMissionConfig& config_;
+  SimulatorNodeOptions options_;
+  GeolocationSimulator simulator_;
+  dds::NodeEndpoint endpoint_;
+  dds::PeerTable peers_;
+  std::map<int, std::map<int, dds::CommandSample>> commands_;  // step -> robot -> command
+  SimulatorReport report_;
+};
+
+/// Writes `report` as JSON to `path` (atomically). Throws std::runtime_error on I/O failure.
+void writeSimulatorReport(const SimulatorReport& report, const std::string& path);
+
+}  // namespace igmpc::runtime

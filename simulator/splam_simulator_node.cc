@@ -1,0 +1,155 @@
+#include "simulator/splam_simulator_node.h"
+
+#include <algorithm>
+#include <chrono>
+
+#include "igmpc/core/error.h"
+#include "igmpc/dds/heartbeat_sender.h"
+#include "igmpc/dds/stop_signal.h"
+#include "igmpc/logging.h"
+
+namespace igmpc::runtime {
+namespace {
+
+constexpr auto kPollPeriod = std::chrono::milliseconds(100);
+
+Clock::time_point after(double seconds) {
+  return Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                            std::chrono::duration<double>(std::min(seconds, 1e9)));
+}
+
+dds::MissionIds missionIds(const SplamMissionConfig& config) {
+  dds::MissionIds ids;
+  ids.robots.push_back(config.robot);
+  for (const SimulatedFeature& feature : config.features) ids.targets.push_back(feature.id);
+  ids.steps = config.steps;
+  return ids;
+}
+
+}  // namespace
+
+SplamSimulatorNode::SplamSimulatorNode(const SplamMissionConfig& config,
+                                       dds::Transport& transport, SimulatorNodeOptions options)
+    : config_(config),
+      options_(options),
+      motion_(config.control_noise),
+      sensor_(config.sensor),
+      simulator_(motion_, sensor_, config.initial_pose, config.features, config.step_seconds,
+                 MissionSeeds::from(config.seed).simulator),
+      endpoint_(transport, missionIds(config)) {
+  if (const std::string error = options_.validate(); !error.empty()) {
+    throw InvalidArgument("SimulatorNodeOptions: " + error);
+  }
+}
+
+bool SplamSimulatorNode::agentLive() const {
+  return peers_.live(dds::Role::kAgent, config_.robot, Clock::now(),
+                     options_.liveliness_timeout_seconds);
+}
+
+void SplamSimulatorNode::handle(const dds::Sample& sample, int current_step) {
+  if (const auto* heartbeat = std::get_if<dds::HeartbeatSample>(&sample)) {
+    peers_.record(*heartbeat, Clock::now());
+  } else if (const auto* command = std::get_if<dds::UnicycleCommandSample>(&sample)) {
+    if (command->robot != config_.robot) return;
+    if (command->step < current_step) {
+      ++report_.late_commands;
+      return;
+    }
+    commands_[command->step] = command->control;
+  }
+}
+
+void SplamSimulatorNode::pollOnce(Clock::time_point until, int current_step) {
+  if (auto sample = endpoint_.next(std::min(until, Clock::now() + kPollPeriod))) {
+    handle(*sample, current_step);
+  }
+}
+
+void SplamSimulatorNode::publishStep(bool finished) {
+  const int step = simulator_.step();
+  const PlanarPose& pose = simulator_.pose();
+  endpoint_.publish(dds::PlanarPoseTruthSample{config_.robot, step, pose});
+  endpoint_.publish(
+      dds::RangeBearingObservationsSample{config_.robot, step, simulator_.observe()});
+  endpoint_.publish(dds::StepClockSample{step, config_.steps, finished,
+                                         options_.mode == dds::StepMode::kRealTime});
+  report_.poses.push_back({{pose(0), pose(1), pose(2)}});
+}
+
+SimulatorReport SplamSimulatorNode::run() {
+  endpoint_.subscribe(dds::Topic::kUnicycleCommand);
+  endpoint_.subscribe(dds::Topic::kHeartbeat);
+  endpoint_.advertise(dds::Topic::kStepClock);
+  endpoint_.advertise(dds::Topic::kPlanarPoseTruth);
+  endpoint_.advertise(dds::Topic::kRangeBearingObservations);
+  dds::HeartbeatSender heartbeat(
+      endpoint_.transport(),
+      {dds::Role::kSimulator, RobotId(-1), 0, dds::NodeState::kStarting, config_.name},
+      options_.heartbeat_period_seconds);
+  const Clock::time_point startup_deadline = after(options_.startup_timeout_seconds);
+  while (!dds::stopRequested() && !peers_.seen(dds::Role::kAgent, config_.robot) &&
+         Clock::now() < startup_deadline) {
+    pollOnce(startup_deadline, 0);
+  }
+  if (!peers_.seen(dds::Role::kAgent, config_.robot)) {
+    log()->warn("simulator: the SPLAM agent did not appear; the robot repeats its control");
+  }
+  log()->info("simulator: {} (splam) in {} mode, {} features, {} steps", config_.name,
+              dds::stepModeName(options_.mode), config_.features.size(), config_.steps);
+  heartbeat.update(0, dds::NodeState::kRunning);
+  const Clock::time_point start = Clock::now();
+  auto step_start = start;
+  UnicycleControl previous{config_.velocity, config_.turn_rate_options.empty()
+                                                 ? 0.0
+                                                 : config_.turn_rate_options.front()};
+  publishStep(config_.steps == 0);
+  for (int k = 0; k < config_.steps && !dds::stopRequested(); ++k) {
+    const Clock::time_point tick =
+        options_.mode == dds::StepMode::kLockstep
+            ? after(options_.command_timeout_seconds)
+            : start + std::chrono::duration_cast<Clock::duration>(
+                          std::chrono::duration<double>((k + 1) * config_.step_seconds));
+    while (!dds::stopRequested() && Clock::now() < tick) {
+      if (options_.mode == dds::StepMode::kLockstep && (commands_.contains(k) || !agentLive())) {
+        break;
+      }
+      pollOnce(tick, k);
+    }
+    if (dds::stopRequested()) break;
+    UnicycleControl control = previous;
+    if (const auto command = commands_.find(k); command != commands_.end()) {
+      control = command->second;
+    } else {
+      ++report_.missing_commands;
+      report_.late_steps += options_.mode == dds::StepMode::kRealTime && agentLive() ? 1 : 0;
+      log()->warn("simulator: no command for step {}; repeating the previous control", k);
+    }
+    commands_.erase(k);
+    previous = control;
+    simulator_.advance(control);
+    publishStep(k + 1 == config_.steps);
+    const Clock::time_point now = Clock::now();
+    report_.step_wall_seconds.push_back(std::chrono::duration<double>(now - step_start).count());
+    step_start = now;
+    report_.steps_done = k + 1;
+    heartbeat.update(k + 1, dds::NodeState::kRunning);
+  }
+  report_.completed = report_.steps_done == config_.steps;
+  report_.stopped = dds::stopRequested();
+  heartbeat.update(report_.steps_done,
+                   report_.completed ? dds::NodeState::kFinished : dds::NodeState::kStopping);
+  if (report_.completed) {
+    const Clock::time_point finish_deadline = after(options_.finish_timeout_seconds);
+    while (!dds::stopRequested() && agentLive() && Clock::now() < finish_deadline) {
+      pollOnce(finish_deadline, config_.steps);
+    }
+  }
+  endpoint_.transport().flush(report_.completed ? std::chrono::milliseconds(2000)
+                                                : std::chrono::milliseconds(500));
+  report_.counts = endpoint_.counts();
+  report_.drops = endpoint_.drops();
+  return report_;
+}
+
+}  // namespace igmpc::runtime

@@ -1,0 +1,43 @@
+#pragma once
+
+#include <map>
+#include <string>
+
+#include "igmpc/dds/node_endpoint.h"
+#include "igmpc/dds/peer_table.h"
+#include "igmpc/dds/transport.h"
+#include "igmpc/mission/splam_mission.h"
+#include "simulator/geolocation_simulator_node.h"
+
+namespace igmpc::runtime {
+
+/// The SPLAM simulator process: owns the robot's true pose and the features (SplamSimulator),
+/// publishes the step clock, the range-bearing observations of every step (from step 0, as
+/// runSplamMission observes before its first plan) and the true pose (for the run record only),
+/// and moves the robot with the agent's unicycle commands. Lockstep and real time as the
+/// geolocation simulator; a missing command repeats the robot's previous control.
+class SplamSimulatorNode {
+ public:
+  SplamSimulatorNode(const SplamMissionConfig& config, dds::Transport& transport,
+                     SimulatorNodeOptions options);
+
+  SimulatorReport run();
+
+ private:
+  void handle(const dds::Sample& sample, int current_step);
+  void pollOnce(Clock::time_point until, int current_step);
+  bool agentLive() const;
+  void publishStep(bool finished);
+
+  const SplamMissionConfig& config_;
+  SimulatorNodeOptions options_;
+  UnicycleModel motion_;
+  RangeBearingSensor sensor_;
+  SplamSimulator simulator_;
+  dds::NodeEndpoint endpoint_;
+  dds::PeerTable peers_;
+  std::map<int, UnicycleControl> commands_;  // step -> control
+  SimulatorReport report_;
+};
+
+}  // namespace igmpc::runtime

@@ -1,0 +1,42 @@
+# The distributed runtime's tests.
+#   igmpc_runtime_tests: the adapter and the runtimes in one process (in-process transport, and
+#                        Fast DDS loopback inside one participant). Fast.
+#   igmpc_system_tests:  real processes over real Fast DDS (launch-local.sh, network namespaces,
+#                        fault injection, docker-compose config). Label "system".
+find_package(nlohmann_json 3 REQUIRED)
+
+add_executable(igmpc_runtime_tests
+  adapter_test.cc
+  in_process_runtime_test.cc
+)
+target_compile_definitions(igmpc_runtime_tests PRIVATE IGMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(igmpc_runtime_tests PRIVATE
+  igmpc_simulator_node igmpc_agent_node igmpc_coordinator_node igmpc::dds igmpc::scenario
+  GTest::gtest_main igmpc_warnings)
+gtest_discover_tests(igmpc_runtime_tests DISCOVERY_TIMEOUT 60
+  PROPERTIES LABELS runtime TIMEOUT 300)
+
+# Test tool: publishes malformed contributions on the real topic (links only the adapter).
+add_executable(igmpc-fault-injector fault_injector_main.cc)
+target_link_libraries(igmpc-fault-injector PRIVATE igmpc::dds CLI11::CLI11 igmpc_warnings)
+
+add_executable(igmpc_system_tests
+  system_test.cc
+  system_test_support.cc
+)
+target_compile_definitions(igmpc_system_tests PRIVATE
+  IGMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  IGMPC_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+  IGMPC_TEST_RUNS_DIR="${CMAKE_CURRENT_BINARY_DIR}/runs")
+target_link_libraries(igmpc_system_tests PRIVATE
+  igmpc::scenario nlohmann_json::nlohmann_json GTest::gtest_main igmpc_warnings)
+# The processes the tests start are built with them.
+add_dependencies(igmpc_system_tests
+  igmpc-simulator igmpc-agent igmpc-coordinator igmpc-fault-injector)
+if(TARGET igmpc)
+  add_dependencies(igmpc_system_tests igmpc)
+endif()
+# Each test starts 4 to 10 processes: run them one at a time (RUN_SERIAL), so they neither
+# starve each other on a small machine nor see each other's /dev/shm files.
+gtest_discover_tests(igmpc_system_tests DISCOVERY_TIMEOUT 60
+  PROPERTIES LABELS system TIMEOUT 240 RUN_SERIAL TRUE)

@@ -1,0 +1,318 @@
+// The Fast DDS adapter (igmpc::dds): validation, exactly-once bookkeeping, the in-process
+// transport, and the Fast DDS transport inside one process.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <limits>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+#include "igmpc/core/error.h"
+#include "igmpc/dds/contribution_ledger.h"
+#include "igmpc/dds/fastdds_transport.h"
+#include "igmpc/dds/fault_injector.h"
+#include "igmpc/dds/in_process_transport.h"
+#include "igmpc/dds/peer_table.h"
+#include "igmpc/dds/sample_validator.h"
+
+namespace igmpc::dds {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+MissionIds twoRobotsThreeTargets() { return {{RobotId(0), RobotId(1)}, {TargetId(0), TargetId(1), TargetId(2)}, 10}; }
+
+ContributionSample goodContribution() {
+  ContributionSample sample;
+  sample.sequence_number = 3;
+  sample.contribution.robot = RobotId(1);
+  sample.contribution.target = TargetId(2);
+  sample.contribution.step = 4;
+  sample.contribution.information << 2.0, 0.5, 0.0, 0.5, 3.0, 0.1, 0.0, 0.1, 1.0;
+  sample.contribution.information_vector << 1.0, -2.0, 0.25;
+  return sample;
+}
+
+std::optional<DropReason> reasonOf(const SampleValidator& validator, const Sample& sample) {
+  const std::optional<InvalidSample> invalid = validator.check(sample);
+  if (!invalid) return std::nullopt;
+  return invalid->reason();
+}
+
+TEST(SampleValidator, AcceptsAWellFormedContribution) {
+  const SampleValidator validator(twoRobotsThreeTargets());
+  EXPECT_FALSE(validator.check(goodContribution()).has_value());
+}
+
+TEST(SampleValidator, RejectsNonFiniteNumbers) {
+  const SampleValidator validator(twoRobotsThreeTargets());
+  ContributionSample sample = goodContribution();
+  sample.contribution.information_vector(1) = kNaN;
+  EXPECT_EQ(reasonOf(validator, sample), DropReason::kNonFinite);
+  UavPoseSample pose{RobotId(0), 1, {}};
+  pose.pose.heading = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(reasonOf(validator, pose), DropReason::kNonFinite);
+}
+
+TEST(SampleValidator, RejectsUnknownRobotsAndTargets) {
+  const SampleValidator validator(twoRobotsThreeTargets());
+  ContributionSample robot = goodContribution();
+  robot.contribution.robot = RobotId(7);
+  EXPECT_EQ(reasonOf(validator, robot), DropReason::kUnknownId);
+  ContributionSample target = goodContribution();
+  target.contribution.target = TargetId(99);
+  EXPECT_EQ(reasonOf(validator, target), DropReason::kUnknownId);
+  EXPECT_EQ(reasonOf(validator, CommandSample{RobotId(5), 0, 0.1, false}), DropReason::kUnknownId);
+}
+
+TEST(SampleValidator, RejectsStepsOlderThanExpectedOrBeyondTheMission) {
+  SampleValidator validator(twoRobotsThreeTargets());
+  validator.setOldestStep(Topic::kContribution, 5);
+  EXPECT_EQ(reasonOf(validator, goodContribution()), DropReason::kStaleStep);  // step 4
+  ContributionSample late = goodContribution();
+  late.contribution.step = 11;  // T = 10
+  EXPECT_EQ(reasonOf(validator, late), DropReason::kStaleStep);
+  // Other topics keep their own limit.
+  EXPECT_FALSE(validator.check(UavPoseSample{RobotId(0), 4, {}}).has_value());
+}
+
+TEST(SampleValidator, RejectsMoreObservationsThanTargetsAndRepeatedTargets) {
+  const SampleValidator validator(twoRobotsThreeTargets());
+  CameraObservationsSample sample{RobotId(0), 2, {}};
+  for (int i = 0; i < 4; ++i) sample.observations.push_back({2, RobotId(0), TargetId(i % 3), Eigen::Vector2d::Zero()});
+  EXPECT_EQ(reasonOf(validator, sample), DropReason::kWrongSize);
+  sample.observations.resize(2);
+  sample.observations[1].target = sample.observations[0].target;
+  EXPECT_EQ(reasonOf(validator, sample), DropReason::kInconsistent);
+}
+
+TEST(SampleValidator, RejectsAnAsymmetricInformationMatrix) {
+  const SampleValidator validator(twoRobotsThreeTargets());
+  ContributionSample sample = goodContribution();
+  sample.contribution.information(0, 1) = 5.0;
+  EXPECT_EQ(reasonOf(validator, sample), DropReason::kInconsistent);
+}
+
+TEST(SampleValidator, AcceptCountsTheReason) {
+  const SampleValidator validator(twoRobotsThreeTargets());
+  DropCounters drops;
+  ContributionSample sample = goodContribution();
+  sample.contribution.information(2, 2) = kNaN;
+  EXPECT_FALSE(validator.accept(sample, drops));
+  EXPECT_TRUE(validator.accept(goodContribution(), drops));
+  EXPECT_EQ(drops.count(Topic::kContribution, DropReason::kNonFinite), 1);
+  EXPECT_EQ(drops.totalInvalid(), 1);
+  EXPECT_EQ(drops.toJson(), "{\"contribution\": {\"non_finite\": 1}}");
+}
+
+TEST(ContributionLedger, AdmitsEachSequenceNumberOnce) {
+  ContributionLedger ledger;
+  EXPECT_TRUE(ledger.admit(RobotId(0), 0));
+  EXPECT_FALSE(ledger.admit(RobotId(0), 0));
+  EXPECT_TRUE(ledger.admit(RobotId(1), 0));  // Numbers are per robot.
+  EXPECT_EQ(ledger.duplicates(), 1);
+}
+
+TEST(ContributionLedger, StepIsCompleteOnlyWithItsReportAndEveryNumber) {
+  ContributionLedger ledger;
+  ledger.admit(RobotId(0), 0);
+  EXPECT_FALSE(ledger.complete(RobotId(0), 1));  // No report yet.
+  ledger.report({RobotId(0), 1, 0, 2});
+  EXPECT_FALSE(ledger.complete(RobotId(0), 1));
+  EXPECT_EQ(ledger.missing(RobotId(0), 1), std::vector<std::int64_t>{1});
+  ledger.admit(RobotId(0), 1);
+  EXPECT_TRUE(ledger.complete(RobotId(0), 1));
+  ledger.report({RobotId(0), 2, 2, 2});  // A step with nothing to say is complete at once.
+  EXPECT_TRUE(ledger.complete(RobotId(0), 2));
+}
+
+TEST(ContributionLedger, CountsNumbersSkippedBetweenReports) {
+  ContributionLedger ledger;
+  EXPECT_EQ(ledger.report({RobotId(0), 1, 0, 2}), 0);
+  EXPECT_EQ(ledger.report({RobotId(0), 2, 5, 6}), 3);
+  EXPECT_EQ(ledger.report({RobotId(0), 2, 5, 6}), 0);  // A repeated report changes nothing.
+  EXPECT_EQ(ledger.gaps(), 3);
+}
+
+TEST(PeerTable, FinishedPeerIsHeardButNotLive) {
+  PeerTable peers;
+  const Clock::time_point now = Clock::now();
+  peers.record({Role::kAgent, RobotId(1), 3, NodeState::kRunning, "x"}, now);
+  EXPECT_TRUE(peers.live(Role::kAgent, RobotId(1), now, 1.0));
+  EXPECT_FALSE(peers.live(Role::kAgent, RobotId(1), now + std::chrono::seconds(2), 1.0));
+  peers.record({Role::kAgent, RobotId(1), 4, NodeState::kFinished, "x"}, now);
+  EXPECT_FALSE(peers.live(Role::kAgent, RobotId(1), now, 1.0));
+  EXPECT_TRUE(peers.heardWithin(Role::kAgent, RobotId(1), now, 1.0));
+  EXPECT_FALSE(peers.seen(Role::kCoordinator));
+}
+
+TEST(InProcessTransport, ReplaysHistoryToALateSubscriber) {
+  InProcessTransport transport;
+  transport.publish(StepClockSample{0, 5, false, false});
+  transport.publish(StepClockSample{1, 5, false, false});
+  std::vector<int> steps;
+  transport.subscribe(Topic::kStepClock,
+                      [&](const Sample& sample) { steps.push_back(std::get<StepClockSample>(sample).step); });
+  transport.publish(StepClockSample{2, 5, false, false});
+  EXPECT_EQ(steps, (std::vector<int>{0, 1, 2}));
+}
+
+TEST(InProcessTransport, HandlerExceptionIsCaughtAndCounted) {
+  InProcessTransport transport;
+  int delivered = 0;
+  transport.subscribe(Topic::kCommand, [](const Sample&) { throw std::runtime_error("boom"); });
+  transport.subscribe(Topic::kCommand, [&](const Sample&) { ++delivered; });
+  EXPECT_NO_THROW(transport.publish(CommandSample{RobotId(0), 0, 0.1, false}));
+  EXPECT_EQ(delivered, 1);
+  EXPECT_EQ(transport.drops().count(Topic::kCommand, DropReason::kHandlerError), 1);
+}
+
+// --- Fast DDS inside one process (one participant talking to itself) -------------------------
+
+FastDdsOptions loopbackOptions() {
+  FastDdsOptions options;
+  options.domain_id = 200 + static_cast<int>(::getpid() % 30);
+  options.profiles_file = IGMPC_SOURCE_DIR "/deploy/fastdds_profiles.xml";
+  options.participant_name = "igmpc-adapter-test";
+  return options;
+}
+
+/// Collects samples of one topic from transport threads.
+class Collector {
+ public:
+  SampleHandler handler() {
+    return [this](const Sample& sample) {
+      const std::lock_guard lock(mutex_);
+      samples_.push_back(sample);
+    };
+  }
+  bool waitFor(std::size_t count) {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    while (std::chrono::steady_clock::now() < until) {
+      {
+        const std::lock_guard lock(mutex_);
+        if (samples_.size() >= count) return true;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    return false;
+  }
+  std::vector<Sample> samples() {
+    const std::lock_guard lock(mutex_);
+    return samples_;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::vector<Sample> samples_;
+};
+
+TEST(FastDdsTransport, LoopbackCarriesEveryNumberExactly) {
+  FastDdsTransport transport(loopbackOptions());
+  Collector contributions, estimates, observations, plans;
+  transport.subscribe(Topic::kContribution, contributions.handler());
+  transport.subscribe(Topic::kFusedEstimate, estimates.handler());
+  transport.subscribe(Topic::kCameraObservations, observations.handler());
+  transport.subscribe(Topic::kPlan, plans.handler());
+
+  const ContributionSample contribution = goodContribution();
+  TargetBelief target;
+  target.id = TargetId(2);
+  target.estimate << 1.0 / 3.0, -2e-17, 123456.789;
+  target.information << 4.0, 0.1, 0.2, 0.1, 5.0, 0.3, 0.2, 0.3, 6.0;
+  const FusedEstimateSample estimate{7, GeolocationBelief({target})};
+  CameraObservationsSample camera{RobotId(1), 3, {}};
+  camera.observations.push_back({3, RobotId(1), TargetId(0), {0.1 / 3.0, -1.0 / 7.0}});
+  const PlanSample plan{RobotId(0), 2, {0.5235987755982988, 0.0, -0.5235987755982988}};
+  transport.publish(contribution);
+  transport.publish(estimate);
+  transport.publish(camera);
+  transport.publish(plan);
+  ASSERT_TRUE(contributions.waitFor(1) && estimates.waitFor(1) && observations.waitFor(1) &&
+              plans.waitFor(1));
+
+  // Copies: samples() returns a snapshot by value.
+  const auto received = std::get<ContributionSample>(contributions.samples().front());
+  EXPECT_EQ(received.sequence_number, contribution.sequence_number);
+  EXPECT_EQ(received.contribution.robot, contribution.contribution.robot);
+  EXPECT_EQ(received.contribution.target, contribution.contribution.target);
+  EXPECT_EQ(received.contribution.step, contribution.contribution.step);
+  EXPECT_EQ(received.contribution.information, contribution.contribution.information);
+  EXPECT_EQ(received.contribution.information_vector,
+            contribution.contribution.information_vector);
+  const auto belief = std::get<FusedEstimateSample>(estimates.samples().front());
+  EXPECT_EQ(belief.step, 7);
+  ASSERT_EQ(belief.belief.size(), 1u);
+  EXPECT_EQ(belief.belief.targets().front().estimate, target.estimate);
+  EXPECT_EQ(belief.belief.targets().front().information, target.information);
+  const auto seen = std::get<CameraObservationsSample>(observations.samples().front());
+  ASSERT_EQ(seen.observations.size(), 1u);
+  EXPECT_EQ(seen.observations.front().measurement, camera.observations.front().measurement);
+  EXPECT_EQ(seen.observations.front().robot, RobotId(1));
+  EXPECT_EQ(seen.observations.front().step, 3);
+  EXPECT_EQ(std::get<PlanSample>(plans.samples().front()).rolls, plan.rolls);
+  EXPECT_EQ(transport.drops().totalInvalid(), 0);
+}
+
+TEST(FastDdsTransport, WrongSizedContributionIsDroppedAndCountedNotDelivered) {
+  const FastDdsOptions options = loopbackOptions();
+  FastDdsTransport transport(options);
+  Collector delivered;
+  transport.subscribe(Topic::kContribution, delivered.handler());
+  FaultInjector injector(options);
+  ASSERT_TRUE(injector.waitForReaders(1, std::chrono::seconds(10)));
+  injector.publishContributionWithInformationSize(goodContribution(), 8);
+  injector.publishContribution(goodContribution());
+  ASSERT_TRUE(delivered.waitFor(1));
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  EXPECT_EQ(delivered.samples().size(), 1u);
+  EXPECT_EQ(transport.drops().count(Topic::kContribution, DropReason::kWrongSize), 1);
+}
+
+TEST(FastDdsTransport, LateSubscriberReceivesTransientLocalHistory) {
+  const FastDdsOptions options = loopbackOptions();
+  FaultInjector writer(options);
+  ContributionSample first = goodContribution();
+  ContributionSample second = goodContribution();
+  second.sequence_number = 4;
+  writer.publishContribution(first);
+  writer.publishContribution(second);
+  // Subscribed only now, in another participant: it must still receive both.
+  FastDdsTransport late(options);
+  Collector delivered;
+  late.subscribe(Topic::kContribution, delivered.handler());
+  ASSERT_TRUE(delivered.waitFor(2));
+  EXPECT_EQ(std::get<ContributionSample>(delivered.samples()[1]).sequence_number, 4);
+}
+
+TEST(FastDdsTransport, HandlerExceptionNeverReachesTheMiddleware) {
+  FastDdsTransport transport(loopbackOptions());
+  Collector after;
+  transport.subscribe(Topic::kCommand, [](const Sample&) { throw std::runtime_error("boom"); });
+  transport.subscribe(Topic::kCommand, after.handler());
+  transport.publish(CommandSample{RobotId(0), 0, 0.1, false});
+  transport.publish(CommandSample{RobotId(0), 1, 0.2, false});
+  ASSERT_TRUE(after.waitFor(2));
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  while (transport.drops().count(Topic::kCommand, DropReason::kHandlerError) < 2 &&
+         std::chrono::steady_clock::now() < until) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  EXPECT_EQ(transport.drops().count(Topic::kCommand, DropReason::kHandlerError), 2);
+}
+
+TEST(FastDdsTransport, RejectsAnUnknownParticipantProfileNamingIt) {
+  FastDdsOptions options = loopbackOptions();
+  options.participant_profile = "nonsense";
+  try {
+    FastDdsTransport transport(options);
+    FAIL() << "expected InvalidArgument";
+  } catch (const InvalidArgument& error) {
+    EXPECT_NE(std::string(error.what()).find("nonsense"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace igmpc::dds

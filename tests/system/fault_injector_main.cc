@@ -1,0 +1,68 @@
+// igmpc-fault-injector (test tool): publishes contributions no correct agent sends on the real
+// contribution topic of a domain, for the system test that proves the coordinator counts and
+// drops them. One of each: a NaN information vector, an unknown target id, 8 information numbers
+// instead of 9, and a replayed step 0 (contributions start at step 1). It publishes at once (the
+// topic is transient local) and exits once a reader has acknowledged them.
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "igmpc/dds/fault_injector.h"
+#include "igmpc/logging.h"
+
+int main(int argc, char** argv) {
+  using namespace igmpc;
+  CLI::App app{"igmpc-fault-injector: publishes four bad contributions (test tool)"};
+  dds::FastDdsOptions options;
+  int step = 1;
+  int robot = 0;
+  int target = 0;
+  double wait_seconds = 60.0;
+  app.add_option("--domain", options.domain_id, "DDS domain id")->required();
+  app.add_option("--qos", options.profiles_file, "QoS profiles file");
+  app.add_option("--step", step, "Step of the NaN sample (choose one not yet fused)");
+  app.add_option("--robot", robot, "A robot id of the scenario");
+  app.add_option("--target", target, "A target id of the scenario");
+  app.add_option("--wait", wait_seconds, "Wait at most this long for the coordinator [s]");
+  CLI11_PARSE(app, argc, argv);
+  options.participant_name = "igmpc-fault-injector";
+  try {
+    dds::FaultInjector injector(options);
+    dds::ContributionSample sample;
+    sample.sequence_number = 1'000'000;
+    sample.contribution.robot = RobotId(robot);
+    sample.contribution.target = TargetId(target);
+    sample.contribution.step = step;
+    sample.contribution.information = Eigen::Matrix3d::Identity();
+    sample.contribution.information_vector = Eigen::Vector3d::Ones();
+
+    dds::ContributionSample nan = sample;
+    nan.contribution.information_vector(1) = std::numeric_limits<double>::quiet_NaN();
+    injector.publishContribution(nan);
+    dds::ContributionSample unknown = sample;
+    unknown.sequence_number += 1;
+    unknown.contribution.target = TargetId(999'999);
+    injector.publishContribution(unknown);
+    dds::ContributionSample wrong_size = sample;
+    wrong_size.sequence_number += 2;
+    injector.publishContributionWithInformationSize(wrong_size, 8);
+    dds::ContributionSample replayed = sample;
+    replayed.sequence_number += 3;
+    replayed.contribution.step = 0;
+    injector.publishContribution(replayed);
+    // Transient local: a reader that matches later still receives them. Stay until one has.
+    const auto wait = std::chrono::milliseconds(static_cast<long>(wait_seconds * 1000.0));
+    if (!injector.waitForReaders(1, wait)) {
+      log()->error("fault injector: no contribution reader matched");
+      return 1;
+    }
+    const bool acknowledged = injector.flush(std::chrono::seconds(10));
+    log()->info("fault injector: 4 bad contributions published{}",
+                acknowledged ? " and acknowledged" : " (not all acknowledged)");
+    return acknowledged ? 0 : 1;
+  } catch (const std::exception& error) {
+    log()->error("fault injector: {}", error.what());
+    return 1;
+  }
+}

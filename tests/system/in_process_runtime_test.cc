@@ -1,0 +1,192 @@
+// The distributed runtimes over the in-process transport: the lockstep protocol itself, without
+// Fast DDS, against the in-process mission (runGeolocationMission, runSplamMission).
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <thread>
+
+#include "agents/geolocation_agent_node.h"
+#include "agents/splam_agent_node.h"
+#include "igmpc/dds/in_process_transport.h"
+#include "igmpc/dds/stop_signal.h"
+#include "igmpc/logging.h"
+#include "igmpc/scenario/run_record_io.h"
+#include "igmpc/scenario/scenario.h"
+#include "services/coordinator/geolocation_coordinator_node.h"
+#include "simulator/geolocation_simulator_node.h"
+#include "simulator/splam_simulator_node.h"
+
+namespace igmpc::runtime {
+namespace {
+
+GeolocationMissionConfig paperGeolocation(int steps) {
+  const Scenario scenario = loadScenario(IGMPC_SOURCE_DIR "/scenarios/geolocation_paper.textproto");
+  GeolocationMissionConfig config = std::get<GeolocationMissionConfig>(scenario.mission);
+  config.steps = steps;
+  return config;
+}
+
+SplamMissionConfig paperSplam(int steps) {
+  const Scenario scenario = loadScenario(IGMPC_SOURCE_DIR "/scenarios/splam_paper.textproto");
+  SplamMissionConfig config = std::get<SplamMissionConfig>(scenario.mission);
+  config.steps = steps;
+  return config;
+}
+
+SimulatorNodeOptions fastSimulator() {
+  SimulatorNodeOptions options;
+  options.startup_timeout_seconds = 10.0;
+  options.finish_timeout_seconds = 5.0;
+  options.heartbeat_period_seconds = 0.05;
+  return options;
+}
+
+AgentNodeOptions agentFor(RobotId robot) {
+  AgentNodeOptions options;
+  options.robot = robot;
+  options.heartbeat_period_seconds = 0.05;
+  return options;
+}
+
+/// Delivers every contribution and detection twice, as a DDS redelivery after a reconnection
+/// would.
+class DuplicatingTransport final : public dds::Transport {
+ public:
+  void advertise(dds::Topic topic) override { inner_.advertise(topic); }
+  void publish(const dds::Sample& sample) override {
+    inner_.publish(sample);
+    const dds::Topic topic = dds::topicOf(sample);
+    if (topic == dds::Topic::kContribution || topic == dds::Topic::kDetection) {
+      inner_.publish(sample);
+    }
+  }
+  dds::SubscriptionId subscribe(dds::Topic topic, dds::SampleHandler handler) override {
+    return inner_.subscribe(topic, std::move(handler));
+  }
+  void unsubscribe(dds::SubscriptionId subscription) override { inner_.unsubscribe(subscription); }
+  bool flush(std::chrono::milliseconds timeout) override { return inner_.flush(timeout); }
+  const dds::DropCounters& drops() const override { return inner_.drops(); }
+
+ private:
+  dds::InProcessTransport inner_;
+};
+
+struct GeolocationRun {
+  SimulatorReport simulator;
+  CoordinatorReport coordinator;
+  std::vector<AgentReport> agents;
+  MissionRecord record;
+};
+
+GeolocationRun runDistributed(const GeolocationMissionConfig& config, bool with_coordinator,
+                              AgentNodeOptions agent_options = {},
+                              dds::Transport* shared_transport = nullptr) {
+  if (const char* level = std::getenv("IGMPC_TEST_LOG_LEVEL")) setLogLevel(level);
+  dds::resetStop();
+  dds::InProcessTransport own_transport;
+  dds::Transport& transport = shared_transport != nullptr ? *shared_transport : own_transport;
+  GeolocationRun run;
+  run.agents.resize(config.uavs.size());
+  SimulatorNodeOptions simulator_options = fastSimulator();
+  simulator_options.expect_coordinator = with_coordinator;
+  GeolocationSimulatorNode simulator(config, transport, simulator_options);
+  CoordinatorNodeOptions coordinator_options;
+  coordinator_options.heartbeat_period_seconds = 0.05;
+  GeolocationCoordinatorNode coordinator(config, transport, coordinator_options);
+  std::vector<std::unique_ptr<GeolocationAgentNode>> agents;
+  for (const GeolocationUavConfig& uav : config.uavs) {
+    AgentNodeOptions options = agent_options;
+    options.robot = uav.id;
+    options.heartbeat_period_seconds = 0.05;
+    agents.push_back(std::make_unique<GeolocationAgentNode>(config, transport, options));
+  }
+  std::vector<std::thread> threads;
+  threads.emplace_back([&] { run.simulator = simulator.run(); });
+  if (with_coordinator) threads.emplace_back([&] { run.coordinator = coordinator.run(); });
+  for (std::size_t i = 0; i < agents.size(); ++i) {
+    threads.emplace_back([&, i] { run.agents[i] = agents[i]->run(); });
+  }
+  for (std::thread& thread : threads) thread.join();
+  run.record = coordinator.record();
+  return run;
+}
+
+TEST(InProcessRuntime, LockstepGeolocationRecordEqualsInProcessMission) {
+  // 20 steps: the UAVs first see targets at steps 9, 10 and 16.
+  const GeolocationMissionConfig config = paperGeolocation(20);
+  const MissionRecord expected = runGeolocationMission(config);
+  ASSERT_FALSE(expected.observations.empty());
+  const GeolocationRun run = runDistributed(config, true);
+  ASSERT_TRUE(run.coordinator.completed);
+  EXPECT_TRUE(run.simulator.completed);
+  EXPECT_EQ(run.simulator.missing_commands, 0);
+  for (const AgentReport& agent : run.agents) {
+    EXPECT_TRUE(agent.completed);
+    EXPECT_EQ(agent.fallback_steps, 0);
+  }
+  EXPECT_EQ(run.coordinator.incomplete_fusions, 0);
+  EXPECT_EQ(run.coordinator.drops.totalInvalid(), 0);
+  EXPECT_GT(run.coordinator.contributions_fused, 0);
+  // Bit for bit: the same arithmetic in the same order, only split across nodes.
+  EXPECT_EQ(runRecordToJson(run.record, false), runRecordToJson(expected, false));
+}
+
+TEST(InProcessRuntime, DuplicatedContributionsAreFusedOnce) {
+  const GeolocationMissionConfig config = paperGeolocation(20);
+  const MissionRecord expected = runGeolocationMission(config);
+  DuplicatingTransport transport;
+  const GeolocationRun run = runDistributed(config, true, {}, &transport);
+  ASSERT_TRUE(run.coordinator.completed);
+  ASSERT_GT(run.coordinator.contributions_fused, 0);
+  EXPECT_EQ(run.coordinator.duplicates,
+            run.coordinator.contributions_fused + run.coordinator.detections_fused);
+  EXPECT_EQ(runRecordToJson(run.record, false), runRecordToJson(expected, false));
+}
+
+TEST(InProcessRuntime, AgentsWithoutCoordinatorFlyTheirFallbackWithinConstraints) {
+  const GeolocationMissionConfig config = paperGeolocation(8);
+  AgentNodeOptions options;
+  options.absent_coordinator_seconds = 0.01;
+  options.startup_grace_seconds = 0.0;
+  const GeolocationRun run = runDistributed(config, false, options);
+  EXPECT_TRUE(run.simulator.completed);
+  EXPECT_EQ(run.simulator.missing_commands, 0);
+  for (const AgentReport& agent : run.agents) {
+    EXPECT_TRUE(agent.completed);
+    EXPECT_EQ(agent.fallback_steps, config.steps);
+    EXPECT_EQ(agent.infeasible_fallbacks, 0);
+    for (const AgentStepRecord& step : agent.steps) {
+      if (step.step < config.steps) {
+        EXPECT_TRUE(step.fallback && step.feasible) << step.step;
+      }
+    }
+  }
+  // Every true pose stays inside the working area.
+  for (const auto& step : run.simulator.poses) {
+    for (const std::vector<double>& pose : step) {
+      EXPECT_TRUE(config.area.contains(Eigen::Vector2d(pose[0], pose[1])));
+    }
+  }
+}
+
+TEST(InProcessRuntime, LockstepSplamRecordEqualsInProcessMission) {
+  const SplamMissionConfig config = paperSplam(12);
+  const MissionRecord expected = runSplamMission(config);
+  dds::resetStop();
+  dds::InProcessTransport transport;
+  SplamSimulatorNode simulator(config, transport, fastSimulator());
+  SplamAgentNode agent(config, transport, agentFor(config.robot));
+  SimulatorReport simulator_report;
+  AgentReport agent_report;
+  std::thread simulator_thread([&] { simulator_report = simulator.run(); });
+  std::thread agent_thread([&] { agent_report = agent.run(); });
+  simulator_thread.join();
+  agent_thread.join();
+  ASSERT_TRUE(agent_report.completed);
+  EXPECT_TRUE(simulator_report.completed);
+  EXPECT_EQ(runRecordToJson(agent.record(), false), runRecordToJson(expected, false));
+}
+
+}  // namespace
+}  // namespace igmpc::runtime

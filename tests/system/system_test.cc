@@ -1,0 +1,277 @@
+// System tests: real processes over real Fast DDS, started by deploy/launch-local.sh.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <thread>
+
+#include "igmpc/scenario/scenario.h"
+#include "system_test_support.h"
+
+extern char** environ;
+
+namespace igmpc::system_test {
+namespace {
+
+using nlohmann::json;
+
+void expectSameRun(const std::string& expected_dir, const std::string& actual_dir) {
+  const json expected = readJson(expected_dir + "/run.json");
+  const json actual = readJson(actual_dir + "/run.json");
+  const std::vector<std::string> differences = runRecordDifferences(expected, actual, 1e-9);
+  EXPECT_TRUE(differences.empty()) << differences.size() << " differences, first: "
+                                   << (differences.empty() ? "" : differences.front());
+}
+
+std::string launchLog(const std::string& dir) { return readText(dir + "/launch.log"); }
+
+TEST(DistributedLockstep, GeolocationRunEqualsInProcessRun) {
+  // 20 steps: the UAVs see targets from step 9 on, so contributions are fused.
+  const std::string in_process = freshRunDir("geolocation-in-process");
+  const std::string distributed = freshRunDir("geolocation-distributed");
+  ASSERT_EQ(runInProcess(scenario("geolocation_paper"), in_process, "--steps 20"), 0);
+  ASSERT_EQ(launchLocal(scenario("geolocation_paper"), distributed, testDomain(), "--steps 20"), 0)
+      << launchLog(distributed);
+  expectSameRun(in_process, distributed);
+  const json coordinator = readJson(distributed + "/coordinator.json");
+  EXPECT_GT(coordinator["contributions_fused"].get<int>(), 0);
+  EXPECT_EQ(coordinator["incomplete_fusions"].get<int>(), 0);
+  EXPECT_EQ(coordinator["invalid_samples"].get<int>(), 0);
+  EXPECT_EQ(readJson(distributed + "/simulator.json")["missing_commands"].get<int>(), 0);
+}
+
+TEST(DistributedLockstep, SplamRunEqualsInProcessRun) {
+  const std::string in_process = freshRunDir("splam-in-process");
+  const std::string distributed = freshRunDir("splam-distributed");
+  ASSERT_EQ(runInProcess(scenario("splam_paper"), in_process, "--steps 40"), 0);
+  ASSERT_EQ(launchLocal(scenario("splam_paper"), distributed, testDomain(), "--steps 40"), 0)
+      << launchLog(distributed);
+  expectSameRun(in_process, distributed);
+  EXPECT_FALSE(std::filesystem::exists(distributed + "/coordinator.log"))
+      << "SPLAM runs without a coordinator";
+}
+
+TEST(DistributedRealTime, MissionCompletesWithLateStepCounters) {
+  const std::string dir = freshRunDir("realtime");
+  ASSERT_EQ(launchLocal(scenario("geolocation_paper"), dir, testDomain(),
+                        "--mode realtime --steps 4 --strategy greedy"),
+            0)
+      << launchLog(dir);
+  const json simulator = readJson(dir + "/simulator.json");
+  EXPECT_EQ(simulator["steps_done"].get<int>(), 4);
+  EXPECT_TRUE(simulator.contains("late_steps"));
+  EXPECT_TRUE(readJson(dir + "/coordinator.json").contains("late_plans"));
+  EXPECT_EQ(readJson(dir + "/run.json")["steps"].get<int>(), 4);
+}
+
+TEST(FaultInjection, BadContributionsAreCountedAndNotFused) {
+  const std::string in_process = freshRunDir("faults-in-process");
+  const std::string distributed = freshRunDir("faults-distributed");
+  const int domain = testDomain();
+  ASSERT_EQ(runInProcess(scenario("geolocation_paper"), in_process, ""), 0);
+  // The injector publishes at once and stays until the coordinator's reader acknowledged: the
+  // topic is transient local, so the coordinator receives the samples when it matches the
+  // injector, during the 50-step mission. Validation checks ids and numbers before steps, so
+  // each sample's reason does not depend on when it arrives.
+  std::thread injector([&] {
+    EXPECT_EQ(run(binDir() + "/igmpc-fault-injector --domain " + std::to_string(domain) +
+                  " --qos " + sourceDir() + "/deploy/fastdds_profiles.xml --step 50 >" +
+                  distributed + "/injector.log 2>&1"),
+              0);
+  });
+  const int status = launchLocal(scenario("geolocation_paper"), distributed, domain, "");
+  injector.join();
+  ASSERT_EQ(status, 0) << launchLog(distributed);
+  const json drops = readJson(distributed + "/coordinator.json")["drops"];
+  ASSERT_TRUE(drops.contains("contribution")) << drops.dump();
+  EXPECT_EQ(drops["contribution"].value("non_finite", 0), 1);
+  EXPECT_EQ(drops["contribution"].value("unknown_id", 0), 1);
+  EXPECT_EQ(drops["contribution"].value("wrong_size", 0), 1);
+  EXPECT_EQ(drops["contribution"].value("stale_step", 0), 1);
+  // Not fused: the run is the in-process run.
+  expectSameRun(in_process, distributed);
+  EXPECT_NE(readText(distributed + "/coordinator.log").find("dropped a contribution"),
+            std::string::npos);
+}
+
+TEST(Fallback, AgentsWithoutCoordinatorKeepFlyingWithinConstraints) {
+  const std::string dir = freshRunDir("fallback");
+  const int steps = 10;
+  ASSERT_EQ(launchLocal(scenario("geolocation_paper"), dir, testDomain(),
+                        "--no-coordinator --steps " + std::to_string(steps) +
+                            " --agent-arg --startup-grace --agent-arg 1"
+                            " --agent-arg --absent-coordinator-timeout --agent-arg 0.2"),
+            0)
+      << launchLog(dir);
+  const Scenario loaded = loadScenario(scenario("geolocation_paper"));
+  const auto& config = std::get<GeolocationMissionConfig>(loaded.mission);
+  for (const GeolocationUavConfig& uav : config.uavs) {
+    const std::string name = "agent-" + std::to_string(uav.id.value);
+    const json agent = readJson(dir + "/" + name + ".json");
+    EXPECT_TRUE(agent["completed"].get<bool>()) << name;
+    EXPECT_EQ(agent["fallback_steps"].get<int>(), steps) << name;
+    EXPECT_EQ(agent["infeasible_fallbacks"].get<int>(), 0) << name;
+    for (const json& step : agent["steps"]) {
+      if (step["step"].get<int>() == steps) continue;  // The last step has no command.
+      EXPECT_TRUE(step["fallback"].get<bool>() && step["feasible"].get<bool>()) << step.dump();
+    }
+    EXPECT_NE(readText(dir + "/" + name + ".log").find("fallback greedy roll"),
+              std::string::npos);
+  }
+  const json simulator = readJson(dir + "/simulator.json");
+  EXPECT_EQ(simulator["steps_done"].get<int>(), steps);
+  EXPECT_EQ(simulator["missing_commands"].get<int>(), 0);
+  for (const json& step : simulator["poses"]) {
+    for (const json& pose : step) {
+      EXPECT_TRUE(config.area.contains({pose[0].get<double>(), pose[1].get<double>()}));
+    }
+  }
+}
+
+TEST(LaunchLocal, InterruptLeavesNoProcessAndNoSharedMemoryFile) {
+  const std::string dir = freshRunDir("interrupt");
+  const std::set<std::string> before = sharedMemoryFiles();
+  const std::string script = sourceDir() + "/deploy/launch-local.sh";
+  const std::string scenario_file = scenario("geolocation_paper");
+  const std::string bin = binDir();
+  const std::string domain = std::to_string(testDomain());
+  // Real time, 1 s steps, 100 steps: surely still running when interrupted.
+  std::vector<std::string> arguments{script, scenario_file, "--bin", bin, "--out", dir,
+                                     "--domain", domain, "--mode", "realtime",
+                                     "--steps", "100", "--quiet"};
+  std::vector<char*> argv;
+  for (std::string& argument : arguments) argv.push_back(argument.data());
+  argv.push_back(nullptr);
+  pid_t launcher = 0;
+  ASSERT_EQ(posix_spawn(&launcher, script.c_str(), nullptr, nullptr, argv.data(), environ), 0);
+
+  // Wait until the mission runs (the simulator logs its start), then Ctrl-C the launcher.
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (readText(dir + "/simulator.log").find("realtime mode") == std::string::npos &&
+         std::chrono::steady_clock::now() < until) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  std::this_thread::sleep_for(std::chrono::seconds(2));
+  ASSERT_FALSE(processesMentioning(dir).empty()) << "the mission should be running";
+  ASSERT_EQ(kill(launcher, SIGINT), 0);
+  int status = 0;
+  ASSERT_EQ(waitpid(launcher, &status, 0), launcher);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+
+  EXPECT_TRUE(processesMentioning(dir).empty()) << "a process of the run survived";
+  std::vector<std::string> left;
+  for (const std::string& name : sharedMemoryFiles()) {
+    if (!before.contains(name)) left.push_back(name);
+  }
+  EXPECT_TRUE(left.empty()) << left.size() << " new /dev/shm files, first " << left.front();
+  // Every process saw the stop and said so, rather than being killed.
+  EXPECT_NE(readText(dir + "/simulator.log").find("simulator:"), std::string::npos);
+}
+
+/// Two network namespaces joined by a veth pair, with addresses only inside them; deleted on
+/// destruction (which also deletes the veth).
+class NamespacePair {
+ public:
+  NamespacePair() {
+    const std::string id = std::to_string(::getpid() % 100000);
+    core = "igmpc-core-" + id;
+    agents = "igmpc-agents-" + id;
+    core_link = "igc" + id;
+    agent_link = "iga" + id;
+    const std::string steps[] = {
+        "ip netns add " + core,
+        "ip netns add " + agents,
+        "ip link add " + core_link + " type veth peer name " + agent_link,
+        "ip link set " + core_link + " netns " + core,
+        "ip link set " + agent_link + " netns " + agents,
+        "ip -n " + core + " addr add 10.213.7.1/24 dev " + core_link,
+        "ip -n " + agents + " addr add 10.213.7.2/24 dev " + agent_link,
+        "ip -n " + core + " link set lo up",
+        "ip -n " + agents + " link set lo up",
+        "ip -n " + core + " link set " + core_link + " up",
+        "ip -n " + agents + " link set " + agent_link + " up",
+        // Discovery is multicast: route it over the veth.
+        "ip -n " + core + " route add 224.0.0.0/4 dev " + core_link,
+        "ip -n " + agents + " route add 224.0.0.0/4 dev " + agent_link,
+    };
+    for (const std::string& step : steps) {
+      if (run(step + " 2>&1") != 0) {
+        error = "failed: " + step;
+        return;
+      }
+    }
+  }
+  ~NamespacePair() {
+    run("ip netns del " + core + " 2>/dev/null");
+    run("ip netns del " + agents + " 2>/dev/null");
+  }
+  long agentLinkBytes(const std::string& direction) const {
+    const std::string text = output("ip netns exec " + agents + " cat /sys/class/net/" +
+                                    agent_link + "/statistics/" + direction + "_bytes");
+    return text.empty() ? -1 : std::stol(text);
+  }
+
+  std::string core, agents, core_link, agent_link, error;
+};
+
+TEST(NetworkNamespaces, AgentsInTheirOwnNamespaceTalkOverTheVeth) {
+  const std::string in_process = freshRunDir("netns-in-process");
+  const std::string distributed = freshRunDir("netns-distributed");
+  ASSERT_EQ(runInProcess(scenario("geolocation_paper"), in_process, "--steps 12"), 0);
+  long received = 0, sent = 0;
+  {
+    const NamespacePair namespaces;
+    ASSERT_TRUE(namespaces.error.empty()) << namespaces.error;
+    const long received_before = namespaces.agentLinkBytes("rx");
+    const long sent_before = namespaces.agentLinkBytes("tx");
+    ASSERT_GE(received_before, 0);
+    ASSERT_EQ(launchLocal(scenario("geolocation_paper"), distributed, testDomain(),
+                          "--steps 12 --network udp --core-netns " + namespaces.core +
+                              " --agent-netns " + namespaces.agents),
+              0)
+        << launchLog(distributed);
+    received = namespaces.agentLinkBytes("rx") - received_before;
+    sent = namespaces.agentLinkBytes("tx") - sent_before;
+  }
+  // Poses, observations, estimates and plans in; contributions, commands, heartbeats out.
+  EXPECT_GT(received, 20000);
+  EXPECT_GT(sent, 20000);
+  expectSameRun(in_process, distributed);
+  EXPECT_TRUE(output("ip netns list").find("igmpc-core-" + std::to_string(::getpid() % 100000)) ==
+              std::string::npos);
+}
+
+TEST(DockerCompose, ConfigValidatesWithOneServicePerProcess) {
+  const std::string compose = sourceDir() + "/deploy/docker-compose.yml";
+  EXPECT_EQ(run("docker-compose -f " + compose + " config -q"), 0);
+  const std::string services = output("docker-compose -f " + compose + " config --services");
+  for (const char* service : {"simulator", "coordinator", "agent-0", "agent-1"}) {
+    EXPECT_NE(services.find(service), std::string::npos) << service << " in\n" << services;
+  }
+}
+
+TEST(ScaleTest, EightUavsAndTwentyTargetsInLockstep) {
+  const std::string dir = freshRunDir("scale-8x20");
+  const std::string command = sourceDir() + "/deploy/scale-test.sh --uavs 8 --targets 20 " +
+                              "--steps 5 --out " + dir + " --timeout 150 --bin " + binDir() +
+                              " --domain " + std::to_string(testDomain());
+  const std::string report = output(command + " 2>" + dir + "/scale.log");
+  EXPECT_NE(report.find("uavs 8 targets 20 steps 5 status 0"), std::string::npos)
+      << report << readText(dir + "/scale.log");
+  const json coordinator = readJson(dir + "/coordinator.json");
+  EXPECT_EQ(coordinator["steps_fused"].get<int>(), 5);
+  EXPECT_EQ(coordinator["incomplete_fusions"].get<int>(), 0);
+  for (int robot = 0; robot < 8; ++robot) {
+    const json agent = readJson(dir + "/agent-" + std::to_string(robot) + ".json");
+    EXPECT_TRUE(agent["completed"].get<bool>()) << robot;
+    EXPECT_EQ(agent["fallback_steps"].get<int>(), 0) << robot;
+  }
+}
+
+}  // namespace
+}  // namespace igmpc::system_test
