@@ -105,8 +105,8 @@ void GeolocationAgentNode::handle(const dds::Sample& sample) {
     if (plan->robot != own) return;
     if (plan->step < finished_plans_before_) {
       ++report_.late_plans;
-      log()->warn("agent {}: the plan for step {} arrived after the agent fell back",
-                  own.value, plan->step);
+      log()->warn("agent {}: the plan for step {} arrived after the agent fell back", own.value,
+                  plan->step);
       return;
     }
     plans_[plan->step] = plan->rolls;
@@ -138,10 +138,10 @@ void GeolocationAgentNode::publishContributions(int step) {
   // Linearise at the coordinator's estimate of the step before, as runGeolocationMission does;
   // without it (coordinator absent or late) at the agent's own belief.
   const Clock::time_point arrival = pose_arrivals_.at(step);
-  const bool have_estimate = waitFor(
-      [&] { return fused_.contains(step - 1); },
-      options_.mode == dds::StepMode::kRealTime ? arrival + seconds(0.3 * config_.step_seconds)
-                                                : planDeadline(arrival));
+  const bool have_estimate = waitFor([&] { return fused_.contains(step - 1); },
+                                     options_.mode == dds::StepMode::kRealTime
+                                         ? arrival + seconds(0.3 * config_.step_seconds)
+                                         : planDeadline(arrival));
   if (have_estimate) {
     local_belief_ = fused_.at(step - 1);
   } else if (!dds::stopRequested()) {
@@ -173,12 +173,12 @@ double GeolocationAgentNode::fallbackRoll(int step, AgentStepRecord* record) {
   const auto fused = fused_.find(step);
   const GeolocationBelief& belief = fused != fused_.end() ? fused->second : local_belief_;
   const std::vector<UavPose> poses{poses_.at(step)};
-  const Objective objective = objectiveAt(config_.objective_schedule, MatrixKind::kInformation,
-                                          step);
+  const Objective objective =
+      objectiveAt(config_.objective_schedule, MatrixKind::kInformation, step);
   const Deadline deadline =
       options_.mode == dds::StepMode::kRealTime
-          ? Deadline::in(std::max(0.01, (1.0 - options_.real_time_plan_fraction) *
-                                            config_.step_seconds * 0.5))
+          ? Deadline::in(std::max(
+                0.01, (1.0 - options_.real_time_plan_fraction) * config_.step_seconds * 0.5))
           : Deadline::in(config_.planner.deadline_seconds);
   const GeolocationPlanningResult result =
       fallback_planner_.plan(poses, belief, objective, random_, deadline);

@@ -39,12 +39,12 @@ struct AgentNodeOptions {
 /// One step of an agent, as its report lists it.
 struct AgentStepRecord {
   int step = 0;
-  double roll = 0.0;  ///< Commanded roll [rad] (SPLAM: the commanded turn rate [rad/s]).
-  bool fallback = false;         ///< Chosen by the agent's own greedy plan.
+  double roll = 0.0;      ///< Commanded roll [rad] (SPLAM: the commanded turn rate [rad/s]).
+  bool fallback = false;  ///< Chosen by the agent's own greedy plan.
   /// The command satisfies every hard constraint of the agent's belief (working area, no-go
   /// zones, bank and roll-rate limits) for the step.
   bool feasible = true;
-  bool fused_estimate = true;    ///< Contributions were linearised at the coordinator's estimate.
+  bool fused_estimate = true;  ///< Contributions were linearised at the coordinator's estimate.
   int contributions = 0;
   int detections = 0;
 };

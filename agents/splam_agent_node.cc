@@ -33,10 +33,9 @@ SafeRegion splamSafeRegion(const SlamBelief& belief, const SplamMissionConfig& c
   std::vector<NoGoZone> zones;
   for (std::size_t k = 0; k < belief.features.size(); ++k) {
     const int row = 3 + 2 * static_cast<int>(k);
-    zones.push_back(NoGoZone::fromCovariance(belief.features[k],
-                                             belief.feature(static_cast<int>(k)),
-                                             belief.covariance.block<2, 2>(row, row),
-                                             config.safety_distance));
+    zones.push_back(
+        NoGoZone::fromCovariance(belief.features[k], belief.feature(static_cast<int>(k)),
+                                 belief.covariance.block<2, 2>(row, row), config.safety_distance));
   }
   return SafeRegion(config.area, std::move(zones));
 }
@@ -113,7 +112,8 @@ AgentReport SplamAgentNode::run() {
   const EkfSlam filter(motion, sensor);
   std::mt19937_64 random(MissionSeeds::from(config_.seed).planner);
   std::vector<UnicycleControl> options;
-  for (double turn_rate : config_.turn_rate_options) options.push_back({config_.velocity, turn_rate});
+  for (double turn_rate : config_.turn_rate_options)
+    options.push_back({config_.velocity, turn_rate});
   const UnicycleControl fixed{config_.velocity, config_.fixed_turn_rate};
   SlamBelief belief;
   belief.mean = config_.initial_pose;
@@ -152,7 +152,9 @@ AgentReport SplamAgentNode::run() {
     if (!observations_.contains(step) || !truths_.contains(step)) return false;
     const std::vector<RangeBearingObservation>& observations = observations_.at(step);
     for (const RangeBearingObservation& observation : observations) {
-      record.observations.push_back({step, config_.robot, observation.feature,
+      record.observations.push_back({step,
+                                     config_.robot,
+                                     observation.feature,
                                      {observation.measurement(0), observation.measurement(1)}});
     }
     belief = filter.update(belief, observations);
@@ -164,9 +166,9 @@ AgentReport SplamAgentNode::run() {
     record.robots[0].estimated_poses.push_back({belief.mean(0), belief.mean(1), belief.mean(2)});
     for (TargetTrack& track : record.targets) {
       const int index = belief.featureIndex(track.id);
-      track.estimates.push_back(index < 0 ? std::vector<double>{}
-                                          : std::vector<double>{belief.feature(index).x(),
-                                                                belief.feature(index).y()});
+      track.estimates.push_back(
+          index < 0 ? std::vector<double>{}
+                    : std::vector<double>{belief.feature(index).x(), belief.feature(index).y()});
     }
     const Objective objective =
         objectiveAt(config_.objective_schedule, MatrixKind::kCovariance, step);

@@ -36,6 +36,7 @@ Clock::time_point after(double seconds) {
 
 std::string SimulatorNodeOptions::validate() const {
   if (!(startup_timeout_seconds >= 0.0)) return "startup_timeout_seconds: must be >= 0";
+  if (!(start_delay_seconds >= 0.0)) return "start_delay_seconds: must be >= 0";
   if (!(command_timeout_seconds > 0.0)) return "command_timeout_seconds: must be > 0";
   if (!(liveliness_timeout_seconds > 0.0)) return "liveliness_timeout_seconds: must be > 0";
   if (!(heartbeat_period_seconds > 0.0 && heartbeat_period_seconds < liveliness_timeout_seconds)) {
@@ -132,8 +133,10 @@ SimulatorReport GeolocationSimulatorNode::run() {
     }
     return !options_.expect_coordinator || peers_.seen(dds::Role::kCoordinator);
   };
-  while (!dds::stopRequested() && !everyoneSeen() && Clock::now() < startup_deadline) {
-    pollOnce(startup_deadline, 0);
+  const Clock::time_point earliest_start = after(options_.start_delay_seconds);
+  while (!dds::stopRequested() && (!everyoneSeen() || Clock::now() < earliest_start) &&
+         Clock::now() < std::max(startup_deadline, earliest_start)) {
+    pollOnce(everyoneSeen() ? earliest_start : startup_deadline, 0);
   }
   for (const GeolocationUavConfig& uav : config_.uavs) {
     if (!peers_.seen(dds::Role::kAgent, uav.id)) {
@@ -176,8 +179,8 @@ SimulatorReport GeolocationSimulatorNode::run() {
         rolls.push_back(simulator_.poses()[i].roll);
         ++report_.missing_commands;
         late = late || agentLive(id);
-        log()->warn("simulator: no command of robot {} for step {}; holding roll {:.4f}",
-                    id.value, k, rolls.back());
+        log()->warn("simulator: no command of robot {} for step {}; holding roll {:.4f}", id.value,
+                    k, rolls.back());
       }
     }
     report_.late_steps += late && options_.mode == dds::StepMode::kRealTime ? 1 : 0;

@@ -17,6 +17,9 @@ struct SimulatorNodeOptions {
   dds::StepMode mode = dds::StepMode::kLockstep;
   /// Before step 0, wait at most this long for every agent (and the coordinator) [s].
   double startup_timeout_seconds = 60.0;
+  /// Before step 0, wait at least this long [s]: time for processes outside the mission (a
+  /// monitor, a recorder) to discover the others and match their transient-local topics.
+  double start_delay_seconds = 0.0;
   /// Wait for the coordinator's heartbeat before step 0 (false: agents fly on their fallback).
   bool expect_coordinator = true;
   /// Lockstep step deadline: advance without the commands still missing after this long [s].

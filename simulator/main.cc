@@ -21,6 +21,10 @@ int main(int argc, char** argv) {
   app.add_option("--startup-timeout", options.startup_timeout_seconds,
                  "Wait at most this long for every agent (and the coordinator) before step 0 [s]")
       ->capture_default_str();
+  app.add_option("--start-delay", options.start_delay_seconds,
+                 "Wait at least this long before step 0 [s], so processes outside the mission "
+                 "can discover it first")
+      ->capture_default_str();
   bool no_coordinator = false;
   app.add_flag("--no-coordinator", no_coordinator,
                "Do not wait for a coordinator (geolocation agents then fly on their fallback)");

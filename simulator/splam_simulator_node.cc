@@ -28,8 +28,8 @@ dds::MissionIds missionIds(const SplamMissionConfig& config) {
 
 }  // namespace
 
-SplamSimulatorNode::SplamSimulatorNode(const SplamMissionConfig& config,
-                                       dds::Transport& transport, SimulatorNodeOptions options)
+SplamSimulatorNode::SplamSimulatorNode(const SplamMissionConfig& config, dds::Transport& transport,
+                                       SimulatorNodeOptions options)
     : config_(config),
       options_(options),
       motion_(config.control_noise),
@@ -70,8 +70,7 @@ void SplamSimulatorNode::publishStep(bool finished) {
   const int step = simulator_.step();
   const PlanarPose& pose = simulator_.pose();
   endpoint_.publish(dds::PlanarPoseTruthSample{config_.robot, step, pose});
-  endpoint_.publish(
-      dds::RangeBearingObservationsSample{config_.robot, step, simulator_.observe()});
+  endpoint_.publish(dds::RangeBearingObservationsSample{config_.robot, step, simulator_.observe()});
   endpoint_.publish(dds::StepClockSample{step, config_.steps, finished,
                                          options_.mode == dds::StepMode::kRealTime});
   report_.poses.push_back({{pose(0), pose(1), pose(2)}});
@@ -88,9 +87,11 @@ SimulatorReport SplamSimulatorNode::run() {
       {dds::Role::kSimulator, RobotId(-1), 0, dds::NodeState::kStarting, config_.name},
       options_.heartbeat_period_seconds);
   const Clock::time_point startup_deadline = after(options_.startup_timeout_seconds);
-  while (!dds::stopRequested() && !peers_.seen(dds::Role::kAgent, config_.robot) &&
-         Clock::now() < startup_deadline) {
-    pollOnce(startup_deadline, 0);
+  const Clock::time_point earliest_start = after(options_.start_delay_seconds);
+  auto agentSeen = [&] { return peers_.seen(dds::Role::kAgent, config_.robot); };
+  while (!dds::stopRequested() && (!agentSeen() || Clock::now() < earliest_start) &&
+         Clock::now() < std::max(startup_deadline, earliest_start)) {
+    pollOnce(agentSeen() ? earliest_start : startup_deadline, 0);
   }
   if (!peers_.seen(dds::Role::kAgent, config_.robot)) {
     log()->warn("simulator: the SPLAM agent did not appear; the robot repeats its control");

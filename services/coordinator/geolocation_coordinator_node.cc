@@ -133,8 +133,7 @@ bool GeolocationCoordinatorNode::stepObserved(int step) const {
   if (poses == poses_.end() || poses->second.size() != config_.uavs.size()) return false;
   if (step == 0) return true;
   const auto observations = observations_.find(step);
-  return observations != observations_.end() &&
-         observations->second.size() == config_.uavs.size();
+  return observations != observations_.end() && observations->second.size() == config_.uavs.size();
 }
 
 bool GeolocationCoordinatorNode::contributionsComplete(int step) const {
@@ -157,9 +156,9 @@ void GeolocationCoordinatorNode::publishPlans(int step, const GeolocationPlannin
 
 CoordinatorReport GeolocationCoordinatorNode::run() {
   started_ = Clock::now();
-  for (dds::Topic topic : {dds::Topic::kUavPose, dds::Topic::kCameraObservations,
-                           dds::Topic::kContribution, dds::Topic::kDetection,
-                           dds::Topic::kStepReport, dds::Topic::kHeartbeat}) {
+  for (dds::Topic topic :
+       {dds::Topic::kUavPose, dds::Topic::kCameraObservations, dds::Topic::kContribution,
+        dds::Topic::kDetection, dds::Topic::kStepReport, dds::Topic::kHeartbeat}) {
     endpoint_.subscribe(topic);
   }
   endpoint_.advertise(dds::Topic::kFusedEstimate);
@@ -263,8 +262,7 @@ CoordinatorReport GeolocationCoordinatorNode::run() {
     recorder.recordObservations(observations);
     const std::vector<InformationContribution>& step_contributions = contributions_[next];
     const std::vector<CameraObservation>& step_detections = detections_[next];
-    belief = fuseStep(belief, step_contributions, step_detections, views,
-                      config_.initialisation);
+    belief = fuseStep(belief, step_contributions, step_detections, views, config_.initialisation);
     report_.contributions_fused += static_cast<std::int64_t>(step_contributions.size());
     report_.detections_fused += static_cast<std::int64_t>(step_detections.size());
     recorder.recordState(next, next_poses, belief);
@@ -273,9 +271,9 @@ CoordinatorReport GeolocationCoordinatorNode::run() {
     report_.steps_fused = next;
 
     // Anything about a fused step is now stale.
-    for (dds::Topic topic : {dds::Topic::kContribution, dds::Topic::kDetection,
-                             dds::Topic::kStepReport, dds::Topic::kCameraObservations,
-                             dds::Topic::kUavPose}) {
+    for (dds::Topic topic :
+         {dds::Topic::kContribution, dds::Topic::kDetection, dds::Topic::kStepReport,
+          dds::Topic::kCameraObservations, dds::Topic::kUavPose}) {
       validator.setOldestStep(topic, next + 1);
     }
     poses_.erase(k);
@@ -298,9 +296,10 @@ CoordinatorReport GeolocationCoordinatorNode::run() {
   report_.counts = endpoint_.counts();
   report_.drops = endpoint_.drops();
   report_.drops.add(duplicates_);
-  log()->info("coordinator: {} of {} steps fused, {} invalid samples dropped, {} duplicates, {} gaps",
-              report_.steps_fused, config_.steps, report_.drops.totalInvalid(),
-              report_.duplicates, report_.gaps);
+  log()->info(
+      "coordinator: {} of {} steps fused, {} invalid samples dropped, {} duplicates, {} gaps",
+      report_.steps_fused, config_.steps, report_.drops.totalInvalid(), report_.duplicates,
+      report_.gaps);
   return report_;
 }
 

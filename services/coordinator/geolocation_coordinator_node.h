@@ -92,10 +92,10 @@ class GeolocationCoordinatorNode {
   dds::DropCounters duplicates_;
   Clock::time_point started_;
 
-  std::map<int, std::map<int, UavPose>> poses_;                              // step -> robot
+  std::map<int, std::map<int, UavPose>> poses_;                                // step -> robot
   std::map<int, std::map<int, std::vector<CameraObservation>>> observations_;  // step -> robot
   std::map<int, std::vector<InformationContribution>> contributions_;          // step
-  std::map<int, std::vector<CameraObservation>> detections_;                  // step
+  std::map<int, std::vector<CameraObservation>> detections_;                   // step
   MissionRecord record_;
   CoordinatorReport report_;
 };

@@ -22,7 +22,9 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-MissionIds twoRobotsThreeTargets() { return {{RobotId(0), RobotId(1)}, {TargetId(0), TargetId(1), TargetId(2)}, 10}; }
+MissionIds twoRobotsThreeTargets() {
+  return {{RobotId(0), RobotId(1)}, {TargetId(0), TargetId(1), TargetId(2)}, 10};
+}
 
 ContributionSample goodContribution() {
   ContributionSample sample;
@@ -81,7 +83,8 @@ TEST(SampleValidator, RejectsStepsOlderThanExpectedOrBeyondTheMission) {
 TEST(SampleValidator, RejectsMoreObservationsThanTargetsAndRepeatedTargets) {
   const SampleValidator validator(twoRobotsThreeTargets());
   CameraObservationsSample sample{RobotId(0), 2, {}};
-  for (int i = 0; i < 4; ++i) sample.observations.push_back({2, RobotId(0), TargetId(i % 3), Eigen::Vector2d::Zero()});
+  for (int i = 0; i < 4; ++i)
+    sample.observations.push_back({2, RobotId(0), TargetId(i % 3), Eigen::Vector2d::Zero()});
   EXPECT_EQ(reasonOf(validator, sample), DropReason::kWrongSize);
   sample.observations.resize(2);
   sample.observations[1].target = sample.observations[0].target;
@@ -153,8 +156,9 @@ TEST(InProcessTransport, ReplaysHistoryToALateSubscriber) {
   transport.publish(StepClockSample{0, 5, false, false});
   transport.publish(StepClockSample{1, 5, false, false});
   std::vector<int> steps;
-  transport.subscribe(Topic::kStepClock,
-                      [&](const Sample& sample) { steps.push_back(std::get<StepClockSample>(sample).step); });
+  transport.subscribe(Topic::kStepClock, [&](const Sample& sample) {
+    steps.push_back(std::get<StepClockSample>(sample).step);
+  });
   transport.publish(StepClockSample{2, 5, false, false});
   EXPECT_EQ(steps, (std::vector<int>{0, 1, 2}));
 }
@@ -240,8 +244,7 @@ TEST(FastDdsTransport, LoopbackCarriesEveryNumberExactly) {
   EXPECT_EQ(received.contribution.target, contribution.contribution.target);
   EXPECT_EQ(received.contribution.step, contribution.contribution.step);
   EXPECT_EQ(received.contribution.information, contribution.contribution.information);
-  EXPECT_EQ(received.contribution.information_vector,
-            contribution.contribution.information_vector);
+  EXPECT_EQ(received.contribution.information_vector, contribution.contribution.information_vector);
   const auto belief = std::get<FusedEstimateSample>(estimates.samples().front());
   EXPECT_EQ(belief.step, 7);
   ASSERT_EQ(belief.belief.size(), 1u);

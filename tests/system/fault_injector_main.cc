@@ -2,7 +2,7 @@
 // contribution topic of a domain, for the system test that proves the coordinator counts and
 // drops them. One of each: a NaN information vector, an unknown target id, 8 information numbers
 // instead of 9, and a replayed step 0 (contributions start at step 1). It publishes at once (the
-// topic is transient local) and exits once a reader has acknowledged them.
+// topic is transient local) and exits once a reader has matched, acknowledged and gone away.
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cmath>
@@ -51,15 +51,21 @@ int main(int argc, char** argv) {
     replayed.sequence_number += 3;
     replayed.contribution.step = 0;
     injector.publishContribution(replayed);
-    // Transient local: a reader that matches later still receives them. Stay until one has.
+    log()->info("fault injector: 4 bad contributions published");
+    // Transient local: a reader that matches later still receives them, as long as this writer
+    // lives. Stay until the reader (the coordinator) has come and gone.
     const auto wait = std::chrono::milliseconds(static_cast<long>(wait_seconds * 1000.0));
     if (!injector.waitForReaders(1, wait)) {
       log()->error("fault injector: no contribution reader matched");
       return 1;
     }
     const bool acknowledged = injector.flush(std::chrono::seconds(10));
-    log()->info("fault injector: 4 bad contributions published{}",
-                acknowledged ? " and acknowledged" : " (not all acknowledged)");
+    if (!injector.waitUntilUnmatched(std::chrono::seconds(300))) {
+      log()->error("fault injector: the reader did not go away");
+      return 1;
+    }
+    log()->info("fault injector: the reader matched{} and went away",
+                acknowledged ? ", acknowledged" : "");
     return acknowledged ? 0 : 1;
   } catch (const std::exception& error) {
     log()->error("fault injector: {}", error.what());

@@ -23,8 +23,9 @@ void expectSameRun(const std::string& expected_dir, const std::string& actual_di
   const json expected = readJson(expected_dir + "/run.json");
   const json actual = readJson(actual_dir + "/run.json");
   const std::vector<std::string> differences = runRecordDifferences(expected, actual, 1e-9);
-  EXPECT_TRUE(differences.empty()) << differences.size() << " differences, first: "
-                                   << (differences.empty() ? "" : differences.front());
+  EXPECT_TRUE(differences.empty())
+      << differences.size()
+      << " differences, first: " << (differences.empty() ? "" : differences.front());
 }
 
 std::string launchLog(const std::string& dir) { return readText(dir + "/launch.log"); }
@@ -73,17 +74,25 @@ TEST(FaultInjection, BadContributionsAreCountedAndNotFused) {
   const std::string distributed = freshRunDir("faults-distributed");
   const int domain = testDomain();
   ASSERT_EQ(runInProcess(scenario("geolocation_paper"), in_process, ""), 0);
-  // The injector publishes at once and stays until the coordinator's reader acknowledged: the
-  // topic is transient local, so the coordinator receives the samples when it matches the
-  // injector, during the 50-step mission. Validation checks ids and numbers before steps, so
-  // each sample's reason does not depend on when it arrives.
+  // The injector publishes first and stays until the coordinator's reader has come and gone:
+  // the topic is transient local, so the coordinator receives the samples when it matches the
+  // injector. Validation checks ids and numbers before steps, so each sample's reason does not
+  // depend on when it arrives.
   std::thread injector([&] {
     EXPECT_EQ(run(binDir() + "/igmpc-fault-injector --domain " + std::to_string(domain) +
                   " --qos " + sourceDir() + "/deploy/fastdds_profiles.xml --step 50 >" +
                   distributed + "/injector.log 2>&1"),
               0);
   });
-  const int status = launchLocal(scenario("geolocation_paper"), distributed, domain, "");
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (readText(distributed + "/injector.log").find("published") == std::string::npos &&
+         std::chrono::steady_clock::now() < until) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  // The mission lasts well under a second; the simulator's start delay gives the coordinator
+  // time to discover the injector first.
+  const int status = launchLocal(scenario("geolocation_paper"), distributed, domain,
+                                 "--simulator-arg --start-delay --simulator-arg 3");
   injector.join();
   ASSERT_EQ(status, 0) << launchLog(distributed);
   const json drops = readJson(distributed + "/coordinator.json")["drops"];
@@ -119,8 +128,7 @@ TEST(Fallback, AgentsWithoutCoordinatorKeepFlyingWithinConstraints) {
       if (step["step"].get<int>() == steps) continue;  // The last step has no command.
       EXPECT_TRUE(step["fallback"].get<bool>() && step["feasible"].get<bool>()) << step.dump();
     }
-    EXPECT_NE(readText(dir + "/" + name + ".log").find("fallback greedy roll"),
-              std::string::npos);
+    EXPECT_NE(readText(dir + "/" + name + ".log").find("fallback greedy roll"), std::string::npos);
   }
   const json simulator = readJson(dir + "/simulator.json");
   EXPECT_EQ(simulator["steps_done"].get<int>(), steps);
@@ -140,9 +148,9 @@ TEST(LaunchLocal, InterruptLeavesNoProcessAndNoSharedMemoryFile) {
   const std::string bin = binDir();
   const std::string domain = std::to_string(testDomain());
   // Real time, 1 s steps, 100 steps: surely still running when interrupted.
-  std::vector<std::string> arguments{script, scenario_file, "--bin", bin, "--out", dir,
-                                     "--domain", domain, "--mode", "realtime",
-                                     "--steps", "100", "--quiet"};
+  std::vector<std::string> arguments{script,    scenario_file, "--bin",  bin,      "--out",
+                                     dir,       "--domain",    domain,   "--mode", "realtime",
+                                     "--steps", "100",         "--quiet"};
   std::vector<char*> argv;
   for (std::string& argument : arguments) argv.push_back(argument.data());
   argv.push_back(nullptr);

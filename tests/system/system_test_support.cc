@@ -14,8 +14,8 @@
 namespace igmpc::system_test {
 namespace {
 
-void compare(const nlohmann::json& expected, const nlohmann::json& actual,
-             const std::string& path, double tolerance, std::vector<std::string>* differences) {
+void compare(const nlohmann::json& expected, const nlohmann::json& actual, const std::string& path,
+             double tolerance, std::vector<std::string>* differences) {
   if (differences->size() > 20) return;
   if (expected.is_number() && actual.is_number()) {
     const double a = expected.get<double>();
@@ -50,8 +50,7 @@ void compare(const nlohmann::json& expected, const nlohmann::json& actual,
       return;
     }
     for (std::size_t i = 0; i < expected.size(); ++i) {
-      compare(expected[i], actual[i], path + "[" + std::to_string(i) + "]", tolerance,
-              differences);
+      compare(expected[i], actual[i], path + "[" + std::to_string(i) + "]", tolerance, differences);
     }
   } else if (expected != actual) {
     differences->push_back(path + ": " + expected.dump() + " vs " + actual.dump());
@@ -64,8 +63,8 @@ std::string sourceDir() { return IGMPC_SOURCE_DIR; }
 std::string binDir() { return IGMPC_BIN_DIR; }
 
 std::string freshRunDir(const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::path(IGMPC_TEST_RUNS_DIR) /
-                                    (name + "-" + std::to_string(::getpid()));
+  const std::filesystem::path dir =
+      std::filesystem::path(IGMPC_TEST_RUNS_DIR) / (name + "-" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir.string();
@@ -100,8 +99,8 @@ int launchLocal(const std::string& scenario_file, const std::string& out_dir, in
 
 int runInProcess(const std::string& scenario_file, const std::string& out_dir,
                  const std::string& flags) {
-  return run(binDir() + "/igmpc run " + scenario_file + " --out " + out_dir +
-             " --log-level warn " + flags + " >" + out_dir + "/igmpc-run.log 2>&1");
+  return run(binDir() + "/igmpc run " + scenario_file + " --out " + out_dir + " --log-level warn " +
+             flags + " >" + out_dir + "/igmpc-run.log 2>&1");
 }
 
 nlohmann::json readJson(const std::string& path) {

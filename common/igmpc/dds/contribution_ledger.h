@@ -40,8 +40,8 @@ class ContributionLedger {
     std::int64_t first = 0;
     std::int64_t end = 0;
   };
-  std::map<int, std::set<std::int64_t>> admitted_;              // robot -> numbers
-  std::map<int, std::map<int, Range>> reports_;                 // robot -> step -> numbers
+  std::map<int, std::set<std::int64_t>> admitted_;  // robot -> numbers
+  std::map<int, std::map<int, Range>> reports_;     // robot -> step -> numbers
   std::int64_t duplicates_ = 0;
   std::int64_t gaps_ = 0;
 };

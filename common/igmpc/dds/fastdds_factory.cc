@@ -57,8 +57,8 @@ void prepareFastDdsFactory(const std::string& profiles_file) {
   fdds::DomainParticipantFactory* factory = fdds::DomainParticipantFactory::get_instance();
   if (!profiles_file.empty()) {
     if (factory->load_XML_profiles_file(profiles_file) != ReturnCode_t::RETCODE_OK) {
-      throw std::runtime_error("FastDdsTransport: cannot load QoS profiles from '" +
-                               profiles_file + "'");
+      throw std::runtime_error("FastDdsTransport: cannot load QoS profiles from '" + profiles_file +
+                               "'");
     }
   } else {
     // DEFAULT_FASTRTPS_PROFILES.xml in the working directory and FASTRTPS_DEFAULT_PROFILES_FILE.
@@ -67,8 +67,7 @@ void prepareFastDdsFactory(const std::string& profiles_file) {
     if (factory->get_participant_qos_from_profile("igmpc_participant", probe) !=
         ReturnCode_t::RETCODE_OK) {
       const std::string_view xml = defaultProfilesXml();
-      if (factory->load_XML_profiles_string(xml.data(), xml.size()) !=
-          ReturnCode_t::RETCODE_OK) {
+      if (factory->load_XML_profiles_string(xml.data(), xml.size()) != ReturnCode_t::RETCODE_OK) {
         throw std::runtime_error("FastDdsTransport: the built-in QoS profiles do not load");
       }
     }
@@ -76,6 +75,5 @@ void prepareFastDdsFactory(const std::string& profiles_file) {
   prepared = true;
   loaded_file = profiles_file;
 }
-
 
 }  // namespace igmpc::dds

@@ -14,9 +14,9 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
 #include <array>
-#include <map>
 #include <chrono>
 #include <cstdlib>
+#include <map>
 #include <mutex>
 #include <stdexcept>
 #include <type_traits>
@@ -40,10 +40,10 @@ using eprosima::fastrtps::types::ReturnCode_t;
 template <typename SampleType>
 struct Wire;
 #define IGMPC_WIRE(SAMPLE, MESSAGE)              \
-  template <>                                     \
-  struct Wire<SAMPLE> {                           \
-    using Message = msg::MESSAGE;                 \
-    using PubSubType = msg::MESSAGE##PubSubType;  \
+  template <>                                    \
+  struct Wire<SAMPLE> {                          \
+    using Message = msg::MESSAGE;                \
+    using PubSubType = msg::MESSAGE##PubSubType; \
   }
 IGMPC_WIRE(StepClockSample, StepClock);
 IGMPC_WIRE(UavPoseSample, UavPose);
@@ -117,8 +117,7 @@ class ReaderListener final : public SubscriptionListener {
   }
 
   void on_sample_lost(fdds::DataReader*, const fdds::SampleLostStatus& status) override {
-    log()->warn("{} reader: {} samples lost in total", topicShortName(topic_),
-                status.total_count);
+    log()->warn("{} reader: {} samples lost in total", topicShortName(topic_), status.total_count);
   }
 
  private:
@@ -169,7 +168,8 @@ std::string FastDdsOptions::validate() const {
   if (domain_id < 0 || domain_id > 232) {
     return "domain_id: must be in [0, 232], got " + std::to_string(domain_id);
   }
-  if (participant_profile != "igmpc_participant" && participant_profile != "igmpc_participant_udp") {
+  if (participant_profile != "igmpc_participant" &&
+      participant_profile != "igmpc_participant_udp") {
     return "participant_profile: expected igmpc_participant or igmpc_participant_udp, got '" +
            participant_profile + "'";
   }
@@ -279,9 +279,9 @@ void FastDdsTransport::advertise(Topic topic) {
     using SampleType = typename decltype(type)::type;
     impl_->writer<SampleType>(topic);
   });
-  log()->debug("fastdds: writer of {} ready in {:.1f} ms", topicName(topic),
-               std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-                   .count());
+  log()->debug(
+      "fastdds: writer of {} ready in {:.1f} ms", topicName(topic),
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
 }
 
 void FastDdsTransport::publish(const Sample& sample) {
@@ -310,24 +310,24 @@ SubscriptionId FastDdsTransport::subscribe(Topic topic, SampleHandler handler) {
     using SampleType = typename decltype(type)::type;
     using Message = typename Wire<SampleType>::Message;
     Impl::TopicEntities& entry = impl_->entities<SampleType>(topic);
-    auto listener = std::make_unique<ReaderListener<Message, SampleType>>(
-        topic, std::move(handler), &impl_->drops);
+    auto listener = std::make_unique<ReaderListener<Message, SampleType>>(topic, std::move(handler),
+                                                                          &impl_->drops);
     fdds::DataReader* reader = impl_->subscriber->create_datareader_with_profile(
         entry.topic, std::string(topicName(topic)), listener.get(),
-        fdds::StatusMask::data_available() << fdds::StatusMask::requested_incompatible_qos()
-                                           << fdds::StatusMask::sample_lost());
+        fdds::StatusMask::data_available()
+            << fdds::StatusMask::requested_incompatible_qos() << fdds::StatusMask::sample_lost());
     if (reader == nullptr) {
       throw std::runtime_error("FastDdsTransport: no reader for " + std::string(topicName(topic)) +
                                " (is its data_reader profile in the QoS profiles?)");
     }
     const fdds::DataReaderQos qos = reader->get_qos();
-    log()->debug("fastdds: reader of {}: {}, {}, {} {}", topicName(topic),
-                 qos.reliability().kind == fdds::RELIABLE_RELIABILITY_QOS ? "reliable"
-                                                                          : "best effort",
-                 qos.durability().kind == fdds::TRANSIENT_LOCAL_DURABILITY_QOS ? "transient local"
-                                                                               : "volatile",
-                 qos.history().kind == fdds::KEEP_ALL_HISTORY_QOS ? "keep all" : "keep last",
-                 qos.history().depth);
+    log()->debug(
+        "fastdds: reader of {}: {}, {}, {} {}", topicName(topic),
+        qos.reliability().kind == fdds::RELIABLE_RELIABILITY_QOS ? "reliable" : "best effort",
+        qos.durability().kind == fdds::TRANSIENT_LOCAL_DURABILITY_QOS ? "transient local"
+                                                                      : "volatile",
+        qos.history().kind == fdds::KEEP_ALL_HISTORY_QOS ? "keep all" : "keep last",
+        qos.history().depth);
     entry.readers.push_back(reader);
     impl_->subscriptions[id] = listener.get();
     entry.reader_listeners.push_back(std::move(listener));
@@ -362,11 +362,12 @@ bool FastDdsTransport::flush(std::chrono::milliseconds timeout) {
     const auto left = std::chrono::duration_cast<std::chrono::nanoseconds>(
         until - std::chrono::steady_clock::now());
     const std::int64_t nanoseconds = std::max<std::int64_t>(0, left.count());
-    const eprosima::fastrtps::Duration_t wait(static_cast<std::int32_t>(nanoseconds / 1'000'000'000),
-                                              static_cast<std::uint32_t>(nanoseconds % 1'000'000'000));
+    const eprosima::fastrtps::Duration_t wait(
+        static_cast<std::int32_t>(nanoseconds / 1'000'000'000),
+        static_cast<std::uint32_t>(nanoseconds % 1'000'000'000));
     if (writer->get_qos().reliability().kind != fdds::RELIABLE_RELIABILITY_QOS) continue;
-    acknowledged = writer->wait_for_acknowledgments(wait) == ReturnCode_t::RETCODE_OK &&
-                   acknowledged;
+    acknowledged =
+        writer->wait_for_acknowledgments(wait) == ReturnCode_t::RETCODE_OK && acknowledged;
   }
   return acknowledged;
 }

@@ -93,6 +93,21 @@ bool FaultInjector::waitForReaders(int count, std::chrono::milliseconds timeout)
   }
 }
 
+int FaultInjector::matchedReaders() const {
+  fdds::PublicationMatchedStatus status;
+  impl_->writer->get_publication_matched_status(status);
+  return status.current_count;
+}
+
+bool FaultInjector::waitUntilUnmatched(std::chrono::milliseconds timeout) {
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  while (matchedReaders() > 0) {
+    if (std::chrono::steady_clock::now() >= until) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return true;
+}
+
 bool FaultInjector::flush(std::chrono::milliseconds timeout) {
   const std::int64_t nanoseconds =
       std::chrono::duration_cast<std::chrono::nanoseconds>(timeout).count();

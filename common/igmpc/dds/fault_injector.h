@@ -27,8 +27,14 @@ class FaultInjector {
 
   /// Waits until `count` readers matched the contribution writer, at most `timeout`.
   bool waitForReaders(int count, std::chrono::milliseconds timeout);
-  /// Waits until every matched reader acknowledged, at most `timeout`.
+  /// Waits until every matched reader acknowledged, at most `timeout`. Fast DDS 2.9 may report a
+  /// reader matched a few milliseconds ago as having acknowledged samples it has not received
+  /// yet: to be sure a reader got them, stay until it unmatches (waitUntilUnmatched).
   bool flush(std::chrono::milliseconds timeout);
+  /// Readers matched now.
+  int matchedReaders() const;
+  /// Waits until no reader is matched any more (the receivers ended), at most `timeout`.
+  bool waitUntilUnmatched(std::chrono::milliseconds timeout);
 
  private:
   struct Impl;

@@ -6,8 +6,7 @@
 
 namespace igmpc::dds {
 
-InProcessTransport::InProcessTransport(std::size_t history_depth)
-    : history_depth_(history_depth) {}
+InProcessTransport::InProcessTransport(std::size_t history_depth) : history_depth_(history_depth) {}
 
 void InProcessTransport::publish(const Sample& sample) {
   const int topic = static_cast<int>(topicOf(sample));

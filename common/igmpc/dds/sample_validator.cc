@@ -47,15 +47,15 @@ void SampleValidator::checkStep(Topic topic, int step, const char* what) const {
 
 void SampleValidator::checkRobot(RobotId robot, const char* what) const {
   if (!knownRobot(robot)) {
-    throw InvalidSample(DropReason::kUnknownId, std::string(what) + ": unknown robot id " +
-                                                    std::to_string(robot.value));
+    throw InvalidSample(DropReason::kUnknownId,
+                        std::string(what) + ": unknown robot id " + std::to_string(robot.value));
   }
 }
 
 void SampleValidator::checkTarget(TargetId target, const char* what) const {
   if (!knownTarget(target)) {
-    throw InvalidSample(DropReason::kUnknownId, std::string(what) + ": unknown target id " +
-                                                    std::to_string(target.value));
+    throw InvalidSample(DropReason::kUnknownId,
+                        std::string(what) + ": unknown target id " + std::to_string(target.value));
   }
 }
 
@@ -64,9 +64,9 @@ std::optional<InvalidSample> SampleValidator::check(const Sample& sample) const 
   try {
     if (const auto* clock = std::get_if<StepClockSample>(&sample)) {
       if (clock->steps != steps_) {
-        throw InvalidSample(DropReason::kInconsistent,
-                            "step clock: expected a mission of " + std::to_string(steps_) +
-                                " steps, got " + std::to_string(clock->steps));
+        throw InvalidSample(DropReason::kInconsistent, "step clock: expected a mission of " +
+                                                           std::to_string(steps_) + " steps, got " +
+                                                           std::to_string(clock->steps));
       }
       checkStep(topic, clock->step, "step clock");
     } else if (const auto* pose = std::get_if<UavPoseSample>(&sample)) {
@@ -162,9 +162,9 @@ std::optional<InvalidSample> SampleValidator::check(const Sample& sample) const 
     } else if (const auto* unicycle = std::get_if<UnicycleCommandSample>(&sample)) {
       checkRobot(unicycle->robot, "unicycle command");
       checkStep(topic, unicycle->step, "unicycle command");
-      requireFinite(std::isfinite(unicycle->control.velocity) &&
-                        std::isfinite(unicycle->control.turn_rate),
-                    "unicycle command");
+      requireFinite(
+          std::isfinite(unicycle->control.velocity) && std::isfinite(unicycle->control.turn_rate),
+          "unicycle command");
     }
   } catch (const InvalidSample& invalid) {
     return invalid;

@@ -148,9 +148,9 @@ struct UnicycleCommandSample {
 /// Any sample; the alternative's index is its Topic.
 using Sample =
     std::variant<StepClockSample, UavPoseSample, CameraObservationsSample, ContributionSample,
-                 DetectionSample, StepReportSample, FusedEstimateSample, PlanSample,
-                 CommandSample, HeartbeatSample, PlanarPoseTruthSample,
-                 RangeBearingObservationsSample, UnicycleCommandSample>;
+                 DetectionSample, StepReportSample, FusedEstimateSample, PlanSample, CommandSample,
+                 HeartbeatSample, PlanarPoseTruthSample, RangeBearingObservationsSample,
+                 UnicycleCommandSample>;
 static_assert(std::variant_size_v<Sample> == kTopicCount);
 
 inline Topic topicOf(const Sample& sample) { return static_cast<Topic>(sample.index()); }

@@ -40,10 +40,11 @@ void addRuntimeFlags(CLI::App& app, RuntimeFlags& flags) {
           ->check(CLI::IsMember({"mpc", "greedy", "fixed", "random"}));
   flags.horizon_flag =
       app.add_option("--horizon", flags.horizon, "Override the horizon N (decisions, 1 to 12)");
-  flags.options_flag = app.add_option(
-      "--options", flags.options, "Keep the first K control options of every robot (Nw)");
+  flags.options_flag = app.add_option("--options", flags.options,
+                                      "Keep the first K control options of every robot (Nw)");
   flags.steps_flag = app.add_option("--steps", flags.steps, "Override the mission length T_0");
-  flags.seed_flag = app.add_option("--seed", flags.seed, "Override the seed of every random stream");
+  flags.seed_flag =
+      app.add_option("--seed", flags.seed, "Override the seed of every random stream");
 }
 
 Scenario loadRuntimeScenario(const RuntimeFlags& flags) {
