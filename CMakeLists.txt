@@ -14,9 +14,6 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(IGMPC_WERROR "Treat warnings in igmpc's own code as errors" ON)
 option(IGMPC_BUILD_TESTS "Build the test suite" ON)
 option(IGMPC_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)
-# The Fast DDS runtime (agents, simulator, coordinator, adapter, system tests) is work in
-# progress: off until it builds and passes its system tests.
-option(IGMPC_BUILD_RUNTIME "Build the distributed Fast DDS runtime (work in progress)" OFF)
 
 # Warnings for the project's own targets only (generated code gets its own flags).
 add_library(igmpc_warnings INTERFACE)
@@ -40,11 +37,8 @@ if(IGMPC_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-foreach(runtime agents simulator)
-  if(IGMPC_BUILD_RUNTIME AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${runtime}/CMakeLists.txt)
-    add_subdirectory(${runtime})
-  endif()
-endforeach()
-if(IGMPC_BUILD_BENCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+add_subdirectory(agents)
+add_subdirectory(simulator)
+if(IGMPC_BUILD_BENCH)
   add_subdirectory(bench)
 endif()

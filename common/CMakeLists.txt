@@ -40,10 +40,5 @@ target_link_libraries(igmpc_logging PUBLIC spdlog::spdlog PRIVATE igmpc_warnings
 #   igmpc::report    SVG figures and the self-contained report.html of a run or experiment.
 #   igmpc::dds       the Fast DDS adapter (generated types, conversions, transports).
 foreach(layer scenario refine report dds)
-  if(layer STREQUAL "dds" AND NOT IGMPC_BUILD_RUNTIME)
-    continue()
-  endif()
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/igmpc/${layer}/CMakeLists.txt)
-    add_subdirectory(igmpc/${layer})
-  endif()
+  add_subdirectory(igmpc/${layer})
 endforeach()

@@ -11,7 +11,7 @@ RUN deploy/bootstrap.sh && rm -rf /var/lib/apt/lists/*
 
 COPY . .
 RUN cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release \
-      -DIGMPC_BUILD_RUNTIME=ON -DIGMPC_BUILD_TESTS=OFF -DIGMPC_BUILD_BENCH=OFF >/dev/null \
+      -DIGMPC_BUILD_TESTS=OFF -DIGMPC_BUILD_BENCH=OFF >/dev/null \
  && cmake --build build --target igmpc-simulator igmpc-agent igmpc-coordinator
 
 ENV PATH=/igmpc/build/bin:$PATH

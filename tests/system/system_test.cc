@@ -45,6 +45,20 @@ TEST(DistributedLockstep, GeolocationRunEqualsInProcessRun) {
   EXPECT_EQ(readJson(distributed + "/simulator.json")["missing_commands"].get<int>(), 0);
 }
 
+TEST(DistributedLockstep, IpoptRefinedGeolocationRunEqualsInProcessRun) {
+  // The product's planner: EETS seeding Ipopt in the coordinator. 20 steps refine from step 0.
+  const std::string in_process = freshRunDir("refined-in-process");
+  const std::string distributed = freshRunDir("refined-distributed");
+  const std::string flags = "--steps 20 --refine ipopt";
+  ASSERT_EQ(runInProcess(scenario("geolocation_paper"), in_process, flags), 0);
+  ASSERT_EQ(launchLocal(scenario("geolocation_paper"), distributed, testDomain(), flags), 0)
+      << launchLog(distributed);
+  expectSameRun(in_process, distributed);
+  const json record = readJson(distributed + "/run.json");
+  EXPECT_EQ(record["refinements_tried"].get<int>(), 20);
+  EXPECT_GT(record["refinements_accepted"].get<int>(), 0);
+}
+
 TEST(DistributedLockstep, SplamRunEqualsInProcessRun) {
   const std::string in_process = freshRunDir("splam-in-process");
   const std::string distributed = freshRunDir("splam-distributed");
