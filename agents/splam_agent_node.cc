@@ -183,6 +183,7 @@ AgentReport SplamAgentNode::run() {
   if (observeAndUpdate(0)) {
     recordState(0);
     record.initial_zones = zoneRecords(splamSafeRegion(belief, config_));
+    Plan<UnicycleControl> plan;  // the last step's plan (empty before the first), as igmpc run
     for (int k = 0; k < config_.steps; ++k) {
       heartbeat.update(k, dds::NodeState::kRunning);
       const Objective objective =
@@ -194,8 +195,8 @@ AgentReport SplamAgentNode::run() {
         budget = std::min(budget, options_.real_time_plan_fraction * config_.step_seconds);
       }
       const auto start = Clock::now();
-      const Plan<UnicycleControl> plan = planWithStrategy(
-          problem, config_.planner, std::span(&fixed, 1), random, Deadline::in(budget));
+      plan = planWithStrategy(problem, config_.planner, std::span(&fixed, 1), random,
+                              Deadline::in(budget), &plan);
       record.planning_seconds.push_back(
           std::chrono::duration<double>(Clock::now() - start).count());
       record.horizon_steps.push_back(plan.horizonSteps());

@@ -2,10 +2,8 @@
 # per step of every planner variant on closed-loop missions (docs/performance.md).
 find_package(benchmark REQUIRED)
 
-add_library(igmpc_bench_workloads STATIC workloads.cc)
-target_include_directories(igmpc_bench_workloads PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(igmpc_bench_workloads PUBLIC igmpc::core PRIVATE igmpc::scenario
-                      igmpc_warnings)
+# igmpc_bench_workloads (also linked by `igmpc bench`, which may have defined it already).
+include(${CMAKE_CURRENT_SOURCE_DIR}/workloads.cmake)
 
 add_executable(igmpc_micro_benchmarks micro_benchmarks.cc)
 target_link_libraries(igmpc_micro_benchmarks PRIVATE igmpc_bench_workloads igmpc::core

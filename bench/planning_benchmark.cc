@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "igmpc/planning/exhaustive_tree_search.h"
+#include "sample_statistics.h"
 #include "workloads.h"
 
 #ifndef IGMPC_SCENARIO_DIRECTORY
@@ -60,26 +61,6 @@ struct Measurement {
   std::vector<double> nodes;
   int mismatches = 0;
 };
-
-double median(std::vector<double> values) {
-  values.erase(std::remove_if(values.begin(), values.end(), [](double v) { return std::isnan(v); }),
-               values.end());
-  if (values.empty()) return std::nan("");
-  std::sort(values.begin(), values.end());
-  const std::size_t middle = values.size() / 2;
-  return values.size() % 2 == 1 ? values[middle] : 0.5 * (values[middle - 1] + values[middle]);
-}
-
-double quantile(std::vector<double> values, double q) {
-  values.erase(std::remove_if(values.begin(), values.end(), [](double v) { return std::isnan(v); }),
-               values.end());
-  if (values.empty()) return std::nan("");
-  std::sort(values.begin(), values.end());
-  const double rank = std::ceil(q * static_cast<double>(values.size())) - 1.0;
-  const std::size_t index =
-      std::min(values.size() - 1, static_cast<std::size_t>(std::max(rank, 0.0)));
-  return values[index];
-}
 
 /// Median over the steps both ran of baseline time / variant time.
 double medianRatio(const std::vector<double>& baseline, const std::vector<double>& variant) {

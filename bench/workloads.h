@@ -26,6 +26,11 @@ std::string scenarioPath(const std::string& directory, const std::string& name);
 GeolocationMissionConfig paperGeolocation(const std::string& scenario_directory);
 /// The paper's mission grown to three UAVs and ten targets (n = 3, m = 10), same airframes.
 GeolocationMissionConfig largerGeolocation(const std::string& scenario_directory);
+/// The paper's mission with `robots` UAVs (1 to 8) and `targets` targets (1 to 40), all known at
+/// the start: the paper's UAVs and targets first, then those of largerGeolocation, then more
+/// spread over the working area, each UAV at its own altitude. (3, 10) is largerGeolocation.
+GeolocationMissionConfig geolocationTeam(const std::string& scenario_directory, int robots,
+                                         int targets);
 /// The paper's SPLAM mission (20 features) from scenarios/splam_paper.textproto.
 SplamMissionConfig paperSplam(const std::string& scenario_directory);
 

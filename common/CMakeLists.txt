@@ -18,6 +18,7 @@ add_library(igmpc_core
   igmpc/models/uav_model.cc
   igmpc/models/unicycle_model.cc
   igmpc/objectives/objective.cc
+  igmpc/planning/coordinate_descent_planner.cc
   igmpc/planning/geolocation_planner.cc
   igmpc/planning/geolocation_prediction.cc
   igmpc/planning/plan.cc

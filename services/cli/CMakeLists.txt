@@ -1,6 +1,8 @@
 # igmpc: the command-line front end (build/bin/igmpc). Each subcommand is one file that registers
 # itself with the SubcommandRegistry; list new command files here.
 add_executable(igmpc
+  bench_command.cc
+  bench_report.cc
   experiment_command.cc
   main.cc
   paper_tables.cc
@@ -10,8 +12,10 @@ add_executable(igmpc
   trial_runner.cc
 )
 target_include_directories(igmpc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# `igmpc bench` measures the workloads of bench/ (defined here if bench/ is not built).
+include(${PROJECT_SOURCE_DIR}/bench/workloads.cmake)
 target_link_libraries(igmpc PRIVATE igmpc::core igmpc::scenario igmpc::report igmpc::logging CLI11::CLI11
-                      igmpc_warnings)
+                      igmpc_bench_workloads igmpc_warnings)
 # --refine ipopt needs the refiner layer; without it the flag fails with a clear error.
 if(TARGET igmpc::refine AND
    EXISTS ${PROJECT_SOURCE_DIR}/common/igmpc/refine/ipopt_geolocation_refiner.h)

@@ -36,6 +36,9 @@ void addTable(CLI::App* experiment, const std::string& name, const std::string& 
       ->delimiter(',')
       ->capture_default_str()
       ->check(CLI::Range(1, 100000));
+  table->add_option("--max-doublings", options->max_doublings,
+                    "Horizon doublings allowed (default: the scenario's)")
+      ->check(CLI::Range(0, 8));
   table->add_option("--out", options->out, "Output directory; rerun the same command to resume")
       ->capture_default_str();
   table->callback([options, run, steps_max, name]() {

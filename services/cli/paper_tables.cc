@@ -15,14 +15,23 @@
 #include "igmpc/mission/splam_mission.h"
 #include "igmpc/report/experiment_report.h"
 #include "igmpc/report/line_chart.h"
+#include "igmpc/report/markdown_table.h"
 #include "igmpc/report/path_figure.h"
 #include "igmpc/report/text_file.h"
 #include "igmpc/scenario/run_record_io.h"
 #include "igmpc/scenario/scenario.h"
+#include "igmpc/scenario/scenario_overrides.h"
 #include "trial_runner.h"
 
 namespace igmpc::cli {
 namespace {
+
+/// The experiment's base scenario, with the planner overrides the experiment was given.
+Scenario baseScenario(const ExperimentOptions& options) {
+  ScenarioOverrides overrides;
+  overrides.max_doublings = options.max_doublings;
+  return applyOverrides(loadScenario(options.scenario), overrides);
+}
 
 /// A row of a paper table: a strategy and its horizon (0 = fixed control, 1 = greedy).
 struct Variant {
@@ -69,22 +78,6 @@ std::string variantKey(const Variant& variant) {
 
 void writeMarkdown(const std::string& path, const std::string& text) { writeTextFile(path, text); }
 
-std::string markdownTable(const ReportTable& table) {
-  std::string text;
-  if (!table.caption.empty()) text += "**" + table.caption + "**\n\n";
-  text += "|";
-  for (const std::string& cell : table.header) text += " " + cell + " |";
-  text += "\n|";
-  for (std::size_t i = 0; i < table.header.size(); ++i) text += "---|";
-  text += "\n";
-  for (const auto& row : table.rows) {
-    text += "|";
-    for (const std::string& cell : row) text += " " + cell + " |";
-    text += "\n";
-  }
-  return text + "\n";
-}
-
 // The paper's numbers, for the side-by-side tables.
 struct PaperTable2Row {
   double info50, ratio50, info500, ratio500;
@@ -116,7 +109,7 @@ void saveTrialRecord(const ExperimentOptions& options, const std::string& name,
 }  // namespace
 
 void runTable2(const ExperimentOptions& options) {
-  const Scenario scenario = loadScenario(options.scenario);
+  const Scenario scenario = baseScenario(options);
   const auto* base = std::get_if<GeolocationMissionConfig>(&scenario.mission);
   if (base == nullptr)
     throw std::runtime_error(options.scenario + ": table2 needs a geolocation scenario");
@@ -263,7 +256,7 @@ void runTable2(const ExperimentOptions& options) {
 }
 
 void runTable1(const ExperimentOptions& options) {
-  const Scenario scenario = loadScenario(options.scenario);
+  const Scenario scenario = baseScenario(options);
   const auto* base = std::get_if<SplamMissionConfig>(&scenario.mission);
   if (base == nullptr)
     throw std::runtime_error(options.scenario + ": table1 needs a SPLAM scenario");

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,7 @@ struct ExperimentOptions {
   /// table1: the mission length T0; table2: the steps at which Info is read (one run of the
   /// longest, since a receding-horizon plan never depends on T0).
   std::vector<int> steps;
+  std::optional<int> max_doublings;  ///< Replaces the scenario's planner.max_doublings.
 };
 
 /// Table 1 of the paper (Section 4.1.2): SPLAM, sensor limits removed, Nw = 3, four process-noise

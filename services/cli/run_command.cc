@@ -39,6 +39,7 @@ struct RunRequest {
   std::string scenario_path;
   std::string strategy;
   int horizon = 0;
+  int max_doublings = 0;
   int options = 0;
   std::string refine;
   int steps = 0;
@@ -47,6 +48,7 @@ struct RunRequest {
   std::string log_level = "info";
   CLI::Option* strategy_flag = nullptr;
   CLI::Option* horizon_flag = nullptr;
+  CLI::Option* max_doublings_flag = nullptr;
   CLI::Option* options_flag = nullptr;
   CLI::Option* refine_flag = nullptr;
   CLI::Option* steps_flag = nullptr;
@@ -118,6 +120,7 @@ ScenarioOverrides overridesOf(const RunRequest& request) {
   ScenarioOverrides overrides;
   if (request.strategy_flag->count() > 0) overrides.strategy = parseStrategy(request.strategy);
   if (request.horizon_flag->count() > 0) overrides.horizon = request.horizon;
+  if (request.max_doublings_flag->count() > 0) overrides.max_doublings = request.max_doublings;
   if (request.options_flag->count() > 0) overrides.options = request.options;
   if (request.refine_flag->count() > 0) overrides.refine = request.refine == "ipopt";
   if (request.steps_flag->count() > 0) overrides.steps = request.steps;
@@ -148,6 +151,11 @@ ReportParameters scenarioParameters(const Scenario& scenario) {
   parameters.emplace_back(
       "planner", strategyName(settings.strategy) + ", N = " + std::to_string(settings.horizon) +
                      ", max doublings " + std::to_string(settings.max_doublings) +
+                     (settings.team_search == TeamSearch::kExact
+                          ? ""
+                          : ", team search " + teamSearchName(settings.team_search)) +
+                     (settings.threads > 1 ? ", " + std::to_string(settings.threads) + " threads"
+                                           : "") +
                      (settings.refine ? ", Ipopt refinement" : ""));
   if (const auto* geolocation = std::get_if<GeolocationMissionConfig>(&scenario.mission)) {
     parameters.emplace_back("step", std::to_string(geolocation->step_seconds) + " s, " +
@@ -269,6 +277,11 @@ void addRunCommand(CLI::App& app) {
                               ->add_option("--horizon", request->horizon,
                                            "Planning horizon N in decisions, 1 to 12 (mpc only)")
                               ->type_name("N");
+  request->max_doublings_flag =
+      command
+          ->add_option("--max-doublings", request->max_doublings,
+                       "Times a plan that gains nothing may double its horizon, 0 to 8")
+          ->type_name("D");
   request->options_flag = command
                               ->add_option("--options", request->options,
                                            "Keep the first K control options (Nw) of every robot, "

@@ -202,6 +202,7 @@ CoordinatorReport GeolocationCoordinatorNode::run() {
   recorder.recordInitialZones(planner.safeRegion(belief));
   endpoint_.publish(dds::FusedEstimateSample{0, belief});
 
+  Plan<double> previous;  // the last step's plan (empty before the first), as in igmpc run
   for (int k = 0; k < config_.steps; ++k) {
     heartbeat.update(k, dds::NodeState::kRunning);
     const Objective objective =
@@ -212,7 +213,8 @@ CoordinatorReport GeolocationCoordinatorNode::run() {
     }
     const auto plan_start = Clock::now();
     const GeolocationPlanningResult result =
-        planner.plan(poses, belief, objective, random, Deadline::in(budget));
+        planner.plan(poses, belief, objective, random, Deadline::in(budget), &previous);
+    previous = result.plan;
     const double planning_seconds = secondsSince(plan_start);
     const std::vector<double> controls = planner.firstControls(result, poses);
     publishPlans(k, result, controls);

@@ -13,3 +13,8 @@ add_test(NAME ExperimentCommands.ReducedTablesProduceConsistentFiles
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(ExperimentCommands.ReducedTablesProduceConsistentFiles PROPERTIES
                      LABELS integration TIMEOUT 600)
+
+add_test(NAME BenchCommand.QuickRunWritesFilesAndExactPlannersAgree
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_test.sh $<TARGET_FILE:igmpc> ${PROJECT_SOURCE_DIR})
+set_tests_properties(BenchCommand.QuickRunWritesFilesAndExactPlannersAgree PROPERTIES
+                     LABELS integration TIMEOUT 300)

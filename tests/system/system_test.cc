@@ -46,7 +46,7 @@ TEST(DistributedLockstep, GeolocationRunEqualsInProcessRun) {
 }
 
 TEST(DistributedLockstep, IpoptRefinedGeolocationRunEqualsInProcessRun) {
-  // The product's planner: EETS seeding Ipopt in the coordinator. 20 steps refine from step 0.
+  // The product's planner: EETS seeding Ipopt in the coordinator.
   const std::string in_process = freshRunDir("refined-in-process");
   const std::string distributed = freshRunDir("refined-distributed");
   const std::string flags = "--steps 20 --refine ipopt";
@@ -55,7 +55,8 @@ TEST(DistributedLockstep, IpoptRefinedGeolocationRunEqualsInProcessRun) {
       << launchLog(distributed);
   expectSameRun(in_process, distributed);
   const json record = readJson(distributed + "/run.json");
-  EXPECT_EQ(record["refinements_tried"].get<int>(), 20);
+  // Every step with a feasible EETS plan is refined (an infeasible step flies the fallback).
+  EXPECT_EQ(record["refinements_tried"].get<int>(), 20 - record["infeasible_steps"].get<int>());
   EXPECT_GT(record["refinements_accepted"].get<int>(), 0);
 }
 

@@ -75,12 +75,14 @@ MissionRecord runGeolocationMission(const GeolocationMissionConfig& config,
   recorder.recordState(0, simulator.poses(), belief);
   recorder.recordInitialZones(planner.safeRegion(belief));
 
+  Plan<double> previous;  // the last step's plan (empty before the first)
   for (int k = 0; k < config.steps; ++k) {
     const Objective objective = objectiveAt(config.objective_schedule, MatrixKind::kInformation, k);
     const auto start = Clock::now();
     const GeolocationPlanningResult result =
         planner.plan(simulator.poses(), belief, objective, random,
-                     Deadline::in(config.planner.deadline_seconds));
+                     Deadline::in(config.planner.deadline_seconds), &previous);
+    previous = result.plan;
     const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
     const std::vector<double> controls = planner.firstControls(result, simulator.poses());
     recorder.recordPlanning(result, seconds,

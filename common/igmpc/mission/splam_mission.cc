@@ -105,14 +105,14 @@ MissionRecord runSplamMission(const SplamMissionConfig& config, const ProgressCa
   observeAndUpdate();
   recordState(0);
   record.initial_zones = zoneRecords(splamSafeRegion(belief, config));
+  Plan<UnicycleControl> plan;  // the last step's plan (empty before the first)
   for (int k = 0; k < config.steps; ++k) {
     const Objective objective = objectiveAt(config.objective_schedule, MatrixKind::kCovariance, k);
     const SplamPrediction problem(filter, belief, options, splamSafeRegion(belief, config),
                                   objective, config.step_seconds);
     const auto start = Clock::now();
-    const Plan<UnicycleControl> plan =
-        planWithStrategy(problem, config.planner, std::span(&fixed, 1), random,
-                         Deadline::in(config.planner.deadline_seconds));
+    plan = planWithStrategy(problem, config.planner, std::span(&fixed, 1), random,
+                            Deadline::in(config.planner.deadline_seconds), &plan);
     record.planning_seconds.push_back(std::chrono::duration<double>(Clock::now() - start).count());
     record.horizon_steps.push_back(plan.horizonSteps());
     record.horizon_doublings += plan.doublings;

@@ -23,6 +23,10 @@ namespace igmpc {
 struct TreeSearchOptions {
   int decisions = 5;      ///< N: decisions per plan (the horizon before any doubling).
   int max_doublings = 3;  ///< How often the horizon may be doubled when nothing is gained.
+  /// Doublings taken as already made: the first horizon searched holds each decision
+  /// 2^first_doubling steps, in [0, max_doublings]. first_doubling = max_doublings searches that
+  /// one horizon only (coordinate descent searches each robot at the team's hold).
+  int first_doubling = 0;
   /// Nodes between two looks at the clock (per thread).
   int deadline_check_interval = 256;
   /// Skip subtrees whose upper bound shows they cannot hold a better plan than the best found
@@ -137,6 +141,9 @@ class ExhaustiveTreeSearch {
     if (options.max_doublings < 0) {
       throw InvalidArgument("TreeSearchOptions.max_doublings must be >= 0");
     }
+    if (options.first_doubling < 0 || options.first_doubling > options.max_doublings) {
+      throw InvalidArgument("TreeSearchOptions.first_doubling must be in [0, max_doublings]");
+    }
     if (options.deadline_check_interval < 1) {
       throw InvalidArgument("TreeSearchOptions.deadline_check_interval must be >= 1");
     }
@@ -148,7 +155,9 @@ class ExhaustiveTreeSearch {
   Plan<Control> solve(const Problem& problem, const Deadline& deadline) {
     setUp(problem);
     Plan<Control> plan;
-    for (int doubling = 0, hold = 1; doubling <= options_.max_doublings; ++doubling, hold *= 2) {
+    any_leaf_gained_ = false;
+    for (int doubling = options_.first_doubling, hold = 1 << options_.first_doubling;
+         doubling <= options_.max_doublings; ++doubling, hold *= 2) {
       if constexpr (HasObservationReach<Problem>) {
         if (doubling < options_.max_doublings &&
             !problem.canObserveWithin(options_.decisions * hold)) {
@@ -158,11 +167,17 @@ class ExhaustiveTreeSearch {
       bool any_gain = false;
       plan = searchOnce(problem, hold, deadline, &any_gain);
       plan.doublings = doubling;
+      any_leaf_gained_ = any_gain;
       if (plan.gains_information || plan.status == PlannerStatus::kTimeout) break;
       if (any_gain) break;
     }
     return plan;
   }
+
+  /// After solve(): true if some leaf of the last horizon searched, viable or not, scored above
+  /// the root. This is the doubling rule's test (no leaf gains: double), for callers that make
+  /// the doubling decision themselves.
+  bool anyLeafGained() const { return any_leaf_gained_; }
 
  private:
   using Tables = typename tree_search_detail::TablesOf<Problem>::type;
@@ -629,6 +644,7 @@ class ExhaustiveTreeSearch {
   }
 
   TreeSearchOptions options_;
+  bool any_leaf_gained_ = false;
   std::vector<std::vector<Control>> joint_options_;
   std::vector<std::vector<int>> joint_indices_;
   std::vector<int> option_counts_;

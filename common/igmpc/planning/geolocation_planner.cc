@@ -1,6 +1,7 @@
 #include "igmpc/planning/geolocation_planner.h"
 
 #include <cmath>
+#include <optional>
 
 #include "igmpc/core/error.h"
 
@@ -57,13 +58,30 @@ std::vector<double> GeolocationPlanner::safeFallback(const std::vector<UavPose>&
     for (double option : options) {
       if (std::abs(option - poses[i].roll) < std::abs(chosen - poses[i].roll)) chosen = option;
     }
+    // The options first; if none keeps clear (an estimate update can move a zone next to the
+    // UAV), every admissible roll within the bank limit, steepest last, so a UAV turns harder
+    // than its options rather than enter a zone.
+    std::vector<double> candidates = options;
+    const double bank_limit = config_.uavs[i].model.parameters().bank_limit;
+    constexpr int kRollSamples = 12;  // per side of level
+    for (int k = 0; k <= kRollSamples; ++k) {
+      const double roll = bank_limit * k / kRollSamples;
+      candidates.push_back(roll);
+      if (k > 0) candidates.push_back(-roll);
+    }
     GeolocationPrediction::Node next;
-    for (double option : options) {
-      if (alone.expand(alone.root(), std::span(&option, 1), 1, &next) && alone.viable(next)) {
-        chosen = option;
+    bool viable_found = false;
+    std::optional<double> feasible;
+    for (double candidate : candidates) {
+      if (!alone.expand(alone.root(), std::span(&candidate, 1), 1, &next)) continue;
+      if (alone.viable(next)) {
+        chosen = candidate;
+        viable_found = true;
         break;
       }
+      if (!feasible) feasible = candidate;
     }
+    if (!viable_found && feasible) chosen = *feasible;
     controls.push_back(chosen);
   }
   return controls;
@@ -83,12 +101,25 @@ GeolocationPlanningResult GeolocationPlanner::plan(const std::vector<UavPose>& p
                                                    const GeolocationBelief& belief,
                                                    const Objective& objective,
                                                    std::mt19937_64& random,
-                                                   const Deadline& deadline) const {
+                                                   const Deadline& deadline,
+                                                   const Plan<double>* previous_plan) const {
   const GeolocationPrediction problem(config_.uavs, poses, belief, safeRegion(belief), objective,
                                       config_.step_seconds, config_.arc_samples);
   GeolocationPlanningResult result;
-  result.plan = planWithStrategy(problem, config_.settings, std::span(config_.fixed_rolls),
-                                 random, deadline);
+  if (config_.settings.strategy == Strategy::kMpc &&
+      config_.settings.team_search == TeamSearch::kCoordinateDescent) {
+    CoordinateDescentOptions options;
+    options.decisions = config_.settings.horizon;
+    options.max_doublings = config_.settings.max_doublings;
+    CoordinateDescentResult team =
+        CoordinateDescentPlanner(options).solve(problem, deadline, previous_plan);
+    result.plan = std::move(team.plan);
+    result.team_search_status = team.status;
+    result.team_search_rounds = team.rounds;
+  } else {
+    result.plan = planWithStrategy(problem, config_.settings, std::span(config_.fixed_rolls),
+                                   random, deadline, previous_plan);
+  }
   if (result.plan.empty()) result.plan.controls.push_back(safeFallback(poses, belief));
   result.seed_score = result.plan.score;
   const bool refinable = config_.settings.refine && refiner_ != nullptr && !result.plan.empty() &&

@@ -1,11 +1,13 @@
 #pragma once
 
+#include <optional>
 #include <random>
 #include <vector>
 
 #include "igmpc/constraints/no_go_zone.h"
 #include "igmpc/estimation/geolocation_belief.h"
 #include "igmpc/objectives/objective.h"
+#include "igmpc/planning/coordinate_descent_planner.h"
 #include "igmpc/planning/geolocation_prediction.h"
 #include "igmpc/planning/plan.h"
 #include "igmpc/planning/plan_refiner.h"
@@ -31,6 +33,10 @@ struct GeolocationPlanningResult {
   bool refinement_accepted = false;
   double seed_score = 0.0;
   std::string refinement_status;
+  /// Set when the team was planned by coordinate descent (settings.team_search): how it ended
+  /// and how many improvement rounds it ran.
+  std::optional<CoordinateDescentStatus> team_search_status;
+  int team_search_rounds = 0;
 };
 
 /// Builds the N-step problem from the current belief (dynamic no-go zones from the 95% ellipses,
@@ -55,14 +61,20 @@ class GeolocationPlanner {
                                     const std::vector<UavPose>& poses) const;
 
   /// The joint control when the strategy found no plan at all: per UAV, its first option that
-  /// is feasible and viable, else the option nearest its current roll. plan() uses it, so a
-  /// result's plan is never empty.
+  /// is feasible and viable, else the first feasible and viable roll of a sweep of the whole
+  /// bank range (level first, steepest last), else the first feasible one, else the option
+  /// nearest its current roll. plan() uses it, so a result's plan is never empty.
   std::vector<double> safeFallback(const std::vector<UavPose>& poses,
                                    const GeolocationBelief& belief) const;
 
+  /// `previous_plan` (may be null) is the plan of the previous step: coordinate descent
+  /// (settings.team_search) seeds from it shifted by one step, and MPC flies it on (shifted by
+  /// one step) when it scores as well as the new optimum, so that an observation predicted at
+  /// the end of the horizon is not postponed step after step (see keepCommittedPlanOnTies).
   GeolocationPlanningResult plan(const std::vector<UavPose>& poses,
                                  const GeolocationBelief& belief, const Objective& objective,
-                                 std::mt19937_64& random, const Deadline& deadline) const;
+                                 std::mt19937_64& random, const Deadline& deadline,
+                                 const Plan<double>* previous_plan = nullptr) const;
 
  private:
   GeolocationPlannerConfig config_;

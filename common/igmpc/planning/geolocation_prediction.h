@@ -142,6 +142,7 @@ class GeolocationPrediction {
   const Objective& objective() const { return objective_; }
   double stepSeconds() const { return step_seconds_; }
   int arcSamples() const { return arc_samples_; }
+  const SafetyLookahead& safety() const { return safety_; }
 
  private:
   static constexpr int kMaxArcSamples = 64;

@@ -5,6 +5,7 @@ namespace igmpc {
 std::string plannerStatusName(PlannerStatus status) {
   switch (status) {
     case PlannerStatus::kExactSolution: return "exact";
+    case PlannerStatus::kApproximateSolution: return "approximate";
     case PlannerStatus::kTimeout: return "timeout";
     case PlannerStatus::kInfeasible: return "infeasible";
   }
@@ -22,6 +23,14 @@ Deadline Deadline::in(double seconds) {
 double Deadline::secondsLeft() const {
   if (at == Clock::time_point::max()) return std::numeric_limits<double>::infinity();
   return std::chrono::duration<double>(at - Clock::now()).count();
+}
+
+Deadline Deadline::earlier(double seconds) const {
+  if (at == Clock::time_point::max()) return *this;
+  Deadline moved;
+  moved.at = at - std::chrono::duration_cast<Clock::duration>(
+                      std::chrono::duration<double>(seconds));
+  return moved;
 }
 
 }  // namespace igmpc

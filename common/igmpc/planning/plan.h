@@ -10,10 +10,12 @@ namespace igmpc {
 
 /// How a planner's search ended (as OMPL's PlannerStatus).
 enum class PlannerStatus {
-  kExactSolution,  ///< The whole tree was searched: the plan is optimal among the options.
-  kTimeout,        ///< The deadline passed: the plan is the best found so far.
-  kInfeasible,     ///< No sequence of the full horizon satisfies the hard constraints; the plan
-                   ///< is the best of the longest feasible prefixes (possibly empty).
+  kExactSolution,        ///< The whole tree was searched: the plan is optimal among the options.
+  kApproximateSolution,  ///< A local optimum of a planner that does not search the whole joint
+                         ///< tree (coordinate descent: no robot can improve the plan alone).
+  kTimeout,              ///< The deadline passed: the plan is the best found so far.
+  kInfeasible,           ///< No sequence of the full horizon satisfies the hard constraints; the
+                         ///< plan is the best of the longest feasible prefixes (possibly empty).
 };
 
 std::string plannerStatusName(PlannerStatus status);
@@ -28,6 +30,8 @@ struct Deadline {
   static Deadline in(double seconds);
   bool passed() const { return at != Clock::time_point::max() && Clock::now() >= at; }
   double secondsLeft() const;
+  /// This deadline moved `seconds` earlier (never stays never).
+  Deadline earlier(double seconds) const;
 };
 
 /// An N-step plan for n robots (eq. 21). `controls[t][i]` is robot i's control at step k + t.

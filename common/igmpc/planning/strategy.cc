@@ -19,12 +19,31 @@ Strategy parseStrategy(const std::string& text) {
   throw InvalidArgument("unknown strategy '" + text + "': expected mpc, greedy, fixed or random");
 }
 
+std::string teamSearchName(TeamSearch team_search) {
+  switch (team_search) {
+    case TeamSearch::kExact: return "exact";
+    case TeamSearch::kCoordinateDescent: return "coordinate_descent";
+  }
+  return "unknown";
+}
+
+TeamSearch parseTeamSearch(const std::string& text) {
+  for (TeamSearch t : {TeamSearch::kExact, TeamSearch::kCoordinateDescent}) {
+    if (teamSearchName(t) == text) return t;
+  }
+  throw InvalidArgument("unknown team search '" + text +
+                        "': expected exact or coordinate_descent");
+}
+
 std::string PlannerSettings::validate() const {
   if (horizon < 1 || horizon > 12) return "horizon: must be in [1, 12], got " + std::to_string(horizon);
   if (max_doublings < 0 || max_doublings > 8) {
     return "max_doublings: must be in [0, 8], got " + std::to_string(max_doublings);
   }
   if (!(deadline_seconds > 0.0)) return "deadline_seconds: must be > 0";
+  if (threads < 1 || threads > 256) {
+    return "threads: must be in [1, 256], got " + std::to_string(threads);
+  }
   return {};
 }
 

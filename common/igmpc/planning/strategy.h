@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "igmpc/core/error.h"
+#include "igmpc/planning/committed_plan.h"
 #include "igmpc/planning/exhaustive_tree_search.h"
 #include "igmpc/planning/plan.h"
 
@@ -19,6 +20,17 @@ std::string strategyName(Strategy strategy);
 /// Parses "mpc", "greedy", "fixed" or "random"; throws InvalidArgument otherwise.
 Strategy parseStrategy(const std::string& text);
 
+/// How the mpc strategy searches a team's joint options (geolocation; SPLAM has one robot).
+enum class TeamSearch {
+  kExact,              ///< EETS over the joint tree, Nw^(N n) sequences (branch and bound).
+  kCoordinateDescent,  ///< Anytime: each robot's own EETS in turn, the others held fixed
+                       ///< (CoordinateDescentPlanner), until converged or the deadline.
+};
+
+std::string teamSearchName(TeamSearch team_search);
+/// Parses "exact" or "coordinate_descent"; throws InvalidArgument otherwise.
+TeamSearch parseTeamSearch(const std::string& text);
+
 /// Planner settings shared by both missions.
 struct PlannerSettings {
   Strategy strategy = Strategy::kMpc;
@@ -26,18 +38,24 @@ struct PlannerSettings {
   int max_doublings = 3;       ///< Horizon doublings allowed when nothing is gained.
   bool refine = false;         ///< Continuous refinement of the EETS plan (mpc only).
   double deadline_seconds = 1e30;  ///< Planning budget per step; the best-so-far is used after.
+  TeamSearch team_search = TeamSearch::kExact;  ///< mpc only.
+  /// Threads of the exact search (TreeSearchOptions::threads), in [1, 256]; the plan is the same
+  /// for any count.
+  int threads = 1;
 
   /// Empty if valid, else the first bad field and why.
   std::string validate() const;
 };
 
 /// Plans one step of `problem` with the configured strategy. `fixed_controls` is the joint control
-/// of the fixed strategy; `random` draws the random strategy's choice.
+/// of the fixed strategy; `random` draws the random strategy's choice. `previous` (may be null)
+/// is the last step's plan: mpc flies it on when it ties with the new optimum
+/// (keepCommittedPlanOnTies).
 template <typename Problem>
 Plan<typename Problem::Control> planWithStrategy(
     const Problem& problem, const PlannerSettings& settings,
     std::span<const typename Problem::Control> fixed_controls, std::mt19937_64& random,
-    const Deadline& deadline) {
+    const Deadline& deadline, const Plan<typename Problem::Control>* previous = nullptr) {
   using Control = typename Problem::Control;
   switch (settings.strategy) {
     case Strategy::kMpc:
@@ -45,7 +63,12 @@ Plan<typename Problem::Control> planWithStrategy(
       TreeSearchOptions options;
       options.decisions = settings.strategy == Strategy::kGreedy ? 1 : settings.horizon;
       options.max_doublings = settings.max_doublings;
-      return ExhaustiveTreeSearch<Problem>(options).solve(problem, deadline);
+      options.threads = settings.threads;
+      Plan<Control> plan = ExhaustiveTreeSearch<Problem>(options).solve(problem, deadline);
+      if (settings.strategy == Strategy::kMpc && previous != nullptr) {
+        keepCommittedPlanOnTies(problem, *previous, &plan);
+      }
+      return plan;
     }
     case Strategy::kFixed: {
       // The constant control, unless its next step breaks a hard constraint: then no plan, and

@@ -5,6 +5,7 @@ add_library(igmpc_report
   experiment_report.cc
   html_page.cc
   line_chart.cc
+  markdown_table.cc
   number_format.cc
   objective_figure.cc
   path_figure.cc

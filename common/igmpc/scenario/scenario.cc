@@ -289,6 +289,22 @@ class ScenarioReader {
     if (file.has_deadline_seconds()) {
       settings.deadline_seconds = positive(path + ".deadline_seconds", file.deadline_seconds());
     }
+    if (file.has_team_search()) {
+      try {
+        settings.team_search = parseTeamSearch(file.team_search());
+      } catch (const InvalidArgument&) {
+        fail(path + ".team_search", "must be exact or coordinate_descent",
+             quoted(file.team_search()));
+      }
+      // Only geolocation (the refinable mission) has a team; SPLAM plans one robot.
+      if (settings.team_search != TeamSearch::kExact && !refinable) {
+        fail(path + ".team_search", "must be exact (SPLAM plans one robot)",
+             quoted(file.team_search()));
+      }
+    }
+    if (file.has_threads()) {
+      settings.threads = integerInRange(path + ".threads", file.threads(), 1, 256);
+    }
     // The core's own validator stays the authority on what it accepts.
     if (const std::string problem = settings.validate(); !problem.empty()) {
       throw ScenarioError(source_ + ": " + path + "." + problem);

@@ -27,6 +27,13 @@ void applyPlanner(PlannerSettings* settings, const ScenarioOverrides& overrides,
     }
     settings->horizon = *overrides.horizon;
   }
+  if (overrides.max_doublings) {
+    if (*overrides.max_doublings < 0 || *overrides.max_doublings > 8) {
+      throw ScenarioError(source + ": --max-doublings: must be in [0, 8], got " +
+                          std::to_string(*overrides.max_doublings));
+    }
+    settings->max_doublings = *overrides.max_doublings;
+  }
   if (overrides.refine) {
     if (*overrides.refine && !refinable) {
       throw ScenarioError(source +

@@ -13,6 +13,7 @@ namespace igmpc {
 struct ScenarioOverrides {
   std::optional<Strategy> strategy;  ///< --strategy
   std::optional<int> horizon;        ///< --horizon: N decisions, in [1, 12].
+  std::optional<int> max_doublings;  ///< --max-doublings: horizon doublings allowed, in [0, 8].
   /// --options K: keep the first K options of every robot (roll or turn-rate options, in the
   /// file's tie-break order); K must not exceed any robot's count.
   std::optional<int> options;

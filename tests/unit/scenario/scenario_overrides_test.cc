@@ -23,6 +23,7 @@ TEST(ScenarioOverrides, FlagsReplaceTheScenarioValues) {
   ScenarioOverrides overrides;
   overrides.strategy = Strategy::kGreedy;
   overrides.horizon = 3;
+  overrides.max_doublings = 5;
   overrides.steps = 7;
   overrides.seed = 99;
   overrides.refine = true;
@@ -30,6 +31,7 @@ TEST(ScenarioOverrides, FlagsReplaceTheScenarioValues) {
       std::get<GeolocationMissionConfig>(applyOverrides(scenario, overrides).mission);
   EXPECT_EQ(mission.planner.strategy, Strategy::kGreedy);
   EXPECT_EQ(mission.planner.horizon, 3);
+  EXPECT_EQ(mission.planner.max_doublings, 5);
   EXPECT_EQ(mission.steps, 7);
   EXPECT_EQ(mission.seed, 99u);
   EXPECT_TRUE(mission.planner.refine);
@@ -77,6 +79,10 @@ TEST(ScenarioOverrides, BadHorizonStepsAndRefineAreErrors) {
   horizon.horizon = 0;
   EXPECT_EQ(errorOf(splam, horizon),
             kScenarios + "/splam_paper.textproto: --horizon: must be in [1, 12], got 0");
+  ScenarioOverrides doublings;
+  doublings.max_doublings = 9;
+  EXPECT_EQ(errorOf(splam, doublings),
+            kScenarios + "/splam_paper.textproto: --max-doublings: must be in [0, 8], got 9");
   ScenarioOverrides steps;
   steps.steps = 0;
   EXPECT_EQ(errorOf(splam, steps),
