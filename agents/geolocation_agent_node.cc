@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "igmpc/core/error.h"
+#include "igmpc/dds/peak_memory.h"
 #include "igmpc/dds/heartbeat_sender.h"
 #include "igmpc/dds/report_file.h"
 #include "igmpc/dds/stop_signal.h"
@@ -287,6 +288,7 @@ void writeAgentReport(const AgentReport& report, const std::string& path) {
   json["steps_done"] = report.steps_done;
   json["completed"] = report.completed;
   json["stopped"] = report.stopped;
+  json["peak_rss_kib"] = dds::peakResidentSetKib();
   json["fallback_steps"] = report.fallback_steps;
   json["infeasible_fallbacks"] = report.infeasible_fallbacks;
   json["late_plans"] = report.late_plans;

@@ -101,7 +101,7 @@ array_stats() {
   awk -v key="\"$2\"" '
     index($0, key) && /\[/ { inside = 1; next }
     inside && /\]/ { inside = 0 }
-    inside { gsub(/[ ,]/, ""); if ($0 != "") { sum += $0; count++; if ($0 > max) max = $0 } }
+    inside { gsub(/[ ,]/, ""); if ($0 != "") { v = $0 + 0; sum += v; count++; if (count == 1 || v > max) max = v } }
     END { if (count > 0) printf "%.4f %.4f %d", sum / count, max, count; else printf "nan nan 0" }
   ' "$1"
 }
@@ -116,6 +116,19 @@ message_total() {
     END { printf "%d", sum }
   ' "$@"
 }
+# The p50 and p99 (nearest rank) of a JSON array of numbers written one per line.
+array_percentiles() {
+  awk -v key="\"$2\"" '
+    index($0, key) && /\[/ { inside = 1; next }
+    inside && /\]/ { inside = 0 }
+    inside { gsub(/[ ,]/, ""); if ($0 != "") print $0 }
+  ' "$1" | sort -g | awk '{ v[NR] = $0 }
+    END { if (NR == 0) { print "nan nan"; exit }
+          r50 = int(0.50 * NR + 0.999999); r99 = int(0.99 * NR + 0.999999)
+          printf "%.4f %.4f", v[r50 < 1 ? 1 : r50], v[r99 < 1 ? 1 : r99] }'
+}
+# "peak_rss_kib" of a process report, in MiB.
+peak_mib() { awk '/"peak_rss_kib"/ { gsub(/[^0-9]/, ""); printf "%.1f", $0 / 1024 }' "$1"; }
 reports=("$out"/simulator.json "$out"/coordinator.json "$out"/agent-*.json)
 read -r step_mean step_max step_count < <(array_stats "$out/simulator.json" step_wall_seconds)
 read -r plan_mean plan_max _ < <(array_stats "$out/coordinator.json" planning_wall_seconds)
@@ -123,10 +136,15 @@ read -r loop_mean loop_max _ < <(array_stats "$out/coordinator.json" loop_wall_s
 published=$(message_total published "${reports[@]}")
 received=$(message_total received "${reports[@]}")
 printf 'uavs %d targets %d steps %d status %d\n' "$uavs" "$targets" "$step_count" "$status"
-printf 'step wall time   mean %s s  max %s s\n' "$step_mean" "$step_max"
+read -r step_p50 step_p99 < <(array_percentiles "$out/simulator.json" step_wall_seconds)
+printf 'step wall time   mean %s s  max %s s  p50 %s s  p99 %s s\n' "$step_mean" "$step_max" \
+  "$step_p50" "$step_p99"
 printf 'planning         mean %s s  max %s s\n' "$plan_mean" "$plan_max"
 printf 'loop (no plan)   mean %s s  max %s s   plans out -> fused estimate of the next step in\n' \
   "$loop_mean" "$loop_max"
 printf 'messages         %d published, %d received (%s per step published; heartbeats aside)\n' "$published" \
   "$received" "$(awk -v p="$published" -v s="$step_count" 'BEGIN { if (s > 0) printf "%.1f", p / s; else print "nan" }')"
+agent_peak=$(for report in "$out"/agent-*.json; do peak_mib "$report"; echo; done | sort -g | tail -1)
+printf 'peak memory      simulator %s MiB, coordinator %s MiB, largest agent %s MiB\n' \
+  "$(peak_mib "$out/simulator.json")" "$(peak_mib "$out/coordinator.json")" "$agent_peak"
 exit $status

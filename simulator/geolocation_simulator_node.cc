@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "igmpc/core/error.h"
+#include "igmpc/dds/peak_memory.h"
 #include "igmpc/dds/heartbeat_sender.h"
 #include "igmpc/dds/report_file.h"
 #include "igmpc/dds/stop_signal.h"
@@ -234,6 +235,7 @@ void writeSimulatorReport(const SimulatorReport& report, const std::string& path
   json["steps_done"] = report.steps_done;
   json["completed"] = report.completed;
   json["stopped"] = report.stopped;
+  json["peak_rss_kib"] = dds::peakResidentSetKib();
   json["missing_commands"] = report.missing_commands;
   json["late_commands"] = report.late_commands;
   json["fallback_commands"] = report.fallback_commands;

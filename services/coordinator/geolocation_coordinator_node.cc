@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "igmpc/core/error.h"
+#include "igmpc/dds/peak_memory.h"
 #include "igmpc/dds/heartbeat_sender.h"
 #include "igmpc/dds/report_file.h"
 #include "igmpc/dds/stop_signal.h"
@@ -309,6 +310,7 @@ void writeCoordinatorReport(const CoordinatorReport& report, const std::string& 
   nlohmann::json json;
   json["completed"] = report.completed;
   json["stopped"] = report.stopped;
+  json["peak_rss_kib"] = dds::peakResidentSetKib();
   json["steps_fused"] = report.steps_fused;
   json["incomplete_fusions"] = report.incomplete_fusions;
   json["late_plans"] = report.late_plans;

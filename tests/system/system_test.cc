@@ -289,6 +289,10 @@ TEST(ScaleTest, EightUavsAndTwentyTargetsInLockstep) {
   const json coordinator = readJson(dir + "/coordinator.json");
   EXPECT_EQ(coordinator["steps_fused"].get<int>(), 5);
   EXPECT_EQ(coordinator["incomplete_fusions"].get<int>(), 0);
+  // The summary reports step percentiles and every process's peak memory.
+  EXPECT_NE(report.find(" p99 "), std::string::npos) << report;
+  EXPECT_NE(report.find("peak memory      simulator "), std::string::npos) << report;
+  EXPECT_GT(coordinator["peak_rss_kib"].get<long>(), 1024) << "at least 1 MiB resident";
   for (int robot = 0; robot < 8; ++robot) {
     const json agent = readJson(dir + "/agent-" + std::to_string(robot) + ".json");
     EXPECT_TRUE(agent["completed"].get<bool>()) << robot;

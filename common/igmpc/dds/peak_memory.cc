@@ -1,0 +1,12 @@
+#include "igmpc/dds/peak_memory.h"
+
+#include <sys/resource.h>
+
+namespace igmpc::dds {
+
+long peakResidentSetKib() {
+  rusage usage{};
+  return getrusage(RUSAGE_SELF, &usage) == 0 ? usage.ru_maxrss : -1;
+}
+
+}  // namespace igmpc::dds

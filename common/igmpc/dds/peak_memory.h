@@ -1,0 +1,9 @@
+#pragma once
+
+namespace igmpc::dds {
+
+/// The peak resident set size of this process so far [KiB] (getrusage's ru_maxrss), for the
+/// process reports of the runtime.
+long peakResidentSetKib();
+
+}  // namespace igmpc::dds
