@@ -12,7 +12,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   chromium libxml2-utils
   iproute2 procps
-  docker-compose nlohmann-json3-dev nftables
+  docker-compose nlohmann-json3-dev nftables openssl
 )
 
 missing=()

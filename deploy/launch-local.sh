@@ -19,6 +19,10 @@
 #   --timeout SECONDS    stop everything after this long (exit 124); default none
 #   --bin DIR            where the igmpc-* binaries are (default build/bin)
 #   --qos FILE           QoS profiles (default deploy/fastdds_profiles.xml)
+#   --secure DIR         DDS-Security (authentication, access control, encryption) for every
+#                        process with the PKI in DIR; a missing or empty DIR is first filled by
+#                        deploy/security/make-test-pki.sh for the scenario's robots
+#                        (docs/security.md)
 #   --core-netns NS      run the simulator and coordinator inside network namespace NS
 #   --agent-netns NS     run the agents inside network namespace NS
 #   --simulator-arg A, --coordinator-arg A, --agent-arg A
@@ -44,6 +48,7 @@ timeout=""
 core_netns=""
 agent_netns=""
 log_level="info"
+secure=""
 quiet=0
 overrides=()
 simulator_args=()
@@ -63,6 +68,7 @@ while [ $# -gt 0 ]; do
     --timeout) timeout="$2"; shift 2 ;;
     --bin) bin="$2"; shift 2 ;;
     --qos) qos="$2"; shift 2 ;;
+    --secure) secure="$2"; shift 2 ;;
     --core-netns) core_netns="$2"; shift 2 ;;
     --agent-netns) agent_netns="$2"; shift 2 ;;
     --simulator-arg) simulator_args+=("$2"); shift 2 ;;
@@ -98,6 +104,19 @@ out=$(cd "$out" && pwd)
 
 common=("$scenario" --domain "$domain" --network "$network" --mode "$mode" --qos "$qos"
         --out "$out" --log-level "$log_level" "${overrides[@]}")
+if [ -n "$secure" ]; then
+  if [ ! -d "$secure" ] || [ -z "$(ls -A "$secure" 2>/dev/null)" ]; then
+    highest=0
+    for robot in $robots; do [ "$robot" -lt "$highest" ] || highest=$((robot + 1)); done
+    if ! "$root/deploy/security/make-test-pki.sh" "$secure" --robots "$highest" \
+         >"$out/make-test-pki.log" 2>&1; then
+      echo "launch-local: make-test-pki.sh failed (see $out/make-test-pki.log)" >&2
+      exit 1
+    fi
+  fi
+  secure=$(cd "$secure" && pwd)
+  common+=(--secure "$secure")
+fi
 core_prefix=(); [ -z "$core_netns" ] || core_prefix=(ip netns exec "$core_netns")
 agent_prefix=(); [ -z "$agent_netns" ] || agent_prefix=(ip netns exec "$agent_netns")
 
@@ -151,6 +170,7 @@ done
   echo "mode $mode"
   echo "domain $domain"
   echo "network $network"
+  echo "secure ${secure:-no}"
   echo "overrides ${overrides[*]}"
 } >"$out/launch.txt"
 [ "$quiet" -eq 1 ] || echo "launch-local: $kind mission '$name' ($mode, domain $domain): ${names[*]} -> $out" >&2

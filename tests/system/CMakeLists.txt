@@ -3,6 +3,10 @@
 #                        Fast DDS loopback inside one participant). Fast.
 #   igmpc_system_tests:  real processes over real Fast DDS (launch-local.sh, network namespaces,
 #                        fault injection, docker-compose config). Label "system".
+#   igmpc_security_tests: the same with DDS-Security on (docs/security.md). Label "security";
+#                        deploy/test.sh leaves them out unless IGMPC_TEST_SECURITY=1,
+#                        because Fast DDS 2.9.1's secure discovery sometimes never completes
+#                        between two processes (measured: about 1 mission in 25 over UDP).
 find_package(nlohmann_json 3 REQUIRED)
 
 add_executable(igmpc_runtime_tests
@@ -40,3 +44,18 @@ endif()
 # starve each other on a small machine nor see each other's /dev/shm files.
 gtest_discover_tests(igmpc_system_tests DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS system TIMEOUT 240 RUN_SERIAL TRUE)
+
+add_executable(igmpc_security_tests
+  security_test.cc
+  system_test_support.cc
+)
+target_compile_definitions(igmpc_security_tests PRIVATE
+  IGMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  IGMPC_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+  IGMPC_TEST_RUNS_DIR="${CMAKE_CURRENT_BINARY_DIR}/runs")
+target_link_libraries(igmpc_security_tests PRIVATE
+  igmpc::scenario nlohmann_json::nlohmann_json GTest::gtest_main igmpc_warnings)
+add_dependencies(igmpc_security_tests
+  igmpc-simulator igmpc-agent igmpc-coordinator igmpc-fault-injector igmpc)
+gtest_discover_tests(igmpc_security_tests DISCOVERY_TIMEOUT 60
+  PROPERTIES LABELS security TIMEOUT 240 RUN_SERIAL TRUE)

@@ -15,6 +15,7 @@
 #include "igmpc/dds/fault_injector.h"
 #include "igmpc/dds/in_process_transport.h"
 #include "igmpc/dds/peer_table.h"
+#include "igmpc/dds/publisher_partition.h"
 #include "igmpc/dds/sample_validator.h"
 
 namespace igmpc::dds {
@@ -304,6 +305,55 @@ TEST(FastDdsTransport, HandlerExceptionNeverReachesTheMiddleware) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   EXPECT_EQ(transport.drops().count(Topic::kCommand, DropReason::kHandlerError), 2);
+}
+
+TEST(PublisherPartition, EachSampleBelongsToTheOneProcessEntitledToSendIt) {
+  ContributionSample contribution = goodContribution();
+  contribution.contribution.robot = RobotId(3);
+  EXPECT_EQ(publisherPartition(contribution), "robot-3");
+  EXPECT_EQ(publisherPartition(CommandSample{RobotId(2), 0, 0.1, false}), "robot-2");
+  EXPECT_EQ(publisherPartition(
+                HeartbeatSample{Role::kCoordinator, RobotId(-1), 0, NodeState::kRunning, "s"}),
+            "coordinator");
+  EXPECT_EQ(
+      publisherPartition(HeartbeatSample{Role::kAgent, RobotId(4), 0, NodeState::kRunning, "s"}),
+      "robot-4");
+  UavPoseSample pose;
+  pose.robot = RobotId(1);
+  EXPECT_EQ(publisherPartition(pose), "simulator");
+  EXPECT_EQ(publisherPartition(PlanSample{RobotId(1), 0, {0.0}}), "coordinator");
+  const std::vector<RobotId> robots = {RobotId(0), RobotId(5)};
+  EXPECT_EQ(writerPartitions(Topic::kHeartbeat, robots),
+            (std::vector<std::string>{"simulator", "coordinator", "robot-0", "robot-5"}));
+  EXPECT_EQ(writerPartitions(Topic::kContribution, robots),
+            (std::vector<std::string>{"robot-0", "robot-5"}));
+  EXPECT_EQ(writerPartitions(Topic::kFusedEstimate, robots),
+            (std::vector<std::string>{"coordinator"}));
+  EXPECT_EQ(identityPartition("agent-12"), "robot-12");
+  EXPECT_EQ(identityPartition("simulator"), "simulator");
+  EXPECT_THROW(identityPartition("agent-x"), InvalidArgument);
+  EXPECT_THROW(identityPartition("monitor"), InvalidArgument);
+}
+
+TEST(FastDdsTransport, PartitionedReaderDropsSamplesNamingAnotherPublisher) {
+  // Written in robot 1's partition: a command naming robot 0 is dropped, robot 1's delivered.
+  FastDdsOptions options = loopbackOptions();
+  options.partition = robotPartition(RobotId(1));
+  options.robots = {RobotId(0), RobotId(1)};
+  FastDdsTransport transport(options);
+  Collector delivered;
+  transport.subscribe(Topic::kCommand, delivered.handler());
+  transport.publish(CommandSample{RobotId(0), 0, 0.1, false});
+  transport.publish(CommandSample{RobotId(1), 0, 0.2, false});
+  ASSERT_TRUE(delivered.waitFor(1));
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  while (transport.drops().count(Topic::kCommand, DropReason::kWrongPublisher) < 1 &&
+         std::chrono::steady_clock::now() < until) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  EXPECT_EQ(transport.drops().count(Topic::kCommand, DropReason::kWrongPublisher), 1);
+  ASSERT_EQ(delivered.samples().size(), 1u);
+  EXPECT_EQ(std::get<CommandSample>(delivered.samples()[0]).robot, RobotId(1));
 }
 
 TEST(FastDdsTransport, RejectsAnUnknownParticipantProfileNamingIt) {

@@ -3,12 +3,15 @@
 // drops them. One of each: a NaN information vector, an unknown target id, 8 information numbers
 // instead of 9, and a replayed step 0 (contributions start at step 1). It publishes at once (the
 // topic is transient local) and exits once a reader has matched, acknowledged and gone away.
+// With --secure DIR it joins as identity --identity of that folder (possibly one made by another
+// CA, or an agent's claiming another robot), writing in --partition (default: the identity's).
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cmath>
 #include <limits>
 
 #include "igmpc/dds/fault_injector.h"
+#include "igmpc/dds/publisher_partition.h"
 #include "igmpc/logging.h"
 
 int main(int argc, char** argv) {
@@ -25,9 +28,20 @@ int main(int argc, char** argv) {
   app.add_option("--robot", robot, "A robot id of the scenario");
   app.add_option("--target", target, "A target id of the scenario");
   app.add_option("--wait", wait_seconds, "Wait at most this long for the coordinator [s]");
+  app.add_option("--secure", options.security_dir,
+                 "DDS-Security folder (deploy/security/make-test-pki.sh)")
+      ->check(CLI::ExistingDirectory);
+  app.add_option("--identity", options.security_identity,
+                 "With --secure: whose certificate and permissions (agent-<id>, ...)");
+  CLI::Option* partition_flag =
+      app.add_option("--partition", options.partition,
+                     "With --secure: the partition to write in (default the identity's)");
   CLI11_PARSE(app, argc, argv);
   options.participant_name = "igmpc-fault-injector";
   try {
+    if (!options.security_dir.empty() && partition_flag->count() == 0) {
+      options.partition = dds::identityPartition(options.security_identity);
+    }
     dds::FaultInjector injector(options);
     dds::ContributionSample sample;
     sample.sequence_number = 1'000'000;

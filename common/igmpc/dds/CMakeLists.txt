@@ -48,6 +48,7 @@ add_library(igmpc_dds
   msg_conversions.cc
   node_endpoint.cc
   peer_table.cc
+  publisher_partition.cc
   report_file.cc
   sample_validator.cc
   samples.cc

@@ -18,6 +18,8 @@ std::string_view dropReasonName(DropReason reason) {
       return "duplicate";
     case DropReason::kHandlerError:
       return "handler_error";
+    case DropReason::kWrongPublisher:
+      return "wrong_publisher";
   }
   return "unknown";
 }

@@ -19,8 +19,11 @@ enum class DropReason {
   kInconsistent,  ///< Fields that contradict each other (an observation of another robot).
   kDuplicate,     ///< A sequence number already fused: ignored, exactly-once delivery.
   kHandlerError,  ///< The receiving handler threw; the exception was caught and logged.
+  /// Secured missions: the sample came from a partition whose publisher may not send it (agent 1
+  /// writing robot 0's contribution; publisher_partition.h).
+  kWrongPublisher,
 };
-inline constexpr int kDropReasonCount = 7;
+inline constexpr int kDropReasonCount = 8;
 std::string_view dropReasonName(DropReason reason);
 
 /// Thread-safe counts of dropped samples per topic and reason.

@@ -4,10 +4,15 @@
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/dds/log/Log.hpp>
 
+#include <filesystem>
 #include <memory>
 #include <mutex>
 #include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
 
+#include "igmpc/core/error.h"
 #include "igmpc/dds/default_profiles.h"
 #include "igmpc/logging.h"
 
@@ -27,16 +32,62 @@ class LogForwarder final : public fdds::LogConsumer {
         log()->error("fastdds [{}] {}", category, entry.message);
         break;
       case fdds::Log::Warning:
-        log()->warn("fastdds [{}] {}", category, entry.message);
+        if (expected(entry.message)) {
+          log()->debug("fastdds [{}] {}", category, entry.message);
+        } else {
+          log()->warn("fastdds [{}] {}", category, entry.message);
+        }
         break;
       case fdds::Log::Info:
         log()->debug("fastdds [{}] {}", category, entry.message);
         break;
     }
   }
+
+ private:
+  // Warnings a secured mission produces by design, hundreds of times at start-up: a reader of
+  // one robot's partition meeting the writers of the others (publisher_partition.h), and
+  // samples that arrive while a peer's crypto handshake is still under way (repaired by the
+  // reliable protocol once it completes).
+  static bool expected(const std::string& message) {
+    return message.find("Different Partitions") != std::string::npos ||
+           message.find("No key material yet") != std::string::npos;
+  }
 };
 
 }  // namespace
+
+void applySecurity(const FastDdsOptions& options, fdds::DomainParticipantQos& qos) {
+  if (options.security_dir.empty()) return;
+  if (options.security_identity.empty()) {
+    throw InvalidArgument("FastDdsOptions: security_identity must be set with security_dir");
+  }
+  const std::filesystem::path dir = std::filesystem::absolute(options.security_dir);
+  const std::string& identity = options.security_identity;
+  // Property names of Fast DDS 2.9's builtin plugins (DDS-Security 1.1, section 9).
+  const std::string auth = "dds.sec.auth.builtin.PKI-DH.";
+  const std::string access = "dds.sec.access.builtin.Access-Permissions.";
+  const std::vector<std::pair<std::string, std::string>> files = {
+      {auth + "identity_ca", "identity_ca.pem"},
+      {auth + "identity_certificate", identity + ".cert.pem"},
+      {auth + "private_key", identity + ".key.pem"},
+      {access + "permissions_ca", "permissions_ca.pem"},
+      {access + "governance", "governance.p7s"},
+      {access + "permissions", "permissions-" + identity + ".p7s"},
+  };
+  auto& properties = qos.properties().properties();
+  properties.emplace_back("dds.sec.auth.plugin", "builtin.PKI-DH");
+  properties.emplace_back("dds.sec.access.plugin", "builtin.Access-Permissions");
+  properties.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+  for (const auto& [name, file] : files) {
+    const std::filesystem::path path = dir / file;
+    if (!std::filesystem::is_regular_file(path)) {
+      throw InvalidArgument("security: " + path.string() + " missing (make it with " +
+                            "deploy/security/make-test-pki.sh)");
+    }
+    properties.emplace_back(name, "file://" + path.string());
+  }
+}
 
 void prepareFastDdsFactory(const std::string& profiles_file) {
   static std::mutex mutex;

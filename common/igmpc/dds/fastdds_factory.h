@@ -2,7 +2,10 @@
 
 // Private to igmpc_dds: shared set-up of the Fast DDS participant factory.
 
+#include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <string>
+
+#include "igmpc/dds/fastdds_transport.h"
 
 namespace igmpc::dds {
 
@@ -10,5 +13,11 @@ namespace igmpc::dds {
 /// file; else FASTRTPS_DEFAULT_PROFILES_FILE or DEFAULT_FASTRTPS_PROFILES.xml; else the built-in
 /// copy). Throws std::runtime_error if they do not load, or if a later call names another file.
 void prepareFastDdsFactory(const std::string& profiles_file);
+
+/// Sets the DDS-Security properties of `qos` from options.security_dir and
+/// options.security_identity (nothing when security_dir is empty). Throws InvalidArgument
+/// naming the first file missing from the folder.
+void applySecurity(const FastDdsOptions& options,
+                   eprosima::fastdds::dds::DomainParticipantQos& qos);
 
 }  // namespace igmpc::dds

@@ -27,6 +27,7 @@
 #include "igmpc/dds/fastdds_factory.h"
 #include "igmpc/dds/invalid_sample.h"
 #include "igmpc/dds/msg_conversions.h"
+#include "igmpc/dds/publisher_partition.h"
 #include "igmpc/logging.h"
 #include "igmpcPubSubTypes.h"
 
@@ -74,26 +75,37 @@ void withSampleType(Topic topic, F&& f) {
 }
 
 // A subscription's listener; disable() ends it (the reader itself lives until the transport
-// goes, so no callback can race with its deletion).
+// goes, so no callback can race with its deletion). The listeners of one subscription's readers
+// (one per partition) share `handler_mutex`, so its handler never runs twice at once.
 class SubscriptionListener : public fdds::DataReaderListener {
  public:
+  explicit SubscriptionListener(std::shared_ptr<std::mutex> handler_mutex)
+      : handler_mutex_(std::move(handler_mutex)) {}
+
   /// When this returns the handler is not running and never runs again.
   void disable() {
-    const std::lock_guard lock(handler_mutex_);
+    const std::lock_guard lock(*handler_mutex_);
     enabled_ = false;
   }
 
  protected:
-  std::mutex handler_mutex_;
+  std::shared_ptr<std::mutex> handler_mutex_;
   bool enabled_ = true;
 };
 
-// Counts and logs a sample the wire checks refused, or a handler's exception.
+// Counts and logs a sample the wire checks refused, one from a partition whose publisher may
+// not send it, or a handler's exception.
 template <typename Message, typename SampleType>
 class ReaderListener final : public SubscriptionListener {
  public:
-  ReaderListener(Topic topic, SampleHandler handler, DropCounters* drops)
-      : topic_(topic), handler_(std::move(handler)), drops_(drops) {}
+  /// `partition`: the partition this reader subscribes to; empty: the default one, unchecked.
+  ReaderListener(Topic topic, SampleHandler handler, DropCounters* drops, std::string partition,
+                 std::shared_ptr<std::mutex> handler_mutex)
+      : SubscriptionListener(std::move(handler_mutex)),
+        topic_(topic),
+        handler_(std::move(handler)),
+        drops_(drops),
+        partition_(std::move(partition)) {}
 
   void on_data_available(fdds::DataReader* reader) override {
     try {
@@ -122,7 +134,7 @@ class ReaderListener final : public SubscriptionListener {
 
  private:
   void deliver(const Message& message) {
-    const std::lock_guard lock(handler_mutex_);
+    const std::lock_guard lock(*handler_mutex_);
     if (!enabled_) return;
     SampleType sample;
     try {
@@ -133,8 +145,17 @@ class ReaderListener final : public SubscriptionListener {
                   dropReasonName(invalid.reason()), invalid.what());
       return;
     }
+    Sample received(std::move(sample));
+    if (!partition_.empty()) {
+      if (const std::string publisher = publisherPartition(received); publisher != partition_) {
+        drops_->record(topic_, DropReason::kWrongPublisher);
+        log()->warn("dropped a {} sample (wrong_publisher): it names {} but came from {}",
+                    topicShortName(topic_), publisher, partition_);
+        return;
+      }
+    }
     try {
-      handler_(Sample(std::move(sample)));
+      handler_(std::move(received));
     } catch (const std::exception& error) {
       drops_->record(topic_, DropReason::kHandlerError);
       log()->error("{} handler threw: {}", topicShortName(topic_), error.what());
@@ -147,6 +168,7 @@ class ReaderListener final : public SubscriptionListener {
   Topic topic_;
   SampleHandler handler_;
   DropCounters* drops_;
+  std::string partition_;
 };
 
 class WriterListener final : public fdds::DataWriterListener {
@@ -174,6 +196,9 @@ std::string FastDdsOptions::validate() const {
            participant_profile + "'";
   }
   if (participant_name.empty()) return "participant_name: must not be empty";
+  if (!security_dir.empty() && security_identity.empty()) {
+    return "security_identity: must be set with security_dir";
+  }
   return {};
 }
 
@@ -183,15 +208,19 @@ struct FastDdsTransport::Impl {
     fdds::Topic* topic = nullptr;
     fdds::DataWriter* writer = nullptr;
     std::unique_ptr<WriterListener> writer_listener;
-    std::vector<fdds::DataReader*> readers;
+    std::vector<std::pair<fdds::Subscriber*, fdds::DataReader*>> readers;
     std::vector<std::unique_ptr<SubscriptionListener>> reader_listeners;
   };
 
   fdds::DomainParticipant* participant = nullptr;
   fdds::Publisher* publisher = nullptr;
   fdds::Subscriber* subscriber = nullptr;
+  std::string partition;
+  std::vector<RobotId> robots;
+  // With partitions: one subscriber per writer partition, made on first use.
+  std::map<std::string, fdds::Subscriber*> partition_subscribers;
   std::array<TopicEntities, kTopicCount> topics;
-  std::map<SubscriptionId, SubscriptionListener*> subscriptions;
+  std::map<SubscriptionId, std::vector<SubscriptionListener*>> subscriptions;
   SubscriptionId next_subscription = 1;
   mutable std::mutex mutex;
   DropCounters drops;
@@ -229,6 +258,21 @@ struct FastDdsTransport::Impl {
     }
     return entry.writer;
   }
+
+  // The subscriber of `writer_partition` (empty: the default one). Caller holds `mutex`.
+  fdds::Subscriber* subscriberFor(const std::string& writer_partition) {
+    if (writer_partition.empty()) return subscriber;
+    fdds::Subscriber*& found = partition_subscribers[writer_partition];
+    if (found != nullptr) return found;
+    fdds::SubscriberQos qos = fdds::SUBSCRIBER_QOS_DEFAULT;
+    qos.partition().push_back(writer_partition.c_str());
+    found = participant->create_subscriber(qos);
+    if (found == nullptr) {
+      throw std::runtime_error("FastDdsTransport: cannot create a subscriber in partition " +
+                               writer_partition);
+    }
+    return found;
+  }
 };
 
 FastDdsTransport::FastDdsTransport(const FastDdsOptions& options)
@@ -245,12 +289,19 @@ FastDdsTransport::FastDdsTransport(const FastDdsOptions& options)
                              options.participant_profile + "' in the QoS profiles");
   }
   qos.name(options.participant_name);
+  applySecurity(options, qos);
   impl_->participant = factory->create_participant(options.domain_id, qos);
   if (impl_->participant == nullptr) {
-    throw std::runtime_error("FastDdsTransport: cannot create a participant in domain " +
-                             std::to_string(options.domain_id));
+    throw std::runtime_error(
+        "FastDdsTransport: cannot create a participant in domain " +
+        std::to_string(options.domain_id) +
+        (options.security_dir.empty() ? "" : " (security on: see the fastdds errors above)"));
   }
-  impl_->publisher = impl_->participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+  impl_->partition = options.partition;
+  impl_->robots = options.robots;
+  fdds::PublisherQos publisher_qos = fdds::PUBLISHER_QOS_DEFAULT;
+  if (!options.partition.empty()) publisher_qos.partition().push_back(options.partition.c_str());
+  impl_->publisher = impl_->participant->create_publisher(publisher_qos);
   impl_->subscriber = impl_->participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
   if (impl_->publisher == nullptr || impl_->subscriber == nullptr) {
     factory->delete_participant(impl_->participant);
@@ -262,9 +313,9 @@ FastDdsTransport::~FastDdsTransport() {
   const std::lock_guard lock(impl_->mutex);
   // Readers first, so no listener runs while the rest goes away.
   for (Impl::TopicEntities& entry : impl_->topics) {
-    for (fdds::DataReader* reader : entry.readers) {
+    for (const auto& [subscriber, reader] : entry.readers) {
       reader->set_listener(nullptr);
-      impl_->subscriber->delete_datareader(reader);
+      subscriber->delete_datareader(reader);
     }
     entry.readers.clear();
   }
@@ -310,17 +361,33 @@ SubscriptionId FastDdsTransport::subscribe(Topic topic, SampleHandler handler) {
     using SampleType = typename decltype(type)::type;
     using Message = typename Wire<SampleType>::Message;
     Impl::TopicEntities& entry = impl_->entities<SampleType>(topic);
-    auto listener = std::make_unique<ReaderListener<Message, SampleType>>(topic, std::move(handler),
-                                                                          &impl_->drops);
-    fdds::DataReader* reader = impl_->subscriber->create_datareader_with_profile(
-        entry.topic, std::string(topicName(topic)), listener.get(),
-        fdds::StatusMask::data_available()
-            << fdds::StatusMask::requested_incompatible_qos() << fdds::StatusMask::sample_lost());
-    if (reader == nullptr) {
-      throw std::runtime_error("FastDdsTransport: no reader for " + std::string(topicName(topic)) +
-                               " (is its data_reader profile in the QoS profiles?)");
+    // Without partitions one reader in the default partition; with them one per partition whose
+    // writers may publish the topic, so each knows who its samples come from.
+    const std::vector<std::string> partitions = impl_->partition.empty()
+                                                    ? std::vector<std::string>{""}
+                                                    : writerPartitions(topic, impl_->robots);
+    std::vector<SubscriptionListener*>& listeners = impl_->subscriptions[id];
+    const auto handler_mutex = std::make_shared<std::mutex>();
+    for (const std::string& partition : partitions) {
+      auto listener = std::make_unique<ReaderListener<Message, SampleType>>(
+          topic, handler, &impl_->drops, partition, handler_mutex);
+      fdds::Subscriber* subscriber = impl_->subscriberFor(partition);
+      fdds::DataReader* reader = subscriber->create_datareader_with_profile(
+          entry.topic, std::string(topicName(topic)), listener.get(),
+          fdds::StatusMask::data_available()
+              << fdds::StatusMask::requested_incompatible_qos() << fdds::StatusMask::sample_lost());
+      if (reader == nullptr) {
+        throw std::runtime_error("FastDdsTransport: no reader for " +
+                                 std::string(topicName(topic)) +
+                                 (partition.empty() ? "" : " in partition " + partition) +
+                                 " (is its data_reader profile in the QoS profiles? may this "
+                                 "identity subscribe to it?)");
+      }
+      entry.readers.emplace_back(subscriber, reader);
+      listeners.push_back(listener.get());
+      entry.reader_listeners.push_back(std::move(listener));
     }
-    const fdds::DataReaderQos qos = reader->get_qos();
+    const fdds::DataReaderQos qos = entry.readers.back().second->get_qos();
     log()->debug(
         "fastdds: reader of {}: {}, {}, {} {}", topicName(topic),
         qos.reliability().kind == fdds::RELIABLE_RELIABILITY_QOS ? "reliable" : "best effort",
@@ -328,24 +395,21 @@ SubscriptionId FastDdsTransport::subscribe(Topic topic, SampleHandler handler) {
                                                                       : "volatile",
         qos.history().kind == fdds::KEEP_ALL_HISTORY_QOS ? "keep all" : "keep last",
         qos.history().depth);
-    entry.readers.push_back(reader);
-    impl_->subscriptions[id] = listener.get();
-    entry.reader_listeners.push_back(std::move(listener));
   });
   log()->debug("fastdds: reader of {} ready", topicName(topic));
   return id;
 }
 
 void FastDdsTransport::unsubscribe(SubscriptionId subscription) {
-  SubscriptionListener* listener = nullptr;
+  std::vector<SubscriptionListener*> listeners;
   {
     const std::lock_guard lock(impl_->mutex);
     const auto found = impl_->subscriptions.find(subscription);
     if (found == impl_->subscriptions.end()) return;
-    listener = found->second;
+    listeners = std::move(found->second);
     impl_->subscriptions.erase(found);
   }
-  listener->disable();
+  for (SubscriptionListener* listener : listeners) listener->disable();
 }
 
 bool FastDdsTransport::flush(std::chrono::milliseconds timeout) {

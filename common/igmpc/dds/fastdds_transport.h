@@ -2,6 +2,9 @@
 
 #include <memory>
 #include <string>
+#include <vector>
+
+#include "igmpc/core/ids.h"
 
 #include "igmpc/dds/transport.h"
 
@@ -19,6 +22,20 @@ struct FastDdsOptions {
   std::string participant_profile = "igmpc_participant";
   /// Shown by discovery tools (for example "igmpc-agent-0").
   std::string participant_name = "igmpc";
+
+  /// DDS-Security (docs/security.md): the folder deploy/security/make-test-pki.sh wrote. Empty:
+  /// security off. Set: PKI-DH authentication, permissions access control and AES-GCM-GMAC
+  /// encryption with the CA certificates, governance and this identity's files in it.
+  std::string security_dir;
+  /// Whose certificate, key and permissions in `security_dir`: "simulator", "coordinator" or
+  /// "agent-<id>".
+  std::string security_identity;
+  /// The partition this participant's writers publish in. Empty: the default partition, one
+  /// reader per topic. Set (secured missions, publisher_partition.h): a reader per partition
+  /// whose writers may publish the topic, each dropping samples that name another publisher.
+  std::string partition;
+  /// The mission's robots, whose partitions the readers subscribe to when `partition` is set.
+  std::vector<RobotId> robots;
 
   /// Empty if valid, else the first bad field and why.
   std::string validate() const;

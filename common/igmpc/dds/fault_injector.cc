@@ -47,13 +47,27 @@ FaultInjector::FaultInjector(const FastDdsOptions& options) : impl_(std::make_un
                              options.participant_profile);
   }
   qos.name(options.participant_name);
+  applySecurity(options, qos);
   impl_->participant = factory->create_participant(options.domain_id, qos);
   if (impl_->participant == nullptr) throw std::runtime_error("FaultInjector: no participant");
+  try {
+    createWriter(options);
+  } catch (...) {
+    // The participant must go before the type it holds (impl_ goes with this throw).
+    impl_->participant->delete_contained_entities();
+    factory->delete_participant(impl_->participant);
+    throw;
+  }
+}
+
+void FaultInjector::createWriter(const FastDdsOptions& options) {
   impl_->type.register_type(impl_->participant);
   const std::string name(topicName(Topic::kContribution));
   impl_->topic =
       impl_->participant->create_topic(name, impl_->type.get_type_name(), fdds::TOPIC_QOS_DEFAULT);
-  impl_->publisher = impl_->participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
+  fdds::PublisherQos publisher_qos = fdds::PUBLISHER_QOS_DEFAULT;
+  if (!options.partition.empty()) publisher_qos.partition().push_back(options.partition.c_str());
+  impl_->publisher = impl_->participant->create_publisher(publisher_qos);
   if (impl_->topic == nullptr || impl_->publisher == nullptr) {
     throw std::runtime_error("FaultInjector: cannot create the contribution topic");
   }

@@ -10,7 +10,8 @@ namespace igmpc::dds {
 
 /// Test support: publishes contributions on the real Fast DDS topic, including ones no correct
 /// agent sends (wrong sizes the core types cannot even hold), to prove that receivers count and
-/// drop them. Its own participant, with the topic's QoS profile.
+/// drop them. Its own participant, with the topic's QoS profile; with options.security_dir, an
+/// identity of that folder (or of another CA's), and its writer in options.partition.
 class FaultInjector {
  public:
   explicit FaultInjector(const FastDdsOptions& options);
@@ -37,6 +38,10 @@ class FaultInjector {
   bool waitUntilUnmatched(std::chrono::milliseconds timeout);
 
  private:
+  // The topic, publisher (in options.partition) and writer; throws std::runtime_error if
+  // refused (for example by access control).
+  void createWriter(const FastDdsOptions& options);
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

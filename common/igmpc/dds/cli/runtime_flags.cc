@@ -3,6 +3,7 @@
 #include <cstdlib>
 
 #include "igmpc/core/error.h"
+#include "igmpc/dds/publisher_partition.h"
 #include "igmpc/dds/stop_signal.h"
 #include "igmpc/logging.h"
 #include "igmpc/scenario/scenario_overrides.h"
@@ -35,6 +36,11 @@ void addRuntimeFlags(CLI::App& app, RuntimeFlags& flags) {
   app.add_option("--log-level", flags.log_level, "Log level on stderr")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}))
       ->capture_default_str();
+  app.add_option("--secure", flags.secure,
+                 "DDS-Security on: authentication, access control and encryption with the "
+                 "certificates, governance and permissions in DIR (deploy/security/"
+                 "make-test-pki.sh; docs/security.md). Every process of a mission needs it")
+      ->check(CLI::ExistingDirectory);
   flags.strategy_flag =
       app.add_option("--strategy", flags.strategy, "Override the control strategy (Section 4)")
           ->check(CLI::IsMember({"mpc", "greedy", "fixed", "random"}));
@@ -68,6 +74,20 @@ FastDdsOptions fastDdsOptions(const RuntimeFlags& flags, const std::string& part
   options.participant_profile =
       flags.network == "udp" ? "igmpc_participant_udp" : "igmpc_participant";
   options.participant_name = participant_name;
+  if (!flags.secure.empty()) {
+    constexpr std::string_view kPrefix = "igmpc-";
+    options.security_dir = flags.secure;
+    options.security_identity = participant_name.starts_with(kPrefix)
+                                    ? participant_name.substr(kPrefix.size())
+                                    : participant_name;
+    options.partition = identityPartition(options.security_identity);
+    const Scenario scenario = loadRuntimeScenario(flags);
+    if (const auto* geolocation = std::get_if<GeolocationMissionConfig>(&scenario.mission)) {
+      for (const GeolocationUavConfig& uav : geolocation->uavs) options.robots.push_back(uav.id);
+    } else {
+      options.robots.push_back(std::get<SplamMissionConfig>(scenario.mission).robot);
+    }
+  }
   return options;
 }
 

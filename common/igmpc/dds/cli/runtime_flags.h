@@ -22,6 +22,8 @@ struct RuntimeFlags {
   std::string mode = "lockstep";
   std::string out;  ///< Output folder; empty: none written.
   std::string log_level = "info";
+  /// DDS-Security folder (deploy/security/make-test-pki.sh); empty: security off.
+  std::string secure;
 
   std::string strategy;
   int horizon = 0;
@@ -41,7 +43,11 @@ void addRuntimeFlags(CLI::App& app, RuntimeFlags& flags);
 /// The scenario with the override flags applied. Throws ScenarioError.
 Scenario loadRuntimeScenario(const RuntimeFlags& flags);
 
-/// How to join the domain, named `participant_name` in discovery tools.
+/// How to join the domain, named `participant_name` in discovery tools ("igmpc-simulator",
+/// "igmpc-coordinator", "igmpc-agent-<id>"). With --secure the name without "igmpc-" is the
+/// security identity, whose files in the folder are used and whose partition its writers
+/// publish in (publisher_partition.h); the readers subscribe to the scenario's robots' partitions.
+/// Throws ScenarioError if --secure is given and the scenario does not load.
 FastDdsOptions fastDdsOptions(const RuntimeFlags& flags, const std::string& participant_name);
 
 StepMode stepMode(const RuntimeFlags& flags);
