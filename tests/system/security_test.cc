@@ -23,17 +23,6 @@ namespace {
 
 using nlohmann::json;
 
-void expectSameRun(const std::string& expected_dir, const std::string& actual_dir) {
-  const json expected = readJson(expected_dir + "/run.json");
-  const json actual = readJson(actual_dir + "/run.json");
-  const std::vector<std::string> differences = runRecordDifferences(expected, actual, 1e-9);
-  EXPECT_TRUE(differences.empty())
-      << differences.size()
-      << " differences, first: " << (differences.empty() ? "" : differences.front());
-}
-
-std::string launchLog(const std::string& dir) { return readText(dir + "/launch.log"); }
-
 // Secured missions run over UDP: over shared memory, Fast DDS 2.9 more often never completes the
 // secure discovery of one pair of participants (measured in docs/security.md).
 const std::string kSecureMission = "--steps 20 --network udp --secure ";

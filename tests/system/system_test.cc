@@ -19,17 +19,6 @@ namespace {
 
 using nlohmann::json;
 
-void expectSameRun(const std::string& expected_dir, const std::string& actual_dir) {
-  const json expected = readJson(expected_dir + "/run.json");
-  const json actual = readJson(actual_dir + "/run.json");
-  const std::vector<std::string> differences = runRecordDifferences(expected, actual, 1e-9);
-  EXPECT_TRUE(differences.empty())
-      << differences.size()
-      << " differences, first: " << (differences.empty() ? "" : differences.front());
-}
-
-std::string launchLog(const std::string& dir) { return readText(dir + "/launch.log"); }
-
 TEST(DistributedLockstep, GeolocationRunEqualsInProcessRun) {
   // 20 steps: the UAVs see targets from step 9 on, so contributions are fused.
   const std::string in_process = freshRunDir("geolocation-in-process");

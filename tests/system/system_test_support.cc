@@ -1,5 +1,7 @@
 #include "system_test_support.h"
 
+#include <gtest/gtest.h>
+
 #include <dirent.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -122,6 +124,17 @@ std::vector<std::string> runRecordDifferences(const nlohmann::json& expected,
   compare(expected, actual, "", tolerance, &differences);
   return differences;
 }
+
+void expectSameRun(const std::string& expected_dir, const std::string& actual_dir) {
+  const nlohmann::json expected = readJson(expected_dir + "/run.json");
+  const nlohmann::json actual = readJson(actual_dir + "/run.json");
+  const std::vector<std::string> differences = runRecordDifferences(expected, actual, 1e-9);
+  EXPECT_TRUE(differences.empty())
+      << differences.size()
+      << " differences, first: " << (differences.empty() ? "" : differences.front());
+}
+
+std::string launchLog(const std::string& dir) { return readText(dir + "/launch.log"); }
 
 int testDomain() { return 100 + static_cast<int>(::getpid() % 100); }
 

@@ -39,6 +39,13 @@ std::string readText(const std::string& path);
 
 /// Differences between two run records beyond `tolerance` (relative to max(1, |a|)), timing
 /// fields (planning_seconds) aside; empty when they agree. Each names the JSON path.
+/// Expects DIR/run.json of both runs to agree to 1e-9 (timing fields aside), naming the first
+/// difference.
+void expectSameRun(const std::string& expected_dir, const std::string& actual_dir);
+
+/// The launch.log of a run directory (what launch-local.sh printed), for failure messages.
+std::string launchLog(const std::string& dir);
+
 std::vector<std::string> runRecordDifferences(const nlohmann::json& expected,
                                               const nlohmann::json& actual, double tolerance);
 
