@@ -28,26 +28,6 @@ dds::MissionIds missionIds(const SplamMissionConfig& config) {
   return ids;
 }
 
-// The same safe region and zone records as runSplamMission (common/igmpc/mission).
-SafeRegion splamSafeRegion(const SlamBelief& belief, const SplamMissionConfig& config) {
-  std::vector<NoGoZone> zones;
-  for (std::size_t k = 0; k < belief.features.size(); ++k) {
-    const int row = 3 + 2 * static_cast<int>(k);
-    zones.push_back(
-        NoGoZone::fromCovariance(belief.features[k], belief.feature(static_cast<int>(k)),
-                                 belief.covariance.block<2, 2>(row, row), config.safety_distance));
-  }
-  return SafeRegion(config.area, std::move(zones));
-}
-
-std::vector<ZoneRecord> zoneRecords(const SafeRegion& region) {
-  std::vector<ZoneRecord> zones;
-  for (const NoGoZone& zone : region.zones()) {
-    zones.push_back({zone.feature, zone.centre.x(), zone.centre.y(), zone.radius});
-  }
-  return zones;
-}
-
 }  // namespace
 
 SplamAgentNode::SplamAgentNode(const SplamMissionConfig& config, dds::Transport& transport,

@@ -11,21 +11,6 @@
 #include "igmpc/scenario/scenario.h"
 
 namespace igmpc::bench {
-namespace {
-
-SafeRegion splamSafeRegion(const SlamBelief& belief, const SplamMissionConfig& config) {
-  std::vector<NoGoZone> zones;
-  for (std::size_t k = 0; k < belief.features.size(); ++k) {
-    const int row = 3 + 2 * static_cast<int>(k);
-    zones.push_back(
-        NoGoZone::fromCovariance(belief.features[k], belief.feature(static_cast<int>(k)),
-                                 belief.covariance.block<2, 2>(row, row), config.safety_distance));
-  }
-  return SafeRegion(config.area, std::move(zones));
-}
-
-}  // namespace
-
 std::string scenarioPath(const std::string& directory, const std::string& name) {
   return directory + "/" + name + ".textproto";
 }

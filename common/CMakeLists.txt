@@ -13,6 +13,7 @@ add_library(igmpc_core
   igmpc/mission/geolocation_mission.cc
   igmpc/mission/geolocation_recorder.cc
   igmpc/mission/geolocation_step.cc
+  igmpc/mission/mission_record.cc
   igmpc/mission/objective_schedule.cc
   igmpc/mission/splam_mission.cc
   igmpc/models/uav_model.cc

@@ -11,14 +11,6 @@ std::vector<Eigen::Matrix3d> informationBlocks(const GeolocationBelief& belief) 
   return blocks;
 }
 
-std::vector<ZoneRecord> zoneRecords(const SafeRegion& region) {
-  std::vector<ZoneRecord> zones;
-  for (const NoGoZone& zone : region.zones()) {
-    zones.push_back({zone.feature, zone.centre.x(), zone.centre.y(), zone.radius});
-  }
-  return zones;
-}
-
 }  // namespace
 
 GeolocationRecorder::GeolocationRecorder(const GeolocationMissionConfig& config) : config_(config) {

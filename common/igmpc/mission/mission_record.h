@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "igmpc/constraints/no_go_zone.h"
 #include "igmpc/core/ids.h"
 
 namespace igmpc {
@@ -74,5 +75,8 @@ struct MissionRecord {
   std::vector<ZoneRecord> initial_zones;
   std::vector<ZoneRecord> final_zones;
 };
+
+/// The zones of `region` as they are recorded (initial_zones, final_zones).
+std::vector<ZoneRecord> zoneRecords(const SafeRegion& region);
 
 }  // namespace igmpc

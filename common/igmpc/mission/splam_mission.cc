@@ -6,7 +6,6 @@
 #include "igmpc/planning/splam_prediction.h"
 
 namespace igmpc {
-namespace {
 
 SafeRegion splamSafeRegion(const SlamBelief& belief, const SplamMissionConfig& config) {
   std::vector<NoGoZone> zones;
@@ -18,16 +17,6 @@ SafeRegion splamSafeRegion(const SlamBelief& belief, const SplamMissionConfig& c
   }
   return SafeRegion(config.area, std::move(zones));
 }
-
-std::vector<ZoneRecord> zoneRecords(const SafeRegion& region) {
-  std::vector<ZoneRecord> zones;
-  for (const NoGoZone& zone : region.zones()) {
-    zones.push_back({zone.feature, zone.centre.x(), zone.centre.y(), zone.radius});
-  }
-  return zones;
-}
-
-}  // namespace
 
 MissionRecord runSplamMission(const SplamMissionConfig& config, const ProgressCallback& progress) {
   const UnicycleModel motion(config.control_noise);

@@ -36,6 +36,10 @@ struct SplamMissionConfig {
   std::vector<ObjectivePhase> objective_schedule{{0, Measure::kTracePerRow}};
 };
 
+/// The hard constraints of a SPLAM step: the working area and one no-go zone per mapped feature
+/// (its 95% ellipse from the belief plus the safety distance).
+SafeRegion splamSafeRegion(const SlamBelief& belief, const SplamMissionConfig& config);
+
 /// Runs SPLAM in one process: EKF-SLAM estimation and receding-horizon planning (Section 4.1).
 MissionRecord runSplamMission(const SplamMissionConfig& config,
                               const ProgressCallback& progress = {});
