@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "igmpc/core/error.h"
+#include "igmpc/dds/mission_ids.h"
 #include "igmpc/dds/peak_memory.h"
 #include "igmpc/dds/heartbeat_sender.h"
 #include "igmpc/dds/report_file.h"
@@ -20,14 +21,6 @@ constexpr auto kPollPeriod = std::chrono::milliseconds(100);
 Clock::duration seconds(double value) {
   return std::chrono::duration_cast<Clock::duration>(
       std::chrono::duration<double>(std::min(value, 1e9)));
-}
-
-dds::MissionIds missionIds(const GeolocationMissionConfig& config) {
-  dds::MissionIds ids;
-  for (const GeolocationUavConfig& uav : config.uavs) ids.robots.push_back(uav.id);
-  for (const GeolocationTargetConfig& target : config.targets) ids.targets.push_back(target.id);
-  ids.steps = config.steps;
-  return ids;
 }
 
 std::size_t uavIndex(const GeolocationMissionConfig& config, RobotId robot) {
@@ -77,7 +70,7 @@ GeolocationAgentNode::GeolocationAgentNode(const GeolocationMissionConfig& confi
       fallback_planner_(planner_config_),
       random_(MissionSeeds::from(config.seed).planner ^
               (0x9e3779b97f4a7c15ULL * static_cast<std::uint64_t>(options.robot.value + 1))),
-      endpoint_(transport, missionIds(config)),
+      endpoint_(transport, dds::missionIds(config)),
       local_belief_(initialGeolocationBelief(config)) {
   if (const std::string error = options_.validate(); !error.empty()) {
     throw InvalidArgument("AgentNodeOptions: " + error);

@@ -5,6 +5,7 @@
 #include <random>
 
 #include "igmpc/core/error.h"
+#include "igmpc/dds/mission_ids.h"
 #include "igmpc/dds/heartbeat_sender.h"
 #include "igmpc/dds/stop_signal.h"
 #include "igmpc/logging.h"
@@ -20,19 +21,11 @@ Clock::duration seconds(double value) {
       std::chrono::duration<double>(std::min(value, 1e9)));
 }
 
-dds::MissionIds missionIds(const SplamMissionConfig& config) {
-  dds::MissionIds ids;
-  ids.robots.push_back(config.robot);
-  for (const SimulatedFeature& feature : config.features) ids.targets.push_back(feature.id);
-  ids.steps = config.steps;
-  return ids;
-}
-
 }  // namespace
 
 SplamAgentNode::SplamAgentNode(const SplamMissionConfig& config, dds::Transport& transport,
                                AgentNodeOptions options)
-    : config_(config), options_(options), endpoint_(transport, missionIds(config)) {
+    : config_(config), options_(options), endpoint_(transport, dds::missionIds(config)) {
   if (const std::string error = options_.validate(); !error.empty()) {
     throw InvalidArgument("AgentNodeOptions: " + error);
   }

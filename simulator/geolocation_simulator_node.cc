@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "igmpc/core/error.h"
+#include "igmpc/dds/mission_ids.h"
 #include "igmpc/dds/peak_memory.h"
 #include "igmpc/dds/heartbeat_sender.h"
 #include "igmpc/dds/report_file.h"
@@ -15,14 +16,6 @@ namespace igmpc::runtime {
 namespace {
 
 constexpr auto kPollPeriod = std::chrono::milliseconds(100);
-
-dds::MissionIds missionIds(const GeolocationMissionConfig& config) {
-  dds::MissionIds ids;
-  for (const GeolocationUavConfig& uav : config.uavs) ids.robots.push_back(uav.id);
-  for (const GeolocationTargetConfig& target : config.targets) ids.targets.push_back(target.id);
-  ids.steps = config.steps;
-  return ids;
-}
 
 std::vector<double> poseNumbers(const UavPose& pose) {
   return {pose.x, pose.y, pose.altitude, pose.heading, pose.roll};
@@ -53,7 +46,7 @@ GeolocationSimulatorNode::GeolocationSimulatorNode(const GeolocationMissionConfi
     : config_(config),
       options_(options),
       simulator_(geolocationSimulator(config)),
-      endpoint_(transport, missionIds(config)) {
+      endpoint_(transport, dds::missionIds(config)) {
   if (const std::string error = options_.validate(); !error.empty()) {
     throw InvalidArgument("SimulatorNodeOptions: " + error);
   }

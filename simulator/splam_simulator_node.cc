@@ -4,6 +4,7 @@
 #include <chrono>
 
 #include "igmpc/core/error.h"
+#include "igmpc/dds/mission_ids.h"
 #include "igmpc/dds/heartbeat_sender.h"
 #include "igmpc/dds/stop_signal.h"
 #include "igmpc/logging.h"
@@ -18,14 +19,6 @@ Clock::time_point after(double seconds) {
                             std::chrono::duration<double>(std::min(seconds, 1e9)));
 }
 
-dds::MissionIds missionIds(const SplamMissionConfig& config) {
-  dds::MissionIds ids;
-  ids.robots.push_back(config.robot);
-  for (const SimulatedFeature& feature : config.features) ids.targets.push_back(feature.id);
-  ids.steps = config.steps;
-  return ids;
-}
-
 }  // namespace
 
 SplamSimulatorNode::SplamSimulatorNode(const SplamMissionConfig& config, dds::Transport& transport,
@@ -36,7 +29,7 @@ SplamSimulatorNode::SplamSimulatorNode(const SplamMissionConfig& config, dds::Tr
       sensor_(config.sensor),
       simulator_(motion_, sensor_, config.initial_pose, config.features, config.step_seconds,
                  MissionSeeds::from(config.seed).simulator),
-      endpoint_(transport, missionIds(config)) {
+      endpoint_(transport, dds::missionIds(config)) {
   if (const std::string error = options_.validate(); !error.empty()) {
     throw InvalidArgument("SimulatorNodeOptions: " + error);
   }

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "igmpc/core/error.h"
+#include "igmpc/dds/mission_ids.h"
 #include "igmpc/dds/peak_memory.h"
 #include "igmpc/dds/heartbeat_sender.h"
 #include "igmpc/dds/report_file.h"
@@ -26,14 +27,6 @@ Clock::duration seconds(double value) {
 
 double secondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-dds::MissionIds missionIds(const GeolocationMissionConfig& config) {
-  dds::MissionIds ids;
-  for (const GeolocationUavConfig& uav : config.uavs) ids.robots.push_back(uav.id);
-  for (const GeolocationTargetConfig& target : config.targets) ids.targets.push_back(target.id);
-  ids.steps = config.steps;
-  return ids;
 }
 
 }  // namespace
@@ -62,7 +55,7 @@ GeolocationCoordinatorNode::GeolocationCoordinatorNode(const GeolocationMissionC
     : config_(config),
       options_(options),
       refiner_(refiner),
-      endpoint_(transport, missionIds(config)) {
+      endpoint_(transport, dds::missionIds(config)) {
   if (const std::string error = options_.validate(); !error.empty()) {
     throw InvalidArgument("CoordinatorNodeOptions: " + error);
   }
