@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "igmpc/core/error.h"
+#include "igmpc/dds/contribution_ledger.h"
 #include "igmpc/dds/mission_ids.h"
 #include "igmpc/dds/peak_memory.h"
 #include "igmpc/dds/heartbeat_sender.h"
@@ -87,6 +88,8 @@ void GeolocationAgentNode::handle(const dds::Sample& sample) {
   const RobotId own = options_.robot;
   if (const auto* heartbeat = std::get_if<dds::HeartbeatSample>(&sample)) {
     peers_.record(*heartbeat, Clock::now());
+  } else if (const auto* clock = std::get_if<dds::StepClockSample>(&sample)) {
+    clock_step_ = std::max(clock_step_, clock->step);
   } else if (const auto* pose = std::get_if<dds::UavPoseSample>(&sample)) {
     if (pose->robot != own) return;
     poses_[pose->step] = pose->pose;
@@ -107,6 +110,10 @@ void GeolocationAgentNode::handle(const dds::Sample& sample) {
   }
 }
 
+void GeolocationAgentNode::drainInbox() {
+  while (auto sample = endpoint_.next(Clock::now())) handle(*sample);
+}
+
 template <typename Done>
 bool GeolocationAgentNode::waitFor(Done done, Clock::time_point until) {
   while (!done()) {
@@ -124,7 +131,7 @@ Clock::time_point GeolocationAgentNode::planDeadline(Clock::time_point pose_arri
   }
   if (coordinatorLive()) return pose_arrival + seconds(options_.plan_timeout_seconds);
   return std::max(pose_arrival + seconds(options_.absent_coordinator_seconds),
-                  started_ + seconds(options_.startup_grace_seconds));
+                  joined_ + seconds(options_.startup_grace_seconds));
 }
 
 void GeolocationAgentNode::publishContributions(int step) {
@@ -143,20 +150,27 @@ void GeolocationAgentNode::publishContributions(int step) {
     log()->warn("agent {}: no fused estimate of step {}; contributions linearised at own belief",
                 options_.robot.value, step - 1);
   }
+  publishObservationsOf(step, &record);
+}
+
+void GeolocationAgentNode::publishObservationsOf(int step, AgentStepRecord* record) {
   const BearingElevationCamera& camera = planner_config_.uavs.front().camera;
   const UavPose& pose = poses_.at(step);
   const RobotStepOutput output =
       robotStepOutput(camera, pose, local_belief_, observations_.at(step));
-  const std::int64_t first = next_sequence_number_;
+  const std::int64_t first = dds::firstSequenceNumber(step);
+  std::int64_t next = first;
   for (const InformationContribution& contribution : output.contributions) {
-    endpoint_.publish(dds::ContributionSample{next_sequence_number_++, contribution});
+    endpoint_.publish(dds::ContributionSample{next++, contribution});
   }
   for (const CameraObservation& detection : output.detections) {
-    endpoint_.publish(dds::DetectionSample{next_sequence_number_++, detection});
+    endpoint_.publish(dds::DetectionSample{next++, detection, pose});
   }
-  endpoint_.publish(dds::StepReportSample{options_.robot, step, first, next_sequence_number_});
-  record.contributions = static_cast<int>(output.contributions.size());
-  record.detections = static_cast<int>(output.detections.size());
+  endpoint_.publish(dds::StepReportSample{options_.robot, step, first, next});
+  log()->debug("agent {}: step {}: published {} contributions and {} detections",
+               options_.robot.value, step, output.contributions.size(), output.detections.size());
+  record->contributions = static_cast<int>(output.contributions.size());
+  record->detections = static_cast<int>(output.detections.size());
   // The agent's own view of the step, for its fallback: what it knew plus what it saw.
   const std::map<int, RobotView> views{{options_.robot.value, {&camera, pose}}};
   local_belief_ = fuseStep(local_belief_, output.contributions, output.detections, views,
@@ -189,8 +203,9 @@ double GeolocationAgentNode::fallbackRoll(int step, AgentStepRecord* record) {
 
 AgentReport GeolocationAgentNode::run() {
   started_ = Clock::now();
-  for (dds::Topic topic : {dds::Topic::kUavPose, dds::Topic::kCameraObservations,
-                           dds::Topic::kFusedEstimate, dds::Topic::kPlan, dds::Topic::kHeartbeat}) {
+  for (dds::Topic topic :
+       {dds::Topic::kStepClock, dds::Topic::kUavPose, dds::Topic::kCameraObservations,
+        dds::Topic::kFusedEstimate, dds::Topic::kPlan, dds::Topic::kHeartbeat}) {
     endpoint_.subscribe(topic);
   }
   for (dds::Topic topic : {dds::Topic::kContribution, dds::Topic::kDetection,
@@ -215,7 +230,48 @@ AgentReport GeolocationAgentNode::run() {
                                options_.simulator_timeout_seconds);
   };
 
-  for (int k = 0; k <= config_.steps; ++k) {
+  // Join at the simulator's current step: 0 on a fresh start (it waits for every agent), later
+  // after a restart (the clock is durable).
+  while (clock_step_ < 0 && !dds::stopRequested() && !simulatorGone()) {
+    waitFor([&] { return clock_step_ >= 0; }, Clock::now() + std::chrono::seconds(1));
+  }
+  joined_ = Clock::now();
+  report_.joined_at_step = std::max(0, clock_step_);
+  if (report_.joined_at_step > 0) {
+    log()->warn("agent {}: joining the mission at step {} (restarted?)", options_.robot.value,
+                report_.joined_at_step);
+  }
+
+  for (int k = report_.joined_at_step; k <= config_.steps && clock_step_ >= 0; ++k) {
+    // Behind the simulator (this process was hung or cut off): steps it simulated without this
+    // agent are gone; rejoin at its current step.
+    drainInbox();
+    if (clock_step_ > k) {
+      // Its UAV held its roll meanwhile, but what its camera saw is still worth sending: the
+      // coordinator fuses late contributions (the targets do not move).
+      log()->warn("agent {}: {} steps behind the simulator; sending what it saw and rejoining "
+                  "at step {}",
+                  options_.robot.value, clock_step_ - k, clock_step_);
+      ++report_.rejoins;
+      report_.skipped_steps += clock_step_ - k;
+      const int behind_from = k;
+      waitFor(
+          [&] {
+            for (int late = std::max(behind_from, 1); late < clock_step_; ++late) {
+              if (!poses_.contains(late) || !observations_.contains(late)) return false;
+            }
+            return true;
+          },
+          Clock::now() + std::chrono::seconds(1));
+      for (int late = std::max(k, 1); late < clock_step_; ++late) {
+        if (!poses_.contains(late) || !observations_.contains(late)) continue;
+        report_.steps.push_back({});
+        report_.steps.back().step = late;
+        report_.steps.back().late = true;
+        publishObservationsOf(late, &report_.steps.back());
+      }
+      k = clock_step_;
+    }
     endpoint_.validator().setOldestStep(dds::Topic::kUavPose, k);
     endpoint_.validator().setOldestStep(dds::Topic::kCameraObservations, k);
     // The pose (and, after step 0, the observations) of step k.
@@ -285,6 +341,9 @@ void writeAgentReport(const AgentReport& report, const std::string& path) {
   json["fallback_steps"] = report.fallback_steps;
   json["infeasible_fallbacks"] = report.infeasible_fallbacks;
   json["late_plans"] = report.late_plans;
+  json["joined_at_step"] = report.joined_at_step;
+  json["rejoins"] = report.rejoins;
+  json["skipped_steps"] = report.skipped_steps;
   nlohmann::json steps = nlohmann::json::array();
   for (const AgentStepRecord& step : report.steps) {
     steps.push_back({{"step", step.step},
@@ -293,7 +352,8 @@ void writeAgentReport(const AgentReport& report, const std::string& path) {
                      {"feasible", step.feasible},
                      {"fused_estimate", step.fused_estimate},
                      {"contributions", step.contributions},
-                     {"detections", step.detections}});
+                     {"detections", step.detections},
+                     {"late", step.late}});
   }
   json["steps"] = steps;
   json["messages"] = nlohmann::json::parse(report.counts.toJson());

@@ -23,8 +23,8 @@ struct AgentNodeOptions {
   double plan_timeout_seconds = 100.0;
   /// With no live coordinator: fall back this long after the step's pose arrived [s].
   double absent_coordinator_seconds = 0.5;
-  /// The coordinator counts as absent only once the agent has run this long [s] (it may still
-  /// be starting).
+  /// The coordinator counts as absent only once the agent has been in the mission this long [s]
+  /// (it may still be starting, or still being discovered on a lossy network).
   double startup_grace_seconds = 5.0;
   /// Real time: the plan must arrive within this fraction of the step after the pose.
   double real_time_plan_fraction = 0.7;
@@ -47,6 +47,8 @@ struct AgentStepRecord {
   bool fused_estimate = true;  ///< Contributions were linearised at the coordinator's estimate.
   int contributions = 0;
   int detections = 0;
+  /// Sent after the simulator had moved on (the agent was behind): no command for the step.
+  bool late = false;
 };
 
 /// What an agent did, written as agent-<id>.json.
@@ -58,6 +60,9 @@ struct AgentReport {
   int fallback_steps = 0;
   int infeasible_fallbacks = 0;  ///< Fallback commands that violate a constraint (none found).
   int late_plans = 0;            ///< Plans that arrived after the agent had fallen back.
+  int joined_at_step = 0;        ///< The simulator's step when this process started (0: fresh).
+  int rejoins = 0;               ///< Times it found itself behind the simulator and caught up.
+  int skipped_steps = 0;         ///< Steps simulated while it was behind (nothing sent for them).
   std::vector<AgentStepRecord> steps;
   dds::MessageCounts counts;
   dds::DropCounters drops;
@@ -78,12 +83,17 @@ class GeolocationAgentNode {
 
  private:
   void handle(const dds::Sample& sample);
+  /// Handles every sample already received, without waiting.
+  void drainInbox();
   /// Handles samples until `done()` or `until`; false if it stopped for another reason.
   template <typename Done>
   bool waitFor(Done done, Clock::time_point until);
   bool coordinatorLive() const;
   Clock::time_point planDeadline(Clock::time_point pose_arrival) const;
   void publishContributions(int step);
+  /// Publishes the contributions and detections of `step` (linearised at local_belief_), counts
+  /// them in `record`, then updates local_belief_ with them.
+  void publishObservationsOf(int step, AgentStepRecord* record);
   double fallbackRoll(int step, AgentStepRecord* record);
 
   const GeolocationMissionConfig& config_;
@@ -95,6 +105,7 @@ class GeolocationAgentNode {
   dds::NodeEndpoint endpoint_;
   dds::PeerTable peers_;
   Clock::time_point started_;
+  Clock::time_point joined_;  // when it heard the simulator's clock
 
   std::map<int, UavPose> poses_;
   std::map<int, Clock::time_point> pose_arrivals_;
@@ -105,7 +116,7 @@ class GeolocationAgentNode {
   /// The agent's own belief after the latest step it processed: the fused estimate it used plus
   /// its own contributions of the step.
   GeolocationBelief local_belief_;
-  std::int64_t next_sequence_number_ = 0;
+  int clock_step_ = -1;  // the simulator's latest step (-1: not heard yet)
   AgentReport report_;
 };
 

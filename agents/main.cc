@@ -28,7 +28,7 @@ int main(int argc, char** argv) {
                  "Without a live coordinator, fall back this long after the pose arrived [s]")
       ->capture_default_str();
   app.add_option("--startup-grace", options.startup_grace_seconds,
-                 "The coordinator counts as absent only after the agent has run this long [s]")
+                 "The coordinator counts as absent only after the agent has been in the mission this long [s]")
       ->capture_default_str();
   app.add_option("--liveliness-timeout", options.liveliness_timeout_seconds,
                  "A process silent for this long is not live [s]")

@@ -23,6 +23,9 @@
 #                        process with the PKI in DIR; a missing or empty DIR is first filled by
 #                        deploy/security/make-test-pki.sh for the scenario's robots
 #                        (docs/security.md)
+#   --external NAME      do not start process NAME (coordinator or agent-ID): it runs elsewhere
+#                        (on the robot, or under a fault test). The others still wait for it;
+#                        DIR/NAME.command holds the command line to start it with (repeatable)
 #   --core-netns NS      run the simulator and coordinator inside network namespace NS
 #   --agent-netns NS     run the agents inside network namespace NS
 #   --simulator-arg A, --coordinator-arg A, --agent-arg A
@@ -54,6 +57,7 @@ overrides=()
 simulator_args=()
 coordinator_args=()
 agent_args=()
+external=()
 
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -69,6 +73,7 @@ while [ $# -gt 0 ]; do
     --bin) bin="$2"; shift 2 ;;
     --qos) qos="$2"; shift 2 ;;
     --secure) secure="$2"; shift 2 ;;
+    --external) external+=("$2"); shift 2 ;;
     --core-netns) core_netns="$2"; shift 2 ;;
     --agent-netns) agent_netns="$2"; shift 2 ;;
     --simulator-arg) simulator_args+=("$2"); shift 2 ;;
@@ -122,8 +127,17 @@ agent_prefix=(); [ -z "$agent_netns" ] || agent_prefix=(ip netns exec "$agent_ne
 
 pids=()
 names=()
+is_external() {
+  local name
+  for name in "${external[@]}"; do [ "$name" = "$1" ] && return 0; done
+  return 1
+}
 start_process() {  # start_process NAME COMMAND...
   local process=$1; shift
+  if is_external "$process"; then
+    printf '%q ' "$@" >"$out/$process.command"; echo >>"$out/$process.command"
+    return
+  fi
   "$@" >"$out/$process.log" 2>&1 &
   pids+=($!)
   names+=("$process")
@@ -172,6 +186,7 @@ done
   echo "network $network"
   echo "secure ${secure:-no}"
   echo "overrides ${overrides[*]}"
+  echo "external ${external[*]}"
 } >"$out/launch.txt"
 [ "$quiet" -eq 1 ] || echo "launch-local: $kind mission '$name' ($mode, domain $domain): ${names[*]} -> $out" >&2
 

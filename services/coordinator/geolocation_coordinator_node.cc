@@ -64,6 +64,9 @@ GeolocationCoordinatorNode::GeolocationCoordinatorNode(const GeolocationMissionC
 void GeolocationCoordinatorNode::handle(const dds::Sample& sample) {
   if (const auto* heartbeat = std::get_if<dds::HeartbeatSample>(&sample)) {
     peers_.record(*heartbeat, Clock::now());
+  } else if (const auto* clock = std::get_if<dds::StepClockSample>(&sample)) {
+    if (clock_step_ < 0) joined_ = Clock::now();
+    clock_step_ = std::max(clock_step_, clock->step);
   } else if (const auto* pose = std::get_if<dds::UavPoseSample>(&sample)) {
     poses_[pose->step][pose->robot.value] = pose->pose;
   } else if (const auto* camera = std::get_if<dds::CameraObservationsSample>(&sample)) {
@@ -76,19 +79,55 @@ void GeolocationCoordinatorNode::handle(const dds::Sample& sample) {
                    contribution->sequence_number, value.robot.value);
       return;
     }
-    contributions_[value.step].push_back(value);
+    contributions_[pendingStep(value.step)].push_back(value);
   } else if (const auto* detection = std::get_if<dds::DetectionSample>(&sample)) {
     const CameraObservation& value = detection->observation;
     if (!ledger_.admit(value.robot, detection->sequence_number)) {
       duplicates_.record(dds::Topic::kDetection, dds::DropReason::kDuplicate);
       return;
     }
-    detections_[value.step].push_back(value);
+    detections_[pendingStep(value.step)].push_back(*detection);
   } else if (const auto* report = std::get_if<dds::StepReportSample>(&sample)) {
-    if (const std::int64_t skipped = ledger_.report(*report); skipped > 0) {
-      log()->warn("coordinator: robot {} skipped {} sequence numbers before step {}",
-                  report->robot.value, skipped, report->step);
+    ledger_.report(*report);
+  }
+}
+
+int GeolocationCoordinatorNode::pendingStep(int step) {
+  // A step fused already (its robot was late: hung, restarted or cut off) still carries
+  // information: the targets do not move, so it is fused with the next step. Replays never get
+  // here: the ledger refuses a number it admitted before.
+  if (step > report_.steps_fused) return step;
+  ++report_.late_samples;
+  return report_.steps_fused + 1;
+}
+
+void GeolocationCoordinatorNode::notePeerChanges(int step) {
+  const Clock::time_point now = Clock::now();
+  for (const GeolocationUavConfig& uav : config_.uavs) {
+    const bool absent = agentAbsent(uav.id);
+    bool& was_absent = absent_[uav.id.value];
+    if (absent == was_absent) continue;
+    was_absent = absent;
+    const std::optional<Clock::time_point> last = peers_.lastHeard(dds::Role::kAgent, uav.id);
+    PeerEvent event;
+    event.robot = uav.id;
+    event.step = step;
+    event.unix_seconds =
+        std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+    event.silent_seconds = last ? std::chrono::duration<double>(now - *last).count() : -1.0;
+    if (absent) {
+      event.kind = peers_.seen(dds::Role::kAgent, uav.id) ? "lost" : "never_seen";
+      ++report_.agent_losses;
+      log()->warn("coordinator: robot {} {} at step {} ({:.2f} s without a heartbeat); planning "
+                  "on without its contributions",
+                  uav.id.value, event.kind == "lost" ? "lost" : "not seen", step,
+                  event.silent_seconds);
+    } else {
+      event.kind = "rejoined";
+      ++report_.agent_rejoins;
+      log()->info("coordinator: robot {} back at step {}", uav.id.value, step);
     }
+    report_.peer_events.push_back(event);
   }
 }
 
@@ -99,6 +138,7 @@ bool GeolocationCoordinatorNode::waitFor(Done done, Clock::time_point until) {
     if (auto sample = endpoint_.next(std::min(until, Clock::now() + kPollPeriod))) {
       handle(*sample);
     }
+    notePeerChanges(std::max(0, clock_step_));
   }
   return true;
 }
@@ -115,7 +155,7 @@ bool GeolocationCoordinatorNode::simulatorGone() const {
 bool GeolocationCoordinatorNode::agentAbsent(RobotId robot) const {
   // A finished agent sent everything before finishing: its samples are still on their way.
   if (!peers_.seen(dds::Role::kAgent, robot)) {
-    return Clock::now() - started_ > seconds(options_.startup_grace_seconds);
+    return clock_step_ >= 0 && Clock::now() - joined_ > seconds(options_.startup_grace_seconds);
   }
   return peers_.state(dds::Role::kAgent, robot) == dds::NodeState::kStopping ||
          !peers_.heardWithin(dds::Role::kAgent, robot, Clock::now(),
@@ -137,6 +177,78 @@ bool GeolocationCoordinatorNode::contributionsComplete(int step) const {
   return true;
 }
 
+GeolocationBelief GeolocationCoordinatorNode::fuseReceived(const GeolocationBelief& belief,
+                                                           int step,
+                                                           const GeolocationPlannerConfig& planner) {
+  std::vector<CameraObservation> detections;
+  std::map<int, RobotView> views;  // a detection carries its UAV's pose: all fuseStep needs
+  for (const dds::DetectionSample& detection : detections_[step]) {
+    detections.push_back(detection.observation);
+    for (std::size_t i = 0; i < config_.uavs.size(); ++i) {
+      if (config_.uavs[i].id == detection.observation.robot) {
+        views[detection.observation.robot.value] = {&planner.uavs[i].camera, detection.pose};
+      }
+    }
+  }
+  const std::vector<InformationContribution>& contributions = contributions_[step];
+  std::int64_t missing = 0;
+  for (const GeolocationUavConfig& uav : config_.uavs) {
+    if (ledger_.complete(uav.id, step)) continue;
+    if (!ledger_.hasReport(uav.id, step)) {
+      ++report_.missing_reports;
+      log()->warn("coordinator: step {} fused without robot {}'s step report", step, uav.id.value);
+      continue;
+    }
+    const std::vector<std::int64_t> numbers = ledger_.missing(uav.id, step);
+    missing += static_cast<std::int64_t>(numbers.size());
+    log()->warn("coordinator: step {} fused without {} of robot {}'s contributions", step,
+                numbers.size(), uav.id.value);
+  }
+  ledger_.noteGaps(missing);
+  const GeolocationBelief fused =
+      fuseStep(belief, contributions, detections, views, config_.initialisation);
+  report_.contributions_fused += static_cast<std::int64_t>(contributions.size());
+  report_.detections_fused += static_cast<std::int64_t>(detections.size());
+  for (const InformationContribution& contribution : contributions) {
+    ++report_.fused_by_robot[contribution.robot.value].contributions;
+  }
+  for (const CameraObservation& detection : detections) {
+    ++report_.fused_by_robot[detection.robot.value].detections;
+  }
+  log()->debug("coordinator: step {} fused ({} contributions, {} detections)", step,
+               contributions.size(), detections.size());
+  contributions_.erase(step);
+  detections_.erase(step);
+  return fused;
+}
+
+GeolocationBelief GeolocationCoordinatorNode::rebuild(int step,
+                                                      const GeolocationPlannerConfig& planner) {
+  // Every live agent's history reaches `step` once its report of `step` arrived (reports of one
+  // writer arrive in order) and every report it sent is complete.
+  const auto start = Clock::now();
+  const bool settled = waitFor(
+      [&] {
+        for (const GeolocationUavConfig& uav : config_.uavs) {
+          const bool caught_up =
+              ledger_.hasReport(uav.id, step) && ledger_.completeThrough(uav.id, step);
+          if (!caught_up && !agentAbsent(uav.id)) return false;
+        }
+        return true;
+      },
+      Clock::now() + seconds(options_.contribution_timeout_seconds));
+  GeolocationBelief belief = initialGeolocationBelief(config_);
+  for (int s = 1; s <= step; ++s) belief = fuseReceived(belief, s, planner);
+  report_.rebuilt_at_step = step;
+  report_.steps_fused = step;
+  report_.rebuild_seconds = secondsSince(start);
+  log()->warn("coordinator: started at step {}: rebuilt the fused estimate from {} durable "
+              "contributions and {} detections in {:.2f} s{}",
+              step, report_.contributions_fused, report_.detections_fused,
+              report_.rebuild_seconds, settled ? "" : " (some agents' history incomplete)");
+  return belief;
+}
+
 void GeolocationCoordinatorNode::publishPlans(int step, const GeolocationPlanningResult& result,
                                               const std::vector<double>& first_controls) {
   for (std::size_t i = 0; i < config_.uavs.size(); ++i) {
@@ -151,8 +263,9 @@ void GeolocationCoordinatorNode::publishPlans(int step, const GeolocationPlannin
 CoordinatorReport GeolocationCoordinatorNode::run() {
   started_ = Clock::now();
   for (dds::Topic topic :
-       {dds::Topic::kUavPose, dds::Topic::kCameraObservations, dds::Topic::kContribution,
-        dds::Topic::kDetection, dds::Topic::kStepReport, dds::Topic::kHeartbeat}) {
+       {dds::Topic::kStepClock, dds::Topic::kUavPose, dds::Topic::kCameraObservations,
+        dds::Topic::kContribution, dds::Topic::kDetection, dds::Topic::kStepReport,
+        dds::Topic::kHeartbeat}) {
     endpoint_.subscribe(topic);
   }
   endpoint_.advertise(dds::Topic::kFusedEstimate);
@@ -184,20 +297,31 @@ CoordinatorReport GeolocationCoordinatorNode::run() {
     return poses;
   };
 
-  if (!waitFor([&] { return stepObserved(0); }, Clock::time_point::max())) {
+  // The simulator's clock says where the mission is: step 0 on a fresh start; later after a
+  // restart, when the belief is rebuilt from the agents' durable contributions.
+  int first_step = 0;
+  bool started = waitFor([&] { return clock_step_ >= 0; }, Clock::time_point::max());
+  if (started) {
+    first_step = clock_step_;
+    if (first_step > 0) belief = rebuild(first_step, planner.config());
+    started = waitFor([&] { return stepObserved(first_step); }, Clock::time_point::max());
+    poses_.erase(poses_.begin(), poses_.lower_bound(first_step));
+    observations_.erase(observations_.begin(), observations_.lower_bound(first_step));
+  }
+  if (!started) {
     report_.stopped = dds::stopRequested();
-    log()->error("coordinator: no poses of step 0 (simulator gone or stopped)");
+    log()->error("coordinator: no poses of step {} (simulator gone or stopped)", first_step);
     report_.counts = endpoint_.counts();
     report_.drops = endpoint_.drops();
     return report_;
   }
-  std::vector<UavPose> poses = posesOf(0);
-  recorder.recordState(0, poses, belief);
+  std::vector<UavPose> poses = posesOf(first_step);
+  recorder.recordState(first_step, poses, belief);
   recorder.recordInitialZones(planner.safeRegion(belief));
-  endpoint_.publish(dds::FusedEstimateSample{0, belief});
+  endpoint_.publish(dds::FusedEstimateSample{first_step, belief});
 
   Plan<double> previous;  // the last step's plan (empty before the first), as in igmpc run
-  for (int k = 0; k < config_.steps; ++k) {
+  for (int k = first_step; k < config_.steps; ++k) {
     heartbeat.update(k, dds::NodeState::kRunning);
     const Objective objective =
         objectiveAt(config_.objective_schedule, MatrixKind::kInformation, k);
@@ -228,17 +352,6 @@ CoordinatorReport GeolocationCoordinatorNode::run() {
             : observed + seconds(options_.real_time_fusion_fraction * config_.step_seconds);
     const bool complete = waitFor([&] { return contributionsComplete(next); }, fusion_deadline);
     if (dds::stopRequested()) break;
-    std::int64_t missing = 0;
-    for (const GeolocationUavConfig& uav : config_.uavs) {
-      if (ledger_.complete(uav.id, next)) continue;
-      const std::vector<std::int64_t> numbers = ledger_.missing(uav.id, next);
-      missing += static_cast<std::int64_t>(numbers.size());
-      log()->warn("coordinator: step {} fused without robot {}'s {}", next, uav.id.value,
-                  ledger_.hasReport(uav.id, next)
-                      ? std::to_string(numbers.size()) + " missing contributions"
-                      : std::string("step report"));
-    }
-    ledger_.noteGaps(missing);
     report_.incomplete_fusions += complete ? 0 : 1;
 
     const std::vector<UavPose> next_poses = posesOf(next);
@@ -248,37 +361,24 @@ CoordinatorReport GeolocationCoordinatorNode::run() {
                             !planner.feasibleStep(poses, belief, applied));
     recorder.recordControls(applied);
     std::vector<CameraObservation> observations;
-    std::map<int, RobotView> views;
-    for (std::size_t i = 0; i < config_.uavs.size(); ++i) {
-      const RobotId id = config_.uavs[i].id;
-      const std::vector<CameraObservation>& own = observations_.at(next).at(id.value);
+    for (const GeolocationUavConfig& uav : config_.uavs) {
+      const std::vector<CameraObservation>& own = observations_.at(next).at(uav.id.value);
       observations.insert(observations.end(), own.begin(), own.end());
-      views[id.value] = {&planner.config().uavs[i].camera, next_poses[i]};
     }
     recorder.recordObservations(observations);
-    const std::vector<InformationContribution>& step_contributions = contributions_[next];
-    const std::vector<CameraObservation>& step_detections = detections_[next];
-    belief = fuseStep(belief, step_contributions, step_detections, views, config_.initialisation);
-    report_.contributions_fused += static_cast<std::int64_t>(step_contributions.size());
-    report_.detections_fused += static_cast<std::int64_t>(step_detections.size());
+    belief = fuseReceived(belief, next, planner.config());
     recorder.recordState(next, next_poses, belief);
     endpoint_.publish(dds::FusedEstimateSample{next, belief});
     report_.loop_wall_seconds.push_back(secondsSince(plans_published));
     report_.steps_fused = next;
 
-    // Anything about a fused step is now stale.
-    for (dds::Topic topic :
-         {dds::Topic::kContribution, dds::Topic::kDetection, dds::Topic::kStepReport,
-          dds::Topic::kCameraObservations, dds::Topic::kUavPose}) {
+    // The simulator's samples of a fused step are stale (an agent's late ones are not).
+    for (dds::Topic topic : {dds::Topic::kCameraObservations, dds::Topic::kUavPose}) {
       validator.setOldestStep(topic, next + 1);
     }
     poses_.erase(k);
     observations_.erase(next);
-    contributions_.erase(next);
-    detections_.erase(next);
     poses = next_poses;
-    log()->debug("coordinator: step {} fused ({} contributions, {} detections)", next,
-                 step_contributions.size(), step_detections.size());
   }
   report_.completed = report_.steps_fused == config_.steps;
   report_.stopped = dds::stopRequested();
@@ -311,6 +411,27 @@ void writeCoordinatorReport(const CoordinatorReport& report, const std::string& 
   json["detections_fused"] = report.detections_fused;
   json["duplicates"] = report.duplicates;
   json["gaps"] = report.gaps;
+  json["missing_reports"] = report.missing_reports;
+  json["late_samples"] = report.late_samples;
+  json["rebuilt_at_step"] = report.rebuilt_at_step;
+  json["rebuild_seconds"] = report.rebuild_seconds;
+  json["agent_losses"] = report.agent_losses;
+  json["agent_rejoins"] = report.agent_rejoins;
+  nlohmann::json events = nlohmann::json::array();
+  for (const PeerEvent& event : report.peer_events) {
+    events.push_back({{"robot", event.robot.value},
+                      {"event", event.kind},
+                      {"step", event.step},
+                      {"unix_seconds", event.unix_seconds},
+                      {"silent_seconds", event.silent_seconds}});
+  }
+  json["peer_events"] = events;
+  nlohmann::json by_robot = nlohmann::json::object();
+  for (const auto& [robot, fused] : report.fused_by_robot) {
+    by_robot[std::to_string(robot)] = {{"contributions", fused.contributions},
+                                       {"detections", fused.detections}};
+  }
+  json["fused_by_robot"] = by_robot;
   json["invalid_samples"] = report.drops.totalInvalid();
   json["planning_wall_seconds"] = report.planning_wall_seconds;
   json["loop_wall_seconds"] = report.loop_wall_seconds;

@@ -25,7 +25,8 @@ struct CoordinatorNodeOptions {
   /// Real time: the planning budget, as a fraction of a step (the scenario's deadline may be
   /// shorter).
   double real_time_plan_fraction = 0.4;
-  /// Agents not heard of this long after the start are not waited for [s].
+  /// Agents not heard of this long after the simulator's clock was first heard are not waited
+  /// for [s].
   double startup_grace_seconds = 5.0;
   /// Give up when the simulator has not been heard of for this long [s].
   double simulator_timeout_seconds = 60.0;
@@ -33,6 +34,16 @@ struct CoordinatorNodeOptions {
   double heartbeat_period_seconds = 0.25;
 
   std::string validate() const;
+};
+
+/// An agent the coordinator stopped hearing from, or heard from again.
+struct PeerEvent {
+  RobotId robot;
+  std::string kind;  ///< "lost", "never_seen" or "rejoined".
+  int step = 0;      ///< The simulator's step when it was noticed.
+  double unix_seconds = 0.0;
+  /// Time since its last heartbeat when noticed [s] (-1: never heard).
+  double silent_seconds = -1.0;
 };
 
 /// What the coordinator did besides the run record, written as coordinator.json.
@@ -48,6 +59,22 @@ struct CoordinatorReport {
   std::int64_t detections_fused = 0;
   std::int64_t duplicates = 0;  ///< Contributions or detections already fused: ignored.
   std::int64_t gaps = 0;        ///< Sequence numbers found missing.
+  /// (robot, step) pairs fused without the robot's step report (agent absent or lost).
+  std::int64_t missing_reports = 0;
+  /// Contributions and detections that arrived after their step was fused, fused with the next.
+  std::int64_t late_samples = 0;
+  struct Fused {
+    std::int64_t contributions = 0;
+    std::int64_t detections = 0;
+  };
+  std::map<int, Fused> fused_by_robot;  ///< robot -> what was fused of it
+  /// The step it started at: > 0 after a restart, when it rebuilt the belief from the agents'
+  /// durable contributions (in rebuild_seconds).
+  int rebuilt_at_step = 0;
+  double rebuild_seconds = 0.0;
+  int agent_losses = 0;
+  int agent_rejoins = 0;
+  std::vector<PeerEvent> peer_events;
   std::vector<double> planning_wall_seconds;  ///< Per step: planning only.
   /// Per step k >= 1: from the plan of step k - 1 published to the fused estimate of step k
   /// published (the time the distributed loop takes around the plan).
@@ -80,6 +107,17 @@ class GeolocationCoordinatorNode {
   bool agentAbsent(RobotId robot) const;
   bool stepObserved(int step) const;
   bool contributionsComplete(int step) const;
+  /// The step a received contribution of `step` is fused with: its own, or the next one to fuse.
+  int pendingStep(int step);
+  /// Logs and records every agent that went absent or came back since the last call.
+  void notePeerChanges(int step);
+  /// `belief` updated with what arrived for `step` (contributions and detections); counts what
+  /// is missing, and forgets the step's samples.
+  GeolocationBelief fuseReceived(const GeolocationBelief& belief, int step,
+                                 const GeolocationPlannerConfig& planner);
+  /// After a restart at `step`: waits for the agents' durable history and fuses steps 1..step
+  /// in order, as the coordinator before did.
+  GeolocationBelief rebuild(int step, const GeolocationPlannerConfig& planner);
   void publishPlans(int step, const GeolocationPlanningResult& result,
                     const std::vector<double>& first_controls);
 
@@ -91,11 +129,14 @@ class GeolocationCoordinatorNode {
   dds::ContributionLedger ledger_;
   dds::DropCounters duplicates_;
   Clock::time_point started_;
+  Clock::time_point joined_;  // when the simulator's clock was first heard
 
   std::map<int, std::map<int, UavPose>> poses_;                                // step -> robot
   std::map<int, std::map<int, std::vector<CameraObservation>>> observations_;  // step -> robot
   std::map<int, std::vector<InformationContribution>> contributions_;          // step
-  std::map<int, std::vector<CameraObservation>> detections_;                   // step
+  std::map<int, std::vector<dds::DetectionSample>> detections_;                // step
+  std::map<int, bool> absent_;  // robot -> absent when last looked
+  int clock_step_ = -1;         // the simulator's latest step (-1: not heard yet)
   MissionRecord record_;
   CoordinatorReport report_;
 };

@@ -3,6 +3,8 @@
 #                        Fast DDS loopback inside one participant). Fast.
 #   igmpc_system_tests:  real processes over real Fast DDS (launch-local.sh, network namespaces,
 #                        fault injection, docker-compose config). Label "system".
+#   igmpc_fault_tests:   processes killed, hung and restarted, and packet loss in network
+#                        namespaces (docs/reliability.md). Label "fault".
 #   igmpc_security_tests: the same with DDS-Security on (docs/security.md). Label "security";
 #                        deploy/test.sh leaves them out unless IGMPC_TEST_SECURITY=1,
 #                        because Fast DDS 2.9.1's secure discovery sometimes never completes
@@ -24,38 +26,23 @@ gtest_discover_tests(igmpc_runtime_tests DISCOVERY_TIMEOUT 60
 add_executable(igmpc-fault-injector fault_injector_main.cc)
 target_link_libraries(igmpc-fault-injector PRIVATE igmpc::dds CLI11::CLI11 igmpc_warnings)
 
-add_executable(igmpc_system_tests
-  system_test.cc
-  system_test_support.cc
-)
-target_compile_definitions(igmpc_system_tests PRIVATE
-  IGMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  IGMPC_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
-  IGMPC_TEST_RUNS_DIR="${CMAKE_CURRENT_BINARY_DIR}/runs")
-target_link_libraries(igmpc_system_tests PRIVATE
-  igmpc::scenario nlohmann_json::nlohmann_json GTest::gtest_main igmpc_warnings)
-# The processes the tests start are built with them.
-add_dependencies(igmpc_system_tests
-  igmpc-simulator igmpc-agent igmpc-coordinator igmpc-fault-injector)
-if(TARGET igmpc)
-  add_dependencies(igmpc_system_tests igmpc)
-endif()
-# Each test starts 4 to 10 processes: run them one at a time (RUN_SERIAL), so they neither
-# starve each other on a small machine nor see each other's /dev/shm files.
-gtest_discover_tests(igmpc_system_tests DISCOVERY_TIMEOUT 60
-  PROPERTIES LABELS system TIMEOUT 240 RUN_SERIAL TRUE)
+# A test executable whose tests start real processes: the binaries are built with it, and its
+# tests run one at a time (RUN_SERIAL), so they neither starve each other on a small machine nor
+# see each other's /dev/shm files. Each test starts 4 to 10 processes.
+function(igmpc_process_tests name label)
+  add_executable(${name} ${ARGN} system_test_support.cc)
+  target_compile_definitions(${name} PRIVATE
+    IGMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    IGMPC_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+    IGMPC_TEST_RUNS_DIR="${CMAKE_CURRENT_BINARY_DIR}/runs")
+  target_link_libraries(${name} PRIVATE
+    igmpc::scenario nlohmann_json::nlohmann_json GTest::gtest_main igmpc_warnings)
+  add_dependencies(${name}
+    igmpc-simulator igmpc-agent igmpc-coordinator igmpc-fault-injector igmpc)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS ${label} TIMEOUT 240 RUN_SERIAL TRUE)
+endfunction()
 
-add_executable(igmpc_security_tests
-  security_test.cc
-  system_test_support.cc
-)
-target_compile_definitions(igmpc_security_tests PRIVATE
-  IGMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  IGMPC_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
-  IGMPC_TEST_RUNS_DIR="${CMAKE_CURRENT_BINARY_DIR}/runs")
-target_link_libraries(igmpc_security_tests PRIVATE
-  igmpc::scenario nlohmann_json::nlohmann_json GTest::gtest_main igmpc_warnings)
-add_dependencies(igmpc_security_tests
-  igmpc-simulator igmpc-agent igmpc-coordinator igmpc-fault-injector igmpc)
-gtest_discover_tests(igmpc_security_tests DISCOVERY_TIMEOUT 60
-  PROPERTIES LABELS security TIMEOUT 240 RUN_SERIAL TRUE)
+igmpc_process_tests(igmpc_system_tests system system_test.cc)
+igmpc_process_tests(igmpc_fault_tests fault fault_test.cc)
+igmpc_process_tests(igmpc_security_tests security security_test.cc)

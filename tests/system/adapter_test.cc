@@ -29,7 +29,7 @@ MissionIds twoRobotsThreeTargets() {
 
 ContributionSample goodContribution() {
   ContributionSample sample;
-  sample.sequence_number = 3;
+  sample.sequence_number = firstSequenceNumber(4) + 3;
   sample.contribution.robot = RobotId(1);
   sample.contribution.target = TargetId(2);
   sample.contribution.step = 4;
@@ -132,12 +132,20 @@ TEST(ContributionLedger, StepIsCompleteOnlyWithItsReportAndEveryNumber) {
   EXPECT_TRUE(ledger.complete(RobotId(0), 2));
 }
 
-TEST(ContributionLedger, CountsNumbersSkippedBetweenReports) {
+TEST(ContributionLedger, ASecondReportOfAStepChangesNothing) {
   ContributionLedger ledger;
-  EXPECT_EQ(ledger.report({RobotId(0), 1, 0, 2}), 0);
-  EXPECT_EQ(ledger.report({RobotId(0), 2, 5, 6}), 3);
-  EXPECT_EQ(ledger.report({RobotId(0), 2, 5, 6}), 0);  // A repeated report changes nothing.
-  EXPECT_EQ(ledger.gaps(), 3);
+  EXPECT_TRUE(ledger.report({RobotId(0), 1, firstSequenceNumber(1), firstSequenceNumber(1) + 2}));
+  EXPECT_FALSE(ledger.report({RobotId(0), 1, firstSequenceNumber(1), firstSequenceNumber(1) + 5}));
+  EXPECT_EQ(ledger.missing(RobotId(0), 1).size(), 2u);
+}
+
+TEST(ContributionLedger, NumbersDependOnlyOnStepAndOrder) {
+  // A restarted agent numbers step 7 as its first incarnation did: the repeat is a duplicate.
+  ContributionLedger ledger;
+  EXPECT_TRUE(ledger.admit(RobotId(0), firstSequenceNumber(7)));
+  EXPECT_FALSE(ledger.admit(RobotId(0), firstSequenceNumber(7)));
+  EXPECT_EQ(stepOfSequenceNumber(firstSequenceNumber(7) + kSequenceNumbersPerStep - 1), 7);
+  EXPECT_EQ(stepOfSequenceNumber(firstSequenceNumber(8)), 8);
 }
 
 TEST(PeerTable, FinishedPeerIsHeardButNotLive) {

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <limits>
 
+#include "igmpc/dds/contribution_ledger.h"
 #include "igmpc/dds/fault_injector.h"
 #include "igmpc/dds/publisher_partition.h"
 #include "igmpc/logging.h"
@@ -44,7 +45,8 @@ int main(int argc, char** argv) {
     }
     dds::FaultInjector injector(options);
     dds::ContributionSample sample;
-    sample.sequence_number = 1'000'000;
+    // Numbers of the step no agent uses (an agent numbers a step's samples from the block's start).
+    sample.sequence_number = dds::firstSequenceNumber(step) + dds::kSequenceNumbersPerStep - 8;
     sample.contribution.robot = RobotId(robot);
     sample.contribution.target = TargetId(target);
     sample.contribution.step = step;

@@ -185,52 +185,6 @@ TEST(LaunchLocal, InterruptLeavesNoProcessAndNoSharedMemoryFile) {
   EXPECT_NE(readText(dir + "/simulator.log").find("simulator:"), std::string::npos);
 }
 
-/// Two network namespaces joined by a veth pair, with addresses only inside them; deleted on
-/// destruction (which also deletes the veth).
-class NamespacePair {
- public:
-  NamespacePair() {
-    const std::string id = std::to_string(::getpid() % 100000);
-    core = "igmpc-core-" + id;
-    agents = "igmpc-agents-" + id;
-    core_link = "igc" + id;
-    agent_link = "iga" + id;
-    const std::string steps[] = {
-        "ip netns add " + core,
-        "ip netns add " + agents,
-        "ip link add " + core_link + " type veth peer name " + agent_link,
-        "ip link set " + core_link + " netns " + core,
-        "ip link set " + agent_link + " netns " + agents,
-        "ip -n " + core + " addr add 10.213.7.1/24 dev " + core_link,
-        "ip -n " + agents + " addr add 10.213.7.2/24 dev " + agent_link,
-        "ip -n " + core + " link set lo up",
-        "ip -n " + agents + " link set lo up",
-        "ip -n " + core + " link set " + core_link + " up",
-        "ip -n " + agents + " link set " + agent_link + " up",
-        // Discovery is multicast: route it over the veth.
-        "ip -n " + core + " route add 224.0.0.0/4 dev " + core_link,
-        "ip -n " + agents + " route add 224.0.0.0/4 dev " + agent_link,
-    };
-    for (const std::string& step : steps) {
-      if (run(step + " 2>&1") != 0) {
-        error = "failed: " + step;
-        return;
-      }
-    }
-  }
-  ~NamespacePair() {
-    run("ip netns del " + core + " 2>/dev/null");
-    run("ip netns del " + agents + " 2>/dev/null");
-  }
-  long agentLinkBytes(const std::string& direction) const {
-    const std::string text = output("ip netns exec " + agents + " cat /sys/class/net/" +
-                                    agent_link + "/statistics/" + direction + "_bytes");
-    return text.empty() ? -1 : std::stol(text);
-  }
-
-  std::string core, agents, core_link, agent_link, error;
-};
-
 TEST(NetworkNamespaces, AgentsInTheirOwnNamespaceTalkOverTheVeth) {
   const std::string in_process = freshRunDir("netns-in-process");
   const std::string distributed = freshRunDir("netns-distributed");

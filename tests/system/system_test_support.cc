@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <dirent.h>
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -12,6 +13,7 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 namespace igmpc::system_test {
 namespace {
@@ -160,6 +162,128 @@ std::vector<int> processesMentioning(const std::string& text) {
     }
   }
   return pids;
+}
+
+ChildProcess::ChildProcess(const std::string& command, const std::string& log_path) {
+  const std::string line = "exec " + command + " >" + log_path + " 2>&1";
+  pid_ = ::fork();
+  if (pid_ == 0) {
+    ::execl("/bin/bash", "bash", "-c", line.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  if (pid_ < 0) throw std::runtime_error("fork failed for: " + command);
+}
+
+ChildProcess::~ChildProcess() {
+  if (!reaped_ && pid_ > 0) {
+    ::kill(pid_, SIGKILL);
+    ::waitpid(pid_, nullptr, 0);
+  }
+}
+
+void ChildProcess::signal(int signal_number) const { ::kill(pid_, signal_number); }
+
+int ChildProcess::wait(std::chrono::seconds timeout) {
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  while (true) {
+    int status = 0;
+    const pid_t done = ::waitpid(pid_, &status, WNOHANG);
+    if (done == pid_) {
+      reaped_ = true;
+      if (WIFEXITED(status)) return WEXITSTATUS(status);
+      if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
+      return -1;
+    }
+    if (std::chrono::steady_clock::now() >= until) return -1;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+}
+
+bool waitUntil(const std::function<bool()>& done, std::chrono::seconds timeout) {
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  while (!done()) {
+    if (std::chrono::steady_clock::now() >= until) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return true;
+}
+
+double unixSeconds() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+int processRunning(const std::string& binary, const std::string& text) {
+  for (int pid : processesMentioning(text)) {
+    std::ifstream in("/proc/" + std::to_string(pid) + "/cmdline", std::ios::binary);
+    std::string program;
+    std::getline(in, program, '\0');
+    if (std::filesystem::path(program).filename() == binary) return pid;
+  }
+  return -1;
+}
+
+NamespacePair::NamespacePair() {
+  const std::string id = std::to_string(::getpid() % 100000);
+  core = "igmpc-core-" + id;
+  agents = "igmpc-agents-" + id;
+  core_link = "igc" + id;
+  agent_link = "iga" + id;
+  const std::string steps[] = {
+      "ip netns add " + core,
+      "ip netns add " + agents,
+      "ip link add " + core_link + " type veth peer name " + agent_link,
+      "ip link set " + core_link + " netns " + core,
+      "ip link set " + agent_link + " netns " + agents,
+      "ip -n " + core + " addr add 10.213.7.1/24 dev " + core_link,
+      "ip -n " + agents + " addr add 10.213.7.2/24 dev " + agent_link,
+      "ip -n " + core + " link set lo up",
+      "ip -n " + agents + " link set lo up",
+      "ip -n " + core + " link set " + core_link + " up",
+      "ip -n " + agents + " link set " + agent_link + " up",
+      // Discovery is multicast: route it over the veth.
+      "ip -n " + core + " route add 224.0.0.0/4 dev " + core_link,
+      "ip -n " + agents + " route add 224.0.0.0/4 dev " + agent_link,
+  };
+  for (const std::string& step : steps) {
+    if (run(step + " 2>&1") != 0) {
+      error = "failed: " + step;
+      return;
+    }
+  }
+}
+
+NamespacePair::~NamespacePair() {
+  run("ip netns del " + core + " 2>/dev/null");
+  run("ip netns del " + agents + " 2>/dev/null");
+}
+
+long NamespacePair::agentLinkBytes(const std::string& direction) const {
+  const std::string text = output("ip netns exec " + agents + " cat /sys/class/net/" +
+                                  agent_link + "/statistics/" + direction + "_bytes");
+  return text.empty() ? -1 : std::stol(text);
+}
+
+std::string NamespacePair::dropOutgoing(const std::string& ns, int percent) {
+  // meta random is uniform over 32 bits.
+  const long long threshold = static_cast<long long>(percent / 100.0 * 4294967296.0);
+  const std::string command = "ip netns exec " + ns +
+                              " nft -f - 2>&1 <<'EOF'\n"
+                              "table inet igmpc_loss {\n"
+                              "  chain output {\n"
+                              "    type filter hook output priority 0; policy accept;\n"
+                              "    meta random < " + std::to_string(threshold) + " counter drop\n"
+                              "  }\n"
+                              "}\n"
+                              "EOF";
+  const std::string result = output(command);
+  return result.empty() ? "" : "nft in " + ns + ": " + result;
+}
+
+long NamespacePair::droppedPackets(const std::string& ns) {
+  const std::string rules = output("ip netns exec " + ns + " nft list table inet igmpc_loss 2>&1");
+  const std::size_t at = rules.find("counter packets ");
+  return at == std::string::npos ? -1 : std::stol(rules.substr(at + 16));
 }
 
 }  // namespace igmpc::system_test

@@ -3,6 +3,10 @@
 // Helpers of the system tests: run commands and scripts, read their JSON files, compare run
 // records, look at processes and /dev/shm.
 
+#include <sys/types.h>
+
+#include <chrono>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
@@ -56,5 +60,55 @@ int testDomain();
 std::set<std::string> sharedMemoryFiles();
 /// Process ids whose command line contains `text`.
 std::vector<int> processesMentioning(const std::string& text);
+
+/// One process a test starts and controls: `command` through bash, stdout and stderr to
+/// `log_path`. Killed (SIGKILL) on destruction if still running.
+class ChildProcess {
+ public:
+  ChildProcess(const std::string& command, const std::string& log_path);
+  ChildProcess(const ChildProcess&) = delete;
+  ChildProcess& operator=(const ChildProcess&) = delete;
+  ~ChildProcess();
+
+  pid_t pid() const { return pid_; }
+  void signal(int signal_number) const;
+  /// Waits for the exit, at most `timeout`; the exit status, 128 + signal if killed, or -1 on
+  /// timeout (then it is still running).
+  int wait(std::chrono::seconds timeout);
+
+ private:
+  pid_t pid_ = -1;
+  bool reaped_ = false;
+};
+
+/// Polls `done` every 50 ms until it is true (returns true) or `timeout` passed (false).
+bool waitUntil(const std::function<bool()>& done, std::chrono::seconds timeout);
+
+/// Seconds since the Unix epoch, as the runtimes record events.
+double unixSeconds();
+
+/// The process running `binary` (for example "igmpc-agent") with `text` in its command line,
+/// or -1.
+int processRunning(const std::string& binary, const std::string& text);
+
+/// Two network namespaces joined by a veth pair, with addresses only inside them; deleted on
+/// destruction (which also deletes the veth).
+class NamespacePair {
+ public:
+  NamespacePair();
+  ~NamespacePair();
+  NamespacePair(const NamespacePair&) = delete;
+  NamespacePair& operator=(const NamespacePair&) = delete;
+
+  /// Bytes through the agents' end of the veth, "rx" or "tx".
+  long agentLinkBytes(const std::string& direction) const;
+  /// Drops about `percent` % of every packet sent from `ns` (nftables: this kernel has no netem).
+  /// Empty on success, otherwise the error.
+  static std::string dropOutgoing(const std::string& ns, int percent);
+  /// Packets dropOutgoing's rule dropped so far in `ns` (-1 without the rule).
+  static long droppedPackets(const std::string& ns);
+
+  std::string core, agents, core_link, agent_link, error;
+};
 
 }  // namespace igmpc::system_test

@@ -1,7 +1,5 @@
 #include "igmpc/dds/contribution_ledger.h"
 
-#include <algorithm>
-#include <iterator>
 
 namespace igmpc::dds {
 
@@ -13,20 +11,10 @@ bool ContributionLedger::admit(RobotId robot, std::int64_t sequence_number) {
   return true;
 }
 
-std::int64_t ContributionLedger::report(const StepReportSample& report) {
-  std::map<int, Range>& reports = reports_[report.robot.value];
-  if (reports.contains(report.step)) return 0;
-  std::int64_t skipped = 0;
-  // Compare with the nearest earlier step's report: numbers between the two were never sent.
-  // The first report seen has nothing to compare with (earlier steps may have had nothing).
-  const auto next = reports.lower_bound(report.step);
-  if (next != reports.begin()) {
-    const Range& previous = std::prev(next)->second;
-    skipped = std::max<std::int64_t>(0, report.first_sequence_number - previous.end);
-  }
-  reports[report.step] = {report.first_sequence_number, report.end_sequence_number};
-  gaps_ += skipped;
-  return skipped;
+bool ContributionLedger::report(const StepReportSample& report) {
+  return reports_[report.robot.value]
+      .try_emplace(report.step, Range{report.first_sequence_number, report.end_sequence_number})
+      .second;
 }
 
 bool ContributionLedger::hasReport(RobotId robot, int step) const {
@@ -36,6 +24,16 @@ bool ContributionLedger::hasReport(RobotId robot, int step) const {
 
 bool ContributionLedger::complete(RobotId robot, int step) const {
   return hasReport(robot, step) && missing(robot, step).empty();
+}
+
+bool ContributionLedger::completeThrough(RobotId robot, int step) const {
+  const auto robot_reports = reports_.find(robot.value);
+  if (robot_reports == reports_.end()) return true;
+  for (auto it = robot_reports->second.begin();
+       it != robot_reports->second.end() && it->first <= step; ++it) {
+    if (!complete(robot, it->first)) return false;
+  }
+  return true;
 }
 
 std::vector<std::int64_t> ContributionLedger::missing(RobotId robot, int step) const {

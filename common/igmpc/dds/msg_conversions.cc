@@ -156,6 +156,11 @@ msg::Detection toMsg(const DetectionSample& sample) {
   message.target(sample.observation.target.value);
   message.bearing(sample.observation.measurement(0));
   message.elevation(sample.observation.measurement(1));
+  message.x(sample.pose.x);
+  message.y(sample.pose.y);
+  message.altitude(sample.pose.altitude);
+  message.heading(sample.pose.heading);
+  message.roll(sample.pose.roll);
   return message;
 }
 
@@ -166,6 +171,7 @@ DetectionSample fromMsg(const msg::Detection& message) {
   sample.observation.robot = RobotId(message.robot());
   sample.observation.target = TargetId(message.target());
   sample.observation.measurement = {message.bearing(), message.elevation()};
+  sample.pose = {message.x(), message.y(), message.altitude(), message.heading(), message.roll()};
   return sample;
 }
 

@@ -34,4 +34,10 @@ std::optional<NodeState> PeerTable::state(Role role, RobotId robot) const {
   return peer->second.heartbeat.state;
 }
 
+std::optional<Clock::time_point> PeerTable::lastHeard(Role role, RobotId robot) const {
+  const auto peer = peers_.find({static_cast<int>(role), robot.value});
+  if (peer == peers_.end()) return std::nullopt;
+  return peer->second.last_seen;
+}
+
 }  // namespace igmpc::dds

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "igmpc/dds/contribution_ledger.h"
 #include "igmpc/logging.h"
 
 namespace igmpc::dds {
@@ -59,6 +60,14 @@ void SampleValidator::checkTarget(TargetId target, const char* what) const {
   }
 }
 
+void SampleValidator::checkSequenceNumber(std::int64_t number, int step, const char* what) {
+  if (stepOfSequenceNumber(number) != step) {
+    throw InvalidSample(DropReason::kInconsistent,
+                        std::string(what) + ": sequence number " + std::to_string(number) +
+                            " is not one of step " + std::to_string(step));
+  }
+}
+
 std::optional<InvalidSample> SampleValidator::check(const Sample& sample) const {
   const Topic topic = topicOf(sample);
   try {
@@ -108,22 +117,27 @@ std::optional<InvalidSample> SampleValidator::check(const Sample& sample) const 
                             "contribution: information must be symmetric positive semidefinite");
       }
       checkStep(topic, value.step, "contribution");
+      checkSequenceNumber(contribution->sequence_number, value.step, "contribution");
     } else if (const auto* detection = std::get_if<DetectionSample>(&sample)) {
       checkRobot(detection->observation.robot, "detection");
       checkTarget(detection->observation.target, "detection");
       requireFinite(allFinite(detection->observation.measurement), "detection");
+      requireFinite(finitePose(detection->pose), "detection pose");
       if (detection->sequence_number < 0) {
         throw InvalidSample(DropReason::kInconsistent, "detection: negative sequence number");
       }
       checkStep(topic, detection->observation.step, "detection");
+      checkSequenceNumber(detection->sequence_number, detection->observation.step, "detection");
     } else if (const auto* report = std::get_if<StepReportSample>(&sample)) {
       checkRobot(report->robot, "step report");
       checkStep(topic, report->step, "step report");
       const std::int64_t count = report->end_sequence_number - report->first_sequence_number;
-      if (report->first_sequence_number < 0 || count < 0 ||
+      if (report->first_sequence_number != firstSequenceNumber(report->step) || count < 0 ||
           count > static_cast<std::int64_t>(targets_.size())) {
         throw InvalidSample(DropReason::kInconsistent,
-                            "step report: expected 0 <= first <= end <= first + targets, got [" +
+                            "step report: expected first = step * " +
+                                std::to_string(kSequenceNumbersPerStep) +
+                                " <= end <= first + targets, got [" +
                                 std::to_string(report->first_sequence_number) + ", " +
                                 std::to_string(report->end_sequence_number) + ")");
       }

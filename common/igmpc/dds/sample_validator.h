@@ -48,6 +48,8 @@ class SampleValidator {
   void checkStep(Topic topic, int step, const char* what) const;
   void checkRobot(RobotId robot, const char* what) const;
   void checkTarget(TargetId target, const char* what) const;
+  /// A contribution's or detection's number must be one of its step (firstSequenceNumber).
+  static void checkSequenceNumber(std::int64_t number, int step, const char* what);
 
   std::set<int> robots_;
   std::set<int> targets_;

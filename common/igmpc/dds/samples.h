@@ -75,10 +75,12 @@ struct ContributionSample {
 };
 
 /// A measurement of a target the fused belief does not hold yet, with its sequence number (the
-/// same per-robot counter as contributions).
+/// same per-robot numbering as contributions) and the observing UAV's pose at the step: all the
+/// fusion centre needs to initialise the target, even long after the step.
 struct DetectionSample {
   std::int64_t sequence_number = 0;
   CameraObservation observation;
+  UavPose pose;
 };
 
 /// An agent's contributions and detections of `step` are the sequence numbers [first, end).
