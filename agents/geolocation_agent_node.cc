@@ -139,10 +139,14 @@ void GeolocationAgentNode::publishContributions(int step) {
   // Linearise at the coordinator's estimate of the step before, as runGeolocationMission does;
   // without it (coordinator absent or late) at the agent's own belief.
   const Clock::time_point arrival = pose_arrivals_.at(step);
-  const bool have_estimate = waitFor([&] { return fused_.contains(step - 1); },
-                                     options_.mode == dds::StepMode::kRealTime
-                                         ? arrival + seconds(0.3 * config_.step_seconds)
-                                         : planDeadline(arrival));
+  // Just joined or rejoined: the coordinator may be steps behind, waiting for this very report
+  // (it stops waiting for the steps this agent skipped once a later report arrives).
+  const Clock::time_point until =
+      options_.mode == dds::StepMode::kRealTime ? arrival + seconds(0.3 * config_.step_seconds)
+      : catching_up_ ? arrival + seconds(options_.absent_coordinator_seconds)
+                     : planDeadline(arrival);
+  const bool have_estimate = waitFor([&] { return fused_.contains(step - 1); }, until);
+  catching_up_ = false;
   if (have_estimate) {
     local_belief_ = fused_.at(step - 1);
   } else if (!dds::stopRequested()) {
@@ -237,6 +241,7 @@ AgentReport GeolocationAgentNode::run() {
   }
   joined_ = Clock::now();
   report_.joined_at_step = std::max(0, clock_step_);
+  catching_up_ = report_.joined_at_step > 0;
   if (report_.joined_at_step > 0) {
     log()->warn("agent {}: joining the mission at step {} (restarted?)", options_.robot.value,
                 report_.joined_at_step);
@@ -271,9 +276,8 @@ AgentReport GeolocationAgentNode::run() {
         publishObservationsOf(late, &report_.steps.back());
       }
       k = clock_step_;
+      catching_up_ = true;
     }
-    endpoint_.validator().setOldestStep(dds::Topic::kUavPose, k);
-    endpoint_.validator().setOldestStep(dds::Topic::kCameraObservations, k);
     // The pose (and, after step 0, the observations) of step k.
     bool ready = false;
     while (!ready && !dds::stopRequested() && !simulatorGone()) {
@@ -313,6 +317,10 @@ AgentReport GeolocationAgentNode::run() {
     // Forget what no later step needs.
     plans_.erase(plans_.begin(), plans_.upper_bound(k));
     if (fused_.size() > 4) fused_.erase(fused_.begin(), fused_.lower_bound(k - 2));
+    // Older poses and observations arrive as history after a restart; no later step needs them.
+    poses_.erase(poses_.begin(), poses_.lower_bound(k));
+    pose_arrivals_.erase(pose_arrivals_.begin(), pose_arrivals_.lower_bound(k));
+    observations_.erase(observations_.begin(), observations_.lower_bound(k));
     report_.steps_done = k + 1;
   }
   report_.completed = report_.steps_done == config_.steps && !report_.steps.empty() &&

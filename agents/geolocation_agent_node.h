@@ -117,6 +117,7 @@ class GeolocationAgentNode {
   /// its own contributions of the step.
   GeolocationBelief local_belief_;
   int clock_step_ = -1;  // the simulator's latest step (-1: not heard yet)
+  bool catching_up_ = false;  // joined late or found behind: the next step must not wait long
   AgentReport report_;
 };
 

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8" ?>
 <!-- QoS of the distributed igmpc runtime (Fast DDS 2.9). docs/runtime.md explains each choice.
-     Loaded explicitly (--qos FILE), through FASTRTPS_DEFAULT_PROFILES_FILE, or, with neither, from
+     Loaded explicitly (option qos FILE), through FASTRTPS_DEFAULT_PROFILES_FILE, or, with neither, from
      the copy built into every binary. Every data_writer and data_reader profile is named after
      its topic; the runtime refuses to start if one is missing. -->
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
@@ -54,6 +54,12 @@
       </rtps>
     </participant>
 
+    <!-- Every writer and reader below turns data sharing OFF. Fast DDS would otherwise share
+         bounded samples through /dev/shm between processes of one host whatever the transport:
+         across network namespaces too (bypassing the network a test cuts or drops packets on),
+         and a killed process's data-sharing segments are never removed (`fastdds shm clean`
+         does not know them). Traffic then takes exactly the transport the participant profile
+         names. -->
     <!-- The simulator's clock: only the latest step matters; a late joiner gets it at once. -->
     <data_writer profile_name="igmpc/step_clock">
       <topic>
@@ -65,6 +71,7 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability>
           <kind>RELIABLE</kind>
           <max_blocking_time><sec>1</sec><nanosec>0</nanosec></max_blocking_time>
@@ -87,6 +94,7 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability>
           <kind>RELIABLE</kind>
         </reliability>
@@ -105,6 +113,7 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability>
           <kind>RELIABLE</kind>
           <max_blocking_time><sec>1</sec><nanosec>0</nanosec></max_blocking_time>
@@ -127,6 +136,7 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability>
           <kind>RELIABLE</kind>
         </reliability>
@@ -145,6 +155,7 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability>
           <kind>RELIABLE</kind>
           <max_blocking_time><sec>1</sec><nanosec>0</nanosec></max_blocking_time>
@@ -167,6 +178,7 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability>
           <kind>RELIABLE</kind>
         </reliability>
@@ -187,6 +199,7 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability>
           <kind>RELIABLE</kind>
           <max_blocking_time><sec>1</sec><nanosec>0</nanosec></max_blocking_time>
@@ -209,6 +222,7 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability>
           <kind>RELIABLE</kind>
         </reliability>
@@ -228,6 +242,7 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability>
           <kind>RELIABLE</kind>
           <max_blocking_time><sec>1</sec><nanosec>0</nanosec></max_blocking_time>
@@ -250,6 +265,7 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability>
           <kind>RELIABLE</kind>
         </reliability>
@@ -269,6 +285,7 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability>
           <kind>RELIABLE</kind>
           <max_blocking_time><sec>1</sec><nanosec>0</nanosec></max_blocking_time>
@@ -291,6 +308,7 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability>
           <kind>RELIABLE</kind>
         </reliability>
@@ -309,6 +327,7 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability>
           <kind>RELIABLE</kind>
           <max_blocking_time><sec>1</sec><nanosec>0</nanosec></max_blocking_time>
@@ -331,6 +350,7 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability>
           <kind>RELIABLE</kind>
         </reliability>
@@ -349,6 +369,7 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability>
           <kind>RELIABLE</kind>
           <max_blocking_time><sec>1</sec><nanosec>0</nanosec></max_blocking_time>
@@ -371,6 +392,7 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability>
           <kind>RELIABLE</kind>
         </reliability>
@@ -389,6 +411,7 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability>
           <kind>RELIABLE</kind>
           <max_blocking_time><sec>1</sec><nanosec>0</nanosec></max_blocking_time>
@@ -411,6 +434,7 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability>
           <kind>RELIABLE</kind>
         </reliability>
@@ -429,6 +453,7 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability>
           <kind>BEST_EFFORT</kind>
         </reliability>
@@ -445,6 +470,7 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability>
           <kind>BEST_EFFORT</kind>
         </reliability>
@@ -463,6 +489,7 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability>
           <kind>RELIABLE</kind>
           <max_blocking_time><sec>1</sec><nanosec>0</nanosec></max_blocking_time>
@@ -485,6 +512,7 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability>
           <kind>RELIABLE</kind>
         </reliability>
@@ -503,6 +531,7 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability>
           <kind>RELIABLE</kind>
           <max_blocking_time><sec>1</sec><nanosec>0</nanosec></max_blocking_time>
@@ -525,6 +554,7 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability>
           <kind>RELIABLE</kind>
         </reliability>
@@ -543,6 +573,7 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability>
           <kind>RELIABLE</kind>
           <max_blocking_time><sec>1</sec><nanosec>0</nanosec></max_blocking_time>
@@ -565,6 +596,7 @@
         </resourceLimitsQos>
       </topic>
       <qos>
+        <data_sharing><kind>OFF</kind></data_sharing>
         <reliability>
           <kind>RELIABLE</kind>
         </reliability>

@@ -27,6 +27,8 @@
 #                        (on the robot, or under a fault test). The others still wait for it;
 #                        DIR/NAME.command holds the command line to start it with (repeatable)
 #   --core-netns NS      run the simulator and coordinator inside network namespace NS
+#   --coordinator-netns NS
+#                        run the coordinator inside NS instead (default: the --core-netns one)
 #   --agent-netns NS     run the agents inside network namespace NS
 #   --simulator-arg A, --coordinator-arg A, --agent-arg A
 #                        one extra argument for those processes (repeatable)
@@ -50,6 +52,7 @@ qos="$root/deploy/fastdds_profiles.xml"
 timeout=""
 core_netns=""
 agent_netns=""
+coordinator_netns=""
 log_level="info"
 secure=""
 quiet=0
@@ -76,6 +79,7 @@ while [ $# -gt 0 ]; do
     --external) external+=("$2"); shift 2 ;;
     --core-netns) core_netns="$2"; shift 2 ;;
     --agent-netns) agent_netns="$2"; shift 2 ;;
+    --coordinator-netns) coordinator_netns="$2"; shift 2 ;;
     --simulator-arg) simulator_args+=("$2"); shift 2 ;;
     --coordinator-arg) coordinator_args+=("$2"); shift 2 ;;
     --agent-arg) agent_args+=("$2"); shift 2 ;;
@@ -124,6 +128,8 @@ if [ -n "$secure" ]; then
 fi
 core_prefix=(); [ -z "$core_netns" ] || core_prefix=(ip netns exec "$core_netns")
 agent_prefix=(); [ -z "$agent_netns" ] || agent_prefix=(ip netns exec "$agent_netns")
+coordinator_prefix=("${core_prefix[@]}")
+[ -z "$coordinator_netns" ] || coordinator_prefix=(ip netns exec "$coordinator_netns")
 
 pids=()
 names=()
@@ -170,7 +176,7 @@ coordinator_flags=()
 start_process simulator "${core_prefix[@]}" "$bin/igmpc-simulator" "${common[@]}" \
   "${coordinator_flags[@]}" "${simulator_args[@]}"
 if [ "$kind" = geolocation ] && [ "$coordinator" -eq 1 ]; then
-  start_process coordinator "${core_prefix[@]}" "$bin/igmpc-coordinator" "${common[@]}" \
+  start_process coordinator "${coordinator_prefix[@]}" "$bin/igmpc-coordinator" "${common[@]}" \
     "${coordinator_args[@]}"
 fi
 for robot in $robots; do

@@ -131,12 +131,20 @@ void GeolocationCoordinatorNode::notePeerChanges(int step) {
   }
 }
 
+void GeolocationCoordinatorNode::drainInbox() {
+  while (auto sample = endpoint_.next(Clock::now())) handle(*sample);
+}
+
 template <typename Done>
 bool GeolocationCoordinatorNode::waitFor(Done done, Clock::time_point until) {
+  // What queued up meanwhile (during a long plan, say) first: judged on heartbeats not yet
+  // handled, a live agent would look silent.
+  drainInbox();
   while (!done()) {
     if (dds::stopRequested() || Clock::now() >= until || simulatorGone()) return false;
     if (auto sample = endpoint_.next(std::min(until, Clock::now() + kPollPeriod))) {
       handle(*sample);
+      drainInbox();
     }
     notePeerChanges(std::max(0, clock_step_));
   }
@@ -172,7 +180,9 @@ bool GeolocationCoordinatorNode::stepObserved(int step) const {
 
 bool GeolocationCoordinatorNode::contributionsComplete(int step) const {
   for (const GeolocationUavConfig& uav : config_.uavs) {
-    if (!ledger_.complete(uav.id, step) && !agentAbsent(uav.id)) return false;
+    if (ledger_.complete(uav.id, step) || agentAbsent(uav.id)) continue;
+    if (!ledger_.hasReport(uav.id, step) && ledger_.reportedAfter(uav.id, step)) continue;
+    return false;
   }
   return true;
 }

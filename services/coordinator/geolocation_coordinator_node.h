@@ -101,6 +101,8 @@ class GeolocationCoordinatorNode {
 
  private:
   void handle(const dds::Sample& sample);
+  /// Handles every sample already received, without waiting.
+  void drainInbox();
   template <typename Done>
   bool waitFor(Done done, Clock::time_point until);
   bool simulatorGone() const;

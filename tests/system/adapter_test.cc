@@ -139,6 +139,14 @@ TEST(ContributionLedger, ASecondReportOfAStepChangesNothing) {
   EXPECT_EQ(ledger.missing(RobotId(0), 1).size(), 2u);
 }
 
+TEST(ContributionLedger, ALaterReportTellsASkippedStep) {
+  ContributionLedger ledger;
+  ledger.report({RobotId(0), 3, firstSequenceNumber(3), firstSequenceNumber(3)});
+  EXPECT_TRUE(ledger.reportedAfter(RobotId(0), 2));
+  EXPECT_FALSE(ledger.reportedAfter(RobotId(0), 3));
+  EXPECT_FALSE(ledger.reportedAfter(RobotId(1), 2));
+}
+
 TEST(ContributionLedger, NumbersDependOnlyOnStepAndOrder) {
   // A restarted agent numbers step 7 as its first incarnation did: the repeat is a duplicate.
   ContributionLedger ledger;

@@ -5,6 +5,8 @@
 #include <signal.h>
 
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <functional>
 #include <iostream>
@@ -21,6 +23,8 @@ namespace {
 constexpr int kSteps = 40;
 /// The liveliness timeout every process gets [s]: a silent peer counts as gone after it.
 constexpr double kLease = 2.0;
+/// Loss is noticed between two plans: up to one (Ipopt) planning step late [s].
+constexpr double kPlanSlack = 2.5;
 /// The robot whose agent is killed or hung (robot 1 sees the targets more often early on), and
 /// the other.
 constexpr int kVictim = 1;
@@ -28,11 +32,11 @@ constexpr int kOther = 0;
 const std::string kVictimName = std::to_string(kVictim);
 const std::string kOtherName = std::to_string(kOther);
 
-std::string leaseFlags() {
+std::string leaseFlags(double lease) {
   std::string flags;
   for (const char* process : {"--simulator-arg", "--coordinator-arg", "--agent-arg"}) {
     flags += std::string(" ") + process + " --liveliness-timeout " + process + " " +
-             std::to_string(kLease);
+             std::to_string(lease);
   }
   return flags;
 }
@@ -90,12 +94,14 @@ long fusedOf(const nlohmann::json& coordinator, int robot) {
 /// step last about 0.25 s, slow enough for a test to act at a chosen step.
 class Mission {
  public:
-  Mission(const std::string& name, const std::string& external)
+  Mission(const std::string& name, const std::string& external, int steps = kSteps,
+          double lease = kLease, const std::string& flags = "")
       : dir(freshRunDir(name)),
         launch(sourceDir() + "/deploy/launch-local.sh " + scenario("geolocation_paper") +
                    " --bin " + binDir() + " --out " + dir + " --domain " +
-                   std::to_string(testDomain()) + " --timeout 200 --log-level debug --refine ipopt --steps " +
-                   std::to_string(kSteps) + leaseFlags() +
+                   std::to_string(testDomain()) +
+                   " --timeout 600 --log-level debug --refine ipopt --steps " +
+                   std::to_string(steps) + leaseFlags(lease) + " " + flags +
                    (external.empty() ? "" : " --external " + external),
                dir + "/launch.log") {}
 
@@ -112,7 +118,7 @@ class Mission {
   /// Stops the simulator for a moment, so every other process finishes what it was doing and
   /// waits for the next step; runs `fault` then. Short against the lease: nobody misses it.
   void whileQuiet(const std::function<void()>& fault) const {
-    const int simulator = processRunning("igmpc-simulator", dir);
+    const int simulator = processRunning("igmpc-simulator", {dir});
     ASSERT_GT(simulator, 0);
     ::kill(simulator, SIGSTOP);
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
@@ -172,7 +178,7 @@ TEST(Faults, AgentKilledAndRestartedCatchesUpAndNothingIsFusedTwice) {
   }
   ASSERT_GT(lost_at, 0.0) << coordinator.at("peer_events").dump();
   EXPECT_GE(lost_at - killed_at, kLease - 0.3);
-  EXPECT_LE(lost_at - killed_at, kLease + 1.5);
+  EXPECT_LE(lost_at - killed_at, kLease + kPlanSlack);
   EXPECT_GT(back_at, lost_at);
   // Meanwhile its UAV held its roll and the other flew on its plans.
   EXPECT_GT(mission.json("simulator.json").at("missing_commands").get<int>(), 0);
@@ -189,7 +195,7 @@ TEST(Faults, HungAgentIsNoticedAndRejoinsWithWhatItSaw) {
   ASSERT_TRUE(waitUntil([&] { return lastFusedStep(mission.dir + "/coordinator.log") >= 3; },
                         std::chrono::seconds(60)))
       << launchLog(mission.dir);
-  const int agent = processRunning("igmpc-agent", "--robot " + kVictimName);
+  const int agent = processRunning("igmpc-agent", {mission.dir, "--robot " + kVictimName + " "});
   ASSERT_GT(agent, 0);
   ::kill(agent, SIGSTOP);
   const double stopped_at = unixSeconds();
@@ -220,7 +226,7 @@ TEST(Faults, HungAgentIsNoticedAndRejoinsWithWhatItSaw) {
   }
   EXPECT_EQ(lost, 1) << coordinator.at("peer_events").dump();
   EXPECT_EQ(rejoined, 1);
-  EXPECT_LE(lost_at - stopped_at, kLease + 1.5);
+  EXPECT_LE(lost_at - stopped_at, kLease + kPlanSlack);
   for (const nlohmann::json& step : report.at("steps")) {
     EXPECT_TRUE(step.at("feasible").get<bool>()) << "step " << step.at("step");
   }
@@ -280,6 +286,149 @@ TEST(Faults, RestartedCoordinatorRebuildsTheBeliefAndResumesPlanning) {
             << coordinator.at("rebuild_seconds") << " s from "
             << coordinator.at("contributions_fused") << " contributions; " << fallback_steps
             << " fallback steps\n";
+}
+
+TEST(Faults, PartitionedAgentFliesItsFallbackAndItsContributionsAreFusedAfterHealing) {
+  // Namespace 0: the simulator and agent 0; 1: the coordinator; 2: agent 1. The cut is between
+  // 2 and 1 only: agent 1 still gets its pose and camera (the simulator stands for them).
+  const SwitchedNamespaces net(3);
+  ASSERT_TRUE(net.error.empty()) << net.error;
+  constexpr int kPartitionSteps = 100;
+  Mission mission("fault-partition", "agent-" + kVictimName, kPartitionSteps, kLease,
+                  "--network udp --core-netns " + net.names[0] + " --coordinator-netns " +
+                      net.names[1] + " --agent-netns " + net.names[0]);
+  std::string command = mission.command("agent-" + kVictimName);
+  const std::string core_prefix = "ip netns exec " + net.names[0];
+  ASSERT_EQ(command.rfind(core_prefix, 0), 0u) << command;
+  command = "ip netns exec " + net.names[2] + command.substr(core_prefix.size());
+  ChildProcess victim(command, mission.dir + "/agent-" + kVictimName + ".log");
+  ASSERT_TRUE(waitUntil([&] { return lastFusedStep(mission.dir + "/coordinator.log") >= 8; },
+                        std::chrono::seconds(90)))
+      << launchLog(mission.dir);
+  ASSERT_EQ(net.cut(2, 1), "");
+  const double cut_at = unixSeconds();
+  std::this_thread::sleep_for(std::chrono::seconds(10));
+  ASSERT_EQ(net.heal(2), "");
+  ASSERT_EQ(mission.launch.wait(std::chrono::seconds(300)), 0) << launchLog(mission.dir);
+  ASSERT_EQ(victim.wait(std::chrono::seconds(30)), 0);
+
+  const nlohmann::json coordinator = mission.json("coordinator.json");
+  const nlohmann::json agent = mission.json("agent-" + kVictimName + ".json");
+  EXPECT_TRUE(coordinator.at("completed").get<bool>());
+  EXPECT_TRUE(agent.at("completed").get<bool>());
+  // Cut off, it flew its fallback, within every constraint.
+  EXPECT_GT(agent.at("fallback_steps").get<int>(), 0);
+  for (const nlohmann::json& step : agent.at("steps")) {
+    EXPECT_TRUE(step.at("feasible").get<bool>()) << "step " << step.at("step");
+  }
+  // Everything it sent, during the partition too, was fused once after healing.
+  EXPECT_EQ(fusedOf(coordinator, kVictim), publishedInReport(agent));
+  EXPECT_EQ(coordinator.at("gaps").get<int>(), 0);
+  double lost_at = 0.0, back_at = 0.0;
+  for (const nlohmann::json& event : coordinator.at("peer_events")) {
+    if (event.at("robot").get<int>() != kVictim) continue;
+    if (event.at("event") == "lost" && lost_at == 0.0) lost_at = event.at("unix_seconds");
+    if (event.at("event") == "rejoined" && lost_at > 0.0 && back_at == 0.0) {
+      back_at = event.at("unix_seconds");
+    }
+  }
+  ASSERT_GT(lost_at, 0.0) << coordinator.at("peer_events").dump();
+  EXPECT_LE(lost_at - cut_at, kLease + kPlanSlack);
+  EXPECT_GT(back_at - cut_at, 10.0);  // not before the heal
+  EXPECT_GT(back_at, lost_at);
+  std::cout << "[ measured ] partition of 10 s: noticed after " << lost_at - cut_at
+            << " s, back " << back_at - cut_at << " s after the cut; "
+            << agent.at("fallback_steps") << " fallback steps; " << fusedOf(coordinator, kVictim)
+            << " samples fused (" << coordinator.at("late_samples") << " late, "
+            << coordinator.at("duplicates") << " duplicates refused)\n";
+}
+
+/// Resident memory of process `pid` [KiB], or -1.
+long residentKib(int pid) {
+  const std::string status = readText("/proc/" + std::to_string(pid) + "/status");
+  const std::size_t at = status.find("VmRSS:");
+  return at == std::string::npos ? -1 : std::stol(status.substr(at + 6));
+}
+
+TEST(Faults, AgentRestartSoakLeavesSharedMemoryAndMemoryFlat) {
+  // A restart takes 1-2 s here: the suite runs 40; IGMPC_SOAK_RESTARTS=200 runs the 200
+  // (docs/reliability.md has both measured).
+  const char* restarts_variable = std::getenv("IGMPC_SOAK_RESTARTS");
+  const int kRestarts = restarts_variable != nullptr ? std::atoi(restarts_variable) : 40;
+  ASSERT_GE(kRestarts, 20) << "IGMPC_SOAK_RESTARTS";
+  const int kWarmUp = 10;  // restarts before the baseline (allocators and caches settle)
+  // The other agent is hung for the whole soak, with leases and timeouts longer than the soak:
+  // the mission holds at one step, so memory measures the restarts, not the mission's length.
+  constexpr double kLongLease = 1000.0;
+  // The hung agent talks over UDP only: a participant starting while a shared-memory peer is
+  // hung resets that peer's port, which leaves it deaf once resumed (docs/reliability.md). The
+  // restarted lives use shared memory with the simulator and the coordinator.
+  Mission mission("fault-restart-soak", "agent-" + kVictimName + " --external agent-" + kOtherName,
+                  kSteps, kLongLease,
+                  "--simulator-arg --command-timeout --simulator-arg 1000 "
+                  "--coordinator-arg --contribution-timeout --coordinator-arg 1000");
+  const std::string command = mission.command("agent-" + kVictimName);
+  std::string other_command = mission.command("agent-" + kOtherName);
+  const std::size_t network = other_command.find("--network shm");
+  ASSERT_NE(network, std::string::npos) << other_command;
+  other_command.replace(network, 13, "--network udp");
+  ChildProcess other_agent(other_command, mission.dir + "/agent-" + kOtherName + ".log");
+  const int other = other_agent.pid();
+  int simulator = -1, coordinator = -1;
+  ASSERT_TRUE(waitUntil(
+      [&] {
+        simulator = processRunning("igmpc-simulator", {mission.dir});
+        coordinator = processRunning("igmpc-coordinator", {mission.dir});
+        return simulator > 0 && coordinator > 0;
+      },
+      std::chrono::seconds(30)));
+  std::size_t shm_baseline = 0;
+  long baseline[3] = {0, 0, 0};
+  const auto start = std::chrono::steady_clock::now();
+  for (int restart = 0; restart < kRestarts; ++restart) {
+    const std::string log = mission.dir + "/agent-" + kVictimName + "-life.log";
+    std::remove(log.c_str());  // not the last life's
+    ChildProcess agent(command, log);
+    // Alive: it joined and sent a step (the first life a few); then stopped (SIGTERM). Killed
+    // lives are the restart test's: a life started at once after a SIGKILL over shared memory
+    // was once not discovered for 30 s (docs/reliability.md).
+    ASSERT_TRUE(waitUntil([&] { return lastPublishedStep(log) >= (restart == 0 ? 3 : 0); },
+                          std::chrono::seconds(30)))
+        << "restart " << restart << ":\n" << readText(log);
+    if (restart == 0) ::kill(other, SIGSTOP);
+    agent.signal(SIGTERM);
+    // A stopped agent exits 3: its mission did not complete.
+    EXPECT_EQ(agent.wait(std::chrono::seconds(20)), 3) << "restart " << restart;
+    if (restart + 1 == kWarmUp) {
+      shm_baseline = sharedMemoryFiles().size();
+      baseline[0] = residentKib(simulator);
+      baseline[1] = residentKib(coordinator);
+      baseline[2] = residentKib(other);
+    }
+  }
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const std::size_t shm_after = sharedMemoryFiles().size();
+  const long after[3] = {residentKib(simulator), residentKib(coordinator), residentKib(other)};
+  const char* names[3] = {"simulator", "coordinator", "hung agent"};
+  // The hung agent resumes and the mission completes without the restarted one.
+  ::kill(other, SIGCONT);
+  EXPECT_EQ(mission.launch.wait(std::chrono::seconds(120)), 0) << launchLog(mission.dir);
+  EXPECT_EQ(other_agent.wait(std::chrono::seconds(30)), 0);
+  const nlohmann::json coordinator_report = mission.json("coordinator.json");
+  EXPECT_TRUE(coordinator_report.at("completed").get<bool>());
+  EXPECT_EQ(coordinator_report.at("gaps").get<int>(), 0);
+  EXPECT_LE(shm_after, shm_baseline) << "Fast DDS shared-memory files grew";
+  std::cout << "[ measured ] " << kRestarts << " restarts in " << seconds << " s ("
+            << seconds / kRestarts << " s each); /dev/shm files "
+            << shm_baseline << " -> " << shm_after << "; duplicates refused "
+            << coordinator_report.at("duplicates");
+  for (int i = 0; i < 3; ++i) {
+    std::cout << "; " << names[i] << " " << baseline[i] << " -> " << after[i] << " KiB";
+    // Flat: less than 16 KiB per restart after the baseline (allocator noise aside).
+    EXPECT_LT(after[i] - baseline[i], 1024 + 16 * (kRestarts - kWarmUp)) << names[i];
+  }
+  std::cout << "\n";
 }
 
 TEST(Faults, ThirtyPercentPacketLossChangesNoNumber) {

@@ -175,7 +175,10 @@ ChildProcess::ChildProcess(const std::string& command, const std::string& log_pa
 }
 
 ChildProcess::~ChildProcess() {
-  if (!reaped_ && pid_ > 0) {
+  if (reaped_ || pid_ <= 0) return;
+  // SIGTERM first: launch-local.sh then stops the processes it started, rather than leave them.
+  ::kill(pid_, SIGTERM);
+  if (wait(std::chrono::seconds(15)) == -1) {
     ::kill(pid_, SIGKILL);
     ::waitpid(pid_, nullptr, 0);
   }
@@ -213,12 +216,15 @@ double unixSeconds() {
       .count();
 }
 
-int processRunning(const std::string& binary, const std::string& text) {
-  for (int pid : processesMentioning(text)) {
+int processRunning(const std::string& binary, const std::vector<std::string>& texts) {
+  for (int pid : processesMentioning(texts.front())) {
     std::ifstream in("/proc/" + std::to_string(pid) + "/cmdline", std::ios::binary);
-    std::string program;
-    std::getline(in, program, '\0');
-    if (std::filesystem::path(program).filename() == binary) return pid;
+    std::string cmdline((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string program = cmdline.substr(0, cmdline.find('\0'));
+    for (char& c : cmdline) c = c == '\0' ? ' ' : c;
+    bool all = std::filesystem::path(program).filename() == binary;
+    for (const std::string& text : texts) all = all && cmdline.find(text) != std::string::npos;
+    if (all) return pid;
   }
   return -1;
 }
@@ -284,6 +290,70 @@ long NamespacePair::droppedPackets(const std::string& ns) {
   const std::string rules = output("ip netns exec " + ns + " nft list table inet igmpc_loss 2>&1");
   const std::size_t at = rules.find("counter packets ");
   return at == std::string::npos ? -1 : std::stol(rules.substr(at + 16));
+}
+
+SwitchedNamespaces::SwitchedNamespaces(int count) {
+  const std::string id = std::to_string(::getpid() % 100000);
+  switch_name_ = "igmpc-sw-" + id;
+  std::vector<std::string> steps = {
+      "ip netns add " + switch_name_,
+      "ip -n " + switch_name_ + " link add br0 type bridge",
+      "ip -n " + switch_name_ + " link set br0 up",
+  };
+  for (int i = 0; i < count; ++i) {
+    // (std::string(...) + std::to_string(i): GCC 12's -Wrestrict misfires on "p" + to_string.)
+    const std::string index = std::to_string(i);
+    const std::string ns = std::string("igmpc-n") + index + "-" + id;
+    const std::string port = std::string("p") + index;
+    const std::string in_ns = "ip -n " + ns + " ";
+    const std::string in_switch = "ip -n " + switch_name_ + " ";
+    names.push_back(ns);
+    steps.push_back("ip netns add " + ns);
+    steps.push_back(in_ns + "link add eth0 type veth peer name " + port + " netns " +
+                    switch_name_);
+    steps.push_back(in_switch + "link set " + port + " master br0");
+    steps.push_back(in_switch + "link set " + port + " up");
+    steps.push_back(in_ns + "addr add " + address(i) + "/24 dev eth0");
+    steps.push_back(in_ns + "link set lo up");
+    steps.push_back(in_ns + "link set eth0 up");
+    // Discovery is multicast: route it over the switch.
+    steps.push_back(in_ns + "route add 224.0.0.0/4 dev eth0");
+  }
+  for (const std::string& step : steps) {
+    if (run(step + " 2>&1") != 0) {
+      error = "failed: " + step;
+      return;
+    }
+  }
+}
+
+SwitchedNamespaces::~SwitchedNamespaces() {
+  for (const std::string& ns : names) run("ip netns del " + ns + " 2>/dev/null");
+  run("ip netns del " + switch_name_ + " 2>/dev/null");
+}
+
+std::string SwitchedNamespaces::cut(int from, int to) const {
+  const std::string peer = address(to);
+  const std::string result = output("ip netns exec " + names[from] +
+                                    " nft -f - 2>&1 <<'EOF'\n"
+                                    "table inet igmpc_cut {\n"
+                                    "  chain input {\n"
+                                    "    type filter hook input priority 0; policy accept;\n"
+                                    "    ip saddr " + peer + " counter drop\n"
+                                    "  }\n"
+                                    "  chain output {\n"
+                                    "    type filter hook output priority 0; policy accept;\n"
+                                    "    ip daddr " + peer + " counter drop\n"
+                                    "  }\n"
+                                    "}\n"
+                                    "EOF");
+  return result.empty() ? "" : "nft in " + names[from] + ": " + result;
+}
+
+std::string SwitchedNamespaces::heal(int from) const {
+  const std::string result =
+      output("ip netns exec " + names[from] + " nft delete table inet igmpc_cut 2>&1");
+  return result.empty() ? "" : "nft in " + names[from] + ": " + result;
 }
 
 }  // namespace igmpc::system_test

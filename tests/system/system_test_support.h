@@ -62,7 +62,7 @@ std::set<std::string> sharedMemoryFiles();
 std::vector<int> processesMentioning(const std::string& text);
 
 /// One process a test starts and controls: `command` through bash, stdout and stderr to
-/// `log_path`. Killed (SIGKILL) on destruction if still running.
+/// `log_path`. Stopped on destruction if still running (SIGTERM, SIGKILL after 15 s).
 class ChildProcess {
  public:
   ChildProcess(const std::string& command, const std::string& log_path);
@@ -87,9 +87,9 @@ bool waitUntil(const std::function<bool()>& done, std::chrono::seconds timeout);
 /// Seconds since the Unix epoch, as the runtimes record events.
 double unixSeconds();
 
-/// The process running `binary` (for example "igmpc-agent") with `text` in its command line,
-/// or -1.
-int processRunning(const std::string& binary, const std::string& text);
+/// The process running `binary` (for example "igmpc-agent") with every one of `texts` in its
+/// command line, or -1.
+int processRunning(const std::string& binary, const std::vector<std::string>& texts);
 
 /// Two network namespaces joined by a veth pair, with addresses only inside them; deleted on
 /// destruction (which also deletes the veth).
@@ -109,6 +109,30 @@ class NamespacePair {
   static long droppedPackets(const std::string& ns);
 
   std::string core, agents, core_link, agent_link, error;
+};
+
+/// Network namespaces on one switch (a bridge in a namespace of its own), one address each
+/// (10.214.0.1, .2, ...); all deleted on destruction. For faults between two of several
+/// processes, such as a partition of one agent from the coordinator only.
+class SwitchedNamespaces {
+ public:
+  explicit SwitchedNamespaces(int count);
+  ~SwitchedNamespaces();
+  SwitchedNamespaces(const SwitchedNamespaces&) = delete;
+  SwitchedNamespaces& operator=(const SwitchedNamespaces&) = delete;
+
+  /// Drops every packet between namespace `from` and the address of namespace `to`, both ways
+  /// (an nftables table in `from`); empty on success, otherwise the error.
+  std::string cut(int from, int to) const;
+  /// Removes the cut made in `from`.
+  std::string heal(int from) const;
+  std::string address(int index) const { return "10.214.0." + std::to_string(index + 1); }
+
+  std::vector<std::string> names;
+  std::string error;
+
+ private:
+  std::string switch_name_;
 };
 
 }  // namespace igmpc::system_test

@@ -26,6 +26,12 @@ bool ContributionLedger::complete(RobotId robot, int step) const {
   return hasReport(robot, step) && missing(robot, step).empty();
 }
 
+bool ContributionLedger::reportedAfter(RobotId robot, int step) const {
+  const auto robot_reports = reports_.find(robot.value);
+  return robot_reports != reports_.end() &&
+         robot_reports->second.upper_bound(step) != robot_reports->second.end();
+}
+
 bool ContributionLedger::completeThrough(RobotId robot, int step) const {
   const auto robot_reports = reports_.find(robot.value);
   if (robot_reports == reports_.end()) return true;

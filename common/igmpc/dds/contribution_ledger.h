@@ -35,6 +35,10 @@ class ContributionLedger {
   bool hasReport(RobotId robot, int step) const;
   /// True when the report of (robot, step) arrived and every number it names was admitted.
   bool complete(RobotId robot, int step) const;
+  /// True when `robot` reported a step after `step`. Reports of one writer arrive in order, so
+  /// without a report of `step` by then, the robot skipped it (it was hung, restarted or cut
+  /// off) and will not report it.
+  bool reportedAfter(RobotId robot, int step) const;
   /// True when every report of `robot` up to `step` is complete.
   bool completeThrough(RobotId robot, int step) const;
   /// The numbers of (robot, step)'s report not admitted yet (empty without a report).
