@@ -10,9 +10,11 @@
 #include <stdexcept>
 
 #include "igmpc/core/angles.h"
+#include "igmpc/estimation/ekf_slam.h"
 #include "igmpc/logging.h"
 #include "igmpc/mission/geolocation_mission.h"
 #include "igmpc/mission/splam_mission.h"
+#include "igmpc/models/unicycle_model.h"
 #include "igmpc/report/experiment_report.h"
 #include "igmpc/report/line_chart.h"
 #include "igmpc/report/markdown_table.h"
@@ -99,6 +101,64 @@ const std::map<int, std::vector<std::pair<double, double>>> kPaperTable1{
 /// (the paper's "sigma^2 Turn noise 3 deg", read as a variance in (deg/s)^2).
 const std::vector<std::pair<double, double>> kNoiseLevels{
     {0.03, 3.0}, {0.04, 4.0}, {0.05, 5.0}, {0.06, 6.0}};
+
+/// P(0)'s robot block for Table 1: the covariance of one step of process noise from an exactly
+/// known start, F2 Sigma F2^T of eq. (11) at the initial pose [m^2, rad^2]. The paper leaves P(0)
+/// open. With every feature seen at every step, the map converges to the uncertainty of the pose
+/// it was first anchored to, so P(0) sets the floor of Trc: a fixed 1 cm / 0.5 deg made Trc
+/// independent of the noise level, while this reading gives the paper's magnitude and its growth
+/// with the noise (docs/results.md, Table 1).
+Eigen::Matrix3d oneStepProcessCovariance(const SplamMissionConfig& config) {
+  const UnicycleModel motion(config.control_noise);
+  Eigen::Matrix<double, 3, 2> F2;
+  motion.propagate(config.initial_pose, {config.velocity, 0.0}, config.step_seconds,
+                   Eigen::Vector2d::Zero(), nullptr, &F2);
+  return F2 * config.control_noise * F2.transpose();
+}
+
+/// Trc of the covariance a consistent filter would hold along the mission's true path: the same
+/// EKF-SLAM equations (11)-(14) with every Jacobian evaluated at the true state (true poses, true
+/// displacements, true feature positions) and the features the robot really observed at each
+/// step. The EKF's own P is linearised at its estimates and becomes optimistic over long missions
+/// (it gains heading information the measurements do not hold; Julier and Uhlmann 2001, Huang and
+/// Dissanayake 2007), so its Trc can fall below the floor P(0) allows; this reference cannot
+/// (docs/results.md, Table 1).
+double truthLinearisedTrc(const SplamMissionConfig& config, const MissionRecord& record) {
+  const UnicycleModel motion(config.control_noise);
+  const EkfSlam filter(motion, RangeBearingSensor(config.sensor));
+  const auto& poses = record.robots.at(0).poses;
+  const auto truePose = [&](std::size_t step) {
+    return PlanarPose(poses.at(step).at(0), poses.at(step).at(1), poses.at(step).at(2));
+  };
+  std::map<TargetId, Eigen::Vector2d> truth;
+  for (const SimulatedFeature& feature : config.features) truth[feature.id] = feature.position;
+  std::vector<std::vector<RangeBearingObservation>> observed(poses.size());
+  const RangeBearingSensor sensor(config.sensor);
+  for (const ObservationRecord& observation : record.observations) {
+    // Noise-free measurements: every innovation is zero, so the mean stays on the truth.
+    observed.at(observation.step)
+        .push_back({observation.target,
+                    sensor.observe(truePose(observation.step), truth.at(observation.target))});
+  }
+  SlamBelief reference;
+  reference.mean = truePose(0);
+  reference.covariance = config.initial_covariance;
+  reference = filter.update(reference, observed.at(0));
+  for (std::size_t step = 1; step < poses.size(); ++step) {
+    const PlanarPose from = truePose(step - 1);
+    const PlanarPose to = truePose(step);
+    // The control that reproduces the true step exactly, so F1 holds the true displacement.
+    const UnicycleControl applied{
+        (to.head<2>() - from.head<2>()).dot(Eigen::Vector2d(std::cos(from(2)), std::sin(from(2)))) /
+            config.step_seconds,
+        wrapAngle(to(2) - from(2)) / config.step_seconds};
+    reference.mean.head<3>() = from;
+    reference = filter.predict(reference, applied, config.step_seconds);
+    reference.mean.head<3>() = to;
+    reference = filter.update(reference, observed.at(step));
+  }
+  return reference.covariance.trace() / reference.rows();
+}
 
 void saveTrialRecord(const ExperimentOptions& options, const std::string& name,
                      const MissionRecord& record) {
@@ -265,7 +325,7 @@ void runTable1(const ExperimentOptions& options) {
   TrialRunner runner(options.out + "/results.csv",
                      {"noise_level", "strategy", "horizon", "trial", "seed"},
                      {"trc", "constraint_violations", "horizon_doublings", "features_mapped",
-                      "mean_planning_ms", "max_planning_ms"});
+                      "mean_planning_ms", "max_planning_ms", "trc_truth_linearised"});
   std::vector<TrialSpec> trials;
   for (std::size_t level = 0; level < kNoiseLevels.size(); ++level) {
     for (const Variant& variant : variants) {
@@ -286,6 +346,7 @@ void runTable1(const ExperimentOptions& options) {
             Eigen::Vector2d(velocity_variance,
                             turn_variance_deg2 * degreesToRadians(1.0) * degreesToRadians(1.0))
                 .asDiagonal();
+        config.initial_covariance = oneStepProcessCovariance(config);
         config.planner.strategy = parseStrategy(spec.labels[1]);
         config.planner.horizon = std::max(1, std::stoi(spec.labels[2]));
         config.steps = steps;
@@ -306,7 +367,8 @@ void runTable1(const ExperimentOptions& options) {
                                    static_cast<double>(record.horizon_doublings),
                                    static_cast<double>(mapped),
                                    1000.0 * mean(seconds),
-                                   1000.0 * *std::max_element(seconds.begin(), seconds.end())};
+                                   1000.0 * *std::max_element(seconds.begin(), seconds.end()),
+                                   truthLinearisedTrc(config, record)};
       },
       options.jobs, "table1");
 
@@ -321,41 +383,51 @@ void runTable1(const ExperimentOptions& options) {
     }
     return mean(values);
   };
-  ReportTable table;
-  table.caption = "Table 1: Trc = mean trace(P)/rows over " + std::to_string(options.trials) +
-                  " trials after " + std::to_string(steps) +
-                  " steps; R = Trc / Trc(greedy); paper values in brackets";
-  table.header = {"N"};
-  for (const auto& [velocity, turn] : kNoiseLevels) {
-    const std::string level = format("%.2f", velocity) + "/" + format("%.0f", turn);
-    table.header.push_back("Trc " + level);
-    table.header.push_back("R " + level);
-  }
-  table.header.push_back("violations");
-  std::vector<LineSeries> series;
-  for (std::size_t level = 0; level < kNoiseLevels.size(); ++level) {
-    series.push_back({"noise " + format("%.2f", kNoiseLevels[level].first), {}, true});
-  }
   const Variant greedy{Strategy::kGreedy, 1};
-  for (const Variant& variant : variants) {
-    std::vector<std::string> row{variant.label()};
-    double violations = 0.0;
-    for (std::size_t level = 0; level < kNoiseLevels.size(); ++level) {
-      const double trc = cellMean(level, variant, 0);
-      const double ratio = trc / cellMean(level, greedy, 0);
-      std::string paper_trc, paper_ratio;
-      if (auto it = kPaperTable1.find(variant.horizon); it != kPaperTable1.end()) {
-        paper_trc = " (" + format("%.4f", it->second[level].first) + ")";
-        paper_ratio = " (" + format("%.2f", it->second[level].second) + ")";
-      }
-      row.push_back(format("%.5f", trc) + paper_trc);
-      row.push_back(format("%.2f", ratio) + paper_ratio);
-      violations += cellMean(level, variant, 1);
-      series[level].points.emplace_back(variant.horizon, ratio);
+  // One table per measure of the final covariance: column 0 is the EKF's own P (the paper's
+  // Trc), column 6 the truth-linearised reference along the same paths.
+  auto trcTable = [&](std::size_t column, const std::string& what,
+                      std::vector<LineSeries>* series) {
+    ReportTable table;
+    table.caption = "Table 1: Trc = mean trace(P)/rows over " + std::to_string(options.trials) +
+                    " trials after " + std::to_string(steps) + " steps, " + what +
+                    "; R = Trc / Trc(greedy); paper values in brackets";
+    table.header = {"N"};
+    for (const auto& [velocity, turn] : kNoiseLevels) {
+      const std::string level = format("%.2f", velocity) + "/" + format("%.0f", turn);
+      table.header.push_back("Trc " + level);
+      table.header.push_back("R " + level);
     }
-    row.push_back(format("%.1f", violations));
-    table.rows.push_back(row);
-  }
+    table.header.push_back("violations");
+    for (std::size_t level = 0; level < kNoiseLevels.size(); ++level) {
+      series->push_back({"noise " + format("%.2f", kNoiseLevels[level].first), {}, true});
+    }
+    for (const Variant& variant : variants) {
+      std::vector<std::string> row{variant.label()};
+      double violations = 0.0;
+      for (std::size_t level = 0; level < kNoiseLevels.size(); ++level) {
+        const double trc = cellMean(level, variant, column);
+        const double ratio = trc / cellMean(level, greedy, column);
+        std::string paper_trc, paper_ratio;
+        if (auto it = kPaperTable1.find(variant.horizon); it != kPaperTable1.end()) {
+          paper_trc = " (" + format("%.4f", it->second[level].first) + ")";
+          paper_ratio = " (" + format("%.2f", it->second[level].second) + ")";
+        }
+        row.push_back(format("%.5f", trc) + paper_trc);
+        row.push_back(format("%.2f", ratio) + paper_ratio);
+        violations += cellMean(level, variant, 1);
+        (*series)[level].points.emplace_back(variant.horizon, ratio);
+      }
+      row.push_back(format("%.1f", violations));
+      table.rows.push_back(row);
+    }
+    return table;
+  };
+  std::vector<LineSeries> series;
+  const ReportTable table = trcTable(0, "the EKF's P", &series);
+  std::vector<LineSeries> reference_series;
+  const ReportTable reference_table =
+      trcTable(6, "P linearised at the true state along the same paths", &reference_series);
   LineChart chart;
   chart.title = "Table 1: R against N per process-noise level";
   chart.x_label = "horizon N (0 = fixed, 1 = greedy)";
@@ -365,7 +437,13 @@ void runTable1(const ExperimentOptions& options) {
   chart.reference_label = "R = 1";
   const std::string ratio_svg = lineChartSvg(chart);
   writeTextFile(options.out + "/ratio_vs_horizon.svg", ratio_svg);
-  std::vector<ReportFigure> figures{{"R against N per noise level", ratio_svg}};
+  chart.title = "Table 1: R against N, P linearised at the true state";
+  chart.series = reference_series;
+  const std::string reference_ratio_svg = lineChartSvg(chart);
+  writeTextFile(options.out + "/ratio_vs_horizon_truth_linearised.svg", reference_ratio_svg);
+  std::vector<ReportFigure> figures{
+      {"R against N per noise level (EKF's P)", ratio_svg},
+      {"R against N per noise level (P linearised at the true state)", reference_ratio_svg}};
   for (const Variant& variant : variants) {
     const std::string name = "noise0-" + strategyName(variant.strategy) + "-N" +
                              std::to_string(variant.horizon) + "-trial0";
@@ -378,7 +456,8 @@ void runTable1(const ExperimentOptions& options) {
   }
   const std::string markdown = "# Table 1 (SPLAM)\n\nScenario: `" + options.scenario +
                                "`, trials " + std::to_string(options.trials) + ", steps " +
-                               std::to_string(steps) + "\n\n" + markdownTable(table);
+                               std::to_string(steps) + "\n\n" + markdownTable(table) + "\n" +
+                               markdownTable(reference_table);
   writeMarkdown(options.out + "/table.md", markdown);
   const ReportParameters parameters{{"scenario", options.scenario},
                                     {"trials", std::to_string(options.trials)},
@@ -386,10 +465,13 @@ void runTable1(const ExperimentOptions& options) {
                                     {"base seed", std::to_string(options.base_seed)},
                                     {"noise levels",
                                      "velocity variance (m/s)^2 / turn-rate "
-                                     "variance (deg/s)^2"}};
+                                     "variance (deg/s)^2"},
+                                    {"initial pose covariance",
+                                     "one step of process noise from an exact start (F2 Sigma "
+                                     "F2^T at the initial pose)"}};
   writeTextFile(options.out + "/report.html",
                 experimentReportHtml("Table 1: SPLAM under increasing process noise", parameters,
-                                     {table}, figures));
+                                     {table, reference_table}, figures));
   std::printf("%s", markdown.c_str());
   std::printf("\nreport: %s/report.html\n", options.out.c_str());
 }
