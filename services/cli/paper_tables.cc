@@ -10,10 +10,10 @@
 #include <stdexcept>
 
 #include "igmpc/core/angles.h"
-#include "igmpc/estimation/ekf_slam.h"
 #include "igmpc/logging.h"
 #include "igmpc/mission/geolocation_mission.h"
 #include "igmpc/mission/splam_mission.h"
+#include "igmpc/mission/truth_linearised_covariance.h"
 #include "igmpc/models/unicycle_model.h"
 #include "igmpc/report/experiment_report.h"
 #include "igmpc/report/line_chart.h"
@@ -114,50 +114,6 @@ Eigen::Matrix3d oneStepProcessCovariance(const SplamMissionConfig& config) {
   motion.propagate(config.initial_pose, {config.velocity, 0.0}, config.step_seconds,
                    Eigen::Vector2d::Zero(), nullptr, &F2);
   return F2 * config.control_noise * F2.transpose();
-}
-
-/// Trc of the covariance a consistent filter would hold along the mission's true path: the same
-/// EKF-SLAM equations (11)-(14) with every Jacobian evaluated at the true state (true poses, true
-/// displacements, true feature positions) and the features the robot really observed at each
-/// step. The EKF's own P is linearised at its estimates and becomes optimistic over long missions
-/// (it gains heading information the measurements do not hold; Julier and Uhlmann 2001, Huang and
-/// Dissanayake 2007), so its Trc can fall below the floor P(0) allows; this reference cannot
-/// (docs/results.md, Table 1).
-double truthLinearisedTrc(const SplamMissionConfig& config, const MissionRecord& record) {
-  const UnicycleModel motion(config.control_noise);
-  const EkfSlam filter(motion, RangeBearingSensor(config.sensor));
-  const auto& poses = record.robots.at(0).poses;
-  const auto truePose = [&](std::size_t step) {
-    return PlanarPose(poses.at(step).at(0), poses.at(step).at(1), poses.at(step).at(2));
-  };
-  std::map<TargetId, Eigen::Vector2d> truth;
-  for (const SimulatedFeature& feature : config.features) truth[feature.id] = feature.position;
-  std::vector<std::vector<RangeBearingObservation>> observed(poses.size());
-  const RangeBearingSensor sensor(config.sensor);
-  for (const ObservationRecord& observation : record.observations) {
-    // Noise-free measurements: every innovation is zero, so the mean stays on the truth.
-    observed.at(observation.step)
-        .push_back({observation.target,
-                    sensor.observe(truePose(observation.step), truth.at(observation.target))});
-  }
-  SlamBelief reference;
-  reference.mean = truePose(0);
-  reference.covariance = config.initial_covariance;
-  reference = filter.update(reference, observed.at(0));
-  for (std::size_t step = 1; step < poses.size(); ++step) {
-    const PlanarPose from = truePose(step - 1);
-    const PlanarPose to = truePose(step);
-    // The control that reproduces the true step exactly, so F1 holds the true displacement.
-    const UnicycleControl applied{
-        (to.head<2>() - from.head<2>()).dot(Eigen::Vector2d(std::cos(from(2)), std::sin(from(2)))) /
-            config.step_seconds,
-        wrapAngle(to(2) - from(2)) / config.step_seconds};
-    reference.mean.head<3>() = from;
-    reference = filter.predict(reference, applied, config.step_seconds);
-    reference.mean.head<3>() = to;
-    reference = filter.update(reference, observed.at(step));
-  }
-  return reference.covariance.trace() / reference.rows();
 }
 
 void saveTrialRecord(const ExperimentOptions& options, const std::string& name,

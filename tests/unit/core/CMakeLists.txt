@@ -10,6 +10,7 @@ add_executable(igmpc_core_tests
   objective_test.cc
   range_bearing_sensor_test.cc
   splam_simulator_test.cc
+  truth_linearised_covariance_test.cc
   uav_model_test.cc
   unicycle_model_test.cc
 )
