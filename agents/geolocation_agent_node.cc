@@ -107,6 +107,7 @@ void GeolocationAgentNode::handle(const dds::Sample& sample) {
       return;
     }
     plans_[plan->step] = plan->rolls;
+    latest_plan_step_ = std::max(latest_plan_step_, plan->step);
   }
 }
 
@@ -139,12 +140,19 @@ void GeolocationAgentNode::publishContributions(int step) {
   // Linearise at the coordinator's estimate of the step before, as runGeolocationMission does;
   // without it (coordinator absent or late) at the agent's own belief.
   const Clock::time_point arrival = pose_arrivals_.at(step);
-  // Just joined or rejoined: the coordinator may be steps behind, waiting for this very report
-  // (it stops waiting for the steps this agent skipped once a later report arrives).
-  const Clock::time_point until =
-      options_.mode == dds::StepMode::kRealTime ? arrival + seconds(0.3 * config_.step_seconds)
-      : catching_up_ ? arrival + seconds(options_.absent_coordinator_seconds)
-                     : planDeadline(arrival);
+  // Not long when the estimate is late for a reason. Just joined or rejoined: the coordinator may
+  // be steps behind, waiting for this very report (it stops waiting for the steps this agent
+  // skipped once a later report arrives). A plan made after that estimate already came: the
+  // estimate is on its way, or was lost while this process was hung (a reader keeps only the
+  // last few), so give it a liveliness timeout, not the plan timeout.
+  Clock::time_point until = planDeadline(arrival);
+  if (options_.mode == dds::StepMode::kRealTime) {
+    until = arrival + seconds(0.3 * config_.step_seconds);
+  } else if (catching_up_) {
+    until = arrival + seconds(options_.absent_coordinator_seconds);
+  } else if (latest_plan_step_ >= step - 1) {
+    until = std::min(until, arrival + seconds(options_.liveliness_timeout_seconds));
+  }
   const bool have_estimate = waitFor([&] { return fused_.contains(step - 1); }, until);
   catching_up_ = false;
   if (have_estimate) {
@@ -308,9 +316,17 @@ AgentReport GeolocationAgentNode::run() {
         break;
       }
       if (Clock::now() >= planDeadline(arrival)) break;
+      // The simulator moved on (this process was hung): the step is gone, and its plan may
+      // have been lost meanwhile. The next step rejoins.
+      if (clock_step_ > k) break;
     }
     if (dds::stopRequested()) break;
     finished_plans_before_ = k + 1;
+    if (!have_plan && clock_step_ > k) {
+      record.late = true;
+      report_.steps_done = k + 1;
+      continue;
+    }
     const double roll = have_plan ? plans_.at(k).front() : fallbackRoll(k, &record);
     record.roll = roll;
     endpoint_.publish(dds::CommandSample{options_.robot, k, roll, !have_plan});

@@ -117,7 +117,8 @@ class GeolocationAgentNode {
   /// its own contributions of the step.
   GeolocationBelief local_belief_;
   int clock_step_ = -1;  // the simulator's latest step (-1: not heard yet)
-  bool catching_up_ = false;  // joined late or found behind: the next step must not wait long
+  bool catching_up_ = false;
+  int latest_plan_step_ = -1;  // the newest step a plan of the coordinator arrived for  // joined late or found behind: the next step must not wait long
   AgentReport report_;
 };
 
