@@ -99,6 +99,26 @@ TEST(SampleValidator, RejectsAnAsymmetricInformationMatrix) {
   EXPECT_EQ(reasonOf(validator, sample), DropReason::kInconsistent);
 }
 
+TEST(SampleValidator, ChecksStepReportsAndSequenceNumbersAgainstTheirStep) {
+  const SampleValidator validator(twoRobotsThreeTargets());
+  const std::int64_t first = firstSequenceNumber(4);
+  EXPECT_EQ(validator.check(StepReportSample{RobotId(0), 4, first, first + 3}), std::nullopt);
+  EXPECT_EQ(reasonOf(validator, StepReportSample{RobotId(0), 4, first + 1, first + 3}),
+            DropReason::kInconsistent);
+  EXPECT_EQ(reasonOf(validator, StepReportSample{RobotId(0), 4, first, first + 4}),
+            DropReason::kInconsistent);  // more than one sample per target
+  // Extreme numbers off the wire (found by the sample fuzzer: the difference overflowed).
+  EXPECT_EQ(reasonOf(validator, StepReportSample{RobotId(0), 4, first,
+                                                 std::numeric_limits<std::int64_t>::min()}),
+            DropReason::kInconsistent);
+  EXPECT_EQ(reasonOf(validator, StepReportSample{RobotId(0), 4,
+                                                 std::numeric_limits<std::int64_t>::min(), first}),
+            DropReason::kInconsistent);
+  ContributionSample other_step = goodContribution();
+  other_step.sequence_number = firstSequenceNumber(5);
+  EXPECT_EQ(reasonOf(validator, other_step), DropReason::kInconsistent);
+}
+
 TEST(SampleValidator, AcceptCountsTheReason) {
   const SampleValidator validator(twoRobotsThreeTargets());
   DropCounters drops;

@@ -131,9 +131,11 @@ std::optional<InvalidSample> SampleValidator::check(const Sample& sample) const 
     } else if (const auto* report = std::get_if<StepReportSample>(&sample)) {
       checkRobot(report->robot, "step report");
       checkStep(topic, report->step, "step report");
-      const std::int64_t count = report->end_sequence_number - report->first_sequence_number;
-      if (report->first_sequence_number != firstSequenceNumber(report->step) || count < 0 ||
-          count > static_cast<std::int64_t>(targets_.size())) {
+      // Compared, never subtracted: arbitrary numbers off the wire must not overflow.
+      const std::int64_t first = firstSequenceNumber(report->step);  // the step is in 0..T
+      const std::int64_t end = report->end_sequence_number;
+      if (report->first_sequence_number != first || end < first ||
+          end > first + static_cast<std::int64_t>(targets_.size())) {
         throw InvalidSample(DropReason::kInconsistent,
                             "step report: expected first = step * " +
                                 std::to_string(kSequenceNumbersPerStep) +
