@@ -14,6 +14,19 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(IGMPC_WERROR "Treat warnings in igmpc's own code as errors" ON)
 option(IGMPC_BUILD_TESTS "Build the test suite" ON)
 option(IGMPC_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)
+option(IGMPC_SANITIZE "Build every target with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(IGMPC_FUZZ "Build the libFuzzer targets of tests/fuzz (needs clang)" OFF)
+
+# Directory-wide, so the generated Protobuf and Fast DDS code is checked too. Any undefined
+# behaviour aborts the process (no recover), so a test that hits one fails.
+if(IGMPC_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(IGMPC_FUZZ AND NOT IGMPC_BUILD_TESTS)
+  message(FATAL_ERROR "IGMPC_FUZZ=ON needs IGMPC_BUILD_TESTS=ON (the fuzz targets are in tests/fuzz)")
+endif()
 
 # Warnings for the project's own targets only (generated code gets its own flags).
 add_library(igmpc_warnings INTERFACE)

@@ -13,6 +13,7 @@ PACKAGES=(
   chromium libxml2-utils
   iproute2 procps
   docker-compose nlohmann-json3-dev nftables openssl
+  clang libclang-rt-14-dev
 )
 
 missing=()

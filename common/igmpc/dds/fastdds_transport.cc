@@ -30,49 +30,13 @@
 #include "igmpc/dds/publisher_partition.h"
 #include "igmpc/logging.h"
 #include "igmpcPubSubTypes.h"
+#include "igmpc/dds/wire_types.h"
 
 namespace igmpc::dds {
 namespace {
 
 namespace fdds = eprosima::fastdds::dds;
 using eprosima::fastrtps::types::ReturnCode_t;
-
-// The wire type of each sample type.
-template <typename SampleType>
-struct Wire;
-#define IGMPC_WIRE(SAMPLE, MESSAGE)              \
-  template <>                                    \
-  struct Wire<SAMPLE> {                          \
-    using Message = msg::MESSAGE;                \
-    using PubSubType = msg::MESSAGE##PubSubType; \
-  }
-IGMPC_WIRE(StepClockSample, StepClock);
-IGMPC_WIRE(UavPoseSample, UavPose);
-IGMPC_WIRE(CameraObservationsSample, CameraObservations);
-IGMPC_WIRE(ContributionSample, InformationContribution);
-IGMPC_WIRE(DetectionSample, Detection);
-IGMPC_WIRE(StepReportSample, StepReport);
-IGMPC_WIRE(FusedEstimateSample, FusedEstimate);
-IGMPC_WIRE(PlanSample, Plan);
-IGMPC_WIRE(CommandSample, Command);
-IGMPC_WIRE(HeartbeatSample, Heartbeat);
-IGMPC_WIRE(PlanarPoseTruthSample, PlanarPoseTruth);
-IGMPC_WIRE(RangeBearingObservationsSample, RangeBearingObservations);
-IGMPC_WIRE(UnicycleCommandSample, UnicycleCommand);
-#undef IGMPC_WIRE
-
-// Calls f(std::type_identity<SampleType>{}) for the sample type of `topic`.
-template <typename F, std::size_t... I>
-void withSampleType(Topic topic, F&& f, std::index_sequence<I...>) {
-  (void)((static_cast<std::size_t>(topic) == I
-              ? (f(std::type_identity<std::variant_alternative_t<I, Sample>>{}), true)
-              : false) ||
-         ...);
-}
-template <typename F>
-void withSampleType(Topic topic, F&& f) {
-  withSampleType(topic, std::forward<F>(f), std::make_index_sequence<kTopicCount>{});
-}
 
 // A subscription's listener; disable() ends it (the reader itself lives until the transport
 // goes, so no callback can race with its deletion). The listeners of one subscription's readers

@@ -34,13 +34,35 @@ constexpr int kMaxSteps = 10'000'000;
 /// Largest number of arc sub-points checked per step.
 constexpr int kMaxArcSamples = 1000;
 
+/// `text` with every control character written as an escape (\r, \x01, ...), so text quoted back
+/// to the user can never break the one-line message.
+std::string escapedControlCharacters(const std::string& text) {
+  std::string result;
+  for (const char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (c == '\n') {
+      result += "\\n";
+    } else if (c == '\r') {
+      result += "\\r";
+    } else if (byte < 0x20 || byte == 0x7f) {
+      char escaped[8];
+      std::snprintf(escaped, sizeof(escaped), "\\x%02x", byte);
+      result += escaped;
+    } else {
+      result += c;
+    }
+  }
+  return result;
+}
+
 /// Keeps the first syntax error protobuf's text parser reports (0-based line and column).
 class FirstSyntaxError : public google::protobuf::io::ErrorCollector {
  public:
   void AddError(int line, google::protobuf::io::ColumnNumber column,
                 const std::string& message) override {
     if (error_) return;
-    error_ = Error{line, column, message};
+    // The parser quotes the offending token as it is, and a token may hold a carriage return.
+    error_ = Error{line, column, escapedControlCharacters(message)};
     // At the end of the text the parser quotes an empty token ("Expected identifier, got: ").
     if (message.size() >= 5 && message.compare(message.size() - 5, 5, "got: ") == 0) {
       error_->message += "end of file";
@@ -67,23 +89,16 @@ class FirstSyntaxError : public google::protobuf::io::ErrorCollector {
 /// `text` in double quotes with quotes, backslashes and control characters escaped, so a value
 /// quoted back to the user can never break the one-line message.
 std::string quoted(const std::string& text) {
-  std::string result = "\"";
+  std::string escaped;
   for (const char c : text) {
-    const auto byte = static_cast<unsigned char>(c);
-    if (c == '"' || c == '\\') {
-      result += '\\';
-      result += c;
-    } else if (c == '\n') {
-      result += "\\n";
-    } else if (byte < 0x20 || byte == 0x7f) {
-      char escaped[8];
-      std::snprintf(escaped, sizeof(escaped), "\\x%02x", byte);
-      result += escaped;
-    } else {
-      result += c;
-    }
+    if (c == '"' || c == '\\') escaped += '\\';
+    escaped += c;
   }
-  return result + "\"";
+  // Appended, not "\"" + ... + "\"": GCC 12 warns (-Wrestrict) about the latter at -O3.
+  std::string result = "\"";
+  result += escapedControlCharacters(escaped);
+  result += '"';
+  return result;
 }
 
 std::string indexed(const std::string& path, int index) {

@@ -21,8 +21,16 @@ void* operator new(std::size_t size) {
   if (void* memory = std::malloc(size == 0 ? 1 : size)) return memory;
   throw std::bad_alloc();
 }
+// The nothrow forms too (std::stable_sort's buffer uses them): the standard library's own call the
+// replaced operator new above, but AddressSanitizer's do not, and their memory then reached the
+// replaced operator delete (an alloc-dealloc mismatch in every test of this binary).
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
+  allocation_count.fetch_add(1, std::memory_order_relaxed);
+  return std::malloc(size == 0 ? 1 : size);
+}
 void operator delete(void* memory) noexcept { std::free(memory); }
 void operator delete(void* memory, std::size_t) noexcept { std::free(memory); }
+void operator delete(void* memory, const std::nothrow_t&) noexcept { std::free(memory); }
 
 namespace igmpc {
 namespace {
