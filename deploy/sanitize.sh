@@ -32,6 +32,9 @@ Options:
   --skip-tests       build, then only fuzz
   --help             this text
 
+Extra ctest arguments select tests, for example -- -E '^Faults\.' (the fault tests assert
+leases and memory growth that AddressSanitizer's slowdown and quarantine change).
+
 Environment: ASAN_OPTIONS, UBSAN_OPTIONS and LSAN_OPTIONS given by the caller are appended to
 the script's own (later settings win). Suppressions: deploy/sanitizer/.
 EOF
@@ -78,7 +81,7 @@ supp="$root/deploy/sanitizer"
 logs="$build_dir/sanitizer-logs"
 # Reports of the test run go to files, one per process: a system test that ignores how a child
 # process ended cannot lose one. UBSan prints no stack by default; halt so a report fails the test.
-# deploy/sanitizer/asan.options: what the uninstrumented Fast DDS and Protobuf need, with reasons.
+# deploy/sanitizer/asan.options: what the uninstrumented Debian libraries need, with reasons.
 asan_for_libraries=$(grep -v -E '^\s*(#|$)' "$supp/asan.options" | paste -sd: -)
 asan_common="detect_leaks=1:check_initialization_order=1:strict_init_order=1:$asan_for_libraries"
 ubsan_common="print_stacktrace=1:halt_on_error=1"
