@@ -14,6 +14,8 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(IGMPC_WERROR "Treat warnings in igmpc's own code as errors" ON)
 option(IGMPC_BUILD_TESTS "Build the test suite" ON)
 option(IGMPC_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)
+# deploy/test.sh turns it off in build/: the unit tests run in its sanitized build instead.
+option(IGMPC_UNIT_TESTS "Build the unit test executables (tests/unit, ctest label unit)" ON)
 option(IGMPC_SANITIZE "Build every target with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(IGMPC_FUZZ "Build the libFuzzer targets of tests/fuzz (needs clang)" OFF)
 

@@ -242,10 +242,17 @@ AgentReport GeolocationAgentNode::run() {
                                options_.simulator_timeout_seconds);
   };
 
-  // Join at the simulator's current step: 0 on a fresh start (it waits for every agent), later
-  // after a restart (the clock is durable).
-  while (clock_step_ < 0 && !dds::stopRequested() && !simulatorGone()) {
-    waitFor([&] { return clock_step_ >= 0; }, Clock::now() + std::chrono::seconds(1));
+  // Join at the simulator's current step: 0 on a fresh start (it waits for every agent to say it
+  // hears the simulator and the coordinator: discovery of one pair can take seconds under packet
+  // loss), later after a restart (the clock is durable).
+  auto clockStarted = [&] {
+    if (peers_.seen(dds::Role::kSimulator) && peers_.seen(dds::Role::kCoordinator)) {
+      heartbeat.markConnected();
+    }
+    return clock_step_ >= 0;
+  };
+  while (!clockStarted() && !dds::stopRequested() && !simulatorGone()) {
+    waitFor(clockStarted, Clock::now() + std::chrono::seconds(1));
   }
   joined_ = Clock::now();
   report_.joined_at_step = std::max(0, clock_step_);

@@ -4,9 +4,10 @@
 #
 #   1. deploy/bootstrap.sh (installs clang and libclang-rt-14-dev with the other packages);
 #   2. configures BUILD_DIR (default build-sanitize/) with clang++, IGMPC_SANITIZE=ON,
-#      IGMPC_FUZZ=ON, RelWithDebInfo, and builds it;
+#      IGMPC_FUZZ=ON, -O1 -gline-tables-only with assertions on, and builds it (--scope unit:
+#      only the unit test executables and the fuzz targets);
 #   3. ctest -LE security: unit, integration, runtime and system tests, and each fuzz target over
-#      its seeds and regression inputs;
+#      its seeds and regression inputs (--scope unit: ctest -L 'unit|fuzz');
 #   4. each fuzz target for --fuzz-seconds from its seed corpus and BUILD_DIR/fuzz/corpus/<target>
 #      (kept between runs, so later runs start where earlier ones stopped), printing executions.
 #
@@ -29,6 +30,8 @@ Options:
   --fuzz-seconds N   run each fuzz target for N seconds (default 60; 0 skips fuzzing)
   --jobs N           parallel build and test jobs (default: nproc)
   --build-dir DIR    build directory (default: build-sanitize, relative to the repository)
+  --scope all|unit   all (default): every target and every test but the security ones; unit:
+                     the unit tests and the fuzz targets only (what deploy/test.sh runs)
   --skip-tests       build, then only fuzz
   --help             this text
 
@@ -44,6 +47,7 @@ fuzz_seconds=60
 jobs=$(nproc)
 build_dir=build-sanitize
 run_tests=1
+scope=all
 ctest_args=()
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -51,11 +55,17 @@ while [ $# -gt 0 ]; do
     --jobs) jobs=${2:?--jobs needs a number}; shift 2 ;;
     --build-dir) build_dir=${2:?--build-dir needs a directory}; shift 2 ;;
     --skip-tests) run_tests=0; shift ;;
+    --scope) scope=${2:?--scope needs all or unit}; shift 2 ;;
     --help|-h) usage; exit 0 ;;
     --) shift; ctest_args=("$@"); break ;;
     *) echo "sanitize: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
+case "$scope" in
+  all) build_targets=(); test_selection=(-LE security) ;;
+  unit) build_targets=(--target igmpc_unit_tests); test_selection=(-L '^(unit|fuzz)$') ;;
+  *) echo "sanitize: --scope is all or unit, not '$scope'" >&2; exit 2 ;;
+esac
 for number in "$fuzz_seconds" "$jobs"; do
   [[ "$number" =~ ^[0-9]+$ ]] || { echo "sanitize: '$number' is not a number" >&2; exit 2; }
 done
@@ -70,11 +80,14 @@ seconds_since() { echo $(($(date +%s) - $1)); }
 # --- configure and build ------------------------------------------------------------------------
 start=$(date +%s)
 mkdir -p "$build_dir"
-cmake -S "$root" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+# -O1 and line tables only: a third less compile time than -O2 -g, and enough for the reports'
+# stacks. No NDEBUG: assertions (Eigen's dimension checks too) are part of what is checked.
+cmake -S "$root" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Sanitize \
+  -DCMAKE_CXX_FLAGS_SANITIZE="-O1 -gline-tables-only" \
   -DCMAKE_CXX_COMPILER=clang++ -DIGMPC_SANITIZE=ON -DIGMPC_FUZZ=ON \
   >"$build_dir/configure.log" 2>&1 || { cat "$build_dir/configure.log" >&2; exit 1; }
-cmake --build "$build_dir" --parallel "$jobs"
-echo "sanitize: configure and build took $(seconds_since "$start") s with $jobs jobs"
+cmake --build "$build_dir" --parallel "$jobs" "${build_targets[@]}"
+echo "sanitize: configure and build ($scope) took $(seconds_since "$start") s with $jobs jobs"
 
 # --- sanitizer settings ---------------------------------------------------------------------------
 supp="$root/deploy/sanitizer"
@@ -98,7 +111,7 @@ if [ "$run_tests" = 1 ]; then
   UBSAN_OPTIONS=$(with_caller "$ubsan_common:log_path=$logs/report" "${UBSAN_OPTIONS:-}") \
   LSAN_OPTIONS=$(with_caller "$lsan_common" "${LSAN_OPTIONS:-}") \
     ctest --test-dir "$build_dir" --output-on-failure --parallel "$jobs" --timeout 900 \
-      -LE security "${ctest_args[@]}" || ctest_status=$?
+      "${test_selection[@]}" "${ctest_args[@]}" || ctest_status=$?
   echo "sanitize: ctest took $(seconds_since "$start") s (exit status $ctest_status)"
   [ "$ctest_status" = 0 ] || failures+=("ctest")
   reports=$(find "$logs" -type f | sort)

@@ -1,18 +1,39 @@
 #!/usr/bin/env bash
-# The whole test suite from a clean clone: install packages, configure, build into build/, run
-# every test through ctest (IGMPC_TEST_SECURITY=1 adds the DDS-Security tests).
-# Usage: deploy/test.sh [extra ctest arguments]
+# The whole test suite from a clean clone, in two builds:
+#   1. build/ (Release): every process-level test through ctest: integration, runtime, system,
+#      fault and report-rendering tests, the igmpc CLI checks (IGMPC_TEST_SECURITY=1 adds the
+#      DDS-Security tests). The unit tests are not built here (IGMPC_UNIT_TESTS=OFF) ...
+#   2. ... they run in build-sanitize/ under AddressSanitizer and UndefinedBehaviorSanitizer,
+#      with the fuzz targets' seeds and regressions, then each fuzz target for
+#      $IGMPC_FUZZ_SECONDS (default 30) s: deploy/sanitize.sh --scope unit.
+# Both stages run even if the first fails; the exit status is 0 only if both pass.
+# Usage: deploy/test.sh [extra ctest arguments for stage 1]
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$root"
 
 "$root/deploy/bootstrap.sh"
 jobs=$(nproc)
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >build-configure.log 2>&1 || {
-  cat build-configure.log >&2; exit 1; }
+start=$(date +%s)
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DIGMPC_UNIT_TESTS=OFF \
+  >build-configure.log 2>&1 || { cat build-configure.log >&2; exit 1; }
 cmake --build build --parallel "$jobs"
+echo "test: build/ took $(($(date +%s) - start)) s"
 # The DDS-Security system tests are known to be flaky upstream (docs/security.md): they run
 # only with IGMPC_TEST_SECURITY=1 (or `ctest --test-dir build -L security`).
 exclude=(-LE security)
 if [ "${IGMPC_TEST_SECURITY:-0}" = 1 ]; then exclude=(); fi
-ctest --test-dir build --output-on-failure --parallel "$jobs" --timeout 900 "${exclude[@]}" "$@"
+failed=()
+ctest --test-dir build --output-on-failure --parallel "$jobs" --timeout 900 "${exclude[@]}" "$@" ||
+  failed+=("process-level tests (build/)")
+
+start=$(date +%s)
+"$root/deploy/sanitize.sh" --scope unit --fuzz-seconds "${IGMPC_FUZZ_SECONDS:-30}" ||
+  failed+=("sanitized unit tests and fuzzing (build-sanitize/)")
+echo "test: sanitized stage took $(($(date +%s) - start)) s"
+
+if [ ${#failed[@]} -gt 0 ]; then
+  printf 'test: FAILED: %s\n' "${failed[@]}" >&2
+  exit 1
+fi
+echo "test: all passed"

@@ -119,13 +119,18 @@ SimulatorReport GeolocationSimulatorNode::run() {
       {dds::Role::kSimulator, RobotId(-1), 0, dds::NodeState::kStarting, config_.name},
       options_.heartbeat_period_seconds);
 
-  // Wait for the peers, so the lockstep run does not start without them.
+  // Wait for the peers, so the lockstep run does not start without them: each must be seen and,
+  // with a coordinator, say it hears the peers it needs (the coordinator every agent, each agent
+  // the coordinator), since discovery is per pair and under loss one pair can take seconds more.
   const Clock::time_point startup_deadline = after(options_.startup_timeout_seconds);
+  auto ready = [&](dds::Role role, RobotId robot) {
+    return peers_.seen(role, robot) && (!options_.expect_coordinator || peers_.connected(role, robot));
+  };
   auto everyoneSeen = [&] {
     for (const GeolocationUavConfig& uav : config_.uavs) {
-      if (!peers_.seen(dds::Role::kAgent, uav.id)) return false;
+      if (!ready(dds::Role::kAgent, uav.id)) return false;
     }
-    return !options_.expect_coordinator || peers_.seen(dds::Role::kCoordinator);
+    return !options_.expect_coordinator || ready(dds::Role::kCoordinator, RobotId(-1));
   };
   const Clock::time_point earliest_start = after(options_.start_delay_seconds);
   while (!dds::stopRequested() && (!everyoneSeen() || Clock::now() < earliest_start) &&
@@ -135,10 +140,15 @@ SimulatorReport GeolocationSimulatorNode::run() {
   for (const GeolocationUavConfig& uav : config_.uavs) {
     if (!peers_.seen(dds::Role::kAgent, uav.id)) {
       log()->warn("simulator: agent {} did not appear; its UAV holds its roll", uav.id.value);
+    } else if (!ready(dds::Role::kAgent, uav.id)) {
+      log()->warn("simulator: agent {} does not hear the coordinator yet; starting anyway",
+                  uav.id.value);
     }
   }
   if (options_.expect_coordinator && !peers_.seen(dds::Role::kCoordinator)) {
     log()->warn("simulator: the coordinator did not appear; agents fly on their fallback");
+  } else if (options_.expect_coordinator && !ready(dds::Role::kCoordinator, RobotId(-1))) {
+    log()->warn("simulator: the coordinator does not hear every agent yet; starting anyway");
   }
 
   log()->info("simulator: {} in {} mode, {} UAVs, {} targets, {} steps", config_.name,

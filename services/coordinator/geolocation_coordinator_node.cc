@@ -310,7 +310,17 @@ CoordinatorReport GeolocationCoordinatorNode::run() {
   // The simulator's clock says where the mission is: step 0 on a fresh start; later after a
   // restart, when the belief is rebuilt from the agents' durable contributions.
   int first_step = 0;
-  bool started = waitFor([&] { return clock_step_ >= 0; }, Clock::time_point::max());
+  // Connected (the simulator waits for it before step 0) once it hears the simulator and every
+  // agent.
+  auto clockStarted = [&] {
+    bool everyone = peers_.seen(dds::Role::kSimulator);
+    for (const GeolocationUavConfig& uav : config_.uavs) {
+      everyone = everyone && peers_.seen(dds::Role::kAgent, uav.id);
+    }
+    if (everyone) heartbeat.markConnected();
+    return clock_step_ >= 0;
+  };
+  bool started = waitFor(clockStarted, Clock::time_point::max());
   if (started) {
     first_step = clock_step_;
     if (first_step > 0) belief = rebuild(first_step, planner.config());

@@ -1,10 +1,11 @@
 # The distributed runtime's tests.
-#   igmpc_runtime_tests: the adapter and the runtimes in one process (in-process transport, and
-#                        Fast DDS loopback inside one participant). Fast.
+#   igmpc_runtime_tests: the adapter and the runtimes in one process (in-process transport, Fast
+#                        DDS loopback, datagram faults between two participants). Fast.
 #   igmpc_system_tests:  real processes over real Fast DDS (launch-local.sh, network namespaces,
 #                        fault injection, docker-compose config). Label "system".
-#   igmpc_fault_tests:   processes killed, hung and restarted, and packet loss in network
-#                        namespaces (docs/reliability.md). Label "fault".
+#   igmpc_fault_tests:   processes killed, hung and restarted, packet loss in network
+#                        namespaces, datagrams delayed, duplicated and reordered
+#                        (docs/reliability.md). Label "fault".
 #   igmpc_security_tests: the same with DDS-Security on (docs/security.md). Label "security";
 #                        deploy/test.sh leaves them out unless IGMPC_TEST_SECURITY=1,
 #                        because Fast DDS 2.9.1's secure discovery sometimes never completes
@@ -13,6 +14,7 @@ find_package(nlohmann_json 3 REQUIRED)
 
 add_executable(igmpc_runtime_tests
   adapter_test.cc
+  datagram_fault_transport_test.cc
   in_process_runtime_test.cc
 )
 target_compile_definitions(igmpc_runtime_tests PRIVATE IGMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -44,5 +46,5 @@ function(igmpc_process_tests name label)
 endfunction()
 
 igmpc_process_tests(igmpc_system_tests system system_test.cc)
-igmpc_process_tests(igmpc_fault_tests fault fault_test.cc)
+igmpc_process_tests(igmpc_fault_tests fault fault_test.cc datagram_fault_test.cc)
 igmpc_process_tests(igmpc_security_tests security security_test.cc)

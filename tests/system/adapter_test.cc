@@ -188,6 +188,20 @@ TEST(PeerTable, FinishedPeerIsHeardButNotLive) {
   EXPECT_FALSE(peers.seen(Role::kCoordinator));
 }
 
+TEST(PeerTable, ConnectedIsWhatThePeersLastHeartbeatSaid) {
+  PeerTable peers;
+  const Clock::time_point now = Clock::now();
+  EXPECT_FALSE(peers.connected(Role::kCoordinator));
+  HeartbeatSample heartbeat{Role::kCoordinator, RobotId(-1), 0, NodeState::kRunning, "x"};
+  peers.record(heartbeat, now);
+  EXPECT_TRUE(peers.seen(Role::kCoordinator));
+  EXPECT_FALSE(peers.connected(Role::kCoordinator));
+  heartbeat.connected = true;
+  peers.record(heartbeat, now);
+  EXPECT_TRUE(peers.connected(Role::kCoordinator));
+  EXPECT_FALSE(peers.connected(Role::kAgent, RobotId(0)));
+}
+
 TEST(InProcessTransport, ReplaysHistoryToALateSubscriber) {
   InProcessTransport transport;
   transport.publish(StepClockSample{0, 5, false, false});
@@ -249,6 +263,23 @@ class Collector {
   std::mutex mutex_;
   std::vector<Sample> samples_;
 };
+
+TEST(FastDdsTransport, HeartbeatCarriesWhetherItsSenderIsConnected) {
+  FastDdsTransport transport(loopbackOptions());
+  Collector heartbeats;
+  transport.subscribe(Topic::kHeartbeat, heartbeats.handler());
+  HeartbeatSample heartbeat{Role::kAgent, RobotId(1), 0, NodeState::kStarting, "s"};
+  heartbeat.connected = true;
+  // Best effort, and the reader may not be matched yet: send until one arrives.
+  for (int attempt = 0; attempt < 100 && heartbeats.samples().empty(); ++attempt) {
+    transport.publish(heartbeat);
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  ASSERT_FALSE(heartbeats.samples().empty());
+  const auto received = std::get<HeartbeatSample>(heartbeats.samples().front());
+  EXPECT_TRUE(received.connected);
+  EXPECT_EQ(received.robot, RobotId(1));
+}
 
 TEST(FastDdsTransport, LoopbackCarriesEveryNumberExactly) {
   FastDdsTransport transport(loopbackOptions());

@@ -1,9 +1,11 @@
 // Faults the distributed runtime must survive (issue 7), with real processes over real Fast DDS
 // in lockstep: an agent killed and restarted, an agent hung and resumed, the coordinator killed
-// and restarted, and 30% packet loss. docs/reliability.md states what each proves.
+// and restarted, a partition and a restart soak (packet loss, delay, duplication and reordering:
+// datagram_fault_test.cc). docs/reliability.md states what each proves.
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -23,8 +25,15 @@ namespace {
 constexpr int kSteps = 40;
 /// The liveliness timeout every process gets [s]: a silent peer counts as gone after it.
 constexpr double kLease = 2.0;
-/// Loss is noticed between two plans: up to one (Ipopt) planning step late [s].
-constexpr double kPlanSlack = 2.5;
+/// Loss is noticed between two plans: up to the longest (Ipopt) planning step of the mission
+/// late, plus a heartbeat period and a poll [s] (planning is slower under a sanitizer or load).
+double planSlack(const nlohmann::json& coordinator) {
+  double longest = 0.0;
+  for (const nlohmann::json& seconds : coordinator.at("planning_wall_seconds")) {
+    longest = std::max(longest, seconds.get<double>());
+  }
+  return longest + 0.5;
+}
 /// The robot whose agent is killed or hung (robot 1 sees the targets more often early on), and
 /// the other.
 constexpr int kVictim = 1;
@@ -54,6 +63,11 @@ int lastNumber(const std::string& path, const std::regex& pattern) {
 
 int lastFusedStep(const std::string& log) {
   static const std::regex pattern("coordinator: step ([0-9]+) fused");
+  return lastNumber(log, pattern);
+}
+
+int lastSimulatedStep(const std::string& log) {
+  static const std::regex pattern("simulator: step ([0-9]+) published");
   return lastNumber(log, pattern);
 }
 
@@ -133,7 +147,9 @@ class Mission {
 };
 
 TEST(Faults, AgentKilledAndRestartedCatchesUpAndNothingIsFusedTwice) {
-  Mission mission("fault-agent-restart", "agent-" + kVictimName);
+  // Over UDP: a process started after a SIGKILL over shared memory can find its peers' ports
+  // reset by the dead one's zombie port (Fast DDS 2.9.1; docs/reliability.md, known problems).
+  Mission mission("fault-agent-restart", "agent-" + kVictimName, kSteps, kLease, "--network udp");
   const std::string command = mission.command("agent-" + kVictimName);
   auto first = std::make_unique<ChildProcess>(command, mission.dir + "/agent-" + kVictimName + "-first.log");
   ASSERT_TRUE(waitUntil([&] { return lastFusedStep(mission.dir + "/coordinator.log") >= 10; },
@@ -178,7 +194,7 @@ TEST(Faults, AgentKilledAndRestartedCatchesUpAndNothingIsFusedTwice) {
   }
   ASSERT_GT(lost_at, 0.0) << coordinator.at("peer_events").dump();
   EXPECT_GE(lost_at - killed_at, kLease - 0.3);
-  EXPECT_LE(lost_at - killed_at, kLease + kPlanSlack);
+  EXPECT_LE(lost_at - killed_at, kLease + planSlack(coordinator));
   EXPECT_GT(back_at, lost_at);
   // Meanwhile its UAV held its roll and the other flew on its plans.
   EXPECT_GT(mission.json("simulator.json").at("missing_commands").get<int>(), 0);
@@ -199,8 +215,19 @@ TEST(Faults, HungAgentIsNoticedAndRejoinsWithWhatItSaw) {
   ASSERT_GT(agent, 0);
   ::kill(agent, SIGSTOP);
   const double stopped_at = unixSeconds();
-  std::this_thread::sleep_for(std::chrono::duration<double>(2.5 * kLease));
+  const int stopped_in_step = lastSimulatedStep(mission.dir + "/simulator.log");
+  // Hung until the others have flown on a few steps without it (not a fixed time: a step takes
+  // longer under load or a sanitizer), and at least 2.5 leases; well within the DDS lease (10 s).
+  const bool flew_on = waitUntil(
+      [&] {
+        return unixSeconds() - stopped_at >= 2.5 * kLease &&
+               lastSimulatedStep(mission.dir + "/simulator.log") >= stopped_in_step + 3;
+      },
+      std::chrono::seconds(8));
+  const double hung_for = unixSeconds() - stopped_at;
   ::kill(agent, SIGCONT);
+  ASSERT_TRUE(flew_on) << "the mission did not go on without the hung agent\n"
+                       << launchLog(mission.dir);
   ASSERT_EQ(mission.launch.wait(std::chrono::seconds(150)), 0) << launchLog(mission.dir);
 
   const nlohmann::json coordinator = mission.json("coordinator.json");
@@ -226,18 +253,19 @@ TEST(Faults, HungAgentIsNoticedAndRejoinsWithWhatItSaw) {
   }
   EXPECT_EQ(lost, 1) << coordinator.at("peer_events").dump();
   EXPECT_EQ(rejoined, 1);
-  EXPECT_LE(lost_at - stopped_at, kLease + kPlanSlack);
+  EXPECT_LE(lost_at - stopped_at, kLease + planSlack(coordinator));
   for (const nlohmann::json& step : report.at("steps")) {
     EXPECT_TRUE(step.at("feasible").get<bool>()) << "step " << step.at("step");
   }
-  std::cout << "[ measured ] hung for " << 2.5 * kLease << " s: noticed after "
+  std::cout << "[ measured ] hung for " << hung_for << " s: noticed after "
             << lost_at - stopped_at << " s, " << report.at("skipped_steps")
             << " steps skipped, " << coordinator.at("late_samples")
             << " late samples fused\n";
 }
 
 TEST(Faults, RestartedCoordinatorRebuildsTheBeliefAndResumesPlanning) {
-  Mission mission("fault-coordinator-restart", "coordinator");
+  // Over UDP, as the agent restart (shared-memory zombie ports after a SIGKILL).
+  Mission mission("fault-coordinator-restart", "coordinator", kSteps, kLease, "--network udp");
   const std::string command = mission.command("coordinator");
   auto first = std::make_unique<ChildProcess>(command, mission.dir + "/coordinator-first.log");
   ASSERT_TRUE(
@@ -333,7 +361,7 @@ TEST(Faults, PartitionedAgentFliesItsFallbackAndItsContributionsAreFusedAfterHea
     }
   }
   ASSERT_GT(lost_at, 0.0) << coordinator.at("peer_events").dump();
-  EXPECT_LE(lost_at - cut_at, kLease + kPlanSlack);
+  EXPECT_LE(lost_at - cut_at, kLease + planSlack(coordinator));
   EXPECT_GT(back_at - cut_at, 10.0);  // not before the heal
   EXPECT_GT(back_at, lost_at);
   std::cout << "[ measured ] partition of 10 s: noticed after " << lost_at - cut_at
@@ -363,10 +391,24 @@ TEST(Faults, AgentRestartSoakLeavesSharedMemoryAndMemoryFlat) {
   // The hung agent talks over UDP only: a participant starting while a shared-memory peer is
   // hung resets that peer's port, which leaves it deaf once resumed (docs/reliability.md). The
   // restarted lives use shared memory with the simulator and the coordinator.
+  // The DDS participant lease too: a process hung past its peers' lease must be rediscovered
+  // when it resumes, and after a long hang Fast DDS 2.9.1 once did not rediscover one pair
+  // (docs/reliability.md, known problems); that is not what the soak measures.
+  const std::string qos = freshRunDir("fault-restart-soak-qos") + "/profiles.xml";
+  {
+    std::string profiles = readText(sourceDir() + "/deploy/fastdds_profiles.xml");
+    const std::string lease = "<leaseDuration><sec>10</sec>";
+    ASSERT_NE(profiles.find(lease), std::string::npos);
+    for (std::size_t at; (at = profiles.find(lease)) != std::string::npos;) {
+      profiles.replace(at, lease.size(), "<leaseDuration><sec>3600</sec>");
+    }
+    std::ofstream(qos) << profiles;
+  }
   Mission mission("fault-restart-soak", "agent-" + kVictimName + " --external agent-" + kOtherName,
                   kSteps, kLongLease,
-                  "--simulator-arg --command-timeout --simulator-arg 1000 "
-                  "--coordinator-arg --contribution-timeout --coordinator-arg 1000");
+                  "--qos " + qos +
+                      " --simulator-arg --command-timeout --simulator-arg 1000"
+                      " --coordinator-arg --contribution-timeout --coordinator-arg 1000");
   const std::string command = mission.command("agent-" + kVictimName);
   std::string other_command = mission.command("agent-" + kOtherName);
   const std::size_t network = other_command.find("--network shm");
@@ -429,30 +471,6 @@ TEST(Faults, AgentRestartSoakLeavesSharedMemoryAndMemoryFlat) {
     EXPECT_LT(after[i] - baseline[i], 1024 + 16 * (kRestarts - kWarmUp)) << names[i];
   }
   std::cout << "\n";
-}
-
-TEST(Faults, ThirtyPercentPacketLossChangesNoNumber) {
-  const std::string in_process = freshRunDir("loss-in-process");
-  const std::string distributed = freshRunDir("loss-distributed");
-  ASSERT_EQ(runInProcess(scenario("geolocation_paper"), in_process, "--steps 12"), 0);
-  const NamespacePair namespaces;
-  ASSERT_TRUE(namespaces.error.empty()) << namespaces.error;
-  for (const std::string& ns : {namespaces.core, namespaces.agents}) {
-    const std::string error = NamespacePair::dropOutgoing(ns, 30);
-    ASSERT_TRUE(error.empty()) << error;
-  }
-  ASSERT_EQ(launchLocal(scenario("geolocation_paper"), distributed, testDomain(),
-                        "--steps 12 --network udp --core-netns " + namespaces.core +
-                            " --agent-netns " + namespaces.agents),
-            0)
-      << launchLog(distributed);
-  expectSameRun(in_process, distributed);
-  // The loss was real: the rules counted their drops.
-  for (const std::string& ns : {namespaces.core, namespaces.agents}) {
-    EXPECT_GT(NamespacePair::droppedPackets(ns), 100) << ns;
-  }
-  std::cout << "[ measured ] packets dropped: core " << NamespacePair::droppedPackets(namespaces.core)
-            << ", agents " << NamespacePair::droppedPackets(namespaces.agents) << "\n";
 }
 
 }  // namespace

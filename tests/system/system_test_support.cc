@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -229,8 +230,30 @@ int processRunning(const std::string& binary, const std::vector<std::string>& te
   return -1;
 }
 
+namespace {
+
+/// Deletes the namespaces a test process left behind when it died before its destructors ran
+/// (a test ctest killed at its timeout): "igmpc-...-<pid>" whose process is gone.
+void removeStaleNamespaces() {
+  std::istringstream list(output("ip netns list 2>/dev/null"));
+  for (std::string line; std::getline(list, line);) {
+    const std::string name = line.substr(0, line.find(' '));
+    const std::size_t dash = name.rfind('-');
+    if (name.rfind("igmpc-", 0) != 0 || dash == std::string::npos) continue;
+    const std::string pid = name.substr(dash + 1);
+    if (pid.empty() || pid.size() > 9 || pid.find_first_not_of("0123456789") != std::string::npos) {
+      continue;
+    }
+    if (::kill(std::stoi(pid), 0) == 0 || errno != ESRCH) continue;
+    run("ip netns del " + name + " 2>/dev/null");
+  }
+}
+
+}  // namespace
+
 NamespacePair::NamespacePair() {
-  const std::string id = std::to_string(::getpid() % 100000);
+  removeStaleNamespaces();
+  const std::string id = std::to_string(::getpid());
   core = "igmpc-core-" + id;
   agents = "igmpc-agents-" + id;
   core_link = "igc" + id;
@@ -293,7 +316,8 @@ long NamespacePair::droppedPackets(const std::string& ns) {
 }
 
 SwitchedNamespaces::SwitchedNamespaces(int count) {
-  const std::string id = std::to_string(::getpid() % 100000);
+  removeStaleNamespaces();
+  const std::string id = std::to_string(::getpid());
   switch_name_ = "igmpc-sw-" + id;
   std::vector<std::string> steps = {
       "ip netns add " + switch_name_,

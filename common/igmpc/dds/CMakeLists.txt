@@ -37,6 +37,7 @@ configure_file(default_profiles.cc.in ${CMAKE_CURRENT_BINARY_DIR}/default_profil
 
 add_library(igmpc_dds
   contribution_ledger.cc
+  datagram_fault_transport.cc
   drop_counters.cc
   mission_ids.cc
   peak_memory.cc

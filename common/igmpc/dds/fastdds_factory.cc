@@ -1,5 +1,7 @@
 #include "igmpc/dds/fastdds_factory.h"
 
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastrtps/xmlparser/XMLProfileManager.h>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/dds/log/Log.hpp>
@@ -87,6 +89,32 @@ void applySecurity(const FastDdsOptions& options, fdds::DomainParticipantQos& qo
     }
     properties.emplace_back(name, "file://" + path.string());
   }
+}
+
+std::shared_ptr<DatagramFaultCounters> applyDatagramFaults(const FastDdsOptions& options,
+                                                           fdds::DomainParticipantQos& qos) {
+  if (!options.datagram_faults.any()) return nullptr;
+  auto counters = std::make_shared<DatagramFaultCounters>();
+  std::vector<std::shared_ptr<eprosima::fastdds::rtps::TransportDescriptorInterface>>& transports =
+      qos.transport().user_transports;
+  bool wrapped = false;
+  for (auto& transport : transports) {
+    if (std::dynamic_pointer_cast<eprosima::fastdds::rtps::UDPv4TransportDescriptor>(transport)) {
+      transport = std::make_shared<DatagramFaultTransportDescriptor>(
+          transport, options.datagram_faults, counters);
+      wrapped = true;
+    }
+  }
+  if (!wrapped) {
+    transports.push_back(std::make_shared<DatagramFaultTransportDescriptor>(
+        std::make_shared<eprosima::fastdds::rtps::UDPv4TransportDescriptor>(),
+        options.datagram_faults, counters));
+  }
+  qos.transport().use_builtin_transports = false;
+  eprosima::fastrtps::LibrarySettingsAttributes library;
+  library.intraprocess_delivery = eprosima::fastrtps::INTRAPROCESS_OFF;
+  eprosima::fastrtps::xmlparser::XMLProfileManager::library_settings(library);
+  return counters;
 }
 
 void prepareFastDdsFactory(const std::string& profiles_file) {

@@ -3,8 +3,10 @@
 // Private to igmpc_dds: shared set-up of the Fast DDS participant factory.
 
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <memory>
 #include <string>
 
+#include "igmpc/dds/datagram_fault_transport.h"
 #include "igmpc/dds/fastdds_transport.h"
 
 namespace igmpc::dds {
@@ -19,5 +21,13 @@ void prepareFastDdsFactory(const std::string& profiles_file);
 /// naming the first file missing from the folder.
 void applySecurity(const FastDdsOptions& options,
                    eprosima::fastdds::dds::DomainParticipantQos& qos);
+
+/// With options.datagram_faults on: wraps each UDPv4 transport of `qos` (the profile's, with its
+/// settings) in a DatagramFaultTransport, turns the builtin transports off, and turns Fast DDS's
+/// intraprocess delivery off for the whole process, so that participants of one process (the
+/// tests) also talk through the faulty transport. Returns the transport's counters; null (and
+/// `qos` untouched) when the faults are off.
+std::shared_ptr<DatagramFaultCounters> applyDatagramFaults(
+    const FastDdsOptions& options, eprosima::fastdds::dds::DomainParticipantQos& qos);
 
 }  // namespace igmpc::dds

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "igmpc/core/error.h"
+#include "igmpc/dds/datagram_fault_transport.h"
 #include "igmpc/dds/fastdds_factory.h"
 #include "igmpc/dds/invalid_sample.h"
 #include "igmpc/dds/msg_conversions.h"
@@ -150,6 +151,17 @@ class WriterListener final : public fdds::DataWriterListener {
 
 }  // namespace
 
+std::string DatagramFaults::validate() const {
+  if (delay_ms < 0) return "delay_ms: must be >= 0, got " + std::to_string(delay_ms);
+  if (!(duplicate >= 0.0 && duplicate <= 1.0)) {
+    return "duplicate: a probability in [0, 1], got " + std::to_string(duplicate);
+  }
+  if (!(reorder >= 0.0 && reorder <= 1.0)) {
+    return "reorder: a probability in [0, 1], got " + std::to_string(reorder);
+  }
+  return {};
+}
+
 std::string FastDdsOptions::validate() const {
   if (domain_id < 0 || domain_id > 232) {
     return "domain_id: must be in [0, 232], got " + std::to_string(domain_id);
@@ -162,6 +174,14 @@ std::string FastDdsOptions::validate() const {
   if (participant_name.empty()) return "participant_name: must not be empty";
   if (!security_dir.empty() && security_identity.empty()) {
     return "security_identity: must be set with security_dir";
+  }
+  if (const std::string error = datagram_faults.validate(); !error.empty()) {
+    return "datagram_faults." + error;
+  }
+  if (datagram_faults.any() && participant_profile != "igmpc_participant_udp") {
+    return "datagram_faults: need participant_profile igmpc_participant_udp (--network udp): "
+           "they are injected in the UDP transport, and shared memory would carry the traffic "
+           "past them";
   }
   return {};
 }
@@ -188,6 +208,8 @@ struct FastDdsTransport::Impl {
   SubscriptionId next_subscription = 1;
   mutable std::mutex mutex;
   DropCounters drops;
+  // Set when options.datagram_faults are on.
+  std::shared_ptr<DatagramFaultCounters> datagram_faults;
 
   // The topic of `topic`, created with its type on first use. Caller holds `mutex`.
   template <typename SampleType>
@@ -254,6 +276,7 @@ FastDdsTransport::FastDdsTransport(const FastDdsOptions& options)
   }
   qos.name(options.participant_name);
   applySecurity(options, qos);
+  impl_->datagram_faults = applyDatagramFaults(options, qos);
   impl_->participant = factory->create_participant(options.domain_id, qos);
   if (impl_->participant == nullptr) {
     throw std::runtime_error(
@@ -285,6 +308,12 @@ FastDdsTransport::~FastDdsTransport() {
   }
   impl_->participant->delete_contained_entities();
   fdds::DomainParticipantFactory::get_instance()->delete_participant(impl_->participant);
+  if (impl_->datagram_faults != nullptr) {
+    // Final: the participant's transports are gone.
+    const DatagramFaultCounts counts = impl_->datagram_faults->snapshot();
+    log()->info("datagram faults: {} received, {} delayed, {} duplicated, {} reordered",
+                counts.received, counts.delayed, counts.duplicated, counts.reordered);
+  }
 }
 
 void FastDdsTransport::advertise(Topic topic) {
@@ -401,6 +430,11 @@ bool FastDdsTransport::flush(std::chrono::milliseconds timeout) {
 }
 
 const DropCounters& FastDdsTransport::drops() const { return impl_->drops; }
+
+DatagramFaultCounts FastDdsTransport::datagramFaults() const {
+  if (impl_->datagram_faults == nullptr) return {};
+  return impl_->datagram_faults->snapshot();
+}
 
 int FastDdsTransport::matchedReaders(Topic topic) const {
   const std::lock_guard lock(impl_->mutex);

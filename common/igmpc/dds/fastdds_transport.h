@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -9,6 +10,34 @@
 #include "igmpc/dds/transport.h"
 
 namespace igmpc::dds {
+
+/// Faults the UDP transport injects into every datagram it receives, for the fault tests
+/// (docs/reliability.md): the reliable protocol must repair them. All zero: off.
+struct DatagramFaults {
+  /// Every datagram is delivered this long after it arrived [ms].
+  int delay_ms = 0;
+  /// Probability in [0, 1] that a datagram is delivered twice.
+  double duplicate = 0.0;
+  /// Probability in [0, 1] that a datagram is held back and delivered right after the next one
+  /// from the same sender, or, if none comes, at its hold deadline (arrival + max(delay_ms,
+  /// 10 ms)): nothing is lost.
+  double reorder = 0.0;
+  /// Seed of the draws (std::mt19937_64), so that a run's decisions are repeatable.
+  std::uint64_t seed = 0;
+
+  /// True if any fault is on.
+  bool any() const { return delay_ms > 0 || duplicate > 0.0 || reorder > 0.0; }
+  /// Empty if valid, else the first bad field and why.
+  std::string validate() const;
+};
+
+/// What the datagram faults of one participant did so far.
+struct DatagramFaultCounts {
+  std::int64_t received = 0;    ///< Datagrams the UDP transport received.
+  std::int64_t delayed = 0;     ///< Delivered delay_ms or more after they arrived.
+  std::int64_t duplicated = 0;  ///< Second copies delivered.
+  std::int64_t reordered = 0;   ///< Delivered after a later datagram of the same sender.
+};
 
 /// How a process joins the mission's DDS domain.
 struct FastDdsOptions {
@@ -37,6 +66,10 @@ struct FastDdsOptions {
   /// The mission's robots, whose partitions the readers subscribe to when `partition` is set.
   std::vector<RobotId> robots;
 
+  /// Datagram faults (fault tests only). Need participant_profile "igmpc_participant_udp":
+  /// shared memory would carry the traffic past them.
+  DatagramFaults datagram_faults;
+
   /// Empty if valid, else the first bad field and why.
   std::string validate() const;
 };
@@ -61,6 +94,10 @@ class FastDdsTransport final : public Transport {
 
   /// Readers currently matched by the writer of `topic` (0 if it has none).
   int matchedReaders(Topic topic) const;
+
+  /// What options.datagram_faults did so far (all zero when they are off). The destructor logs
+  /// the final counts (info) when they are on.
+  DatagramFaultCounts datagramFaults() const;
 
  private:
   struct Impl;

@@ -38,6 +38,13 @@ void HeartbeatSender::update(int step, NodeState state) {
   sendLocked();
 }
 
+void HeartbeatSender::markConnected() {
+  const std::lock_guard lock(mutex_);
+  if (heartbeat_.connected) return;
+  heartbeat_.connected = true;
+  sendLocked();
+}
+
 void HeartbeatSender::sendLocked() {
   try {
     transport_.publish(heartbeat_);

@@ -22,6 +22,8 @@ class HeartbeatSender {
 
   /// Updates what the next heartbeat says and sends it now.
   void update(int step, NodeState state);
+  /// From now on the heartbeats say the process hears every peer it needs; sends one now.
+  void markConnected();
 
  private:
   void sendLocked();

@@ -264,6 +264,7 @@ msg::Heartbeat toMsg(const HeartbeatSample& sample) {
   message.step(sample.step);
   message.state(static_cast<msg::NodeState>(sample.state));
   message.scenario(sample.scenario);
+  message.connected(sample.connected);
   return message;
 }
 
@@ -277,6 +278,7 @@ HeartbeatSample fromMsg(const msg::Heartbeat& message) {
   sample.step = message.step();
   sample.state = static_cast<NodeState>(message.state());
   sample.scenario = message.scenario().to_string();
+  sample.connected = message.connected();
   return sample;
 }
 

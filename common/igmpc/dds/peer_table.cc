@@ -34,6 +34,11 @@ std::optional<NodeState> PeerTable::state(Role role, RobotId robot) const {
   return peer->second.heartbeat.state;
 }
 
+bool PeerTable::connected(Role role, RobotId robot) const {
+  const auto peer = peers_.find({static_cast<int>(role), robot.value});
+  return peer != peers_.end() && peer->second.heartbeat.connected;
+}
+
 std::optional<Clock::time_point> PeerTable::lastHeard(Role role, RobotId robot) const {
   const auto peer = peers_.find({static_cast<int>(role), robot.value});
   if (peer == peers_.end()) return std::nullopt;

@@ -21,6 +21,8 @@ class PeerTable {
   /// Heard from within `timeout_seconds` before `now`, and not finished or stopping.
   bool live(Role role, RobotId robot, Clock::time_point now, double timeout_seconds) const;
   std::optional<NodeState> state(Role role, RobotId robot = RobotId(-1)) const;
+  /// Its last heartbeat said it hears every peer it needs (HeartbeatSample::connected).
+  bool connected(Role role, RobotId robot = RobotId(-1)) const;
   std::optional<Clock::time_point> lastHeard(Role role, RobotId robot = RobotId(-1)) const;
 
  private:

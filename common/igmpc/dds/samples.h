@@ -124,6 +124,9 @@ struct HeartbeatSample {
   int step = 0;
   NodeState state = NodeState::kStarting;
   std::string scenario;
+  /// True once the process hears every peer it needs (an agent: the simulator and the
+  /// coordinator; the coordinator: the simulator and every agent). The simulator waits for it.
+  bool connected = false;
 };
 
 /// True pose of the SPLAM robot (for the run record only).

@@ -1,3 +1,6 @@
+if(NOT IGMPC_UNIT_TESTS)
+  return()
+endif()
 add_executable(igmpc_core_tests
   bearing_elevation_camera_test.cc
   ekf_slam_test.cc
@@ -15,4 +18,4 @@ add_executable(igmpc_core_tests
   unicycle_model_test.cc
 )
 target_link_libraries(igmpc_core_tests PRIVATE igmpc::core GTest::gtest_main igmpc_warnings)
-gtest_discover_tests(igmpc_core_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(igmpc_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)

@@ -1,3 +1,6 @@
+if(NOT IGMPC_UNIT_TESTS)
+  return()
+endif()
 add_executable(igmpc_planning_tests
   allocation_test.cc
   branch_and_bound_test.cc
@@ -10,4 +13,4 @@ add_executable(igmpc_planning_tests
   symmetric_eigen3_test.cc
 )
 target_link_libraries(igmpc_planning_tests PRIVATE igmpc::core GTest::gtest_main igmpc_warnings)
-gtest_discover_tests(igmpc_planning_tests DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(igmpc_planning_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <random>
 #include <thread>
 
@@ -76,11 +77,17 @@ GeolocationPrediction predictionOf(const ConstructedInstance& instance,
                                instance.config.step_seconds, instance.config.arc_samples);
 }
 
-TEST(IpoptGeolocationRefiner, NeverYieldsLessThanTheSeedAndKeepsEveryHardConstraint) {
+// 45 random instances in three blocks of 15 seeds, so ctest can run the blocks side by side
+// (one block takes about 40 s under the sanitizers).
+class IpoptGeolocationRefinerOnRandomInstances : public ::testing::TestWithParam<int> {};
+
+TEST_P(IpoptGeolocationRefinerOnRandomInstances, NeverYieldsLessThanTheSeedAndKeepsEveryHardConstraint) {
   IpoptGeolocationRefiner refiner;
   int tried = 0;
   int accepted = 0;
-  for (std::uint64_t seed = 0; seed < 45; ++seed) {
+  constexpr std::uint64_t kBlock = 15;
+  const std::uint64_t first = kBlock * static_cast<std::uint64_t>(GetParam());
+  for (std::uint64_t seed = first; seed < first + kBlock; ++seed) {
     const int horizon = 3 + static_cast<int>(seed % 3);
     const testing::RefinementInstance instance =
         testing::randomRefinementInstance(2000 + seed, horizon);
@@ -102,9 +109,14 @@ TEST(IpoptGeolocationRefiner, NeverYieldsLessThanTheSeedAndKeepsEveryHardConstra
       EXPECT_EQ(result.plan.horizonSteps(), static_cast<int>(result.plan.controls.size()));
     }
   }
-  EXPECT_GE(tried, 30);
+  std::cout << "[ measured ] seeds " << first << "-" << first + kBlock - 1 << ": refinement tried "
+            << tried << ", accepted " << accepted << "\n";
+  EXPECT_GE(tried, 10);  // two in three, as over all 45 (36 here)
   EXPECT_GT(accepted, 0);
 }
+
+INSTANTIATE_TEST_SUITE_P(SeedBlocks, IpoptGeolocationRefinerOnRandomInstances,
+                         ::testing::Values(0, 1, 2));
 
 TEST(IpoptGeolocationRefiner, ContinuousRollSeesATargetTheDiscreteOptionsMiss) {
   const ConstructedInstance instance = constructedInstance();

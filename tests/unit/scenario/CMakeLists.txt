@@ -1,17 +1,19 @@
 # igmpc_scenario_tests: scenario files, validation messages, run.json; plus ctest checks of the
 # igmpc binary (cli_test.cmake).
-add_executable(igmpc_scenario_tests
-  bad_scenario_corpus_test.cc
-  run_record_io_test.cc
-  scenario_overrides_test.cc
-  scenario_test.cc
-)
-target_link_libraries(igmpc_scenario_tests PRIVATE igmpc::scenario igmpc::core GTest::gtest_main
-                      igmpc_warnings)
-target_compile_definitions(igmpc_scenario_tests PRIVATE
-  IGMPC_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios"
-  IGMPC_BAD_SCENARIOS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bad")
-gtest_discover_tests(igmpc_scenario_tests DISCOVERY_TIMEOUT 60)
+if(IGMPC_UNIT_TESTS)
+  add_executable(igmpc_scenario_tests
+    bad_scenario_corpus_test.cc
+    run_record_io_test.cc
+    scenario_overrides_test.cc
+    scenario_test.cc
+  )
+  target_link_libraries(igmpc_scenario_tests PRIVATE igmpc::scenario igmpc::core GTest::gtest_main
+                        igmpc_warnings)
+  target_compile_definitions(igmpc_scenario_tests PRIVATE
+    IGMPC_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios"
+    IGMPC_BAD_SCENARIOS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bad")
+  gtest_discover_tests(igmpc_scenario_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+endif()
 
 if(TARGET igmpc)
   set(cli_test ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.cmake)
@@ -41,4 +43,6 @@ if(TARGET igmpc)
   endif()
   add_test(NAME IgmpcRun.HelpDocumentsEveryFlag
            COMMAND ${CMAKE_COMMAND} -DIGMPC=$<TARGET_FILE:igmpc> -DMODE=help -P ${cli_test})
+  get_property(cli_tests DIRECTORY PROPERTY TESTS)
+  set_tests_properties(${cli_tests} PROPERTIES LABELS cli)
 endif()

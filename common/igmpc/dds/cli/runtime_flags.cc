@@ -41,6 +41,21 @@ void addRuntimeFlags(CLI::App& app, RuntimeFlags& flags) {
                  "certificates, governance and permissions in DIR (deploy/security/"
                  "make-test-pki.sh; docs/security.md). Every process of a mission needs it")
       ->check(CLI::ExistingDirectory);
+  app.add_option("--inject-delay-ms", flags.datagram_faults.delay_ms,
+                 "Fault tests: deliver every UDP datagram received this long after it arrived "
+                 "[ms] (needs --network udp; docs/reliability.md)")
+      ->check(CLI::Range(0, 10000));
+  app.add_option("--inject-duplicate", flags.datagram_faults.duplicate,
+                 "Fault tests: deliver a received UDP datagram twice with this probability "
+                 "(needs --network udp)")
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--inject-reorder", flags.datagram_faults.reorder,
+                 "Fault tests: hold a received UDP datagram back behind the next one from its "
+                 "sender with this probability (needs --network udp)")
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--inject-seed", flags.datagram_faults.seed,
+                 "Fault tests: seed of the --inject-duplicate and --inject-reorder draws")
+      ->capture_default_str();
   flags.strategy_flag =
       app.add_option("--strategy", flags.strategy, "Override the control strategy (Section 4)")
           ->check(CLI::IsMember({"mpc", "greedy", "fixed", "random"}));
@@ -74,6 +89,12 @@ FastDdsOptions fastDdsOptions(const RuntimeFlags& flags, const std::string& part
   options.participant_profile =
       flags.network == "udp" ? "igmpc_participant_udp" : "igmpc_participant";
   options.participant_name = participant_name;
+  if (flags.datagram_faults.any() && flags.network != "udp") {
+    throw InvalidArgument(
+        "--inject-delay-ms, --inject-duplicate and --inject-reorder need --network udp (they act "
+        "in the UDP transport; shared memory would bypass them)");
+  }
+  options.datagram_faults = flags.datagram_faults;
   if (!flags.secure.empty()) {
     constexpr std::string_view kPrefix = "igmpc-";
     options.security_dir = flags.secure;

@@ -24,6 +24,8 @@ struct RuntimeFlags {
   std::string log_level = "info";
   /// DDS-Security folder (deploy/security/make-test-pki.sh); empty: security off.
   std::string secure;
+  /// --inject-*: datagram faults for the fault tests (need --network udp).
+  DatagramFaults datagram_faults;
 
   std::string strategy;
   int horizon = 0;
@@ -47,7 +49,8 @@ Scenario loadRuntimeScenario(const RuntimeFlags& flags);
 /// "igmpc-coordinator", "igmpc-agent-<id>"). With --secure the name without "igmpc-" is the
 /// security identity, whose files in the folder are used and whose partition its writers
 /// publish in (publisher_partition.h); the readers subscribe to the scenario's robots' partitions.
-/// Throws ScenarioError if --secure is given and the scenario does not load.
+/// Throws ScenarioError if --secure is given and the scenario does not load, InvalidArgument if
+/// an --inject-* fault is given without --network udp.
 FastDdsOptions fastDdsOptions(const RuntimeFlags& flags, const std::string& participant_name);
 
 StepMode stepMode(const RuntimeFlags& flags);
