@@ -9,6 +9,7 @@
 #include "igmpc/dds/mission_ids.h"
 #include "igmpc/dds/peak_memory.h"
 #include "igmpc/dds/heartbeat_sender.h"
+#include "igmpc/dds/startup_rejoin.h"
 #include "igmpc/dds/report_file.h"
 #include "igmpc/dds/stop_signal.h"
 #include "igmpc/logging.h"
@@ -245,14 +246,18 @@ AgentReport GeolocationAgentNode::run() {
   // Join at the simulator's current step: 0 on a fresh start (it waits for every agent to say it
   // hears the simulator and the coordinator: discovery of one pair can take seconds under packet
   // loss), later after a restart (the clock is durable).
+  auto connected = [&] {
+    return peers_.seen(dds::Role::kSimulator) && peers_.seen(dds::Role::kCoordinator);
+  };
   auto clockStarted = [&] {
-    if (peers_.seen(dds::Role::kSimulator) && peers_.seen(dds::Role::kCoordinator)) {
-      heartbeat.markConnected();
-    }
+    if (connected()) heartbeat.markConnected();
     return clock_step_ >= 0;
   };
+  dds::StartupRejoin rejoin(endpoint_.transport(), options_.rejoin_after_seconds);
+  const std::string name = "agent " + std::to_string(options_.robot.value);
   while (!clockStarted() && !dds::stopRequested() && !simulatorGone()) {
     waitFor(clockStarted, Clock::now() + std::chrono::seconds(1));
+    if (clock_step_ < 0) rejoin.check(connected(), name);
   }
   joined_ = Clock::now();
   report_.joined_at_step = std::max(0, clock_step_);

@@ -39,6 +39,7 @@ int main(int argc, char** argv) {
     const Scenario scenario = dds::loadRuntimeScenario(flags);
     options.robot = RobotId(robot);
     options.mode = dds::stepMode(flags);
+    options.rejoin_after_seconds = flags.rejoin_after_seconds;
     dds::FastDdsTransport transport(
         dds::fastDdsOptions(flags, "igmpc-agent-" + std::to_string(robot)));
     const std::filesystem::path out(flags.out);

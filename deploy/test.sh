@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The whole test suite from a clean clone, in two builds:
 #   1. build/ (Release): every process-level test through ctest: integration, runtime, system,
-#      fault and report-rendering tests, the igmpc CLI checks (IGMPC_TEST_SECURITY=1 adds the
-#      DDS-Security tests). The unit tests are not built here (IGMPC_UNIT_TESTS=OFF) ...
+#      fault, DDS-Security and report-rendering tests, the igmpc CLI checks. The unit tests are
+#      not built here (IGMPC_UNIT_TESTS=OFF) ...
 #   2. ... they run in build-sanitize/ under AddressSanitizer and UndefinedBehaviorSanitizer,
 #      with the fuzz targets' seeds and regressions, then each fuzz target for
 #      $IGMPC_FUZZ_SECONDS (default 30) s: deploy/sanitize.sh --scope unit.
@@ -19,12 +19,8 @@ cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DIGMPC_UNIT_TESTS=OFF \
   >build-configure.log 2>&1 || { cat build-configure.log >&2; exit 1; }
 cmake --build build --parallel "$jobs"
 echo "test: build/ took $(($(date +%s) - start)) s"
-# The DDS-Security system tests are known to be flaky upstream (docs/security.md): they run
-# only with IGMPC_TEST_SECURITY=1 (or `ctest --test-dir build -L security`).
-exclude=(-LE security)
-if [ "${IGMPC_TEST_SECURITY:-0}" = 1 ]; then exclude=(); fi
 failed=()
-ctest --test-dir build --output-on-failure --parallel "$jobs" --timeout 900 "${exclude[@]}" "$@" ||
+ctest --test-dir build --output-on-failure --parallel "$jobs" --timeout 900 "$@" ||
   failed+=("process-level tests (build/)")
 
 start=$(date +%s)

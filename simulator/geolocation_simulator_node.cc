@@ -8,6 +8,7 @@
 #include "igmpc/dds/mission_ids.h"
 #include "igmpc/dds/peak_memory.h"
 #include "igmpc/dds/heartbeat_sender.h"
+#include "igmpc/dds/startup_rejoin.h"
 #include "igmpc/dds/report_file.h"
 #include "igmpc/dds/stop_signal.h"
 #include "igmpc/logging.h"
@@ -132,10 +133,18 @@ SimulatorReport GeolocationSimulatorNode::run() {
     }
     return !options_.expect_coordinator || ready(dds::Role::kCoordinator, RobotId(-1));
   };
+  auto everyoneHeard = [&] {
+    for (const GeolocationUavConfig& uav : config_.uavs) {
+      if (!peers_.seen(dds::Role::kAgent, uav.id)) return false;
+    }
+    return !options_.expect_coordinator || peers_.seen(dds::Role::kCoordinator);
+  };
+  dds::StartupRejoin rejoin(endpoint_.transport(), options_.rejoin_after_seconds);
   const Clock::time_point earliest_start = after(options_.start_delay_seconds);
   while (!dds::stopRequested() && (!everyoneSeen() || Clock::now() < earliest_start) &&
          Clock::now() < std::max(startup_deadline, earliest_start)) {
-    pollOnce(everyoneSeen() ? earliest_start : startup_deadline, 0);
+    pollOnce(std::min(everyoneSeen() ? earliest_start : startup_deadline, after(1.0)), 0);
+    rejoin.check(everyoneHeard(), "simulator");
   }
   for (const GeolocationUavConfig& uav : config_.uavs) {
     if (!peers_.seen(dds::Role::kAgent, uav.id)) {

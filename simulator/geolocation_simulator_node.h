@@ -27,6 +27,9 @@ struct SimulatorNodeOptions {
   /// A peer whose last heartbeat is older than this is not live [s].
   double liveliness_timeout_seconds = 10.0;
   double heartbeat_period_seconds = 0.25;
+  /// Before the mission starts, rejoin the domain when a needed peer is not heard after this
+  /// long [s] (dds::StartupRejoin); 0: never.
+  double rejoin_after_seconds = 15.0;
   /// After the last step, keep the samples available until the peers finished, at most [s].
   double finish_timeout_seconds = 30.0;
 

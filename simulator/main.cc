@@ -56,6 +56,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     options.mode = dds::stepMode(flags);
+    options.rejoin_after_seconds = flags.rejoin_after_seconds;
     dds::FastDdsTransport transport(dds::fastDdsOptions(flags, "igmpc-simulator"));
     const std::filesystem::path out(flags.out);
     bool completed = false;

@@ -8,6 +8,7 @@
 #include "igmpc/dds/mission_ids.h"
 #include "igmpc/dds/peak_memory.h"
 #include "igmpc/dds/heartbeat_sender.h"
+#include "igmpc/dds/startup_rejoin.h"
 #include "igmpc/dds/report_file.h"
 #include "igmpc/dds/stop_signal.h"
 #include "igmpc/logging.h"
@@ -312,15 +313,23 @@ CoordinatorReport GeolocationCoordinatorNode::run() {
   int first_step = 0;
   // Connected (the simulator waits for it before step 0) once it hears the simulator and every
   // agent.
-  auto clockStarted = [&] {
+  auto connected = [&] {
     bool everyone = peers_.seen(dds::Role::kSimulator);
     for (const GeolocationUavConfig& uav : config_.uavs) {
       everyone = everyone && peers_.seen(dds::Role::kAgent, uav.id);
     }
-    if (everyone) heartbeat.markConnected();
+    return everyone;
+  };
+  auto clockStarted = [&] {
+    if (connected()) heartbeat.markConnected();
     return clock_step_ >= 0;
   };
-  bool started = waitFor(clockStarted, Clock::time_point::max());
+  dds::StartupRejoin rejoin(endpoint_.transport(), options_.rejoin_after_seconds);
+  bool started = false;
+  while (!(started = waitFor(clockStarted, Clock::now() + std::chrono::seconds(1))) &&
+         !dds::stopRequested()) {
+    rejoin.check(connected(), "coordinator");
+  }
   if (started) {
     first_step = clock_step_;
     if (first_step > 0) belief = rebuild(first_step, planner.config());

@@ -32,6 +32,9 @@ struct CoordinatorNodeOptions {
   double simulator_timeout_seconds = 60.0;
   double liveliness_timeout_seconds = 10.0;
   double heartbeat_period_seconds = 0.25;
+  /// Before the mission starts, rejoin the domain when a needed peer is not heard after this
+  /// long [s] (dds::StartupRejoin); 0: never.
+  double rejoin_after_seconds = 15.0;
 
   std::string validate() const;
 };

@@ -54,6 +54,7 @@ int main(int argc, char** argv) {
 #endif
     }
     options.mode = dds::stepMode(flags);
+    options.rejoin_after_seconds = flags.rejoin_after_seconds;
     dds::FastDdsTransport transport(dds::fastDdsOptions(flags, "igmpc-coordinator"));
     runtime::GeolocationCoordinatorNode node(*mission, transport, options, refiner.get());
     const runtime::CoordinatorReport report = node.run();

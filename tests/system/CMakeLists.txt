@@ -6,10 +6,7 @@
 #   igmpc_fault_tests:   processes killed, hung and restarted, packet loss in network
 #                        namespaces, datagrams delayed, duplicated and reordered
 #                        (docs/reliability.md). Label "fault".
-#   igmpc_security_tests: the same with DDS-Security on (docs/security.md). Label "security";
-#                        deploy/test.sh leaves them out unless IGMPC_TEST_SECURITY=1,
-#                        because Fast DDS 2.9.1's secure discovery sometimes never completes
-#                        between two processes (measured: about 1 mission in 25 over UDP).
+#   igmpc_security_tests: the same with DDS-Security on (docs/security.md). Label "security".
 find_package(nlohmann_json 3 REQUIRED)
 
 add_executable(igmpc_runtime_tests

@@ -17,6 +17,7 @@
 #include "igmpc/dds/peer_table.h"
 #include "igmpc/dds/publisher_partition.h"
 #include "igmpc/dds/sample_validator.h"
+#include "igmpc/dds/startup_rejoin.h"
 
 namespace igmpc::dds {
 namespace {
@@ -202,6 +203,43 @@ TEST(PeerTable, ConnectedIsWhatThePeersLastHeartbeatSaid) {
   EXPECT_FALSE(peers.connected(Role::kAgent, RobotId(0)));
 }
 
+/// Counts rejoin() calls; everything else is an in-process transport's.
+class RejoinCounter final : public Transport {
+ public:
+  void advertise(Topic topic) override { inner_.advertise(topic); }
+  void publish(const Sample& sample) override { inner_.publish(sample); }
+  SubscriptionId subscribe(Topic topic, SampleHandler handler) override {
+    return inner_.subscribe(topic, std::move(handler));
+  }
+  void unsubscribe(SubscriptionId subscription) override { inner_.unsubscribe(subscription); }
+  bool flush(std::chrono::milliseconds timeout) override { return inner_.flush(timeout); }
+  const DropCounters& drops() const override { return inner_.drops(); }
+  void rejoin() override { ++rejoins; }
+  int rejoins = 0;
+
+ private:
+  InProcessTransport inner_;
+};
+
+TEST(StartupRejoin, RejoinsOnlyWhileAPeerIsMissingAfterItsDelayAndAtMostItsLimit) {
+  RejoinCounter transport;
+  StartupRejoin rejoin(transport, 0.05, 2);
+  EXPECT_FALSE(rejoin.check(false, "test"));  // not yet due
+  std::this_thread::sleep_for(std::chrono::milliseconds(70));
+  EXPECT_FALSE(rejoin.check(true, "test"));  // everyone heard: never
+  EXPECT_TRUE(rejoin.check(false, "test"));
+  EXPECT_FALSE(rejoin.check(false, "test"));  // due again only a delay after the last rejoin
+  std::this_thread::sleep_for(std::chrono::milliseconds(70));
+  EXPECT_TRUE(rejoin.check(false, "test"));
+  std::this_thread::sleep_for(std::chrono::milliseconds(70));
+  EXPECT_FALSE(rejoin.check(false, "test"));  // the limit
+  EXPECT_EQ(transport.rejoins, 2);
+  EXPECT_EQ(rejoin.rejoins(), 2);
+  StartupRejoin never(transport, 0.0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  EXPECT_FALSE(never.check(false, "test"));
+}
+
 TEST(InProcessTransport, ReplaysHistoryToALateSubscriber) {
   InProcessTransport transport;
   transport.publish(StepClockSample{0, 5, false, false});
@@ -356,6 +394,39 @@ TEST(FastDdsTransport, LateSubscriberReceivesTransientLocalHistory) {
   late.subscribe(Topic::kContribution, delivered.handler());
   ASSERT_TRUE(delivered.waitFor(2));
   EXPECT_EQ(std::get<ContributionSample>(delivered.samples()[1]).sequence_number, 4);
+}
+
+TEST(FastDdsTransport, RejoinedParticipantKeepsItsWritersAndSubscriptions) {
+  const FastDdsOptions options = loopbackOptions();
+  FastDdsTransport sender(options);
+  FastDdsTransport receiver(options);
+  Collector plans, reports;
+  receiver.subscribe(Topic::kPlan, plans.handler());
+  sender.subscribe(Topic::kStepReport, reports.handler());
+  sender.advertise(Topic::kPlan);
+  receiver.advertise(Topic::kStepReport);
+  auto arrives = [](Collector& collector, auto step_of, int step) {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    while (std::chrono::steady_clock::now() < until) {
+      for (const Sample& sample : collector.samples()) {
+        if (step_of(sample) == step) return true;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    return false;
+  };
+  auto planStep = [](const Sample& sample) { return std::get<PlanSample>(sample).step; };
+  auto reportStep = [](const Sample& sample) { return std::get<StepReportSample>(sample).step; };
+  sender.publish(PlanSample{RobotId(0), 1, {0.1}});
+  ASSERT_TRUE(arrives(plans, planStep, 1));
+  // Both ends leave and join again as new participants: handlers and writers carry on.
+  receiver.rejoin();
+  sender.rejoin();
+  sender.publish(PlanSample{RobotId(0), 2, {0.2}});
+  EXPECT_TRUE(arrives(plans, planStep, 2));
+  receiver.publish(
+      StepReportSample{RobotId(1), 2, firstSequenceNumber(2), firstSequenceNumber(2)});
+  EXPECT_TRUE(arrives(reports, reportStep, 2));
 }
 
 TEST(FastDdsTransport, HandlerExceptionNeverReachesTheMiddleware) {

@@ -53,6 +53,7 @@ add_library(igmpc_dds
   publisher_partition.cc
   report_file.cc
   sample_validator.cc
+  startup_rejoin.cc
   samples.cc
   step_mode.cc
   stop_signal.cc

@@ -13,6 +13,7 @@
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstdlib>
@@ -21,6 +22,7 @@
 #include <stdexcept>
 #include <type_traits>
 #include <utility>
+#include <shared_mutex>
 #include <vector>
 
 #include "igmpc/core/error.h"
@@ -44,8 +46,11 @@ using eprosima::fastrtps::types::ReturnCode_t;
 // (one per partition) share `handler_mutex`, so its handler never runs twice at once.
 class SubscriptionListener : public fdds::DataReaderListener {
  public:
-  explicit SubscriptionListener(std::shared_ptr<std::mutex> handler_mutex)
-      : handler_mutex_(std::move(handler_mutex)) {}
+  SubscriptionListener(std::shared_ptr<std::mutex> handler_mutex, std::string partition)
+      : handler_mutex_(std::move(handler_mutex)), partition_(std::move(partition)) {}
+
+  /// The partition its reader subscribes to; empty: the default one.
+  const std::string& partition() const { return partition_; }
 
   /// When this returns the handler is not running and never runs again.
   void disable() {
@@ -55,6 +60,7 @@ class SubscriptionListener : public fdds::DataReaderListener {
 
  protected:
   std::shared_ptr<std::mutex> handler_mutex_;
+  std::string partition_;
   bool enabled_ = true;
 };
 
@@ -66,11 +72,10 @@ class ReaderListener final : public SubscriptionListener {
   /// `partition`: the partition this reader subscribes to; empty: the default one, unchecked.
   ReaderListener(Topic topic, SampleHandler handler, DropCounters* drops, std::string partition,
                  std::shared_ptr<std::mutex> handler_mutex)
-      : SubscriptionListener(std::move(handler_mutex)),
+      : SubscriptionListener(std::move(handler_mutex), std::move(partition)),
         topic_(topic),
         handler_(std::move(handler)),
-        drops_(drops),
-        partition_(std::move(partition)) {}
+        drops_(drops) {}
 
   void on_data_available(fdds::DataReader* reader) override {
     try {
@@ -133,7 +138,6 @@ class ReaderListener final : public SubscriptionListener {
   Topic topic_;
   SampleHandler handler_;
   DropCounters* drops_;
-  std::string partition_;
 };
 
 class WriterListener final : public fdds::DataWriterListener {
@@ -207,6 +211,11 @@ struct FastDdsTransport::Impl {
   std::map<SubscriptionId, std::vector<SubscriptionListener*>> subscriptions;
   SubscriptionId next_subscription = 1;
   mutable std::mutex mutex;
+  // Shared while a writer is used outside `mutex` (publish, flush); exclusive while rejoin()
+  // replaces the participant and every entity in it.
+  mutable std::shared_mutex participant_mutex;
+  int domain_id = 0;
+  fdds::DomainParticipantQos qos;
   DropCounters drops;
   // Set when options.datagram_faults are on.
   std::shared_ptr<DatagramFaultCounters> datagram_faults;
@@ -259,6 +268,66 @@ struct FastDdsTransport::Impl {
     }
     return found;
   }
+
+  // A reader of `topic` for `listener`, in the listener's partition. Caller holds `mutex`.
+  template <typename SampleType>
+  void createReader(Topic topic, SubscriptionListener* listener) {
+    TopicEntities& entry = entities<SampleType>(topic);
+    fdds::Subscriber* in = subscriberFor(listener->partition());
+    fdds::DataReader* reader = in->create_datareader_with_profile(
+        entry.topic, std::string(topicName(topic)), listener,
+        fdds::StatusMask::data_available()
+            << fdds::StatusMask::requested_incompatible_qos() << fdds::StatusMask::sample_lost());
+    if (reader == nullptr) {
+      throw std::runtime_error(
+          "FastDdsTransport: no reader for " + std::string(topicName(topic)) +
+          (listener->partition().empty() ? "" : " in partition " + listener->partition()) +
+          " (is its data_reader profile in the QoS profiles? may this identity subscribe to it?)");
+    }
+    entry.readers.emplace_back(in, reader);
+  }
+
+  // The participant, its publisher and its default subscriber. Caller holds `mutex`.
+  void join() {
+    fdds::DomainParticipantFactory* factory = fdds::DomainParticipantFactory::get_instance();
+    participant = factory->create_participant(domain_id, qos);
+    if (participant == nullptr) {
+      throw std::runtime_error(
+          "FastDdsTransport: cannot create a participant in domain " + std::to_string(domain_id) +
+          (qos.properties().properties().empty() ? "" : " (security on: see the fastdds errors above)"));
+    }
+    fdds::PublisherQos publisher_qos = fdds::PUBLISHER_QOS_DEFAULT;
+    if (!partition.empty()) publisher_qos.partition().push_back(partition.c_str());
+    publisher = participant->create_publisher(publisher_qos);
+    subscriber = participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
+    if (publisher == nullptr || subscriber == nullptr) {
+      factory->delete_participant(participant);
+      participant = nullptr;
+      throw std::runtime_error("FastDdsTransport: cannot create the publisher and subscriber");
+    }
+  }
+
+  // Deletes every entity and the participant; the listeners stay. Readers first, so no listener
+  // runs while the rest goes away. Caller holds `mutex` (and `participant_mutex` exclusively).
+  void leave() {
+    for (TopicEntities& entry : topics) {
+      for (const auto& [in, reader] : entry.readers) {
+        reader->set_listener(nullptr);
+        in->delete_datareader(reader);
+      }
+      entry.readers.clear();
+    }
+    participant->delete_contained_entities();
+    fdds::DomainParticipantFactory::get_instance()->delete_participant(participant);
+    participant = nullptr;
+    publisher = nullptr;
+    subscriber = nullptr;
+    partition_subscribers.clear();
+    for (TopicEntities& entry : topics) {
+      entry.topic = nullptr;
+      entry.writer = nullptr;
+    }
+  }
 };
 
 FastDdsTransport::FastDdsTransport(const FastDdsOptions& options)
@@ -277,37 +346,18 @@ FastDdsTransport::FastDdsTransport(const FastDdsOptions& options)
   qos.name(options.participant_name);
   applySecurity(options, qos);
   impl_->datagram_faults = applyDatagramFaults(options, qos);
-  impl_->participant = factory->create_participant(options.domain_id, qos);
-  if (impl_->participant == nullptr) {
-    throw std::runtime_error(
-        "FastDdsTransport: cannot create a participant in domain " +
-        std::to_string(options.domain_id) +
-        (options.security_dir.empty() ? "" : " (security on: see the fastdds errors above)"));
-  }
+  impl_->qos = qos;
+  impl_->domain_id = options.domain_id;
   impl_->partition = options.partition;
   impl_->robots = options.robots;
-  fdds::PublisherQos publisher_qos = fdds::PUBLISHER_QOS_DEFAULT;
-  if (!options.partition.empty()) publisher_qos.partition().push_back(options.partition.c_str());
-  impl_->publisher = impl_->participant->create_publisher(publisher_qos);
-  impl_->subscriber = impl_->participant->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
-  if (impl_->publisher == nullptr || impl_->subscriber == nullptr) {
-    factory->delete_participant(impl_->participant);
-    throw std::runtime_error("FastDdsTransport: cannot create the publisher and subscriber");
-  }
+  const std::lock_guard lock(impl_->mutex);
+  impl_->join();
 }
 
 FastDdsTransport::~FastDdsTransport() {
+  const std::unique_lock participant_lock(impl_->participant_mutex);
   const std::lock_guard lock(impl_->mutex);
-  // Readers first, so no listener runs while the rest goes away.
-  for (Impl::TopicEntities& entry : impl_->topics) {
-    for (const auto& [subscriber, reader] : entry.readers) {
-      reader->set_listener(nullptr);
-      subscriber->delete_datareader(reader);
-    }
-    entry.readers.clear();
-  }
-  impl_->participant->delete_contained_entities();
-  fdds::DomainParticipantFactory::get_instance()->delete_participant(impl_->participant);
+  impl_->leave();
   if (impl_->datagram_faults != nullptr) {
     // Final: the participant's transports are gone.
     const DatagramFaultCounts counts = impl_->datagram_faults->snapshot();
@@ -334,6 +384,7 @@ void FastDdsTransport::publish(const Sample& sample) {
       [&](const auto& value) {
         using SampleType = std::decay_t<decltype(value)>;
         typename Wire<SampleType>::Message message = toMsg(value);
+        const std::shared_lock participant_lock(impl_->participant_mutex);
         fdds::DataWriter* writer = nullptr;
         {
           const std::lock_guard lock(impl_->mutex);
@@ -364,19 +415,7 @@ SubscriptionId FastDdsTransport::subscribe(Topic topic, SampleHandler handler) {
     for (const std::string& partition : partitions) {
       auto listener = std::make_unique<ReaderListener<Message, SampleType>>(
           topic, handler, &impl_->drops, partition, handler_mutex);
-      fdds::Subscriber* subscriber = impl_->subscriberFor(partition);
-      fdds::DataReader* reader = subscriber->create_datareader_with_profile(
-          entry.topic, std::string(topicName(topic)), listener.get(),
-          fdds::StatusMask::data_available()
-              << fdds::StatusMask::requested_incompatible_qos() << fdds::StatusMask::sample_lost());
-      if (reader == nullptr) {
-        throw std::runtime_error("FastDdsTransport: no reader for " +
-                                 std::string(topicName(topic)) +
-                                 (partition.empty() ? "" : " in partition " + partition) +
-                                 " (is its data_reader profile in the QoS profiles? may this "
-                                 "identity subscribe to it?)");
-      }
-      entry.readers.emplace_back(subscriber, reader);
+      impl_->createReader<SampleType>(topic, listener.get());
       listeners.push_back(listener.get());
       entry.reader_listeners.push_back(std::move(listener));
     }
@@ -406,6 +445,7 @@ void FastDdsTransport::unsubscribe(SubscriptionId subscription) {
 }
 
 bool FastDdsTransport::flush(std::chrono::milliseconds timeout) {
+  const std::shared_lock participant_lock(impl_->participant_mutex);
   std::vector<fdds::DataWriter*> writers;
   {
     const std::lock_guard lock(impl_->mutex);
@@ -427,6 +467,32 @@ bool FastDdsTransport::flush(std::chrono::milliseconds timeout) {
         writer->wait_for_acknowledgments(wait) == ReturnCode_t::RETCODE_OK && acknowledged;
   }
   return acknowledged;
+}
+
+void FastDdsTransport::rejoin() {
+  const std::unique_lock participant_lock(impl_->participant_mutex);
+  const std::lock_guard lock(impl_->mutex);
+  std::vector<Topic> advertised;
+  for (int index = 0; index < kTopicCount; ++index) {
+    if (impl_->topics[index].writer != nullptr) advertised.push_back(static_cast<Topic>(index));
+  }
+  impl_->leave();
+  impl_->join();
+  for (int index = 0; index < kTopicCount; ++index) {
+    const Topic topic = static_cast<Topic>(index);
+    withSampleType(topic, [&](auto type) {
+      using SampleType = typename decltype(type)::type;
+      if (std::find(advertised.begin(), advertised.end(), topic) != advertised.end()) {
+        impl_->writer<SampleType>(topic);
+      }
+      for (const std::unique_ptr<SubscriptionListener>& listener :
+           impl_->topics[index].reader_listeners) {
+        impl_->createReader<SampleType>(topic, listener.get());
+      }
+    });
+  }
+  log()->info("fastdds: rejoined domain {} as a new participant ({} writers, subscriptions kept)",
+              impl_->domain_id, advertised.size());
 }
 
 const DropCounters& FastDdsTransport::drops() const { return impl_->drops; }

@@ -91,6 +91,8 @@ class FastDdsTransport final : public Transport {
   void unsubscribe(SubscriptionId subscription) override;
   bool flush(std::chrono::milliseconds timeout) override;
   const DropCounters& drops() const override;
+  /// A new DomainParticipant with the same QoS, writers, readers and handlers.
+  void rejoin() override;
 
   /// Readers currently matched by the writer of `topic` (0 if it has none).
   int matchedReaders(Topic topic) const;

@@ -46,6 +46,12 @@ class Transport {
 
   /// Samples dropped by this transport (malformed on the wire, or the handler threw).
   virtual const DropCounters& drops() const = 0;
+
+  /// Leaves the domain and joins it again with the same writers and subscriptions, as a new
+  /// participant that every peer discovers (and, with security, authenticates) afresh: for a
+  /// process that does not hear a peer it needs at start-up. What was published before is not
+  /// sent again. No-op where there is no discovery.
+  virtual void rejoin() {}
 };
 
 }  // namespace igmpc::dds

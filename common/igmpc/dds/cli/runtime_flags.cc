@@ -56,6 +56,12 @@ void addRuntimeFlags(CLI::App& app, RuntimeFlags& flags) {
   app.add_option("--inject-seed", flags.datagram_faults.seed,
                  "Fault tests: seed of the --inject-duplicate and --inject-reorder draws")
       ->capture_default_str();
+  app.add_option("--rejoin-after", flags.rejoin_after_seconds,
+                 "Before the mission starts: rejoin the DDS domain as a new participant when a "
+                 "peer this process needs is still not heard after this long (up to 3 times; "
+                 "0: never) [s]")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   flags.strategy_flag =
       app.add_option("--strategy", flags.strategy, "Override the control strategy (Section 4)")
           ->check(CLI::IsMember({"mpc", "greedy", "fixed", "random"}));

@@ -26,6 +26,9 @@ struct RuntimeFlags {
   std::string secure;
   /// --inject-*: datagram faults for the fault tests (need --network udp).
   DatagramFaults datagram_faults;
+  /// --rejoin-after: before the mission starts, rejoin the domain as a new participant when a
+  /// needed peer is still not heard after this long [s] (dds::StartupRejoin); 0: never.
+  double rejoin_after_seconds = 15.0;
 
   std::string strategy;
   int horizon = 0;
