@@ -111,7 +111,9 @@ TEST_P(IpoptGeolocationRefinerOnRandomInstances, NeverYieldsLessThanTheSeedAndKe
   }
   std::cout << "[ measured ] seeds " << first << "-" << first + kBlock - 1 << ": refinement tried "
             << tried << ", accepted " << accepted << "\n";
-  EXPECT_GE(tried, 10);  // two in three, as over all 45 (36 here)
+  // More than half (gcc Release: 12, 13 and 11 per block; clang -O1 under the sanitizers: 12, 9
+  // and 11, where near-ties of the EETS seed fall differently).
+  EXPECT_GE(tried, 8);
   EXPECT_GT(accepted, 0);
 }
 
