@@ -151,7 +151,10 @@ void DatagramFaultTransport::deliverDueDatagrams() {
     }
     const auto next = queue_.begin();
     if (next->first > Clock::now()) {
-      queued_.wait_until(lock, next->first);
+      // A copy: CloseInputChannel may erase the node while this waits (AddressSanitizer saw the
+      // wait read the freed key).
+      const Clock::time_point due = next->first;
+      queued_.wait_until(lock, due);
       continue;
     }
     Datagram datagram = std::move(next->second);
