@@ -127,17 +127,16 @@ SimulatorReport GeolocationSimulatorNode::run() {
   auto ready = [&](dds::Role role, RobotId robot) {
     return peers_.seen(role, robot) && (!options_.expect_coordinator || peers_.connected(role, robot));
   };
-  auto everyoneSeen = [&] {
+  // Every agent and (if expected) the coordinator passes `test`.
+  auto everyone = [&](const auto& test) {
     for (const GeolocationUavConfig& uav : config_.uavs) {
-      if (!ready(dds::Role::kAgent, uav.id)) return false;
+      if (!test(dds::Role::kAgent, uav.id)) return false;
     }
-    return !options_.expect_coordinator || ready(dds::Role::kCoordinator, RobotId(-1));
+    return !options_.expect_coordinator || test(dds::Role::kCoordinator, RobotId(-1));
   };
+  auto everyoneSeen = [&] { return everyone(ready); };
   auto everyoneHeard = [&] {
-    for (const GeolocationUavConfig& uav : config_.uavs) {
-      if (!peers_.seen(dds::Role::kAgent, uav.id)) return false;
-    }
-    return !options_.expect_coordinator || peers_.seen(dds::Role::kCoordinator);
+    return everyone([&](dds::Role role, RobotId robot) { return peers_.seen(role, robot); });
   };
   dds::StartupRejoin rejoin(endpoint_.transport(), options_.rejoin_after_seconds);
   const Clock::time_point earliest_start = after(options_.start_delay_seconds);

@@ -216,6 +216,7 @@ struct FastDdsTransport::Impl {
   mutable std::shared_mutex participant_mutex;
   int domain_id = 0;
   fdds::DomainParticipantQos qos;
+  bool secure = false;
   DropCounters drops;
   // Set when options.datagram_faults are on.
   std::shared_ptr<DatagramFaultCounters> datagram_faults;
@@ -294,7 +295,7 @@ struct FastDdsTransport::Impl {
     if (participant == nullptr) {
       throw std::runtime_error(
           "FastDdsTransport: cannot create a participant in domain " + std::to_string(domain_id) +
-          (qos.properties().properties().empty() ? "" : " (security on: see the fastdds errors above)"));
+          (secure ? " (security on: see the fastdds errors above)" : ""));
     }
     fdds::PublisherQos publisher_qos = fdds::PUBLISHER_QOS_DEFAULT;
     if (!partition.empty()) publisher_qos.partition().push_back(partition.c_str());
@@ -348,6 +349,7 @@ FastDdsTransport::FastDdsTransport(const FastDdsOptions& options)
   impl_->datagram_faults = applyDatagramFaults(options, qos);
   impl_->qos = qos;
   impl_->domain_id = options.domain_id;
+  impl_->secure = !options.security_dir.empty();
   impl_->partition = options.partition;
   impl_->robots = options.robots;
   const std::lock_guard lock(impl_->mutex);
