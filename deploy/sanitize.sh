@@ -4,10 +4,10 @@
 #
 #   1. deploy/bootstrap.sh (installs clang and libclang-rt-14-dev with the other packages);
 #   2. configures BUILD_DIR (default build-sanitize/) with clang++, IGMPC_SANITIZE=ON,
-#      IGMPC_FUZZ=ON, -O1 -gline-tables-only with assertions on, and builds it (--scope unit:
-#      only the unit test executables and the fuzz targets);
+#      IGMPC_FUZZ=ON, -O1 -gline-tables-only with assertions on, and builds it (--scope in-process:
+#      only the test executables whose tests run in one process, and the fuzz targets);
 #   3. ctest -LE security: unit, integration, runtime and system tests, and each fuzz target over
-#      its seeds and regression inputs (--scope unit: ctest -L 'unit|fuzz');
+#      its seeds and regression inputs (--scope in-process: ctest -L 'unit|runtime|fuzz');
 #   4. each fuzz target for --fuzz-seconds from its seed corpus and BUILD_DIR/fuzz/corpus/<target>
 #      (kept between runs, so later runs start where earlier ones stopped), printing executions.
 #
@@ -30,8 +30,10 @@ Options:
   --fuzz-seconds N   run each fuzz target for N seconds (default 60; 0 skips fuzzing)
   --jobs N           parallel build and test jobs (default: nproc)
   --build-dir DIR    build directory (default: build-sanitize, relative to the repository)
-  --scope all|unit   all (default): every target and every test but the security ones; unit:
-                     the unit tests and the fuzz targets only (what deploy/test.sh runs)
+  --scope all|in-process
+                     all (default): every target and every test but the security ones;
+                     in-process: the unit tests, the runtime tests (the nodes and the Fast DDS
+                     adapter in one process) and the fuzz targets (what deploy/test.sh runs)
   --skip-tests       build, then only fuzz
   --help             this text
 
@@ -55,7 +57,7 @@ while [ $# -gt 0 ]; do
     --jobs) jobs=${2:?--jobs needs a number}; shift 2 ;;
     --build-dir) build_dir=${2:?--build-dir needs a directory}; shift 2 ;;
     --skip-tests) run_tests=0; shift ;;
-    --scope) scope=${2:?--scope needs all or unit}; shift 2 ;;
+    --scope) scope=${2:?--scope needs all or in-process}; shift 2 ;;
     --help|-h) usage; exit 0 ;;
     --) shift; ctest_args=("$@"); break ;;
     *) echo "sanitize: unknown argument '$1' (see --help)" >&2; exit 2 ;;
@@ -63,8 +65,10 @@ while [ $# -gt 0 ]; do
 done
 case "$scope" in
   all) build_targets=(); test_selection=(-LE security) ;;
-  unit) build_targets=(--target igmpc_unit_tests); test_selection=(-L '^(unit|fuzz)$') ;;
-  *) echo "sanitize: --scope is all or unit, not '$scope'" >&2; exit 2 ;;
+  in-process)
+    build_targets=(--target igmpc_in_process_tests)
+    test_selection=(-L '^(unit|runtime|fuzz)$') ;;
+  *) echo "sanitize: --scope is all or in-process, not '$scope'" >&2; exit 2 ;;
 esac
 for number in "$fuzz_seconds" "$jobs"; do
   [[ "$number" =~ ^[0-9]+$ ]] || { echo "sanitize: '$number' is not a number" >&2; exit 2; }

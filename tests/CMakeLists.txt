@@ -1,22 +1,31 @@
 include(GoogleTest)
 
-# One test executable per area; each area's folder owns its CMakeLists.txt.
-foreach(area unit/core unit/planning unit/scenario unit/refine unit/report integration system)
-  add_subdirectory(${area})
-endforeach()
-
-# libFuzzer targets (clang only): deploy/sanitize.sh builds and runs them.
+# libFuzzer targets (clang only): deploy/sanitize.sh builds and runs them. They keep the build
+# type's optimisation: a fuzz target runs for a fixed time, so its speed is its coverage.
 if(IGMPC_FUZZ)
   add_subdirectory(fuzz)
 endif()
 
-# What deploy/sanitize.sh --scope unit builds: every unit test executable and, with IGMPC_FUZZ,
-# every fuzz target and its seeds.
-add_custom_target(igmpc_unit_tests)
+# The planning tests run the search templates their headers define, and brute-force references:
+# they keep the build type's optimisation.
+add_subdirectory(unit/planning)
+
+# The other test files are compiled without optimisation: they spend their time in the
+# libraries, which keep the build type's flags, and -O0 halves their compile time (measured:
+# information_filter_test.cc 41 s -> 18 s sanitized, fault_test.cc 16 s -> 8 s Release).
+add_compile_options(-O0)
+foreach(area unit/core unit/scenario unit/refine unit/report integration system)
+  add_subdirectory(${area})
+endforeach()
+
+# What deploy/sanitize.sh --scope in-process builds: every test executable whose tests run in one
+# process (the unit tests and the runtime tests) and, with IGMPC_FUZZ, every fuzz target and its
+# seeds.
+add_custom_target(igmpc_in_process_tests)
 foreach(target igmpc_core_tests igmpc_planning_tests igmpc_refine_tests igmpc_report_tests
-               igmpc_scenario_tests scenario_loader_fuzzer dds_sample_fuzzer
+               igmpc_scenario_tests igmpc_runtime_tests scenario_loader_fuzzer dds_sample_fuzzer
                igmpc_scenario_fuzz_seeds igmpc_dds_fuzz_seeds)
   if(TARGET ${target})
-    add_dependencies(igmpc_unit_tests ${target})
+    add_dependencies(igmpc_in_process_tests ${target})
   endif()
 endforeach()

@@ -9,6 +9,10 @@
 #   igmpc_security_tests: the same with DDS-Security on (docs/security.md). Label "security".
 find_package(nlohmann_json 3 REQUIRED)
 
+# The DDS domain of a test process (test_domain.h).
+add_library(igmpc_test_domain STATIC test_domain.cc)
+target_link_libraries(igmpc_test_domain PRIVATE igmpc_warnings)
+
 add_executable(igmpc_runtime_tests
   adapter_test.cc
   datagram_fault_transport_test.cc
@@ -17,7 +21,7 @@ add_executable(igmpc_runtime_tests
 target_compile_definitions(igmpc_runtime_tests PRIVATE IGMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(igmpc_runtime_tests PRIVATE
   igmpc_simulator_node igmpc_agent_node igmpc_coordinator_node igmpc::dds igmpc::scenario
-  GTest::gtest_main igmpc_warnings)
+  igmpc_test_domain GTest::gtest_main igmpc_warnings)
 gtest_discover_tests(igmpc_runtime_tests DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS runtime TIMEOUT 300)
 
@@ -25,23 +29,40 @@ gtest_discover_tests(igmpc_runtime_tests DISCOVERY_TIMEOUT 60
 add_executable(igmpc-fault-injector fault_injector_main.cc)
 target_link_libraries(igmpc-fault-injector PRIVATE igmpc::dds CLI11::CLI11 igmpc_warnings)
 
-# A test executable whose tests start real processes: the binaries are built with it, and its
-# tests run one at a time (RUN_SERIAL), so they neither starve each other on a small machine nor
-# see each other's /dev/shm files. Each test starts 4 to 10 processes.
+# One test executable per process-level area. Its tests start 4 to 10 real processes each, and
+# the binaries are built with it. ctest runs them side by side with other tests: each test process
+# holds a DDS domain no other test uses (test_domain.h), its own run folders and its own network
+# namespaces. The tests listed in SERIAL run alone (RUN_SERIAL): they count the Fast DDS
+# shared-memory files of the whole machine, or assert deadlines that a loaded machine misses.
 function(igmpc_process_tests name label)
-  add_executable(${name} ${ARGN} system_test_support.cc)
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "" "SOURCES;SERIAL")
+  list(JOIN arg_SERIAL ":" serial)
+  add_executable(${name} ${arg_SOURCES} system_test_support.cc)
   target_compile_definitions(${name} PRIVATE
     IGMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     IGMPC_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
     IGMPC_TEST_RUNS_DIR="${CMAKE_CURRENT_BINARY_DIR}/runs")
   target_link_libraries(${name} PRIVATE
-    igmpc::scenario nlohmann_json::nlohmann_json GTest::gtest_main igmpc_warnings)
+    igmpc_test_domain igmpc::scenario nlohmann_json::nlohmann_json GTest::gtest_main
+    igmpc_warnings)
   add_dependencies(${name}
     igmpc-simulator igmpc-agent igmpc-coordinator igmpc-fault-injector igmpc)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-    PROPERTIES LABELS ${label} TIMEOUT 240 RUN_SERIAL TRUE)
+  if(arg_SERIAL)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${serial}"
+      PROPERTIES LABELS ${label} TIMEOUT 240)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${serial}"
+      PROPERTIES LABELS ${label} TIMEOUT 240 RUN_SERIAL TRUE)
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label} TIMEOUT 240)
+  endif()
 endfunction()
 
-igmpc_process_tests(igmpc_system_tests system system_test.cc)
-igmpc_process_tests(igmpc_fault_tests fault fault_test.cc datagram_fault_test.cc)
-igmpc_process_tests(igmpc_security_tests security security_test.cc)
+igmpc_process_tests(igmpc_system_tests system SOURCES system_test.cc
+  SERIAL LaunchLocal.InterruptLeavesNoProcessAndNoSharedMemoryFile)
+igmpc_process_tests(igmpc_fault_tests fault SOURCES fault_test.cc datagram_fault_test.cc
+  SERIAL Faults.AgentKilledAndRestartedCatchesUpAndNothingIsFusedTwice
+         Faults.HungAgentIsNoticedAndRejoinsWithWhatItSaw
+         Faults.RestartedCoordinatorRebuildsTheBeliefAndResumesPlanning
+         Faults.PartitionedAgentFliesItsFallbackAndItsContributionsAreFusedAfterHealing
+         Faults.AgentRestartSoakLeavesSharedMemoryAndMemoryFlat)
+igmpc_process_tests(igmpc_security_tests security SOURCES security_test.cc)

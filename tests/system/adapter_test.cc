@@ -12,6 +12,7 @@
 #include "igmpc/core/error.h"
 #include "igmpc/dds/contribution_ledger.h"
 #include "igmpc/dds/fastdds_transport.h"
+#include "test_domain.h"
 #include "igmpc/dds/fault_injector.h"
 #include "igmpc/dds/in_process_transport.h"
 #include "igmpc/dds/peer_table.h"
@@ -266,7 +267,7 @@ TEST(InProcessTransport, HandlerExceptionIsCaughtAndCounted) {
 
 FastDdsOptions loopbackOptions() {
   FastDdsOptions options;
-  options.domain_id = 200 + static_cast<int>(::getpid() % 30);
+  options.domain_id = test::testDomain();
   options.profiles_file = IGMPC_SOURCE_DIR "/deploy/fastdds_profiles.xml";
   options.participant_name = "igmpc-adapter-test";
   return options;

@@ -14,6 +14,7 @@
 #include "igmpc/core/error.h"
 #include "igmpc/dds/contribution_ledger.h"
 #include "igmpc/dds/fastdds_transport.h"
+#include "test_domain.h"
 
 namespace igmpc::dds {
 namespace {
@@ -22,7 +23,7 @@ constexpr int kSamples = 200;
 
 FastDdsOptions faultyUdpOptions(const std::string& name) {
   FastDdsOptions options;
-  options.domain_id = 200 + static_cast<int>(::getpid() % 30);
+  options.domain_id = test::testDomain();
   options.profiles_file = IGMPC_SOURCE_DIR "/deploy/fastdds_profiles.xml";
   options.participant_profile = "igmpc_participant_udp";
   options.participant_name = name;

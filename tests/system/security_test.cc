@@ -226,7 +226,7 @@ class PacketCapture {
 // multicast), deleted at the end.
 class LoopbackNamespace {
  public:
-  LoopbackNamespace() : name("igmpc-secure-" + std::to_string(::getpid() % 100000)) {
+  LoopbackNamespace() : name("igmpc-secure-" + std::to_string(::getpid())) {
     for (const std::string& step : {"ip netns add " + name, "ip -n " + name + " link set lo up",
                                     "ip -n " + name + " link set lo multicast on",
                                     "ip -n " + name + " route add 224.0.0.0/4 dev lo"}) {

@@ -208,7 +208,7 @@ TEST(NetworkNamespaces, AgentsInTheirOwnNamespaceTalkOverTheVeth) {
   EXPECT_GT(received, 20000);
   EXPECT_GT(sent, 20000);
   expectSameRun(in_process, distributed);
-  EXPECT_TRUE(output("ip netns list").find("igmpc-core-" + std::to_string(::getpid() % 100000)) ==
+  EXPECT_TRUE(output("ip netns list").find("igmpc-core-" + std::to_string(::getpid())) ==
               std::string::npos);
 }
 

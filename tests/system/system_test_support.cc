@@ -139,8 +139,6 @@ void expectSameRun(const std::string& expected_dir, const std::string& actual_di
 
 std::string launchLog(const std::string& dir) { return readText(dir + "/launch.log"); }
 
-int testDomain() { return 100 + static_cast<int>(::getpid() % 100); }
-
 std::set<std::string> sharedMemoryFiles() {
   std::set<std::string> names;
   for (const auto& entry : std::filesystem::directory_iterator("/dev/shm")) {

@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include "test_domain.h"
+
 namespace igmpc::system_test {
 
 /// The repository and the folder of the built binaries.
@@ -53,8 +55,8 @@ std::string launchLog(const std::string& dir);
 std::vector<std::string> runRecordDifferences(const nlohmann::json& expected,
                                               const nlohmann::json& actual, double tolerance);
 
-/// A DDS domain for this test process, away from launch-local.sh's own defaults.
-int testDomain();
+/// A DDS domain no other test process is using (test_domain.h).
+using test::testDomain;
 
 /// Names of /dev/shm files Fast DDS made (fastrtps_*).
 std::set<std::string> sharedMemoryFiles();
