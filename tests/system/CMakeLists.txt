@@ -62,6 +62,7 @@ igmpc_process_tests(igmpc_system_tests system SOURCES system_test.cc
 igmpc_process_tests(igmpc_fault_tests fault SOURCES fault_test.cc datagram_fault_test.cc
   SERIAL Faults.AgentKilledAndRestartedCatchesUpAndNothingIsFusedTwice
          Faults.HungAgentIsNoticedAndRejoinsWithWhatItSaw
+         Faults.AgentHungPastTheDdsLeaseIsDiscoveredAgainAndRejoins
          Faults.RestartedCoordinatorRebuildsTheBeliefAndResumesPlanning
          Faults.PartitionedAgentFliesItsFallbackAndItsContributionsAreFusedAfterHealing
          Faults.AgentRestartSoakLeavesSharedMemoryAndMemoryFlat)

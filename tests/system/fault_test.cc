@@ -206,8 +206,16 @@ TEST(Faults, AgentKilledAndRestartedCatchesUpAndNothingIsFusedTwice) {
             << fusedOf(coordinator, kVictim) << " fused\n";
 }
 
-TEST(Faults, HungAgentIsNoticedAndRejoinsWithWhatItSaw) {
-  Mission mission("fault-agent-hung", "");
+/// The DDS participant lease of deploy/fastdds_profiles.xml [s]: a participant silent for this
+/// long is removed by its peers, and must be discovered again.
+constexpr double kDdsLease = 10.0;
+
+/// Stops the victim agent (SIGSTOP) once step 3 is fused, until the others have flown on at
+/// least 3 steps without it and at least `min_hang` seconds have passed (not a fixed time: a step
+/// takes longer under load or a sanitizer), resumes it (SIGCONT) and checks that it was noticed,
+/// rejoined, and that what it saw while hung was fused once. `max_hang`: the longest wait [s].
+void expectHungAgentRejoins(const std::string& name, double min_hang, int max_hang, int steps) {
+  Mission mission(name, "", steps);
   ASSERT_TRUE(waitUntil([&] { return lastFusedStep(mission.dir + "/coordinator.log") >= 3; },
                         std::chrono::seconds(60)))
       << launchLog(mission.dir);
@@ -216,14 +224,12 @@ TEST(Faults, HungAgentIsNoticedAndRejoinsWithWhatItSaw) {
   ::kill(agent, SIGSTOP);
   const double stopped_at = unixSeconds();
   const int stopped_in_step = lastSimulatedStep(mission.dir + "/simulator.log");
-  // Hung until the others have flown on a few steps without it (not a fixed time: a step takes
-  // longer under load or a sanitizer), and at least 2.5 leases; well within the DDS lease (10 s).
   const bool flew_on = waitUntil(
       [&] {
-        return unixSeconds() - stopped_at >= 2.5 * kLease &&
+        return unixSeconds() - stopped_at >= min_hang &&
                lastSimulatedStep(mission.dir + "/simulator.log") >= stopped_in_step + 3;
       },
-      std::chrono::seconds(8));
+      std::chrono::seconds(max_hang));
   const double hung_for = unixSeconds() - stopped_at;
   ::kill(agent, SIGCONT);
   ASSERT_TRUE(flew_on) << "the mission did not go on without the hung agent\n"
@@ -242,25 +248,55 @@ TEST(Faults, HungAgentIsNoticedAndRejoinsWithWhatItSaw) {
   EXPECT_EQ(coordinator.at("duplicates").get<int>(), 0);
   EXPECT_EQ(coordinator.at("gaps").get<int>(), 0);
   int lost = 0, rejoined = 0;
-  double lost_at = 0.0;
+  double lost_at = 0.0, rejoined_at = 0.0;
   for (const nlohmann::json& event : coordinator.at("peer_events")) {
     if (event.at("robot").get<int>() != kVictim) continue;
     if (event.at("event") == "lost") {
       ++lost;
       lost_at = event.at("unix_seconds");
     }
-    rejoined += event.at("event") == "rejoined" ? 1 : 0;
+    if (event.at("event") == "rejoined") {
+      ++rejoined;
+      rejoined_at = event.at("unix_seconds");
+    }
   }
   EXPECT_EQ(lost, 1) << coordinator.at("peer_events").dump();
   EXPECT_EQ(rejoined, 1);
   EXPECT_LE(lost_at - stopped_at, kLease + planSlack(coordinator));
+  // Fast DDS dropped the hung agent's participant exactly when the hang outlasted its lease.
+  const long dropped = coordinator.at("messages").at("participants_dropped").get<long>();
+  if (hung_for > kDdsLease + 1.0) {
+    EXPECT_EQ(dropped, 1);
+  } else if (hung_for < kDdsLease - 1.0) {
+    EXPECT_EQ(dropped, 0);
+  }
   for (const nlohmann::json& step : report.at("steps")) {
-    EXPECT_TRUE(step.at("feasible").get<bool>()) << "step " << step.at("step");
+    const int k = step.at("step").get<int>();
+    EXPECT_TRUE(step.at("feasible").get<bool>()) << "step " << k;
+    // Planned for again by the end: the coordinator and the agent hear each other.
+    if (k >= steps - 5 && k < steps) {
+      EXPECT_FALSE(step.at("fallback").get<bool>()) << "step " << k;
+    }
   }
   std::cout << "[ measured ] hung for " << hung_for << " s: noticed after "
-            << lost_at - stopped_at << " s, " << report.at("skipped_steps")
-            << " steps skipped, " << coordinator.at("late_samples")
-            << " late samples fused\n";
+            << lost_at - stopped_at << " s, rejoined " << rejoined_at - stopped_at - hung_for
+            << " s after SIGCONT, " << report.at("skipped_steps") << " steps skipped, "
+            << coordinator.at("late_samples") << " late samples fused, "
+            << report.at("fallback_steps") << " fallback steps; DDS participants dropped: "
+            << dropped << " by the coordinator, "
+            << report.at("messages").at("participants_dropped") << " by the agent\n";
+}
+
+// Hung for at least 2.5 liveliness timeouts, well within the DDS participant lease.
+TEST(Faults, HungAgentIsNoticedAndRejoinsWithWhatItSaw) {
+  expectHungAgentRejoins("fault-agent-hung", 2.5 * kLease, 8, kSteps);
+}
+
+// Hung past the DDS participant lease: every peer removed its participant and the agent removed
+// theirs, so both sides must discover each other again.
+TEST(Faults, AgentHungPastTheDdsLeaseIsDiscoveredAgainAndRejoins) {
+  // A step takes about 0.25 s: the mission outlasts the hang by about 10 s.
+  expectHungAgentRejoins("fault-agent-hung-past-lease", kDdsLease + 3.0, 20, 100);
 }
 
 TEST(Faults, RestartedCoordinatorRebuildsTheBeliefAndResumesPlanning) {

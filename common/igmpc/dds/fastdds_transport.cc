@@ -2,6 +2,7 @@
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/log/Log.hpp>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
@@ -15,6 +16,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <cstdlib>
 #include <map>
@@ -153,6 +155,37 @@ class WriterListener final : public fdds::DataWriterListener {
   Topic topic_;
 };
 
+// Remote participants coming and going. A dropped one went silent for longer than its DDS
+// lease (hung, partitioned or killed): the middleware removed it and its endpoints, and it must
+// be discovered again if it comes back. One that left (deleted its participant) is only logged.
+class ParticipantDiscoveryListener final : public fdds::DomainParticipantListener {
+ public:
+  void on_participant_discovery(fdds::DomainParticipant*,
+                                eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+    using Status = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
+    const std::string name = info.info.m_participantName.to_string();
+    switch (info.status) {
+      case Status::DISCOVERED_PARTICIPANT:
+        log()->debug("fastdds: discovered participant '{}'", name);
+        break;
+      case Status::REMOVED_PARTICIPANT:
+        log()->debug("fastdds: participant '{}' left", name);
+        break;
+      case Status::DROPPED_PARTICIPANT:
+        dropped_.fetch_add(1);
+        log()->warn("fastdds: participant '{}' dropped: silent past its lease", name);
+        break;
+      default:
+        break;
+    }
+  }
+
+  std::int64_t dropped() const { return dropped_.load(); }
+
+ private:
+  std::atomic<std::int64_t> dropped_{0};
+};
+
 }  // namespace
 
 std::string DatagramFaults::validate() const {
@@ -218,6 +251,8 @@ struct FastDdsTransport::Impl {
   fdds::DomainParticipantQos qos;
   bool secure = false;
   DropCounters drops;
+  // Outlives every participant: leave() deletes them first.
+  ParticipantDiscoveryListener discovery;
   // Set when options.datagram_faults are on.
   std::shared_ptr<DatagramFaultCounters> datagram_faults;
 
@@ -291,7 +326,9 @@ struct FastDdsTransport::Impl {
   // The participant, its publisher and its default subscriber. Caller holds `mutex`.
   void join() {
     fdds::DomainParticipantFactory* factory = fdds::DomainParticipantFactory::get_instance();
-    participant = factory->create_participant(domain_id, qos);
+    // No status of the entities reaches `discovery`: they have listeners of their own.
+    participant =
+        factory->create_participant(domain_id, qos, &discovery, fdds::StatusMask::none());
     if (participant == nullptr) {
       throw std::runtime_error(
           "FastDdsTransport: cannot create a participant in domain " + std::to_string(domain_id) +
@@ -498,6 +535,8 @@ void FastDdsTransport::rejoin() {
 }
 
 const DropCounters& FastDdsTransport::drops() const { return impl_->drops; }
+
+std::int64_t FastDdsTransport::participantsDropped() const { return impl_->discovery.dropped(); }
 
 DatagramFaultCounts FastDdsTransport::datagramFaults() const {
   if (impl_->datagram_faults == nullptr) return {};

@@ -91,6 +91,7 @@ class FastDdsTransport final : public Transport {
   void unsubscribe(SubscriptionId subscription) override;
   bool flush(std::chrono::milliseconds timeout) override;
   const DropCounters& drops() const override;
+  std::int64_t participantsDropped() const override;
   /// A new DomainParticipant with the same QoS, writers, readers and handlers.
   void rejoin() override;
 

@@ -31,11 +31,19 @@ std::int64_t MessageCounts::totalReceived() const {
 std::string MessageCounts::toJson() const {
   std::string json = "{\"published\": ";
   json.append(countsJson(published)).append(", \"received\": ").append(countsJson(received));
-  return json.append("}");
+  return json.append(", \"participants_dropped\": ")
+      .append(std::to_string(participants_dropped))
+      .append("}");
 }
 
 NodeEndpoint::NodeEndpoint(Transport& transport, MissionIds ids)
     : transport_(transport), validator_(std::move(ids)) {}
+
+MessageCounts NodeEndpoint::counts() const {
+  MessageCounts counts = counts_;
+  counts.participants_dropped = transport_.participantsDropped();
+  return counts;
+}
 
 NodeEndpoint::~NodeEndpoint() {
   for (SubscriptionId subscription : subscriptions_) transport_.unsubscribe(subscription);

@@ -17,10 +17,13 @@ namespace igmpc::dds {
 struct MessageCounts {
   std::array<std::int64_t, kTopicCount> published{};
   std::array<std::int64_t, kTopicCount> received{};
+  /// Peers the transport dropped, silent past the DDS lease (Transport::participantsDropped).
+  std::int64_t participants_dropped = 0;
 
   std::int64_t totalPublished() const;
   std::int64_t totalReceived() const;
-  /// {"published": {"contribution": 12, ...}, "received": {...}} without zero entries.
+  /// {"published": {"contribution": 12, ...}, "received": {...}, "participants_dropped": 0},
+  /// topics with zero counts left out.
   std::string toJson() const;
 };
 
@@ -46,7 +49,8 @@ class NodeEndpoint {
   const SampleValidator& validator() const { return validator_; }
   /// Drops by the validator here and by the transport (wire checks, handler errors).
   DropCounters drops() const;
-  const MessageCounts& counts() const { return counts_; }
+  /// What this runtime sent and received, and the peers its transport dropped.
+  MessageCounts counts() const;
   Transport& transport() { return transport_; }
 
  private:

@@ -47,6 +47,11 @@ class Transport {
   /// Samples dropped by this transport (malformed on the wire, or the handler threw).
   virtual const DropCounters& drops() const = 0;
 
+  /// Peers the middleware dropped because they were silent past its lease (hung, partitioned or
+  /// killed), since the start; each must be discovered again to be heard. 0 where there is no
+  /// discovery.
+  virtual std::int64_t participantsDropped() const { return 0; }
+
   /// Leaves the domain and joins it again with the same writers and subscriptions, as a new
   /// participant that every peer discovers (and, with security, authenticates) afresh: for a
   /// process that does not hear a peer it needs at start-up. What was published before is not
