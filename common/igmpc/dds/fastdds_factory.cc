@@ -6,6 +6,7 @@
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/dds/log/Log.hpp>
 
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <mutex>
@@ -56,6 +57,18 @@ class LogForwarder final : public fdds::LogConsumer {
            message.find("No key material yet") != std::string::npos;
   }
 };
+
+// Registered with std::atexit after the logger exists, so it runs before the logger is
+// destroyed: delivers what Fast DDS has queued, then stops its log thread with no consumer left.
+// Without it, Fast DDS's log thread (stopped by a static destructor of its own, which may run
+// after the logger's) can forward an entry queued during teardown ("Automatically unmatching on
+// ~WriterProxy") to a destroyed logger: a process crashed at exit in
+// spdlog::sinks::sink::should_log (docs/reliability.md).
+void stopLogForwarding() {
+  fdds::Log::Flush();
+  fdds::Log::ClearConsumers();
+  fdds::Log::KillThread();
+}
 
 }  // namespace
 
@@ -133,6 +146,8 @@ void prepareFastDdsFactory(const std::string& profiles_file) {
   fdds::Log::ClearConsumers();
   fdds::Log::RegisterConsumer(std::make_unique<LogForwarder>());
   fdds::Log::SetVerbosity(fdds::Log::Warning);
+  log();  // the logger before the handler, so the logger is destroyed after it runs
+  std::atexit(stopLogForwarding);
   fdds::DomainParticipantFactory* factory = fdds::DomainParticipantFactory::get_instance();
   if (!profiles_file.empty()) {
     if (factory->load_XML_profiles_file(profiles_file) != ReturnCode_t::RETCODE_OK) {
