@@ -6,7 +6,7 @@
 #   2. configures BUILD_DIR (default build-sanitize/) with clang++, IGMPC_SANITIZE=ON,
 #      IGMPC_FUZZ=ON, -O1 -gline-tables-only with assertions on, and builds it (--scope in-process:
 #      only the test executables whose tests run in one process, and the fuzz targets);
-#   3. ctest -LE security: unit, integration, runtime and system tests, and each fuzz target over
+#   3. ctest: every test (unit, integration, runtime, system, fault, security), and each fuzz target over
 #      its seeds and regression inputs (--scope in-process: ctest -L 'unit|runtime|fuzz');
 #   4. each fuzz target for --fuzz-seconds from its seed corpus and BUILD_DIR/fuzz/corpus/<target>
 #      (kept between runs, so later runs start where earlier ones stopped), printing executions.
@@ -23,15 +23,15 @@ usage() {
   cat <<'EOF'
 Usage: deploy/sanitize.sh [options] [-- extra ctest arguments]
 
-Builds igmpc with AddressSanitizer + UndefinedBehaviorSanitizer (clang), runs the test suite
-without the security tests, then runs every libFuzzer target for a bounded time.
+Builds igmpc with AddressSanitizer + UndefinedBehaviorSanitizer (clang), runs the test suite,
+then runs every libFuzzer target for a bounded time.
 
 Options:
   --fuzz-seconds N   run each fuzz target for N seconds (default 60; 0 skips fuzzing)
   --jobs N           parallel build and test jobs (default: nproc)
   --build-dir DIR    build directory (default: build-sanitize, relative to the repository)
   --scope all|in-process
-                     all (default): every target and every test but the security ones;
+                     all (default): every target and every test;
                      in-process: the unit tests, the runtime tests (the nodes and the Fast DDS
                      adapter in one process) and the fuzz targets (what deploy/test.sh runs)
   --skip-tests       build, then only fuzz
@@ -64,7 +64,7 @@ while [ $# -gt 0 ]; do
   esac
 done
 case "$scope" in
-  all) build_targets=(); test_selection=(-LE security) ;;
+  all) build_targets=(); test_selection=() ;;
   in-process)
     build_targets=(--target igmpc_in_process_tests)
     test_selection=(-L '^(unit|runtime|fuzz)$') ;;
@@ -102,7 +102,8 @@ logs="$build_dir/sanitizer-logs"
 asan_for_libraries=$(grep -v -E '^\s*(#|$)' "$supp/asan.options" | paste -sd: -)
 asan_common="detect_leaks=1:check_initialization_order=1:strict_init_order=1:$asan_for_libraries"
 ubsan_common="print_stacktrace=1:halt_on_error=1"
-lsan_common="print_suppressions=0"
+# deploy/sanitizer/lsan.supp: leaks inside the uninstrumented Debian libraries, with reasons.
+lsan_common="print_suppressions=0:suppressions=$supp/lsan.supp"
 with_caller() { if [ -n "$2" ]; then echo "$1:$2"; else echo "$1"; fi; }
 
 # --- tests ----------------------------------------------------------------------------------------
