@@ -292,8 +292,8 @@ TEST(Faults, HungAgentIsNoticedAndRejoinsWithWhatItSaw) {
   expectHungAgentRejoins("fault-agent-hung", 2.5 * kLease, 8, kSteps);
 }
 
-// Hung past the DDS participant lease: every peer removed its participant and the agent removed
-// theirs, so both sides must discover each other again.
+// Hung past the DDS participant lease: every peer drops its participant, so they must discover it
+// again once it resumes.
 TEST(Faults, AgentHungPastTheDdsLeaseIsDiscoveredAgainAndRejoins) {
   // A step takes about 0.25 s: the mission outlasts the hang by about 10 s.
   expectHungAgentRejoins("fault-agent-hung-past-lease", kDdsLease + 3.0, 20, 100);
@@ -433,7 +433,8 @@ TEST(Faults, AgentRestartSoakLeavesSharedMemoryAndMemoryFlat) {
   const std::string qos = freshRunDir("fault-restart-soak-qos") + "/profiles.xml";
   {
     std::string profiles = readText(sourceDir() + "/deploy/fastdds_profiles.xml");
-    const std::string lease = "<leaseDuration><sec>10</sec>";
+    const std::string lease =
+        "<leaseDuration><sec>" + std::to_string(static_cast<int>(kDdsLease)) + "</sec>";
     ASSERT_NE(profiles.find(lease), std::string::npos);
     for (std::size_t at; (at = profiles.find(lease)) != std::string::npos;) {
       profiles.replace(at, lease.size(), "<leaseDuration><sec>3600</sec>");
