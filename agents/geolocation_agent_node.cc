@@ -214,6 +214,36 @@ double GeolocationAgentNode::fallbackRoll(int step, AgentStepRecord* record) {
   return roll;
 }
 
+bool GeolocationAgentNode::haveStepData(int k) const {
+  return poses_.contains(k) && (k == 0 || observations_.contains(k));
+}
+
+int GeolocationAgentNode::catchUp(int k) {
+  // Its UAV held its roll meanwhile, but what its camera saw is still worth sending: the
+  // coordinator fuses late contributions (the targets do not move).
+  log()->warn("agent {}: {} steps behind the simulator; sending what it saw and rejoining at step {}",
+              options_.robot.value, clock_step_ - k, clock_step_);
+  ++report_.rejoins;
+  report_.skipped_steps += clock_step_ - k;
+  waitFor(
+      [&] {
+        for (int late = std::max(k, 1); late < clock_step_; ++late) {
+          if (!poses_.contains(late) || !observations_.contains(late)) return false;
+        }
+        return true;
+      },
+      Clock::now() + std::chrono::seconds(1));
+  for (int late = std::max(k, 1); late < clock_step_; ++late) {
+    if (!poses_.contains(late) || !observations_.contains(late)) continue;
+    report_.steps.push_back({});
+    report_.steps.back().step = late;
+    report_.steps.back().late = true;
+    publishObservationsOf(late, &report_.steps.back());
+  }
+  catching_up_ = true;
+  return clock_step_;
+}
+
 AgentReport GeolocationAgentNode::run() {
   started_ = Clock::now();
   for (dds::Topic topic :
@@ -268,41 +298,15 @@ AgentReport GeolocationAgentNode::run() {
   }
 
   for (int k = report_.joined_at_step; k <= config_.steps && clock_step_ >= 0; ++k) {
-    // Behind the simulator (this process was hung or cut off): steps it simulated without this
-    // agent are gone; rejoin at its current step.
-    drainInbox();
-    if (clock_step_ > k) {
-      // Its UAV held its roll meanwhile, but what its camera saw is still worth sending: the
-      // coordinator fuses late contributions (the targets do not move).
-      log()->warn("agent {}: {} steps behind the simulator; sending what it saw and rejoining "
-                  "at step {}",
-                  options_.robot.value, clock_step_ - k, clock_step_);
-      ++report_.rejoins;
-      report_.skipped_steps += clock_step_ - k;
-      const int behind_from = k;
-      waitFor(
-          [&] {
-            for (int late = std::max(behind_from, 1); late < clock_step_; ++late) {
-              if (!poses_.contains(late) || !observations_.contains(late)) return false;
-            }
-            return true;
-          },
-          Clock::now() + std::chrono::seconds(1));
-      for (int late = std::max(k, 1); late < clock_step_; ++late) {
-        if (!poses_.contains(late) || !observations_.contains(late)) continue;
-        report_.steps.push_back({});
-        report_.steps.back().step = late;
-        report_.steps.back().late = true;
-        publishObservationsOf(late, &report_.steps.back());
-      }
-      k = clock_step_;
-      catching_up_ = true;
-    }
-    // The pose (and, after step 0, the observations) of step k.
+    // The data of step k, unless the simulator is past it: this process was hung or cut off, and
+    // the steps simulated without it are gone (after a rejoin their poses may be, too).
     bool ready = false;
     while (!ready && !dds::stopRequested() && !simulatorGone()) {
-      ready = waitFor([&] { return poses_.contains(k) && (k == 0 || observations_.contains(k)); },
-                      Clock::now() + std::chrono::seconds(1));
+      drainInbox();
+      if (clock_step_ > k) k = catchUp(k);
+      ready = waitFor([&] { return haveStepData(k) || clock_step_ > k; },
+                      Clock::now() + std::chrono::seconds(1)) &&
+              haveStepData(k);
     }
     if (!ready) break;
     heartbeat.update(k, dds::NodeState::kRunning);

@@ -98,6 +98,11 @@ class GeolocationAgentNode {
   /// them in `record`, then updates local_belief_ with them.
   void publishObservationsOf(int step, AgentStepRecord* record);
   double fallbackRoll(int step, AgentStepRecord* record);
+  /// Behind the simulator at step `k` (this process was hung or cut off): sends what its camera
+  /// saw in the steps it missed (those still held) and returns the simulator's current step.
+  int catchUp(int k);
+  /// True when the pose (and, after step 0, the observations) of step `k` are here.
+  bool haveStepData(int k) const;
 
   const GeolocationMissionConfig& config_;
   AgentNodeOptions options_;

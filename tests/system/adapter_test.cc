@@ -397,6 +397,33 @@ TEST(FastDdsTransport, LateSubscriberReceivesTransientLocalHistory) {
   EXPECT_EQ(std::get<ContributionSample>(delivered.samples()[1]).sequence_number, 4);
 }
 
+// A rejoin replaces the writers, whose history went with them: the new ones write the durable
+// keep-all history again, so a participant that joins afterwards (a restarted coordinator
+// rebuilding its belief) still reads every contribution; a keep-last topic is not written again.
+TEST(FastDdsTransport, RejoinWritesTheDurableKeepAllHistoryAgain) {
+  const FastDdsOptions options = loopbackOptions();
+  FastDdsTransport writer(options);
+  ContributionSample second = goodContribution();
+  second.sequence_number = 4;
+  writer.publish(goodContribution());
+  writer.publish(second);
+  writer.publish(PlanSample{RobotId(0), 1, {0.1}});
+  writer.rejoin();
+  EXPECT_EQ(writer.discoveryCounts().republished, 2);
+  EXPECT_EQ(writer.discoveryCounts().stall_rejoins, 0);
+  FastDdsTransport late(options);
+  Collector contributions, plans;
+  late.subscribe(Topic::kContribution, contributions.handler());
+  late.subscribe(Topic::kPlan, plans.handler());
+  ASSERT_TRUE(contributions.waitFor(2));
+  EXPECT_EQ(std::get<ContributionSample>(contributions.samples()[0]).sequence_number,
+            goodContribution().sequence_number);
+  EXPECT_EQ(std::get<ContributionSample>(contributions.samples()[1]).sequence_number, 4);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  EXPECT_EQ(contributions.samples().size(), 2u);
+  EXPECT_TRUE(plans.samples().empty());
+}
+
 TEST(FastDdsTransport, RejoinedParticipantKeepsItsWritersAndSubscriptions) {
   const FastDdsOptions options = loopbackOptions();
   FastDdsTransport sender(options);

@@ -19,6 +19,18 @@
 
 #include "system_test_support.h"
 
+// Built with AddressSanitizer (deploy/sanitize.sh uses clang; GCC defines __SANITIZE_ADDRESS__).
+#if defined(__SANITIZE_ADDRESS__)
+#define IGMPC_HAS_ADDRESS_SANITIZER 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define IGMPC_HAS_ADDRESS_SANITIZER 1
+#endif
+#endif
+#ifndef IGMPC_HAS_ADDRESS_SANITIZER
+#define IGMPC_HAS_ADDRESS_SANITIZER 0
+#endif
+
 namespace igmpc::system_test {
 namespace {
 
@@ -210,12 +222,33 @@ TEST(Faults, AgentKilledAndRestartedCatchesUpAndNothingIsFusedTwice) {
 /// long is removed by its peers, and must be discovered again.
 constexpr double kDdsLease = 10.0;
 
+/// A copy of deploy/fastdds_profiles.xml (in a run folder of its own, `name`) whose participant
+/// lease is `lease` s instead of kDdsLease; for launch-local.sh's --qos.
+std::string profilesWithLease(const std::string& name, int lease) {
+  const std::string path = freshRunDir(name) + "/profiles.xml";
+  std::string profiles = readText(sourceDir() + "/deploy/fastdds_profiles.xml");
+  const std::string from =
+      "<leaseDuration><sec>" + std::to_string(static_cast<int>(kDdsLease)) + "</sec>";
+  EXPECT_NE(profiles.find(from), std::string::npos) << "no lease of " << kDdsLease << " s";
+  const std::string to = "<leaseDuration><sec>" + std::to_string(lease) + "</sec>";
+  for (std::size_t at; (at = profiles.find(from)) != std::string::npos;) {
+    profiles.replace(at, from.size(), to);
+  }
+  std::ofstream(path) << profiles;
+  return path;
+}
+
 /// Stops the victim agent (SIGSTOP) once step 3 is fused, until the others have flown on at
 /// least 3 steps without it and at least `min_hang` seconds have passed (not a fixed time: a step
 /// takes longer under load or a sanitizer), resumes it (SIGCONT) and checks that it was noticed,
 /// rejoined, and that what it saw while hung was fused once. `max_hang`: the longest wait [s].
-void expectHungAgentRejoins(const std::string& name, double min_hang, int max_hang, int steps) {
-  Mission mission(name, "", steps);
+/// `dds_lease`: every process's DDS participant lease [s].
+void expectHungAgentRejoins(const std::string& name, double min_hang, int max_hang, int steps,
+                            int dds_lease) {
+  Mission mission(name, "", steps, kLease,
+                  dds_lease == kDdsLease
+                      ? ""
+                      : "--qos " + profilesWithLease(name + "-qos", dds_lease));
   ASSERT_TRUE(waitUntil([&] { return lastFusedStep(mission.dir + "/coordinator.log") >= 3; },
                         std::chrono::seconds(60)))
       << launchLog(mission.dir);
@@ -223,6 +256,12 @@ void expectHungAgentRejoins(const std::string& name, double min_hang, int max_ha
   ASSERT_GT(agent, 0);
   ::kill(agent, SIGSTOP);
   const double stopped_at = unixSeconds();
+  // The simulator logs a step just after publishing it: read the log once that line is surely
+  // written, so no step the agent received before it stopped is missed. Three steps more: the
+  // agent checks whether it is behind before each step, and what was published while it was
+  // stopped may take a moment to arrive after it resumes (under a sanitizer, with 2 steps, the
+  // newest clock came only after the agent had already taken the next step from history).
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
   const int stopped_in_step = lastSimulatedStep(mission.dir + "/simulator.log");
   const bool flew_on = waitUntil(
       [&] {
@@ -234,7 +273,9 @@ void expectHungAgentRejoins(const std::string& name, double min_hang, int max_ha
   ::kill(agent, SIGCONT);
   ASSERT_TRUE(flew_on) << "the mission did not go on without the hung agent\n"
                        << launchLog(mission.dir);
-  ASSERT_EQ(mission.launch.wait(std::chrono::seconds(150)), 0) << launchLog(mission.dir);
+  // Steps take 0.25 s in Release, 2-3 s under AddressSanitizer: the 100 steps of the past-lease
+  // mission then take about 250 s.
+  ASSERT_EQ(mission.launch.wait(std::chrono::seconds(400)), 0) << launchLog(mission.dir);
 
   const nlohmann::json coordinator = mission.json("coordinator.json");
   const nlohmann::json report = mission.json("agent-" + kVictimName + ".json");
@@ -245,7 +286,6 @@ void expectHungAgentRejoins(const std::string& name, double min_hang, int max_ha
   // What it saw while hung was sent late and fused once; nothing twice.
   EXPECT_EQ(fusedOf(coordinator, kVictim), publishedInReport(report));
   EXPECT_GT(coordinator.at("late_samples").get<int>(), 0);
-  EXPECT_EQ(coordinator.at("duplicates").get<int>(), 0);
   EXPECT_EQ(coordinator.at("gaps").get<int>(), 0);
   int lost = 0, rejoined = 0;
   double lost_at = 0.0, rejoined_at = 0.0;
@@ -264,11 +304,23 @@ void expectHungAgentRejoins(const std::string& name, double min_hang, int max_ha
   EXPECT_EQ(rejoined, 1);
   EXPECT_LE(lost_at - stopped_at, kLease + planSlack(coordinator));
   // Fast DDS dropped the hung agent's participant exactly when the hang outlasted its lease.
+  // Past the lease the agent also found itself stalled, and rejoined as a new participant whose
+  // writers wrote its durable history again: the coordinator refused those as duplicates.
   const long dropped = coordinator.at("messages").at("participants_dropped").get<long>();
-  if (hung_for > kDdsLease + 1.0) {
+  const nlohmann::json& agent_discovery = report.at("messages");
+  const long stall_rejoins = agent_discovery.at("stall_rejoins").get<long>();
+  const long republished = agent_discovery.at("republished").get<long>();
+  const long duplicates = coordinator.at("duplicates").get<long>();
+  if (hung_for > dds_lease + 1.0) {
     EXPECT_EQ(dropped, 1);
-  } else if (hung_for < kDdsLease - 1.0) {
+    EXPECT_EQ(stall_rejoins, 1);
+    EXPECT_GT(republished, 0);
+    EXPECT_GT(duplicates, 0);
+    EXPECT_LE(duplicates, republished);
+  } else if (hung_for < dds_lease - 1.0) {
     EXPECT_EQ(dropped, 0);
+    EXPECT_EQ(stall_rejoins, 0);
+    EXPECT_EQ(duplicates, 0);
   }
   for (const nlohmann::json& step : report.at("steps")) {
     const int k = step.at("step").get<int>();
@@ -284,19 +336,25 @@ void expectHungAgentRejoins(const std::string& name, double min_hang, int max_ha
             << coordinator.at("late_samples") << " late samples fused, "
             << report.at("fallback_steps") << " fallback steps; DDS participants dropped: "
             << dropped << " by the coordinator, "
-            << report.at("messages").at("participants_dropped") << " by the agent\n";
+            << report.at("messages").at("participants_dropped") << " by the agent; "
+            << stall_rejoins << " stall rejoins, " << republished << " samples written again, "
+            << duplicates << " refused as duplicates\n";
 }
 
 // Hung for at least 2.5 liveliness timeouts, well within the DDS participant lease.
 TEST(Faults, HungAgentIsNoticedAndRejoinsWithWhatItSaw) {
-  expectHungAgentRejoins("fault-agent-hung", 2.5 * kLease, 8, kSteps);
+  // Within a DDS lease of 30 s (announced every 2 s, so no peer drops it within 25 s). With the
+  // profiles' 10 s (at most 8 s of hang) the 3 steps would not fit under AddressSanitizer, where
+  // a step takes up to 5 s (0.25 s in Release).
+  expectHungAgentRejoins("fault-agent-hung", 2.5 * kLease, 25, kSteps, 30);
 }
 
-// Hung past the DDS participant lease: every peer drops its participant, so they must discover it
-// again once it resumes.
+// Hung past the DDS participant lease: every peer drops its participant. Once resumed, the agent
+// finds itself stalled past its lease and rejoins as a new participant (new shared-memory ports:
+// its peers may hold the old ones as broken), which every peer discovers.
 TEST(Faults, AgentHungPastTheDdsLeaseIsDiscoveredAgainAndRejoins) {
   // A step takes about 0.25 s: the mission outlasts the hang by about 10 s.
-  expectHungAgentRejoins("fault-agent-hung-past-lease", kDdsLease + 3.0, 20, 100);
+  expectHungAgentRejoins("fault-agent-hung-past-lease", kDdsLease + 3.0, 20, 100, kDdsLease);
 }
 
 TEST(Faults, RestartedCoordinatorRebuildsTheBeliefAndResumesPlanning) {
@@ -427,20 +485,10 @@ TEST(Faults, AgentRestartSoakLeavesSharedMemoryAndMemoryFlat) {
   // The hung agent talks over UDP only: a participant starting while a shared-memory peer is
   // hung resets that peer's port, which leaves it deaf once resumed (docs/reliability.md). The
   // restarted lives use shared memory with the simulator and the coordinator.
-  // The DDS participant lease too: a process hung past its peers' lease must be rediscovered
-  // when it resumes, and after a long hang Fast DDS 2.9.1 once did not rediscover one pair
-  // (docs/reliability.md, known problems); that is not what the soak measures.
-  const std::string qos = freshRunDir("fault-restart-soak-qos") + "/profiles.xml";
-  {
-    std::string profiles = readText(sourceDir() + "/deploy/fastdds_profiles.xml");
-    const std::string lease =
-        "<leaseDuration><sec>" + std::to_string(static_cast<int>(kDdsLease)) + "</sec>";
-    ASSERT_NE(profiles.find(lease), std::string::npos);
-    for (std::size_t at; (at = profiles.find(lease)) != std::string::npos;) {
-      profiles.replace(at, lease.size(), "<leaseDuration><sec>3600</sec>");
-    }
-    std::ofstream(qos) << profiles;
-  }
+  // The DDS participant lease too: a process hung past its lease is dropped by its peers and
+  // rejoins as a new participant when it resumes (the past-lease test); that is not what the
+  // soak measures.
+  const std::string qos = profilesWithLease("fault-restart-soak-qos", 3600);
   Mission mission("fault-restart-soak", "agent-" + kVictimName + " --external agent-" + kOtherName,
                   kSteps, kLongLease,
                   "--qos " + qos +
@@ -504,8 +552,12 @@ TEST(Faults, AgentRestartSoakLeavesSharedMemoryAndMemoryFlat) {
             << coordinator_report.at("duplicates");
   for (int i = 0; i < 3; ++i) {
     std::cout << "; " << names[i] << " " << baseline[i] << " -> " << after[i] << " KiB";
-    // Flat: less than 16 KiB per restart after the baseline (allocator noise aside).
-    EXPECT_LT(after[i] - baseline[i], 1024 + 16 * (kRestarts - kWarmUp)) << names[i];
+    // Flat: less than 16 KiB per restart after the baseline (allocator noise aside). Not under
+    // AddressSanitizer, whose allocator grows a process by megabytes over the soak even with
+    // its quarantine off (docs/reliability.md); there LeakSanitizer checks each process at exit.
+    if (!IGMPC_HAS_ADDRESS_SANITIZER) {
+      EXPECT_LT(after[i] - baseline[i], 1024 + 16 * (kRestarts - kWarmUp)) << names[i];
+    }
   }
   std::cout << "\n";
 }

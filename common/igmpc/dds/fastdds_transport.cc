@@ -18,6 +18,7 @@
 #include <array>
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <cstdlib>
 #include <map>
 #include <mutex>
@@ -25,6 +26,7 @@
 #include <type_traits>
 #include <utility>
 #include <shared_mutex>
+#include <thread>
 #include <vector>
 
 #include "igmpc/core/error.h"
@@ -42,6 +44,9 @@ namespace {
 
 namespace fdds = eprosima::fastdds::dds;
 using eprosima::fastrtps::types::ReturnCode_t;
+
+// How often the stall watch wakes: any longer gap is a stall of the whole process.
+constexpr auto kStallPoll = std::chrono::milliseconds(250);
 
 // A subscription's listener; disable() ends it (the reader itself lives until the transport
 // goes, so no callback can race with its deletion). The listeners of one subscription's readers
@@ -255,6 +260,17 @@ struct FastDdsTransport::Impl {
   ParticipantDiscoveryListener discovery;
   // Set when options.datagram_faults are on.
   std::shared_ptr<DatagramFaultCounters> datagram_faults;
+  // Topics whose writers are transient local and keep all (their QoS profiles): a late joiner
+  // reads everything ever written, so a rejoin writes it again. Guarded by `mutex`.
+  std::array<bool, kTopicCount> keeps_history{};
+  std::vector<Sample> durable_history;
+  std::int64_t republished = 0;
+  std::atomic<std::int64_t> stall_rejoins{0};
+  // Wakes every kStallPoll; a longer gap means the whole process was stalled.
+  std::thread stall_watch;
+  std::mutex stall_watch_mutex;
+  std::condition_variable stall_watch_stop;
+  bool stopping = false;
 
   // The topic of `topic`, created with its type on first use. Caller holds `mutex`.
   template <typename SampleType>
@@ -287,6 +303,10 @@ struct FastDdsTransport::Impl {
       throw std::runtime_error("FastDdsTransport: no writer for " + std::string(topicName(topic)) +
                                " (is its data_writer profile in the QoS profiles?)");
     }
+    const fdds::DataWriterQos qos = entry.writer->get_qos();
+    keeps_history[static_cast<int>(topic)] =
+        qos.durability().kind != fdds::VOLATILE_DURABILITY_QOS &&
+        qos.history().kind == fdds::KEEP_ALL_HISTORY_QOS;
     return entry.writer;
   }
 
@@ -345,9 +365,9 @@ struct FastDdsTransport::Impl {
     }
   }
 
-  // Deletes every entity and the participant; the listeners stay. Readers first, so no listener
-  // runs while the rest goes away. Caller holds `mutex` (and `participant_mutex` exclusively).
-  void leave() {
+  // Deletes every reader, so no listener runs any more. Caller holds `mutex` (and
+  // `participant_mutex` exclusively).
+  void deleteReaders() {
     for (TopicEntities& entry : topics) {
       for (const auto& [in, reader] : entry.readers) {
         reader->set_listener(nullptr);
@@ -355,16 +375,44 @@ struct FastDdsTransport::Impl {
       }
       entry.readers.clear();
     }
-    participant->delete_contained_entities();
-    fdds::DomainParticipantFactory::get_instance()->delete_participant(participant);
+  }
+
+  // A participant detached from the transport, with its writers' listeners, to be deleted.
+  struct Detached {
+    fdds::DomainParticipant* participant = nullptr;
+    std::vector<std::unique_ptr<WriterListener>> writer_listeners;
+  };
+
+  // Forgets the participant and its entities (deleteReaders() first) without deleting them, so
+  // that the next join() makes new ones while the old participant still holds its ports. Caller
+  // holds `mutex` (and `participant_mutex` exclusively).
+  Detached detach() {
+    Detached old{participant, {}};
+    for (TopicEntities& entry : topics) {
+      if (entry.writer != nullptr) entry.writer->set_listener(nullptr);
+      if (entry.writer_listener != nullptr) {
+        old.writer_listeners.push_back(std::move(entry.writer_listener));
+      }
+      entry.topic = nullptr;
+      entry.writer = nullptr;
+    }
     participant = nullptr;
     publisher = nullptr;
     subscriber = nullptr;
     partition_subscribers.clear();
-    for (TopicEntities& entry : topics) {
-      entry.topic = nullptr;
-      entry.writer = nullptr;
-    }
+    return old;
+  }
+
+  static void destroy(Detached old) {
+    old.participant->delete_contained_entities();
+    fdds::DomainParticipantFactory::get_instance()->delete_participant(old.participant);
+  }
+
+  // Deletes every entity and the participant; the reader listeners stay. Caller holds `mutex`
+  // (and `participant_mutex` exclusively).
+  void leave() {
+    deleteReaders();
+    destroy(detach());
   }
 };
 
@@ -389,11 +437,24 @@ FastDdsTransport::FastDdsTransport(const FastDdsOptions& options)
   impl_->secure = !options.security_dir.empty();
   impl_->partition = options.partition;
   impl_->robots = options.robots;
-  const std::lock_guard lock(impl_->mutex);
-  impl_->join();
+  {
+    const std::lock_guard lock(impl_->mutex);
+    impl_->join();
+  }
+  const eprosima::fastrtps::Duration_t& lease = qos.wire_protocol().builtin.discovery_config.leaseDuration;
+  if (lease != eprosima::fastrtps::c_TimeInfinite) {
+    impl_->stall_watch =
+        std::thread([this, limit = std::chrono::nanoseconds(lease.to_ns())] { watchForStalls(limit); });
+  }
 }
 
 FastDdsTransport::~FastDdsTransport() {
+  {
+    const std::lock_guard lock(impl_->stall_watch_mutex);
+    impl_->stopping = true;
+  }
+  impl_->stall_watch_stop.notify_all();
+  if (impl_->stall_watch.joinable()) impl_->stall_watch.join();
   const std::unique_lock participant_lock(impl_->participant_mutex);
   const std::lock_guard lock(impl_->mutex);
   impl_->leave();
@@ -433,6 +494,8 @@ void FastDdsTransport::publish(const Sample& sample) {
           throw std::runtime_error("FastDdsTransport: write refused on " +
                                    std::string(topicName(topic)));
         }
+        const std::lock_guard lock(impl_->mutex);
+        if (impl_->keeps_history[static_cast<int>(topic)]) impl_->durable_history.push_back(sample);
       },
       sample);
 }
@@ -515,7 +578,10 @@ void FastDdsTransport::rejoin() {
   for (int index = 0; index < kTopicCount; ++index) {
     if (impl_->topics[index].writer != nullptr) advertised.push_back(static_cast<Topic>(index));
   }
-  impl_->leave();
+  // The new participant is made while the old one still holds its ports, so it gets new ones:
+  // after a stall, peers may hold the old shared-memory ports as broken (Fast DDS 2.9.1).
+  impl_->deleteReaders();
+  Impl::Detached old = impl_->detach();
   impl_->join();
   for (int index = 0; index < kTopicCount; ++index) {
     const Topic topic = static_cast<Topic>(index);
@@ -530,13 +596,56 @@ void FastDdsTransport::rejoin() {
       }
     });
   }
-  log()->info("fastdds: rejoined domain {} as a new participant ({} writers, subscriptions kept)",
-              impl_->domain_id, advertised.size());
+  Impl::destroy(std::move(old));
+  for (const Sample& sample : impl_->durable_history) {
+    std::visit(
+        [&](const auto& value) {
+          using SampleType = std::decay_t<decltype(value)>;
+          typename Wire<SampleType>::Message message = toMsg(value);
+          if (!impl_->writer<SampleType>(topicOf(sample))->write(&message)) {
+            throw std::runtime_error("FastDdsTransport: rewrite refused on " +
+                                     std::string(topicName(topicOf(sample))));
+          }
+        },
+        sample);
+  }
+  impl_->republished += static_cast<std::int64_t>(impl_->durable_history.size());
+  log()->info(
+      "fastdds: rejoined domain {} as a new participant ({} writers, subscriptions kept, {} "
+      "durable samples written again)",
+      impl_->domain_id, advertised.size(), impl_->durable_history.size());
+}
+
+void FastDdsTransport::watchForStalls(std::chrono::nanoseconds lease) {
+  using std::chrono::steady_clock;
+  auto last = steady_clock::now();
+  std::unique_lock lock(impl_->stall_watch_mutex);
+  while (!impl_->stall_watch_stop.wait_for(lock, kStallPoll, [&] { return impl_->stopping; })) {
+    const steady_clock::duration gap = steady_clock::now() - last;
+    last = steady_clock::now();
+    if (gap <= lease) continue;
+    lock.unlock();
+    log()->warn(
+        "fastdds: this process was stalled for {:.1f} s, longer than its participant lease "
+        "({:.1f} s): its peers have dropped it; rejoining as a new participant",
+        std::chrono::duration<double>(gap).count(), std::chrono::duration<double>(lease).count());
+    try {
+      rejoin();
+      impl_->stall_rejoins.fetch_add(1);
+    } catch (const std::exception& error) {
+      log()->error("fastdds: the rejoin after a stall failed: {}", error.what());
+    }
+    last = steady_clock::now();
+    lock.lock();
+  }
 }
 
 const DropCounters& FastDdsTransport::drops() const { return impl_->drops; }
 
-std::int64_t FastDdsTransport::participantsDropped() const { return impl_->discovery.dropped(); }
+DiscoveryCounts FastDdsTransport::discoveryCounts() const {
+  const std::lock_guard lock(impl_->mutex);
+  return {impl_->discovery.dropped(), impl_->stall_rejoins.load(), impl_->republished};
+}
 
 DatagramFaultCounts FastDdsTransport::datagramFaults() const {
   if (impl_->datagram_faults == nullptr) return {};

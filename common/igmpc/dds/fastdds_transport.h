@@ -1,5 +1,6 @@
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -91,8 +92,12 @@ class FastDdsTransport final : public Transport {
   void unsubscribe(SubscriptionId subscription) override;
   bool flush(std::chrono::milliseconds timeout) override;
   const DropCounters& drops() const override;
-  std::int64_t participantsDropped() const override;
-  /// A new DomainParticipant with the same QoS, writers, readers and handlers.
+  DiscoveryCounts discoveryCounts() const override;
+  /// A new DomainParticipant with the same QoS, writers, readers and handlers, made before the
+  /// old one is deleted (so with new ports); the new writers write the durable keep-all history
+  /// again. Also done by the transport itself when the process was stalled for longer than its
+  /// participant lease (a SIGSTOP, a paused VM): its peers have dropped it, and may hold its
+  /// shared-memory ports as broken.
   void rejoin() override;
 
   /// Readers currently matched by the writer of `topic` (0 if it has none).
@@ -103,6 +108,9 @@ class FastDdsTransport final : public Transport {
   DatagramFaultCounts datagramFaults() const;
 
  private:
+  // The stall watch's thread: rejoins after a gap in its own wake-ups longer than `lease`.
+  void watchForStalls(std::chrono::nanoseconds lease);
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

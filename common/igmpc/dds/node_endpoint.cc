@@ -32,7 +32,11 @@ std::string MessageCounts::toJson() const {
   std::string json = "{\"published\": ";
   json.append(countsJson(published)).append(", \"received\": ").append(countsJson(received));
   return json.append(", \"participants_dropped\": ")
-      .append(std::to_string(participants_dropped))
+      .append(std::to_string(discovery.participants_dropped))
+      .append(", \"stall_rejoins\": ")
+      .append(std::to_string(discovery.stall_rejoins))
+      .append(", \"republished\": ")
+      .append(std::to_string(discovery.republished))
       .append("}");
 }
 
@@ -41,7 +45,7 @@ NodeEndpoint::NodeEndpoint(Transport& transport, MissionIds ids)
 
 MessageCounts NodeEndpoint::counts() const {
   MessageCounts counts = counts_;
-  counts.participants_dropped = transport_.participantsDropped();
+  counts.discovery = transport_.discoveryCounts();
   return counts;
 }
 

@@ -17,13 +17,13 @@ namespace igmpc::dds {
 struct MessageCounts {
   std::array<std::int64_t, kTopicCount> published{};
   std::array<std::int64_t, kTopicCount> received{};
-  /// Peers the transport dropped, silent past the DDS lease (Transport::participantsDropped).
-  std::int64_t participants_dropped = 0;
+  /// What discovery did (Transport::discoveryCounts).
+  DiscoveryCounts discovery;
 
   std::int64_t totalPublished() const;
   std::int64_t totalReceived() const;
-  /// {"published": {"contribution": 12, ...}, "received": {...}, "participants_dropped": 0},
-  /// topics with zero counts left out.
+  /// {"published": {"contribution": 12, ...}, "received": {...}, "participants_dropped": 0,
+  /// "stall_rejoins": 0, "republished": 0}, topics with zero counts left out.
   std::string toJson() const;
 };
 

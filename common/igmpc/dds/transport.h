@@ -13,6 +13,18 @@ namespace igmpc::dds {
 /// are caught, logged and counted (kHandlerError): they never reach the middleware.
 using SampleHandler = std::function<void(const Sample&)>;
 
+/// What discovery did to one process, for its run record.
+struct DiscoveryCounts {
+  /// Peers the middleware dropped because they were silent past its lease (hung, partitioned or
+  /// killed); each must be discovered again to be heard.
+  std::int64_t participants_dropped = 0;
+  /// Times this process found itself stalled (stopped, starved) for longer than its own lease and
+  /// rejoined as a new participant: its peers had dropped it.
+  std::int64_t stall_rejoins = 0;
+  /// Samples of the durable keep-all topics written again by the writers of a rejoin.
+  std::int64_t republished = 0;
+};
+
 /// Names one subscription, to end it.
 using SubscriptionId = std::uint64_t;
 
@@ -47,15 +59,15 @@ class Transport {
   /// Samples dropped by this transport (malformed on the wire, or the handler threw).
   virtual const DropCounters& drops() const = 0;
 
-  /// Peers the middleware dropped because they were silent past its lease (hung, partitioned or
-  /// killed), since the start; each must be discovered again to be heard. 0 where there is no
-  /// discovery.
-  virtual std::int64_t participantsDropped() const { return 0; }
+  /// What discovery did to this process since the start. All zero where there is none.
+  virtual DiscoveryCounts discoveryCounts() const { return {}; }
 
   /// Leaves the domain and joins it again with the same writers and subscriptions, as a new
-  /// participant that every peer discovers (and, with security, authenticates) afresh: for a
-  /// process that does not hear a peer it needs at start-up. What was published before is not
-  /// sent again. No-op where there is no discovery.
+  /// participant (new ports) that every peer discovers (and, with security, authenticates)
+  /// afresh: for a process that does not hear a peer it needs at start-up, or that was stalled
+  /// past its lease. The history of the durable keep-all topics (contributions, detections, step
+  /// reports) is written again by the new writers, so a peer that joins later still reads all of
+  /// it; what else was published before is not sent again. No-op where there is no discovery.
   virtual void rejoin() {}
 };
 
