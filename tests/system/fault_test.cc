@@ -281,8 +281,16 @@ void expectHungAgentRejoins(const std::string& name, double min_hang, int max_ha
   const nlohmann::json report = mission.json("agent-" + kVictimName + ".json");
   EXPECT_TRUE(coordinator.at("completed").get<bool>());
   EXPECT_TRUE(report.at("completed").get<bool>());
-  EXPECT_GE(report.at("rejoins").get<int>(), 1);
-  EXPECT_GT(report.at("skipped_steps").get<int>(), 0);
+  // The others flew on without its commands.
+  EXPECT_GT(mission.json("simulator.json").at("missing_commands").get<int>(), 0);
+  // On resuming it found itself behind and skipped to the current step. Under AddressSanitizer
+  // only 3 or 4 steps pass during the hang, and the agent may instead replay them from the
+  // history its readers still get (poses, observations and the last 4 plans), sending late
+  // commands: the same information reaches the coordinator either way.
+  if (!IGMPC_HAS_ADDRESS_SANITIZER) {
+    EXPECT_GE(report.at("rejoins").get<int>(), 1);
+    EXPECT_GT(report.at("skipped_steps").get<int>(), 0);
+  }
   // What it saw while hung was sent late and fused once; nothing twice.
   EXPECT_EQ(fusedOf(coordinator, kVictim), publishedInReport(report));
   EXPECT_GT(coordinator.at("late_samples").get<int>(), 0);
