@@ -221,8 +221,9 @@ bool GeolocationAgentNode::haveStepData(int k) const {
 int GeolocationAgentNode::catchUp(int k) {
   // Its UAV held its roll meanwhile, but what its camera saw is still worth sending: the
   // coordinator fuses late contributions (the targets do not move).
-  log()->warn("agent {}: {} steps behind the simulator; sending what it saw and rejoining at step {}",
-              options_.robot.value, clock_step_ - k, clock_step_);
+  log()->warn(
+      "agent {}: {} steps behind the simulator; sending what it saw and rejoining at step {}",
+      options_.robot.value, clock_step_ - k, clock_step_);
   ++report_.rejoins;
   report_.skipped_steps += clock_step_ - k;
   waitFor(

@@ -245,10 +245,9 @@ std::string profilesWithLease(const std::string& name, int lease) {
 /// `dds_lease`: every process's DDS participant lease [s].
 void expectHungAgentRejoins(const std::string& name, double min_hang, int max_hang, int steps,
                             int dds_lease) {
-  Mission mission(name, "", steps, kLease,
-                  dds_lease == kDdsLease
-                      ? ""
-                      : "--qos " + profilesWithLease(name + "-qos", dds_lease));
+  Mission mission(
+      name, "", steps, kLease,
+      dds_lease == kDdsLease ? "" : "--qos " + profilesWithLease(name + "-qos", dds_lease));
   ASSERT_TRUE(waitUntil([&] { return lastFusedStep(mission.dir + "/coordinator.log") >= 3; },
                         std::chrono::seconds(60)))
       << launchLog(mission.dir);
@@ -338,12 +337,11 @@ void expectHungAgentRejoins(const std::string& name, double min_hang, int max_ha
       EXPECT_FALSE(step.at("fallback").get<bool>()) << "step " << k;
     }
   }
-  std::cout << "[ measured ] hung for " << hung_for << " s: noticed after "
-            << lost_at - stopped_at << " s, rejoined " << rejoined_at - stopped_at - hung_for
-            << " s after SIGCONT, " << report.at("skipped_steps") << " steps skipped, "
-            << coordinator.at("late_samples") << " late samples fused, "
-            << report.at("fallback_steps") << " fallback steps; DDS participants dropped: "
-            << dropped << " by the coordinator, "
+  std::cout << "[ measured ] hung for " << hung_for << " s: noticed after " << lost_at - stopped_at
+            << " s, rejoined " << rejoined_at - stopped_at - hung_for << " s after SIGCONT, "
+            << report.at("skipped_steps") << " steps skipped, " << coordinator.at("late_samples")
+            << " late samples fused, " << report.at("fallback_steps")
+            << " fallback steps; DDS participants dropped: " << dropped << " by the coordinator, "
             << report.at("messages").at("participants_dropped") << " by the agent; "
             << stall_rejoins << " stall rejoins, " << republished << " samples written again, "
             << duplicates << " refused as duplicates\n";

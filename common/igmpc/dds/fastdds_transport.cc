@@ -22,11 +22,11 @@
 #include <cstdlib>
 #include <map>
 #include <mutex>
+#include <shared_mutex>
 #include <stdexcept>
+#include <thread>
 #include <type_traits>
 #include <utility>
-#include <shared_mutex>
-#include <thread>
 #include <vector>
 
 #include "igmpc/core/error.h"
@@ -441,10 +441,11 @@ FastDdsTransport::FastDdsTransport(const FastDdsOptions& options)
     const std::lock_guard lock(impl_->mutex);
     impl_->join();
   }
-  const eprosima::fastrtps::Duration_t& lease = qos.wire_protocol().builtin.discovery_config.leaseDuration;
+  const eprosima::fastrtps::Duration_t& lease =
+      qos.wire_protocol().builtin.discovery_config.leaseDuration;
   if (lease != eprosima::fastrtps::c_TimeInfinite) {
-    impl_->stall_watch =
-        std::thread([this, limit = std::chrono::nanoseconds(lease.to_ns())] { watchForStalls(limit); });
+    impl_->stall_watch = std::thread(
+        [this, limit = std::chrono::nanoseconds(lease.to_ns())] { watchForStalls(limit); });
   }
 }
 
