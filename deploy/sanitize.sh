@@ -6,8 +6,9 @@
 #   2. configures BUILD_DIR (default build-sanitize/) with clang++, IGMPC_SANITIZE=ON,
 #      IGMPC_FUZZ=ON, -O1 -gline-tables-only with assertions on, and builds it (--scope in-process:
 #      only the test executables whose tests run in one process, and the fuzz targets);
-#   3. ctest: every test (unit, integration, runtime, system, fault, security), and each fuzz target over
-#      its seeds and regression inputs (--scope in-process: ctest -L 'unit|runtime|fuzz');
+#   3. ctest: every test (unit, integration, runtime, system, fault, security), and each fuzz
+#      target over its seeds and regression inputs (--scope in-process: ctest -L
+#      'unit|runtime|fuzz');
 #   4. each fuzz target for --fuzz-seconds from its seed corpus and BUILD_DIR/fuzz/corpus/<target>
 #      (kept between runs, so later runs start where earlier ones stopped), printing executions.
 #

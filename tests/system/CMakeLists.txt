@@ -34,13 +34,8 @@ target_link_libraries(igmpc-fault-injector PRIVATE igmpc::dds CLI11::CLI11 igmpc
 # holds a DDS domain no other test uses (test_domain.h), its own run folders and its own network
 # namespaces. The tests listed in SERIAL run alone (RUN_SERIAL): they count the Fast DDS
 # shared-memory files of the whole machine, or assert deadlines that a loaded machine misses.
-# A test that hangs is stopped after this [s]. Under the sanitizers the fault tests run several
-# times slower (the 100-step past-lease mission about 300 s).
-if(IGMPC_SANITIZE)
-  set(igmpc_process_test_timeout 900)
-else()
-  set(igmpc_process_test_timeout 240)
-endif()
+# A test that hangs is stopped after 240 s, 900 s under the sanitizers: there the fault tests run
+# several times slower (the 100-step past-lease mission about 300 s).
 function(igmpc_process_tests name label)
   cmake_parse_arguments(PARSE_ARGV 2 arg "" "" "SOURCES;SERIAL")
   list(JOIN arg_SERIAL ":" serial)
@@ -54,13 +49,18 @@ function(igmpc_process_tests name label)
     igmpc_warnings)
   add_dependencies(${name}
     igmpc-simulator igmpc-agent igmpc-coordinator igmpc-fault-injector igmpc)
+  if(IGMPC_SANITIZE)
+    set(properties LABELS ${label} TIMEOUT 900)
+  else()
+    set(properties LABELS ${label} TIMEOUT 240)
+  endif()
   if(arg_SERIAL)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${serial}"
-      PROPERTIES LABELS ${label} TIMEOUT ${igmpc_process_test_timeout})
+      PROPERTIES ${properties})
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "${serial}"
-      PROPERTIES LABELS ${label} TIMEOUT ${igmpc_process_test_timeout} RUN_SERIAL TRUE)
+      PROPERTIES ${properties} RUN_SERIAL TRUE)
   else()
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label} TIMEOUT ${igmpc_process_test_timeout})
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${properties})
   endif()
 endfunction()
 

@@ -48,6 +48,16 @@ using eprosima::fastrtps::types::ReturnCode_t;
 // How often the stall watch wakes: any longer gap is a stall of the whole process.
 constexpr auto kStallPoll = std::chrono::milliseconds(250);
 
+// Writes `value` (a sample of `topic`) with `writer`; throws if the middleware refuses it.
+template <typename SampleType>
+void writeSample(fdds::DataWriter* writer, Topic topic, const SampleType& value) {
+  typename Wire<SampleType>::Message message = toMsg(value);
+  if (!writer->write(&message)) {
+    throw std::runtime_error("FastDdsTransport: write refused on " +
+                             std::string(topicName(topic)));
+  }
+}
+
 // A subscription's listener; disable() ends it (the reader itself lives until the transport
 // goes, so no callback can race with its deletion). The listeners of one subscription's readers
 // (one per partition) share `handler_mutex`, so its handler never runs twice at once.
@@ -484,17 +494,13 @@ void FastDdsTransport::publish(const Sample& sample) {
   std::visit(
       [&](const auto& value) {
         using SampleType = std::decay_t<decltype(value)>;
-        typename Wire<SampleType>::Message message = toMsg(value);
         const std::shared_lock participant_lock(impl_->participant_mutex);
         fdds::DataWriter* writer = nullptr;
         {
           const std::lock_guard lock(impl_->mutex);
           writer = impl_->writer<SampleType>(topic);
         }
-        if (!writer->write(&message)) {
-          throw std::runtime_error("FastDdsTransport: write refused on " +
-                                   std::string(topicName(topic)));
-        }
+        writeSample(writer, topic, value);
         const std::lock_guard lock(impl_->mutex);
         if (impl_->keeps_history[static_cast<int>(topic)]) impl_->durable_history.push_back(sample);
       },
@@ -602,11 +608,7 @@ void FastDdsTransport::rejoin() {
     std::visit(
         [&](const auto& value) {
           using SampleType = std::decay_t<decltype(value)>;
-          typename Wire<SampleType>::Message message = toMsg(value);
-          if (!impl_->writer<SampleType>(topicOf(sample))->write(&message)) {
-            throw std::runtime_error("FastDdsTransport: rewrite refused on " +
-                                     std::string(topicName(topicOf(sample))));
-          }
+          writeSample(impl_->writer<SampleType>(topicOf(sample)), topicOf(sample), value);
         },
         sample);
   }
