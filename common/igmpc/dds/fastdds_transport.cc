@@ -53,8 +53,7 @@ template <typename SampleType>
 void writeSample(fdds::DataWriter* writer, Topic topic, const SampleType& value) {
   typename Wire<SampleType>::Message message = toMsg(value);
   if (!writer->write(&message)) {
-    throw std::runtime_error("FastDdsTransport: write refused on " +
-                             std::string(topicName(topic)));
+    throw std::runtime_error("FastDdsTransport: write refused on " + std::string(topicName(topic)));
   }
 }
 
