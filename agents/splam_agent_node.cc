@@ -12,17 +12,6 @@
 #include "igmpc/planning/splam_prediction.h"
 
 namespace igmpc::runtime {
-namespace {
-
-constexpr auto kPollPeriod = std::chrono::milliseconds(100);
-
-Clock::duration seconds(double value) {
-  return std::chrono::duration_cast<Clock::duration>(
-      std::chrono::duration<double>(std::min(value, 1e9)));
-}
-
-}  // namespace
-
 SplamAgentNode::SplamAgentNode(const SplamMissionConfig& config, dds::Transport& transport,
                                AgentNodeOptions options)
     : config_(config), options_(options), endpoint_(transport, dds::missionIds(config)) {
@@ -51,7 +40,7 @@ template <typename Done>
 bool SplamAgentNode::waitFor(Done done, Clock::time_point until) {
   while (!done()) {
     if (dds::stopRequested() || Clock::now() >= until || simulatorGone()) return false;
-    if (auto sample = endpoint_.next(std::min(until, Clock::now() + kPollPeriod))) {
+    if (auto sample = endpoint_.next(std::min(until, Clock::now() + dds::kPollPeriod))) {
       handle(*sample);
     }
   }
@@ -60,7 +49,7 @@ bool SplamAgentNode::waitFor(Done done, Clock::time_point until) {
 
 bool SplamAgentNode::simulatorGone() const {
   if (!peers_.seen(dds::Role::kSimulator)) {
-    return Clock::now() - started_ > seconds(options_.simulator_timeout_seconds);
+    return Clock::now() - started_ > dds::durationOf(options_.simulator_timeout_seconds);
   }
   return peers_.state(dds::Role::kSimulator) == dds::NodeState::kStopping ||
          !peers_.heardWithin(dds::Role::kSimulator, RobotId(-1), Clock::now(),

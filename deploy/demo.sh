@@ -10,8 +10,8 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$root"
 
 "$root/deploy/bootstrap.sh"
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >build-configure.log 2>&1 || {
-  cat build-configure.log >&2; exit 1; }
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_UNITY_BUILD=ON \
+  >build-configure.log 2>&1 || { cat build-configure.log >&2; exit 1; }
 cmake --build build --parallel "$(nproc)" \
   --target igmpc igmpc-simulator igmpc-agent igmpc-coordinator
 

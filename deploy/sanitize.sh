@@ -4,8 +4,9 @@
 #
 #   1. deploy/bootstrap.sh (installs clang and libclang-rt-14-dev with the other packages);
 #   2. configures BUILD_DIR (default build-sanitize/) with clang++, IGMPC_SANITIZE=ON,
-#      IGMPC_FUZZ=ON, -O1 -gline-tables-only with assertions on, and builds it (--scope in-process:
-#      only the test executables whose tests run in one process, and the fuzz targets);
+#      IGMPC_FUZZ=ON, -O1 -gline-tables-only with assertions on, as a unity build, and builds it
+#      (--scope in-process: only the test executables whose tests run in one process, and the
+#      fuzz targets);
 #   3. ctest: every test (unit, integration, runtime, system, fault, security), and each fuzz
 #      target over its seeds and regression inputs (--scope in-process: ctest -L
 #      'unit|runtime|fuzz');
@@ -32,9 +33,10 @@ Options:
   --jobs N           parallel build and test jobs (default: nproc)
   --build-dir DIR    build directory (default: build-sanitize, relative to the repository)
   --scope all|in-process
-                     all (default): every target and every test;
+                     all (default): every target and every test (deploy/test.sh runs it with
+                     -- -LE '^fault$');
                      in-process: the unit tests, the runtime tests (the nodes and the Fast DDS
-                     adapter in one process) and the fuzz targets (what deploy/test.sh runs)
+                     adapter in one process) and the fuzz targets only, a quicker check
   --skip-tests       build, then only fuzz
   --help             this text
 
@@ -87,8 +89,11 @@ start=$(date +%s)
 mkdir -p "$build_dir"
 # -O1 and line tables only: a third less compile time than -O2 -g, and enough for the reports'
 # stacks. No NDEBUG: assertions (Eigen's dimension checks too) are part of what is checked.
+# A unity build, as deploy/test.sh's Release build: each target's sources are compiled a few to a
+# translation unit, so the standard library, Eigen and gtest are parsed and instantiated once per
+# batch, not once per file.
 cmake -S "$root" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Sanitize \
-  -DCMAKE_CXX_FLAGS_SANITIZE="-O1 -gline-tables-only" \
+  -DCMAKE_CXX_FLAGS_SANITIZE="-O1 -gline-tables-only" -DCMAKE_UNITY_BUILD=ON \
   -DCMAKE_CXX_COMPILER=clang++ -DIGMPC_SANITIZE=ON -DIGMPC_FUZZ=ON \
   >"$build_dir/configure.log" 2>&1 || { cat "$build_dir/configure.log" >&2; exit 1; }
 cmake --build "$build_dir" --parallel "$jobs" "${build_targets[@]}"

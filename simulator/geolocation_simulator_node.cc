@@ -16,15 +16,8 @@
 namespace igmpc::runtime {
 namespace {
 
-constexpr auto kPollPeriod = std::chrono::milliseconds(100);
-
 std::vector<double> poseNumbers(const UavPose& pose) {
   return {pose.x, pose.y, pose.altitude, pose.heading, pose.roll};
-}
-
-Clock::time_point after(double seconds) {
-  return Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                            std::chrono::duration<double>(std::min(seconds, 1e9)));
 }
 
 }  // namespace
@@ -72,7 +65,7 @@ void GeolocationSimulatorNode::handle(const dds::Sample& sample, int current_ste
 }
 
 void GeolocationSimulatorNode::pollOnce(Clock::time_point until, int current_step) {
-  if (auto sample = endpoint_.next(std::min(until, Clock::now() + kPollPeriod))) {
+  if (auto sample = endpoint_.next(std::min(until, Clock::now() + dds::kPollPeriod))) {
     handle(*sample, current_step);
   }
 }
@@ -123,7 +116,8 @@ SimulatorReport GeolocationSimulatorNode::run() {
   // Wait for the peers, so the lockstep run does not start without them: each must be seen and,
   // with a coordinator, say it hears the peers it needs (the coordinator every agent, each agent
   // the coordinator), since discovery is per pair and under loss one pair can take seconds more.
-  const Clock::time_point startup_deadline = after(options_.startup_timeout_seconds);
+  const Clock::time_point startup_deadline =
+      Clock::now() + dds::durationOf(options_.startup_timeout_seconds);
   auto ready = [&](dds::Role role, RobotId robot) {
     return peers_.seen(role, robot) && (!options_.expect_coordinator || peers_.connected(role, robot));
   };
@@ -139,10 +133,13 @@ SimulatorReport GeolocationSimulatorNode::run() {
     return everyone([&](dds::Role role, RobotId robot) { return peers_.seen(role, robot); });
   };
   dds::StartupRejoin rejoin(endpoint_.transport(), options_.rejoin_after_seconds);
-  const Clock::time_point earliest_start = after(options_.start_delay_seconds);
+  const Clock::time_point earliest_start =
+      Clock::now() + dds::durationOf(options_.start_delay_seconds);
   while (!dds::stopRequested() && (!everyoneSeen() || Clock::now() < earliest_start) &&
          Clock::now() < std::max(startup_deadline, earliest_start)) {
-    pollOnce(std::min(everyoneSeen() ? earliest_start : startup_deadline, after(1.0)), 0);
+    pollOnce(std::min(everyoneSeen() ? earliest_start : startup_deadline,
+                      Clock::now() + std::chrono::seconds(1)),
+             0);
     rejoin.check(everyoneHeard(), "simulator");
   }
   for (const GeolocationUavConfig& uav : config_.uavs) {
@@ -169,7 +166,7 @@ SimulatorReport GeolocationSimulatorNode::run() {
   for (int k = 0; k < config_.steps && !dds::stopRequested(); ++k) {
     const Clock::time_point tick =
         options_.mode == dds::StepMode::kLockstep
-            ? after(options_.command_timeout_seconds)
+            ? Clock::now() + dds::durationOf(options_.command_timeout_seconds)
             : start + std::chrono::duration_cast<Clock::duration>(
                           std::chrono::duration<double>((k + 1) * config_.step_seconds));
     while (!dds::stopRequested() && Clock::now() < tick) {
@@ -215,7 +212,8 @@ SimulatorReport GeolocationSimulatorNode::run() {
 
   // Keep the transient-local samples available until every peer is done with them.
   if (report_.completed) {
-    const Clock::time_point finish_deadline = after(options_.finish_timeout_seconds);
+    const Clock::time_point finish_deadline =
+        Clock::now() + dds::durationOf(options_.finish_timeout_seconds);
     auto peersDone = [&] {
       const Clock::time_point now = Clock::now();
       if (peers_.live(dds::Role::kCoordinator, RobotId(-1), now,

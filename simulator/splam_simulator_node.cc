@@ -10,17 +10,6 @@
 #include "igmpc/logging.h"
 
 namespace igmpc::runtime {
-namespace {
-
-constexpr auto kPollPeriod = std::chrono::milliseconds(100);
-
-Clock::time_point after(double seconds) {
-  return Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                            std::chrono::duration<double>(std::min(seconds, 1e9)));
-}
-
-}  // namespace
-
 SplamSimulatorNode::SplamSimulatorNode(const SplamMissionConfig& config, dds::Transport& transport,
                                        SimulatorNodeOptions options)
     : config_(config),
@@ -54,7 +43,7 @@ void SplamSimulatorNode::handle(const dds::Sample& sample, int current_step) {
 }
 
 void SplamSimulatorNode::pollOnce(Clock::time_point until, int current_step) {
-  if (auto sample = endpoint_.next(std::min(until, Clock::now() + kPollPeriod))) {
+  if (auto sample = endpoint_.next(std::min(until, Clock::now() + dds::kPollPeriod))) {
     handle(*sample, current_step);
   }
 }
@@ -79,8 +68,10 @@ SimulatorReport SplamSimulatorNode::run() {
       endpoint_.transport(),
       {dds::Role::kSimulator, RobotId(-1), 0, dds::NodeState::kStarting, config_.name},
       options_.heartbeat_period_seconds);
-  const Clock::time_point startup_deadline = after(options_.startup_timeout_seconds);
-  const Clock::time_point earliest_start = after(options_.start_delay_seconds);
+  const Clock::time_point startup_deadline =
+      Clock::now() + dds::durationOf(options_.startup_timeout_seconds);
+  const Clock::time_point earliest_start =
+      Clock::now() + dds::durationOf(options_.start_delay_seconds);
   auto agentSeen = [&] { return peers_.seen(dds::Role::kAgent, config_.robot); };
   while (!dds::stopRequested() && (!agentSeen() || Clock::now() < earliest_start) &&
          Clock::now() < std::max(startup_deadline, earliest_start)) {
@@ -101,7 +92,7 @@ SimulatorReport SplamSimulatorNode::run() {
   for (int k = 0; k < config_.steps && !dds::stopRequested(); ++k) {
     const Clock::time_point tick =
         options_.mode == dds::StepMode::kLockstep
-            ? after(options_.command_timeout_seconds)
+            ? Clock::now() + dds::durationOf(options_.command_timeout_seconds)
             : start + std::chrono::duration_cast<Clock::duration>(
                           std::chrono::duration<double>((k + 1) * config_.step_seconds));
     while (!dds::stopRequested() && Clock::now() < tick) {
@@ -134,7 +125,8 @@ SimulatorReport SplamSimulatorNode::run() {
   heartbeat.update(report_.steps_done,
                    report_.completed ? dds::NodeState::kFinished : dds::NodeState::kStopping);
   if (report_.completed) {
-    const Clock::time_point finish_deadline = after(options_.finish_timeout_seconds);
+    const Clock::time_point finish_deadline =
+        Clock::now() + dds::durationOf(options_.finish_timeout_seconds);
     while (!dds::stopRequested() && agentLive() && Clock::now() < finish_deadline) {
       pollOnce(finish_deadline, config_.steps);
     }

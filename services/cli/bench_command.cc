@@ -142,7 +142,7 @@ void addBenchCommand(CLI::App& app) {
   });
 }
 
-const SubcommandRegistration kRegistration("bench", addBenchCommand);
+const SubcommandRegistration kBenchRegistration("bench", addBenchCommand);
 
 }  // namespace
 }  // namespace igmpc::cli

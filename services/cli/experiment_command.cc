@@ -83,7 +83,7 @@ void addExperimentCommand(CLI::App& app) {
            runTable2);
 }
 
-const SubcommandRegistration kRegistration("experiment", addExperimentCommand);
+const SubcommandRegistration kExperimentRegistration("experiment", addExperimentCommand);
 
 }  // namespace
 }  // namespace igmpc::cli

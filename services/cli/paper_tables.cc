@@ -36,7 +36,7 @@ Scenario baseScenario(const ExperimentOptions& options) {
 }
 
 /// A row of a paper table: a strategy and its horizon (0 = fixed control, 1 = greedy).
-struct Variant {
+struct TableRow {
   Strategy strategy;
   int horizon;
   std::string label() const {
@@ -46,8 +46,8 @@ struct Variant {
   }
 };
 
-std::vector<Variant> variantsFor(const std::vector<int>& horizons) {
-  std::vector<Variant> variants{{Strategy::kFixed, 0}, {Strategy::kGreedy, 1}};
+std::vector<TableRow> variantsFor(const std::vector<int>& horizons) {
+  std::vector<TableRow> variants{{Strategy::kFixed, 0}, {Strategy::kGreedy, 1}};
   for (int horizon : horizons) variants.push_back({Strategy::kMpc, horizon});
   return variants;
 }
@@ -74,7 +74,7 @@ void keepOptions(Options* options, std::size_t count, const std::string& what) {
 }
 
 /// Index of `variant`'s rows; rows are labelled (..., strategy, horizon, trial).
-std::string variantKey(const Variant& variant) {
+std::string variantKey(const TableRow& variant) {
   return strategyName(variant.strategy) + "/" + std::to_string(variant.horizon);
 }
 
@@ -132,7 +132,7 @@ void runTable2(const ExperimentOptions& options) {
   std::vector<int> checkpoints = options.steps;
   std::sort(checkpoints.begin(), checkpoints.end());
   const int steps = checkpoints.back();
-  const std::vector<Variant> variants = variantsFor(options.horizons);
+  const std::vector<TableRow> variants = variantsFor(options.horizons);
 
   std::vector<std::string> metrics;
   for (int checkpoint : checkpoints) metrics.push_back("info_at_" + std::to_string(checkpoint));
@@ -143,7 +143,7 @@ void runTable2(const ExperimentOptions& options) {
   TrialRunner runner(options.out + "/results.csv", {"strategy", "horizon", "trial", "seed"},
                      metrics);
   std::vector<TrialSpec> trials;
-  for (const Variant& variant : variants) {
+  for (const TableRow& variant : variants) {
     for (int trial = 0; trial < options.trials; ++trial) {
       trials.push_back({{strategyName(variant.strategy), std::to_string(variant.horizon),
                          std::to_string(trial), std::to_string(options.base_seed + trial)}});
@@ -188,12 +188,12 @@ void runTable2(const ExperimentOptions& options) {
   for (const TrialRow& row : rows) {
     by_variant[row.labels[0] + "/" + row.labels[1]].push_back(row.metrics);
   }
-  auto metricMean = [&](const Variant& variant, std::size_t column) {
+  auto metricMean = [&](const TableRow& variant, std::size_t column) {
     std::vector<double> values;
     for (const auto& metric : by_variant[variantKey(variant)]) values.push_back(metric[column]);
     return mean(values);
   };
-  const Variant greedy{Strategy::kGreedy, 1};
+  const TableRow greedy{Strategy::kGreedy, 1};
   ReportTable table;
   table.caption = "Table 2: Info = min eig(I(T0)) averaged over " + std::to_string(options.trials) +
                   " trials; Ratio = Info / Info(greedy)";
@@ -203,7 +203,7 @@ void runTable2(const ExperimentOptions& options) {
   for (std::size_t c = 0; c < checkpoints.size(); ++c) {
     LineSeries line{"Loop " + std::to_string(checkpoints[c]), {}, true};
     const double greedy_info = metricMean(greedy, c);
-    for (const Variant& variant : variants) {
+    for (const TableRow& variant : variants) {
       const double info = metricMean(variant, c);
       const double ratio = info / greedy_info;
       std::string paper_info = "", paper_ratio = "";
@@ -226,7 +226,7 @@ void runTable2(const ExperimentOptions& options) {
     series.push_back(line);
   }
   // Section 4.2.1's check of the fixed path.
-  const Variant fixed{Strategy::kFixed, 0};
+  const TableRow fixed{Strategy::kFixed, 0};
   const double fixed_violations = metricMean(fixed, checkpoints.size());
   const double fixed_observed = metricMean(fixed, checkpoints.size() + 2);
   std::string check = "Fixed path check (Section 4.2.1): mean no-go-zone/boundary violations " +
@@ -245,7 +245,7 @@ void runTable2(const ExperimentOptions& options) {
   writeTextFile(options.out + "/ratio_vs_horizon.svg", ratio_svg);
 
   std::vector<ReportFigure> figures{{"Ratio against N at each Loop", ratio_svg}};
-  for (const Variant& variant : variants) {
+  for (const TableRow& variant : variants) {
     const std::string name =
         strategyName(variant.strategy) + "-N" + std::to_string(variant.horizon) + "-trial0";
     const std::string path = options.out + "/runs/" + name + ".json";
@@ -277,14 +277,14 @@ void runTable1(const ExperimentOptions& options) {
   if (base == nullptr)
     throw std::runtime_error(options.scenario + ": table1 needs a SPLAM scenario");
   const int steps = options.steps.front();
-  const std::vector<Variant> variants = variantsFor(options.horizons);
+  const std::vector<TableRow> variants = variantsFor(options.horizons);
   TrialRunner runner(options.out + "/results.csv",
                      {"noise_level", "strategy", "horizon", "trial", "seed"},
                      {"trc", "constraint_violations", "horizon_doublings", "features_mapped",
                       "mean_planning_ms", "max_planning_ms", "trc_truth_linearised"});
   std::vector<TrialSpec> trials;
   for (std::size_t level = 0; level < kNoiseLevels.size(); ++level) {
-    for (const Variant& variant : variants) {
+    for (const TableRow& variant : variants) {
       for (int trial = 0; trial < options.trials; ++trial) {
         trials.push_back({{std::to_string(level), strategyName(variant.strategy),
                            std::to_string(variant.horizon), std::to_string(trial),
@@ -332,14 +332,14 @@ void runTable1(const ExperimentOptions& options) {
   for (const TrialRow& row : rows) {
     cells[row.labels[0] + "/" + row.labels[1] + "/" + row.labels[2]].push_back(row.metrics);
   }
-  auto cellMean = [&](std::size_t level, const Variant& variant, std::size_t column) {
+  auto cellMean = [&](std::size_t level, const TableRow& variant, std::size_t column) {
     std::vector<double> values;
     for (const auto& metric : cells[std::to_string(level) + "/" + variantKey(variant)]) {
       values.push_back(metric[column]);
     }
     return mean(values);
   };
-  const Variant greedy{Strategy::kGreedy, 1};
+  const TableRow greedy{Strategy::kGreedy, 1};
   // One table per measure of the final covariance: column 0 is the EKF's own P (the paper's
   // Trc), column 6 the truth-linearised reference along the same paths.
   auto trcTable = [&](std::size_t column, const std::string& what,
@@ -358,7 +358,7 @@ void runTable1(const ExperimentOptions& options) {
     for (std::size_t level = 0; level < kNoiseLevels.size(); ++level) {
       series->push_back({"noise " + format("%.2f", kNoiseLevels[level].first), {}, true});
     }
-    for (const Variant& variant : variants) {
+    for (const TableRow& variant : variants) {
       std::vector<std::string> row{variant.label()};
       double violations = 0.0;
       for (std::size_t level = 0; level < kNoiseLevels.size(); ++level) {
@@ -400,7 +400,7 @@ void runTable1(const ExperimentOptions& options) {
   std::vector<ReportFigure> figures{
       {"R against N per noise level (EKF's P)", ratio_svg},
       {"R against N per noise level (P linearised at the true state)", reference_ratio_svg}};
-  for (const Variant& variant : variants) {
+  for (const TableRow& variant : variants) {
     const std::string name = "noise0-" + strategyName(variant.strategy) + "-N" +
                              std::to_string(variant.horizon) + "-trial0";
     const std::string path = options.out + "/runs/" + name + ".json";

@@ -51,7 +51,7 @@ void addReportCommand(CLI::App& app) {
   });
 }
 
-const SubcommandRegistration kRegistration("report", addReportCommand);
+const SubcommandRegistration kReportRegistration("report", addReportCommand);
 
 }  // namespace
 }  // namespace igmpc::cli

@@ -19,13 +19,6 @@
 namespace igmpc::runtime {
 namespace {
 
-constexpr auto kPollPeriod = std::chrono::milliseconds(100);
-
-Clock::duration seconds(double value) {
-  return std::chrono::duration_cast<Clock::duration>(
-      std::chrono::duration<double>(std::min(value, 1e9)));
-}
-
 double secondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
@@ -143,7 +136,7 @@ bool GeolocationCoordinatorNode::waitFor(Done done, Clock::time_point until) {
   drainInbox();
   while (!done()) {
     if (dds::stopRequested() || Clock::now() >= until || simulatorGone()) return false;
-    if (auto sample = endpoint_.next(std::min(until, Clock::now() + kPollPeriod))) {
+    if (auto sample = endpoint_.next(std::min(until, Clock::now() + dds::kPollPeriod))) {
       handle(*sample);
       drainInbox();
     }
@@ -154,7 +147,7 @@ bool GeolocationCoordinatorNode::waitFor(Done done, Clock::time_point until) {
 
 bool GeolocationCoordinatorNode::simulatorGone() const {
   if (!peers_.seen(dds::Role::kSimulator)) {
-    return Clock::now() - started_ > seconds(options_.simulator_timeout_seconds);
+    return Clock::now() - started_ > dds::durationOf(options_.simulator_timeout_seconds);
   }
   return peers_.state(dds::Role::kSimulator) == dds::NodeState::kStopping ||
          !peers_.heardWithin(dds::Role::kSimulator, RobotId(-1), Clock::now(),
@@ -164,7 +157,8 @@ bool GeolocationCoordinatorNode::simulatorGone() const {
 bool GeolocationCoordinatorNode::agentAbsent(RobotId robot) const {
   // A finished agent sent everything before finishing: its samples are still on their way.
   if (!peers_.seen(dds::Role::kAgent, robot)) {
-    return clock_step_ >= 0 && Clock::now() - joined_ > seconds(options_.startup_grace_seconds);
+    return clock_step_ >= 0 &&
+           Clock::now() - joined_ > dds::durationOf(options_.startup_grace_seconds);
   }
   return peers_.state(dds::Role::kAgent, robot) == dds::NodeState::kStopping ||
          !peers_.heardWithin(dds::Role::kAgent, robot, Clock::now(),
@@ -247,7 +241,7 @@ GeolocationBelief GeolocationCoordinatorNode::rebuild(int step,
         }
         return true;
       },
-      Clock::now() + seconds(options_.contribution_timeout_seconds));
+      Clock::now() + dds::durationOf(options_.contribution_timeout_seconds));
   GeolocationBelief belief = initialGeolocationBelief(config_);
   for (int s = 1; s <= step; ++s) belief = fuseReceived(belief, s, planner);
   report_.rebuilt_at_step = step;
@@ -377,8 +371,8 @@ CoordinatorReport GeolocationCoordinatorNode::run() {
     const Clock::time_point observed = Clock::now();
     const Clock::time_point fusion_deadline =
         options_.mode == dds::StepMode::kLockstep
-            ? observed + seconds(options_.contribution_timeout_seconds)
-            : observed + seconds(options_.real_time_fusion_fraction * config_.step_seconds);
+            ? observed + dds::durationOf(options_.contribution_timeout_seconds)
+            : observed + dds::durationOf(options_.real_time_fusion_fraction * config_.step_seconds);
     const bool complete = waitFor([&] { return contributionsComplete(next); }, fusion_deadline);
     if (dds::stopRequested()) break;
     report_.incomplete_fusions += complete ? 0 : 1;

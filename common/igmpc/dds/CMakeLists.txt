@@ -60,6 +60,10 @@ add_library(igmpc_dds
   ${CMAKE_CURRENT_BINARY_DIR}/default_profiles.cc
 )
 add_library(igmpc::dds ALIAS igmpc_dds)
+# Compiled on its own in unity builds (deploy/test.sh): its listener classes live in an anonymous
+# namespace and are members of FastDdsTransport::Impl, which GCC reports (-Wsubobject-linkage)
+# once the file is included into a unity source.
+set_source_files_properties(fastdds_transport.cc PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_include_directories(igmpc_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 # Fast DDS and the generated types stay PRIVATE: no other target can include them.
 target_link_libraries(igmpc_dds

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <chrono>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -12,6 +13,14 @@
 #include "igmpc/dds/transport.h"
 
 namespace igmpc::dds {
+
+/// How long a node's loop waits in NodeEndpoint::next() before it looks at its stop signal and
+/// its deadlines again.
+inline constexpr auto kPollPeriod = std::chrono::milliseconds(100);
+
+/// `seconds` as a Clock duration, capped at 1e9 s: an option may say "no limit" with a huge
+/// number, and the conversion must not overflow.
+Clock::duration durationOf(double seconds);
 
 /// Samples sent and received per topic, for the runtime reports and the scale test.
 struct MessageCounts {

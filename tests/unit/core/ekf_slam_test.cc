@@ -37,10 +37,6 @@ SlamBelief randomBelief(std::mt19937_64& random, int features) {
   return belief;
 }
 
-double relativeDifference(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
-  return (a - b).norm() / std::max(a.norm(), b.norm());
-}
-
 /// The zero-innovation observation of mapped feature `index`.
 RangeBearingObservation predictedObservation(const EkfSlam& filter, const SlamBelief& belief,
                                              int index) {
@@ -68,12 +64,13 @@ TEST(EkfSlam, PredictTouchesOnlyTheRobotRowsAndColumns) {
   EXPECT_EQ(next.covariance.bottomRightCorner(n - 3, n - 3),
             belief.covariance.bottomRightCorner(n - 3, n - 3));
   const Eigen::MatrixXd cross = F1 * belief.covariance.topRightCorner(3, n - 3);
-  EXPECT_LE(relativeDifference(next.covariance.topRightCorner(3, n - 3), cross), 1e-14);
-  EXPECT_LE(relativeDifference(next.covariance.bottomLeftCorner(n - 3, 3), cross.transpose()),
-            1e-14);
+  EXPECT_LE(testing::relativeDifference(next.covariance.topRightCorner(3, n - 3), cross), 1e-14);
+  EXPECT_LE(
+      testing::relativeDifference(next.covariance.bottomLeftCorner(n - 3, 3), cross.transpose()),
+      1e-14);
   const Eigen::Matrix3d robot = F1 * belief.covariance.topLeftCorner<3, 3>() * F1.transpose() +
                                 F2 * filter.motion().controlNoiseCovariance() * F2.transpose();
-  EXPECT_LE(relativeDifference(next.covariance.topLeftCorner<3, 3>(), robot), 1e-14);
+  EXPECT_LE(testing::relativeDifference(next.covariance.topLeftCorner<3, 3>(), robot), 1e-14);
   // And the same as the dense eq. 11 with F = blockdiag(F1, I).
   Eigen::MatrixXd F = Eigen::MatrixXd::Identity(n, n);
   F.topLeftCorner<3, 3>() = F1;
@@ -81,7 +78,7 @@ TEST(EkfSlam, PredictTouchesOnlyTheRobotRowsAndColumns) {
   G.topRows<3>() = F2;
   const Eigen::MatrixXd dense = F * belief.covariance * F.transpose() +
                                 G * filter.motion().controlNoiseCovariance() * G.transpose();
-  EXPECT_LE(relativeDifference(next.covariance, dense), 1e-14);
+  EXPECT_LE(testing::relativeDifference(next.covariance, dense), 1e-14);
 }
 
 /// The augmentation function (x, z) -> (x, g(x_r, z)) of a new feature.
@@ -127,7 +124,7 @@ TEST(EkfSlam, AugmentationAppendsTheInverseObservationWithTheLinearisedCovarianc
   joint.topLeftCorner(n, n) = belief.covariance;
   joint.bottomRightCorner<2, 2>() = filter.sensor().noiseCovariance();
   const Eigen::MatrixXd reference = J * joint * J.transpose();
-  EXPECT_LE(relativeDifference(next.covariance, reference), 1e-8);
+  EXPECT_LE(testing::relativeDifference(next.covariance, reference), 1e-8);
   EXPECT_EQ(next.covariance.topLeftCorner(n, n), belief.covariance);
 
   // The same with the analytic Jacobians G_pose, G_z assembled densely: exact up to round-off.
@@ -138,8 +135,9 @@ TEST(EkfSlam, AugmentationAppendsTheInverseObservationWithTheLinearisedCovarianc
   J_analytic.block(n, 0, 2, n).setZero();
   J_analytic.block<2, 3>(n, 0) = G_pose;
   J_analytic.bottomRightCorner<2, 2>() = G_z;
-  EXPECT_LE(relativeDifference(next.covariance, J_analytic * joint * J_analytic.transpose()),
-            1e-14);
+  EXPECT_LE(
+      testing::relativeDifference(next.covariance, J_analytic * joint * J_analytic.transpose()),
+      1e-14);
   EXPECT_TRUE(next.covariance.isApprox(next.covariance.transpose(), 1e-15));
 }
 
@@ -193,7 +191,7 @@ TEST(EkfSlam, TwoFeaturesInOneBatchEqualTwoSequentialUpdates) {
   const SlamBelief batch = filter.update(belief, both);
   const SlamBelief sequential =
       filter.update(filter.update(belief, std::span(&first, 1)), std::span(&second, 1));
-  EXPECT_LE(relativeDifference(batch.covariance, sequential.covariance), 1e-10);
+  EXPECT_LE(testing::relativeDifference(batch.covariance, sequential.covariance), 1e-10);
   EXPECT_LE((batch.mean - sequential.mean).norm(), 1e-12);
 }
 
@@ -207,7 +205,7 @@ TEST(EkfSlam, AMappedFeatureObservedTwiceInOneBatchCountsAsTwoMeasurements) {
   const SlamBelief sequential =
       filter.update(filter.update(belief, std::span(&observation, 1)), std::span(&observation, 1));
   ASSERT_EQ(batch.rows(), belief.rows());
-  EXPECT_LE(relativeDifference(batch.covariance, sequential.covariance), 1e-10);
+  EXPECT_LE(testing::relativeDifference(batch.covariance, sequential.covariance), 1e-10);
 }
 
 TEST(EkfSlam, ANewFeatureObservedTwiceInOneBatchIsMappedOnce) {
@@ -224,8 +222,8 @@ TEST(EkfSlam, ANewFeatureObservedTwiceInOneBatchIsMappedOnce) {
   // The second observation is an update of the feature the first one mapped.
   const SlamBelief mapped = filter.update(belief, std::span(&first, 1));
   const SlamBelief expected = filter.update(mapped, std::span(&again, 1));
-  EXPECT_LE(relativeDifference(next.covariance, expected.covariance), 1e-12);
-  EXPECT_LE(relativeDifference(next.mean, expected.mean), 1e-12);
+  EXPECT_LE(testing::relativeDifference(next.covariance, expected.covariance), 1e-12);
+  EXPECT_LE(testing::relativeDifference(next.mean, expected.mean), 1e-12);
 }
 
 TEST(EkfSlam, NewFeaturesAreMappedFromTheUpdatedPose) {

@@ -25,10 +25,6 @@ UavPose uavAt(double x, double y, double altitude, double heading, double roll) 
   return pose;
 }
 
-double relativeDifference(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
-  return (a - b).norm() / std::max(a.norm(), b.norm());
-}
-
 TargetBelief randomTarget(std::mt19937_64& random, int id) {
   std::uniform_real_distribution<double> coordinate(-500.0, 500.0);
   TargetBelief target;
@@ -72,8 +68,8 @@ TEST(InformationFilter, FusionOrderDoesNotChangeResult) {
       const TargetBelief& reference = at_once.at(TargetId(id));
       for (const GeolocationBelief* other : {&a_then_b, &b_then_a, &at_once_reversed}) {
         const TargetBelief& target = other->at(TargetId(id));
-        EXPECT_LE(relativeDifference(target.estimate, reference.estimate), 1e-12);
-        EXPECT_LE(relativeDifference(target.information, reference.information), 1e-12);
+        EXPECT_LE(testing::relativeDifference(target.estimate, reference.estimate), 1e-12);
+        EXPECT_LE(testing::relativeDifference(target.information, reference.information), 1e-12);
       }
       // And the fused result is the additive form of eq. 16.
       Eigen::Matrix3d information = belief.at(TargetId(id)).information;
@@ -83,10 +79,10 @@ TEST(InformationFilter, FusionOrderDoesNotChangeResult) {
         information += c.information;
         information_vector += c.information_vector;
       }
-      EXPECT_LE(relativeDifference(reference.information, information), 1e-12);
-      EXPECT_LE(
-          relativeDifference(reference.estimate, information.ldlt().solve(information_vector)),
-          1e-12);
+      EXPECT_LE(testing::relativeDifference(reference.information, information), 1e-12);
+      EXPECT_LE(testing::relativeDifference(reference.estimate,
+                                            information.ldlt().solve(information_vector)),
+                1e-12);
     }
   }
 }
@@ -119,11 +115,12 @@ TEST(InformationFilter, FusionOrderOfCameraContributionsFromSeveralUavsDoesNotMa
   }
   const GeolocationBelief at_once = InformationFilter::fuse(belief, contributions);
   for (const GeolocationBelief* other : {&sequential, &reverse_sequential}) {
-    EXPECT_LE(relativeDifference(other->at(TargetId(7)).estimate, at_once.at(TargetId(7)).estimate),
+    EXPECT_LE(testing::relativeDifference(other->at(TargetId(7)).estimate,
+                                          at_once.at(TargetId(7)).estimate),
               1e-12);
-    EXPECT_LE(
-        relativeDifference(other->at(TargetId(7)).information, at_once.at(TargetId(7)).information),
-        1e-12);
+    EXPECT_LE(testing::relativeDifference(other->at(TargetId(7)).information,
+                                          at_once.at(TargetId(7)).information),
+              1e-12);
   }
 }
 
@@ -150,9 +147,10 @@ TEST(InformationFilter, FusedStepEqualsEquation16WhenContributionsShareTheLinear
   }
   const TargetBelief fused =
       InformationFilter::fuse(GeolocationBelief({prior}), contributions).at(TargetId(1));
-  EXPECT_LE(relativeDifference(fused.information, information), 1e-12);
-  EXPECT_LE(relativeDifference(fused.estimate, prior.estimate + information.ldlt().solve(gain)),
-            1e-12);
+  EXPECT_LE(testing::relativeDifference(fused.information, information), 1e-12);
+  EXPECT_LE(
+      testing::relativeDifference(fused.estimate, prior.estimate + information.ldlt().solve(gain)),
+      1e-12);
 }
 
 TEST(InformationFilter, EveryEigenvalueOfTheInformationNeverDecreases) {

@@ -3,9 +3,15 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <Eigen/QR>
+#include <algorithm>
 #include <random>
 
 namespace igmpc::testing {
+
+/// |a - b| / max(|a|, |b|) in the Frobenius norm.
+inline double relativeDifference(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  return (a - b).norm() / std::max(a.norm(), b.norm());
+}
 
 /// A uniformly distributed rotation, drawn from `random` (so tests stay seeded and repeatable).
 inline Eigen::Matrix3d randomRotation(std::mt19937_64& random) {

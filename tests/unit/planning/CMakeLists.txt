@@ -12,5 +12,8 @@ add_executable(igmpc_planning_tests
   splam_prediction_test.cc
   symmetric_eigen3_test.cc
 )
+# It replaces the global operator new and delete: in a unity source GCC would see the replaced
+# delete inlined against what it takes for the library's new (-Wmismatched-new-delete).
+set_source_files_properties(allocation_test.cc PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_link_libraries(igmpc_planning_tests PRIVATE igmpc::core GTest::gtest_main igmpc_warnings)
 gtest_discover_tests(igmpc_planning_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)

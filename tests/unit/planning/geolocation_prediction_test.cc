@@ -18,15 +18,15 @@ namespace {
 /// The prediction written the direct way (one propagation per sub-sample, cameraAxes from the
 /// heading, BearingElevationCamera::information, SafeRegion::containsPath): what the cheaper
 /// expand() must reproduce to round-off.
-struct Reference {
+struct GeolocationReference {
   std::vector<UavPose> poses;
   std::vector<Eigen::Matrix3d> information;
   int observations = 0;
 };
 
-std::optional<Reference> referenceRollout(const GeolocationPrediction& problem,
-                                          const std::vector<std::vector<double>>& controls) {
-  Reference state{problem.root().poses, problem.root().information, 0};
+std::optional<GeolocationReference> referenceRollout(
+    const GeolocationPrediction& problem, const std::vector<std::vector<double>>& controls) {
+  GeolocationReference state{problem.root().poses, problem.root().information, 0};
   for (const std::vector<double>& joint : controls) {
     for (int i = 0; i < problem.robotCount(); ++i) {
       const PlanningUav& uav = problem.uavs()[i];

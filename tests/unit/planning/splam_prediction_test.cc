@@ -12,7 +12,7 @@
 namespace igmpc {
 namespace {
 
-struct Reference {
+struct SplamReference {
   PlanarPose pose;
   Eigen::MatrixXd covariance;
   int observations = 0;
@@ -20,11 +20,11 @@ struct Reference {
 
 /// The prediction through EkfSlam's own in-place covariance steps: what the allocation-free
 /// expand() must reproduce to round-off.
-std::optional<Reference> referenceRollout(const EkfSlam& filter, const SlamBelief& belief,
-                                          const SafeRegion& region,
-                                          const std::vector<UnicycleControl>& controls,
-                                          double step_seconds) {
-  Reference state{belief.pose(), belief.covariance, 0};
+std::optional<SplamReference> referenceRollout(const EkfSlam& filter, const SlamBelief& belief,
+                                               const SafeRegion& region,
+                                               const std::vector<UnicycleControl>& controls,
+                                               double step_seconds) {
+  SplamReference state{belief.pose(), belief.covariance, 0};
   for (const UnicycleControl& control : controls) {
     const PlanarPose next = filter.motion().propagate(state.pose, control, step_seconds);
     const std::array<Eigen::Vector2d, 2> segment{state.pose.head<2>(), next.head<2>()};

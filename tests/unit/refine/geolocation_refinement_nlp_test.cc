@@ -13,7 +13,7 @@
 namespace igmpc {
 namespace {
 
-const Objective kMinEigenvalue(Measure::kMinEigenvalue, MatrixKind::kInformation);
+const Objective kInformationObjective(Measure::kMinEigenvalue, MatrixKind::kInformation);
 
 /// A random instance's prediction and its EETS plan (all-zero rolls if the EETS found none).
 struct PlannedInstance {
@@ -27,11 +27,11 @@ PlannedInstance plannedInstance(std::uint64_t seed, int horizon) {
   instance.config.settings.refine = false;
   const GeolocationPlanner planner(instance.config);
   GeolocationPrediction problem(instance.config.uavs, instance.poses, instance.belief,
-                                planner.safeRegion(instance.belief), kMinEigenvalue,
+                                planner.safeRegion(instance.belief), kInformationObjective,
                                 instance.config.step_seconds, instance.config.arc_samples);
   std::mt19937_64 random(seed);
-  GeolocationPlanningResult result =
-      planner.plan(instance.poses, instance.belief, kMinEigenvalue, random, Deadline::never());
+  GeolocationPlanningResult result = planner.plan(instance.poses, instance.belief,
+                                                  kInformationObjective, random, Deadline::never());
   std::vector<std::vector<double>> controls = result.plan.controls;
   if (controls.empty()) controls.assign(horizon, std::vector<double>(2, 0.0));
   return {std::move(instance), std::move(problem), std::move(controls)};
@@ -226,7 +226,8 @@ TEST(GeolocationRefinementNlp, ZoneThatGrewOverTheUavOnlyDemandsThatItLeaves) {
     UavPose pose;
     pose.altitude = 80.0;
     pose.heading = heading;
-    const GeolocationPrediction problem(uavs, {pose}, belief, region, kMinEigenvalue, 1.0, 4);
+    const GeolocationPrediction problem(uavs, {pose}, belief, region, kInformationObjective, 1.0,
+                                        4);
     const GeolocationRefinementNlp nlp(problem, straight);
     const int violated = violatedPositionRows(nlp, 1, nlp.seedPoint());
     if (heading < 0.0) {

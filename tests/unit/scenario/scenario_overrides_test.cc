@@ -7,7 +7,7 @@
 namespace igmpc {
 namespace {
 
-const std::string kScenarios = IGMPC_SCENARIOS_DIR;
+const std::string kScenarioDirectory = IGMPC_SCENARIOS_DIR;
 
 std::string errorOf(const Scenario& scenario, const ScenarioOverrides& overrides) {
   try {
@@ -19,7 +19,7 @@ std::string errorOf(const Scenario& scenario, const ScenarioOverrides& overrides
 }
 
 TEST(ScenarioOverrides, FlagsReplaceTheScenarioValues) {
-  const Scenario scenario = loadScenario(kScenarios + "/geolocation_paper.textproto");
+  const Scenario scenario = loadScenario(kScenarioDirectory + "/geolocation_paper.textproto");
   ScenarioOverrides overrides;
   overrides.strategy = Strategy::kGreedy;
   overrides.horizon = 3;
@@ -38,7 +38,7 @@ TEST(ScenarioOverrides, FlagsReplaceTheScenarioValues) {
 }
 
 TEST(ScenarioOverrides, NoOverridesChangeNothing) {
-  const Scenario scenario = loadScenario(kScenarios + "/splam_paper.textproto");
+  const Scenario scenario = loadScenario(kScenarioDirectory + "/splam_paper.textproto");
   const auto before = std::get<SplamMissionConfig>(scenario.mission);
   const auto after = std::get<SplamMissionConfig>(applyOverrides(scenario, {}).mission);
   EXPECT_EQ(after.steps, before.steps);
@@ -48,7 +48,7 @@ TEST(ScenarioOverrides, NoOverridesChangeNothing) {
 }
 
 TEST(ScenarioOverrides, OptionsKeepTheFirstKInFileOrder) {
-  const Scenario scenario = loadScenario(kScenarios + "/geolocation_paper.textproto");
+  const Scenario scenario = loadScenario(kScenarioDirectory + "/geolocation_paper.textproto");
   ScenarioOverrides overrides;
   overrides.options = 2;
   const auto original = std::get<GeolocationMissionConfig>(scenario.mission);
@@ -64,33 +64,34 @@ TEST(ScenarioOverrides, OptionsKeepTheFirstKInFileOrder) {
 }
 
 TEST(ScenarioOverrides, OptionsBeyondARobotsCountAreAnError) {
-  const Scenario scenario = loadScenario(kScenarios + "/splam_paper.textproto");
+  const Scenario scenario = loadScenario(kScenarioDirectory + "/splam_paper.textproto");
   ScenarioOverrides overrides;
   overrides.options = 5;
   EXPECT_EQ(errorOf(scenario, overrides),
-            kScenarios +
+            kScenarioDirectory +
                 "/splam_paper.textproto: --options: must be in [1, 3] (the options of "
                 "splam.robot), got 5");
 }
 
 TEST(ScenarioOverrides, BadHorizonStepsAndRefineAreErrors) {
-  const Scenario splam = loadScenario(kScenarios + "/splam_paper.textproto");
+  const Scenario splam = loadScenario(kScenarioDirectory + "/splam_paper.textproto");
   ScenarioOverrides horizon;
   horizon.horizon = 0;
   EXPECT_EQ(errorOf(splam, horizon),
-            kScenarios + "/splam_paper.textproto: --horizon: must be in [1, 12], got 0");
+            kScenarioDirectory + "/splam_paper.textproto: --horizon: must be in [1, 12], got 0");
   ScenarioOverrides doublings;
   doublings.max_doublings = 9;
-  EXPECT_EQ(errorOf(splam, doublings),
-            kScenarios + "/splam_paper.textproto: --max-doublings: must be in [0, 8], got 9");
+  EXPECT_EQ(
+      errorOf(splam, doublings),
+      kScenarioDirectory + "/splam_paper.textproto: --max-doublings: must be in [0, 8], got 9");
   ScenarioOverrides steps;
   steps.steps = 0;
   EXPECT_EQ(errorOf(splam, steps),
-            kScenarios + "/splam_paper.textproto: --steps: must be >= 1, got 0");
+            kScenarioDirectory + "/splam_paper.textproto: --steps: must be >= 1, got 0");
   ScenarioOverrides refine;
   refine.refine = true;
   EXPECT_EQ(errorOf(splam, refine),
-            kScenarios +
+            kScenarioDirectory +
                 "/splam_paper.textproto: --refine: must be none (only geolocation plans can be "
                 "refined), got ipopt");
 }
