@@ -40,8 +40,8 @@ Options:
   --skip-tests       build, then only fuzz
   --help             this text
 
-Extra ctest arguments select tests, for example -- -E '^Faults\.' (the fault tests assert
-leases and memory growth that AddressSanitizer's slowdown and quarantine change).
+Extra ctest arguments select tests, for example -- -LE '^fault$' (every test but the fault
+tests, what deploy/test.sh runs) or -- -L fault (only them: about 12 minutes on 2 cores).
 
 Environment: ASAN_OPTIONS, UBSAN_OPTIONS and LSAN_OPTIONS given by the caller are appended to
 the script's own (later settings win). Suppressions: deploy/sanitizer/.
