@@ -122,11 +122,11 @@ bool GeolocationAgentNode::waitFor(Done done, Clock::time_point until) {
 
 Clock::time_point GeolocationAgentNode::planDeadline(Clock::time_point pose_arrival) const {
   if (options_.mode == dds::StepMode::kRealTime) {
-    return pose_arrival + dds::durationOf(options_.real_time_plan_fraction * config_.step_seconds);
+    return pose_arrival + durationOf(options_.real_time_plan_fraction * config_.step_seconds);
   }
-  if (coordinatorLive()) return pose_arrival + dds::durationOf(options_.plan_timeout_seconds);
-  return std::max(pose_arrival + dds::durationOf(options_.absent_coordinator_seconds),
-                  joined_ + dds::durationOf(options_.startup_grace_seconds));
+  if (coordinatorLive()) return pose_arrival + durationOf(options_.plan_timeout_seconds);
+  return std::max(pose_arrival + durationOf(options_.absent_coordinator_seconds),
+                  joined_ + durationOf(options_.startup_grace_seconds));
 }
 
 void GeolocationAgentNode::publishContributions(int step) {
@@ -141,11 +141,11 @@ void GeolocationAgentNode::publishContributions(int step) {
   // last few), so give it a liveliness timeout, not the plan timeout.
   Clock::time_point until = planDeadline(arrival);
   if (options_.mode == dds::StepMode::kRealTime) {
-    until = arrival + dds::durationOf(0.3 * config_.step_seconds);
+    until = arrival + durationOf(0.3 * config_.step_seconds);
   } else if (catching_up_) {
-    until = arrival + dds::durationOf(options_.absent_coordinator_seconds);
+    until = arrival + durationOf(options_.absent_coordinator_seconds);
   } else if (latest_plan_step_ >= step - 1) {
-    until = std::min(until, arrival + dds::durationOf(options_.liveliness_timeout_seconds));
+    until = std::min(until, arrival + durationOf(options_.liveliness_timeout_seconds));
   }
   const bool have_estimate = waitFor([&] { return fused_.contains(step - 1); }, until);
   catching_up_ = false;
@@ -260,7 +260,7 @@ AgentReport GeolocationAgentNode::run() {
   // means it is gone.
   auto simulatorGone = [&] {
     if (!peers_.seen(dds::Role::kSimulator)) {
-      return Clock::now() - started_ > dds::durationOf(options_.simulator_timeout_seconds);
+      return Clock::now() - started_ > durationOf(options_.simulator_timeout_seconds);
     }
     return peers_.state(dds::Role::kSimulator) == dds::NodeState::kStopping ||
            !peers_.heardWithin(dds::Role::kSimulator, RobotId(-1), Clock::now(),

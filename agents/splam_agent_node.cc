@@ -49,7 +49,7 @@ bool SplamAgentNode::waitFor(Done done, Clock::time_point until) {
 
 bool SplamAgentNode::simulatorGone() const {
   if (!peers_.seen(dds::Role::kSimulator)) {
-    return Clock::now() - started_ > dds::durationOf(options_.simulator_timeout_seconds);
+    return Clock::now() - started_ > durationOf(options_.simulator_timeout_seconds);
   }
   return peers_.state(dds::Role::kSimulator) == dds::NodeState::kStopping ||
          !peers_.heardWithin(dds::Role::kSimulator, RobotId(-1), Clock::now(),

@@ -10,7 +10,7 @@
 #      report-rendering tests, the fuzz targets' seeds and regressions, then each fuzz target for
 #      $IGMPC_FUZZ_SECONDS (default 30) s: deploy/sanitize.sh -- -LE '^fault$'. The fault tests
 #      kill, hang and cut processes for set lengths of real time, calibrated for Release; they run
-#      sanitized with deploy/sanitize.sh alone (about 17 minutes, docs/reliability.md).
+#      sanitized with deploy/sanitize.sh alone (about 12 minutes, docs/reliability.md).
 # Both stages run even if the first fails; the exit status is 0 only if both pass.
 # Usage: deploy/test.sh [extra ctest arguments for stage 1]
 set -euo pipefail

@@ -117,7 +117,7 @@ SimulatorReport GeolocationSimulatorNode::run() {
   // with a coordinator, say it hears the peers it needs (the coordinator every agent, each agent
   // the coordinator), since discovery is per pair and under loss one pair can take seconds more.
   const Clock::time_point startup_deadline =
-      Clock::now() + dds::durationOf(options_.startup_timeout_seconds);
+      Clock::now() + durationOf(options_.startup_timeout_seconds);
   auto ready = [&](dds::Role role, RobotId robot) {
     return peers_.seen(role, robot) && (!options_.expect_coordinator || peers_.connected(role, robot));
   };
@@ -133,8 +133,7 @@ SimulatorReport GeolocationSimulatorNode::run() {
     return everyone([&](dds::Role role, RobotId robot) { return peers_.seen(role, robot); });
   };
   dds::StartupRejoin rejoin(endpoint_.transport(), options_.rejoin_after_seconds);
-  const Clock::time_point earliest_start =
-      Clock::now() + dds::durationOf(options_.start_delay_seconds);
+  const Clock::time_point earliest_start = Clock::now() + durationOf(options_.start_delay_seconds);
   while (!dds::stopRequested() && (!everyoneSeen() || Clock::now() < earliest_start) &&
          Clock::now() < std::max(startup_deadline, earliest_start)) {
     pollOnce(std::min(everyoneSeen() ? earliest_start : startup_deadline,
@@ -164,11 +163,9 @@ SimulatorReport GeolocationSimulatorNode::run() {
   auto step_start = start;
   publishStep({}, config_.steps == 0);
   for (int k = 0; k < config_.steps && !dds::stopRequested(); ++k) {
-    const Clock::time_point tick =
-        options_.mode == dds::StepMode::kLockstep
-            ? Clock::now() + dds::durationOf(options_.command_timeout_seconds)
-            : start + std::chrono::duration_cast<Clock::duration>(
-                          std::chrono::duration<double>((k + 1) * config_.step_seconds));
+    const Clock::time_point tick = options_.mode == dds::StepMode::kLockstep
+                                       ? Clock::now() + durationOf(options_.command_timeout_seconds)
+                                       : start + durationOf((k + 1) * config_.step_seconds);
     while (!dds::stopRequested() && Clock::now() < tick) {
       if (options_.mode == dds::StepMode::kLockstep && commandsComplete(k)) break;
       pollOnce(tick, k);
@@ -213,7 +210,7 @@ SimulatorReport GeolocationSimulatorNode::run() {
   // Keep the transient-local samples available until every peer is done with them.
   if (report_.completed) {
     const Clock::time_point finish_deadline =
-        Clock::now() + dds::durationOf(options_.finish_timeout_seconds);
+        Clock::now() + durationOf(options_.finish_timeout_seconds);
     auto peersDone = [&] {
       const Clock::time_point now = Clock::now();
       if (peers_.live(dds::Role::kCoordinator, RobotId(-1), now,

@@ -69,9 +69,8 @@ SimulatorReport SplamSimulatorNode::run() {
       {dds::Role::kSimulator, RobotId(-1), 0, dds::NodeState::kStarting, config_.name},
       options_.heartbeat_period_seconds);
   const Clock::time_point startup_deadline =
-      Clock::now() + dds::durationOf(options_.startup_timeout_seconds);
-  const Clock::time_point earliest_start =
-      Clock::now() + dds::durationOf(options_.start_delay_seconds);
+      Clock::now() + durationOf(options_.startup_timeout_seconds);
+  const Clock::time_point earliest_start = Clock::now() + durationOf(options_.start_delay_seconds);
   auto agentSeen = [&] { return peers_.seen(dds::Role::kAgent, config_.robot); };
   while (!dds::stopRequested() && (!agentSeen() || Clock::now() < earliest_start) &&
          Clock::now() < std::max(startup_deadline, earliest_start)) {
@@ -90,11 +89,9 @@ SimulatorReport SplamSimulatorNode::run() {
                                                  : config_.turn_rate_options.front()};
   publishStep(config_.steps == 0);
   for (int k = 0; k < config_.steps && !dds::stopRequested(); ++k) {
-    const Clock::time_point tick =
-        options_.mode == dds::StepMode::kLockstep
-            ? Clock::now() + dds::durationOf(options_.command_timeout_seconds)
-            : start + std::chrono::duration_cast<Clock::duration>(
-                          std::chrono::duration<double>((k + 1) * config_.step_seconds));
+    const Clock::time_point tick = options_.mode == dds::StepMode::kLockstep
+                                       ? Clock::now() + durationOf(options_.command_timeout_seconds)
+                                       : start + durationOf((k + 1) * config_.step_seconds);
     while (!dds::stopRequested() && Clock::now() < tick) {
       if (options_.mode == dds::StepMode::kLockstep && (commands_.contains(k) || !agentLive())) {
         break;
@@ -126,7 +123,7 @@ SimulatorReport SplamSimulatorNode::run() {
                    report_.completed ? dds::NodeState::kFinished : dds::NodeState::kStopping);
   if (report_.completed) {
     const Clock::time_point finish_deadline =
-        Clock::now() + dds::durationOf(options_.finish_timeout_seconds);
+        Clock::now() + durationOf(options_.finish_timeout_seconds);
     while (!dds::stopRequested() && agentLive() && Clock::now() < finish_deadline) {
       pollOnce(finish_deadline, config_.steps);
     }

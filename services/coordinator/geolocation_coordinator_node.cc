@@ -147,7 +147,7 @@ bool GeolocationCoordinatorNode::waitFor(Done done, Clock::time_point until) {
 
 bool GeolocationCoordinatorNode::simulatorGone() const {
   if (!peers_.seen(dds::Role::kSimulator)) {
-    return Clock::now() - started_ > dds::durationOf(options_.simulator_timeout_seconds);
+    return Clock::now() - started_ > durationOf(options_.simulator_timeout_seconds);
   }
   return peers_.state(dds::Role::kSimulator) == dds::NodeState::kStopping ||
          !peers_.heardWithin(dds::Role::kSimulator, RobotId(-1), Clock::now(),
@@ -157,8 +157,7 @@ bool GeolocationCoordinatorNode::simulatorGone() const {
 bool GeolocationCoordinatorNode::agentAbsent(RobotId robot) const {
   // A finished agent sent everything before finishing: its samples are still on their way.
   if (!peers_.seen(dds::Role::kAgent, robot)) {
-    return clock_step_ >= 0 &&
-           Clock::now() - joined_ > dds::durationOf(options_.startup_grace_seconds);
+    return clock_step_ >= 0 && Clock::now() - joined_ > durationOf(options_.startup_grace_seconds);
   }
   return peers_.state(dds::Role::kAgent, robot) == dds::NodeState::kStopping ||
          !peers_.heardWithin(dds::Role::kAgent, robot, Clock::now(),
@@ -241,7 +240,7 @@ GeolocationBelief GeolocationCoordinatorNode::rebuild(int step,
         }
         return true;
       },
-      Clock::now() + dds::durationOf(options_.contribution_timeout_seconds));
+      Clock::now() + durationOf(options_.contribution_timeout_seconds));
   GeolocationBelief belief = initialGeolocationBelief(config_);
   for (int s = 1; s <= step; ++s) belief = fuseReceived(belief, s, planner);
   report_.rebuilt_at_step = step;
@@ -371,8 +370,8 @@ CoordinatorReport GeolocationCoordinatorNode::run() {
     const Clock::time_point observed = Clock::now();
     const Clock::time_point fusion_deadline =
         options_.mode == dds::StepMode::kLockstep
-            ? observed + dds::durationOf(options_.contribution_timeout_seconds)
-            : observed + dds::durationOf(options_.real_time_fusion_fraction * config_.step_seconds);
+            ? observed + durationOf(options_.contribution_timeout_seconds)
+            : observed + durationOf(options_.real_time_fusion_fraction * config_.step_seconds);
     const bool complete = waitFor([&] { return contributionsComplete(next); }, fusion_deadline);
     if (dds::stopRequested()) break;
     report_.incomplete_fusions += complete ? 0 : 1;

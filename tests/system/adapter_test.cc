@@ -14,7 +14,6 @@
 #include "igmpc/dds/fastdds_transport.h"
 #include "igmpc/dds/fault_injector.h"
 #include "igmpc/dds/in_process_transport.h"
-#include "igmpc/dds/node_endpoint.h"
 #include "igmpc/dds/peer_table.h"
 #include "igmpc/dds/publisher_partition.h"
 #include "igmpc/dds/sample_validator.h"
@@ -240,16 +239,6 @@ TEST(StartupRejoin, RejoinsOnlyWhileAPeerIsMissingAfterItsDelayAndAtMostItsLimit
   StartupRejoin never(transport, 0.0);
   std::this_thread::sleep_for(std::chrono::milliseconds(10));
   EXPECT_FALSE(never.check(false, "test"));
-}
-
-TEST(NodeTiming, DurationOfIsExactForOptionsAndCapsHugeOnesWithoutOverflow) {
-  EXPECT_EQ(durationOf(1.5), std::chrono::milliseconds(1500));
-  EXPECT_EQ(durationOf(0.0), Clock::duration::zero());
-  // "No limit" options: the cap, 1e9 s, not a wrapped-around negative duration.
-  EXPECT_EQ(durationOf(1e300), std::chrono::seconds(1'000'000'000));
-  EXPECT_EQ(durationOf(std::numeric_limits<double>::infinity()),
-            std::chrono::seconds(1'000'000'000));
-  EXPECT_GT(Clock::now() + durationOf(1e300), Clock::now());
 }
 
 TEST(InProcessTransport, ReplaysHistoryToALateSubscriber) {

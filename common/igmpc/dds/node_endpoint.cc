@@ -1,7 +1,5 @@
 #include "igmpc/dds/node_endpoint.h"
 
-#include <algorithm>
-
 namespace igmpc::dds {
 namespace {
 
@@ -62,11 +60,6 @@ void NodeEndpoint::subscribe(Topic topic) {
 void NodeEndpoint::publish(const Sample& sample) {
   transport_.publish(sample);
   ++counts_.published[static_cast<int>(topicOf(sample))];
-}
-
-Clock::duration durationOf(double seconds) {
-  return std::chrono::duration_cast<Clock::duration>(
-      std::chrono::duration<double>(std::min(seconds, 1e9)));
 }
 
 std::optional<Sample> NodeEndpoint::next(Clock::time_point until) {

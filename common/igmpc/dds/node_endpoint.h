@@ -18,10 +18,6 @@ namespace igmpc::dds {
 /// its deadlines again.
 inline constexpr auto kPollPeriod = std::chrono::milliseconds(100);
 
-/// `seconds` as a Clock duration, capped at 1e9 s: an option may say "no limit" with a huge
-/// number, and the conversion must not overflow.
-Clock::duration durationOf(double seconds);
-
 /// Samples sent and received per topic, for the runtime reports and the scale test.
 struct MessageCounts {
   std::array<std::int64_t, kTopicCount> published{};

@@ -1,5 +1,7 @@
 #include "igmpc/planning/plan.h"
 
+#include <algorithm>
+
 namespace igmpc {
 
 std::string plannerStatusName(PlannerStatus status) {
@@ -12,11 +14,15 @@ std::string plannerStatusName(PlannerStatus status) {
   return "unknown";
 }
 
+Clock::duration durationOf(double seconds) {
+  return std::chrono::duration_cast<Clock::duration>(
+      std::chrono::duration<double>(std::min(seconds, 1e9)));
+}
+
 Deadline Deadline::in(double seconds) {
   if (!(seconds < 1e9)) return never();
   Deadline deadline;
-  deadline.at = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                   std::chrono::duration<double>(seconds));
+  deadline.at = Clock::now() + durationOf(seconds);
   return deadline;
 }
 
@@ -28,8 +34,7 @@ double Deadline::secondsLeft() const {
 Deadline Deadline::earlier(double seconds) const {
   if (at == Clock::time_point::max()) return *this;
   Deadline moved;
-  moved.at = at - std::chrono::duration_cast<Clock::duration>(
-                      std::chrono::duration<double>(seconds));
+  moved.at = at - durationOf(seconds);
   return moved;
 }
 

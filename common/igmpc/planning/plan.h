@@ -22,6 +22,10 @@ std::string plannerStatusName(PlannerStatus status);
 
 using Clock = std::chrono::steady_clock;
 
+/// `seconds` as a Clock duration, capped at 1e9 s: an option may say "no limit" with a huge
+/// number, and the conversion must not overflow.
+Clock::duration durationOf(double seconds);
+
 /// When a planner must answer by.
 struct Deadline {
   Clock::time_point at = Clock::time_point::max();

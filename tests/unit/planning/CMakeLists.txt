@@ -5,6 +5,7 @@ add_executable(igmpc_planning_tests
   allocation_test.cc
   branch_and_bound_test.cc
   coordinate_descent_planner_test.cc
+  deadline_test.cc
   exhaustive_tree_search_test.cc
   geolocation_prediction_test.cc
   parallel_tree_search_test.cc
