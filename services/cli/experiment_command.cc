@@ -1,7 +1,9 @@
 // `igmpc experiment table1|table2`: the paper's Tables 1 and 2 from one command each.
 #include <CLI/CLI.hpp>
 
+#include <map>
 #include <memory>
+#include <stdexcept>
 #include <thread>
 
 #include "igmpc/scenario/scenario.h"
@@ -11,10 +13,11 @@
 namespace igmpc::cli {
 namespace {
 
-/// Adds one table's subcommand with its defaults; `run` is runTable1 or runTable2.
-void addTable(CLI::App* experiment, const std::string& name, const std::string& description,
-              ExperimentOptions defaults, int steps_max, void (*run)(const ExperimentOptions&)) {
-  auto options = std::make_shared<ExperimentOptions>(std::move(defaults));
+/// Adds one table's subcommand, whose options write into `options`; `run` is runTable1 or
+/// runTable2.
+CLI::App* addTable(CLI::App* experiment, const std::string& name, const std::string& description,
+                   std::shared_ptr<ExperimentOptions> options, int steps_max,
+                   void (*run)(const ExperimentOptions&)) {
   CLI::App* table = experiment->add_subcommand(name, description);
   table->add_option("--scenario", options->scenario, "Base scenario file")->capture_default_str();
   table->add_option("--trials", options->trials, "Trials per cell (seeds SEED..SEED+trials-1)")
@@ -53,6 +56,51 @@ void addTable(CLI::App* experiment, const std::string& name, const std::string& 
       throw CommandFailure(1, "igmpc experiment " + name + ": " + error.what());
     }
   });
+  return table;
+}
+
+/// table1's own options: the noise levels (its columns) and how P(0) is set at each.
+void addTable1Options(CLI::App* table, const std::shared_ptr<ExperimentOptions>& options) {
+  const CLI::Validator noise_level(
+      [](std::string& text) {
+        try {
+          parseNoiseLevel(text);
+          return std::string();
+        } catch (const std::invalid_argument& error) {
+          return std::string(error.what());
+        }
+      },
+      "VELOCITY/TURN");
+  table
+      ->add_option_function<std::vector<std::string>>(
+          "--noise-levels",
+          [options](const std::vector<std::string>& texts) {
+            options->noise_levels.clear();
+            for (const std::string& text : texts) {
+              options->noise_levels.push_back(parseNoiseLevel(text));
+            }
+          },
+          "Process-noise levels, the table's columns: velocity variance [(m/s)^2] / turn-rate "
+          "variance [(deg/s)^2], comma separated")
+      ->delimiter(',')
+      ->check(noise_level)
+      ->default_str("0.03/3,0.04/4,0.05/5,0.06/6");
+  const std::map<std::string, InitialCovariance> readings{
+      {"one-step", InitialCovariance::kOneStepProcessNoise},
+      {"scenario", InitialCovariance::kScenario}};
+  table
+      ->add_option("--initial-covariance", options->initial_covariance,
+                   "P(0)'s robot block at each level: one-step (one step of that level's process "
+                   "noise from an exact start) or scenario (the scenario's initial_pose_stddev)")
+      ->transform(
+          CLI::CheckedTransformer(readings, CLI::ignore_case).description("{one-step,scenario}"))
+      ->default_str("one-step");
+  table
+      ->add_option("--simulated-noise-scale", options->simulated_noise_scale,
+                   "The simulated robot's control noise over the level's, which the filter and "
+                   "planner keep (0: the robot follows its controls exactly)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 100.0));
 }
 
 void addExperimentCommand(CLI::App& app) {
@@ -62,22 +110,24 @@ void addExperimentCommand(CLI::App& app) {
   experiment->require_subcommand(1);
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 
-  ExperimentOptions table1;
-  table1.scenario = "scenarios/splam_table1.textproto";
-  table1.out = "runs/table1";
-  table1.jobs = cores;
-  table1.horizons = {3, 5, 7};
-  table1.steps = {1000};
-  addTable(experiment, "table1",
-           "Table 1: SPLAM with the sensor limits removed, Nw = 3, four process-noise levels",
-           table1, 1, runTable1);
+  auto table1 = std::make_shared<ExperimentOptions>();
+  table1->scenario = "scenarios/splam_table1.textproto";
+  table1->out = "runs/table1";
+  table1->jobs = cores;
+  table1->horizons = {3, 5, 7};
+  table1->steps = {1000};
+  addTable1Options(
+      addTable(experiment, "table1",
+               "Table 1: SPLAM with the sensor limits removed, Nw = 3, four process-noise levels",
+               table1, 1, runTable1),
+      table1);
 
-  ExperimentOptions table2;
-  table2.scenario = "scenarios/geolocation_paper.textproto";
-  table2.out = "runs/table2";
-  table2.jobs = cores;
-  table2.horizons = {2, 3, 4, 5};
-  table2.steps = {50, 500};
+  auto table2 = std::make_shared<ExperimentOptions>();
+  table2->scenario = "scenarios/geolocation_paper.textproto";
+  table2->out = "runs/table2";
+  table2->jobs = cores;
+  table2->horizons = {2, 3, 4, 5};
+  table2->steps = {50, 500};
   addTable(experiment, "table2",
            "Table 2: geolocation, 2 UAVs, 3 targets, Nw = 3, Info at 50 and 500 steps", table2, 2,
            runTable2);

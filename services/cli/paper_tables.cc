@@ -7,6 +7,7 @@
 #include <fstream>
 #include <map>
 #include <numeric>
+#include <sstream>
 #include <stdexcept>
 
 #include "igmpc/core/angles.h"
@@ -97,10 +98,22 @@ const std::map<int, std::vector<std::pair<double, double>>> kPaperTable1{
     {5, {{0.0047, 0.83}, {0.0061, 0.85}, {0.0080, 0.88}, {0.0106, 0.91}}},
     {7, {{0.0042, 0.73}, {0.0055, 0.77}, {0.0075, 0.83}, {0.0107, 0.92}}}};
 
-/// Table 1's process-noise levels: velocity variance [(m/s)^2] and turn-rate variance [(deg/s)^2]
-/// (the paper's "sigma^2 Turn noise 3 deg", read as a variance in (deg/s)^2).
-const std::vector<std::pair<double, double>> kNoiseLevels{
-    {0.03, 3.0}, {0.04, 4.0}, {0.05, 5.0}, {0.06, 6.0}};
+/// The paper's columns for `level`, if it is one of the paper's four levels.
+std::optional<std::size_t> paperColumn(const NoiseLevel& level) {
+  const auto& levels = paperNoiseLevels();
+  for (std::size_t column = 0; column < levels.size(); ++column) {
+    if (std::abs(levels[column].velocity_variance - level.velocity_variance) < 1e-12 &&
+        std::abs(levels[column].turn_variance_deg2 - level.turn_variance_deg2) < 1e-12) {
+      return column;
+    }
+  }
+  return std::nullopt;
+}
+
+/// "0.03/3": how a level is labelled in results.csv and in the table's header.
+std::string levelName(const NoiseLevel& level) {
+  return format("%g", level.velocity_variance) + "/" + format("%g", level.turn_variance_deg2);
+}
 
 /// P(0)'s robot block for Table 1: the covariance of one step of process noise from an exactly
 /// known start, F2 Sigma F2^T of eq. (11) at the initial pose [m^2, rad^2]. The paper leaves P(0)
@@ -116,6 +129,28 @@ Eigen::Matrix3d oneStepProcessCovariance(const SplamMissionConfig& config) {
   return F2 * config.control_noise * F2.transpose();
 }
 
+/// What an experiment's trials depend on besides their labels, for TrialRunner's settings.txt:
+/// the mission length, the options that change a trial, and the scenario file's text.
+std::string trialSettings(const ExperimentOptions& options, const std::string& experiment,
+                          int steps) {
+  std::ifstream scenario(options.scenario);
+  std::stringstream text;
+  text << scenario.rdbuf();
+  std::string settings = "experiment: " + experiment + "\nsteps: " + std::to_string(steps) +
+                         "\nmax_doublings: " +
+                         (options.max_doublings ? std::to_string(*options.max_doublings)
+                                                : std::string("the scenario's")) +
+                         "\n";
+  if (experiment == "table1") {
+    settings +=
+        std::string("initial_covariance: ") +
+        (options.initial_covariance == InitialCovariance::kOneStepProcessNoise ? "one-step"
+                                                                               : "scenario") +
+        "\nsimulated_noise_scale: " + format("%.17g", options.simulated_noise_scale) + "\n";
+  }
+  return settings + "scenario text:\n" + text.str();
+}
+
 void saveTrialRecord(const ExperimentOptions& options, const std::string& name,
                      const MissionRecord& record) {
   std::filesystem::create_directories(options.out + "/runs");
@@ -123,6 +158,37 @@ void saveTrialRecord(const ExperimentOptions& options, const std::string& name,
 }
 
 }  // namespace
+
+const std::vector<NoiseLevel>& paperNoiseLevels() {
+  // The paper's "sigma^2 Turn noise 3 deg" is read as a turn-rate variance in (deg/s)^2.
+  static const std::vector<NoiseLevel> levels{{0.03, 3.0}, {0.04, 4.0}, {0.05, 5.0}, {0.06, 6.0}};
+  return levels;
+}
+
+NoiseLevel parseNoiseLevel(const std::string& text) {
+  const std::string expected =
+      "expected VELOCITY_VARIANCE/TURN_RATE_VARIANCE, two positive numbers in (m/s)^2 and "
+      "(deg/s)^2, e.g. 0.03/3";
+  const std::size_t slash = text.find('/');
+  if (slash == std::string::npos) {
+    throw std::invalid_argument("noise level '" + text + "': " + expected);
+  }
+  auto number = [&](const std::string& part) {
+    std::size_t used = 0;
+    double value = std::nan("");
+    try {
+      value = std::stod(part, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != part.size() || !std::isfinite(value) || value <= 0.0) {
+      throw std::invalid_argument("noise level '" + text + "': '" + part + "' is not " +
+                                  "a positive number; " + expected);
+    }
+    return value;
+  };
+  return {number(text.substr(0, slash)), number(text.substr(slash + 1))};
+}
 
 void runTable2(const ExperimentOptions& options) {
   const Scenario scenario = baseScenario(options);
@@ -141,7 +207,7 @@ void runTable2(const ExperimentOptions& options) {
     metrics.push_back(name);
   }
   TrialRunner runner(options.out + "/results.csv", {"strategy", "horizon", "trial", "seed"},
-                     metrics);
+                     metrics, trialSettings(options, "table2", steps));
   std::vector<TrialSpec> trials;
   for (const TableRow& variant : variants) {
     for (int trial = 0; trial < options.trials; ++trial) {
@@ -281,14 +347,24 @@ void runTable1(const ExperimentOptions& options) {
   TrialRunner runner(options.out + "/results.csv",
                      {"noise_level", "strategy", "horizon", "trial", "seed"},
                      {"trc", "constraint_violations", "horizon_doublings", "features_mapped",
-                      "mean_planning_ms", "max_planning_ms", "trc_truth_linearised"});
+                      "mean_planning_ms", "max_planning_ms", "trc_truth_linearised"},
+                     trialSettings(options, "table1", steps));
   std::vector<TrialSpec> trials;
-  for (std::size_t level = 0; level < kNoiseLevels.size(); ++level) {
+  const std::vector<NoiseLevel>& levels = options.noise_levels;
+  if (levels.empty()) throw std::runtime_error("table1 needs at least one noise level");
+  // A level's index in `levels`, from its results.csv label.
+  std::map<std::string, std::size_t> level_index;
+  for (std::size_t level = 0; level < levels.size(); ++level) {
+    if (!level_index.emplace(levelName(levels[level]), level).second) {
+      throw std::runtime_error("noise level " + levelName(levels[level]) + " is given twice");
+    }
+  }
+  for (const NoiseLevel& level : levels) {
     for (const TableRow& variant : variants) {
       for (int trial = 0; trial < options.trials; ++trial) {
-        trials.push_back({{std::to_string(level), strategyName(variant.strategy),
-                           std::to_string(variant.horizon), std::to_string(trial),
-                           std::to_string(options.base_seed + trial)}});
+        trials.push_back(
+            {{levelName(level), strategyName(variant.strategy), std::to_string(variant.horizon),
+              std::to_string(trial), std::to_string(options.base_seed + trial)}});
       }
     }
   }
@@ -296,13 +372,16 @@ void runTable1(const ExperimentOptions& options) {
       trials,
       [&](const TrialSpec& spec) {
         SplamMissionConfig config = *base;
-        const auto& [velocity_variance, turn_variance_deg2] =
-            kNoiseLevels.at(std::stoi(spec.labels[0]));
-        config.control_noise =
-            Eigen::Vector2d(velocity_variance,
-                            turn_variance_deg2 * degreesToRadians(1.0) * degreesToRadians(1.0))
-                .asDiagonal();
-        config.initial_covariance = oneStepProcessCovariance(config);
+        const std::size_t level = level_index.at(spec.labels[0]);
+        const NoiseLevel& noise = levels[level];
+        config.control_noise = Eigen::Vector2d(noise.velocity_variance, noise.turn_variance_deg2 *
+                                                                            degreesToRadians(1.0) *
+                                                                            degreesToRadians(1.0))
+                                   .asDiagonal();
+        config.simulated_noise_scale = options.simulated_noise_scale;
+        if (options.initial_covariance == InitialCovariance::kOneStepProcessNoise) {
+          config.initial_covariance = oneStepProcessCovariance(config);
+        }
         config.planner.strategy = parseStrategy(spec.labels[1]);
         config.planner.horizon = std::max(1, std::stoi(spec.labels[2]));
         config.steps = steps;
@@ -310,10 +389,10 @@ void runTable1(const ExperimentOptions& options) {
         keepOptions(&config.turn_rate_options, 3, options.scenario);
         const MissionRecord record = runSplamMission(config);
         if (spec.labels[3] == "0") {
-          saveTrialRecord(
-              options,
-              "noise" + spec.labels[0] + "-" + spec.labels[1] + "-N" + spec.labels[2] + "-trial0",
-              record);
+          saveTrialRecord(options,
+                          "noise" + std::to_string(level) + "-" + spec.labels[1] + "-N" +
+                              spec.labels[2] + "-trial0",
+                          record);
         }
         int mapped = 0;
         for (const TargetTrack& target : record.targets) mapped += !target.final_matrix.empty();
@@ -334,7 +413,7 @@ void runTable1(const ExperimentOptions& options) {
   }
   auto cellMean = [&](std::size_t level, const TableRow& variant, std::size_t column) {
     std::vector<double> values;
-    for (const auto& metric : cells[std::to_string(level) + "/" + variantKey(variant)]) {
+    for (const auto& metric : cells[levelName(levels[level]) + "/" + variantKey(variant)]) {
       values.push_back(metric[column]);
     }
     return mean(values);
@@ -349,25 +428,26 @@ void runTable1(const ExperimentOptions& options) {
                     " trials after " + std::to_string(steps) + " steps, " + what +
                     "; R = Trc / Trc(greedy); paper values in brackets";
     table.header = {"N"};
-    for (const auto& [velocity, turn] : kNoiseLevels) {
-      const std::string level = format("%.2f", velocity) + "/" + format("%.0f", turn);
-      table.header.push_back("Trc " + level);
-      table.header.push_back("R " + level);
+    for (const NoiseLevel& level : levels) {
+      table.header.push_back("Trc " + levelName(level));
+      table.header.push_back("R " + levelName(level));
     }
     table.header.push_back("violations");
-    for (std::size_t level = 0; level < kNoiseLevels.size(); ++level) {
-      series->push_back({"noise " + format("%.2f", kNoiseLevels[level].first), {}, true});
+    for (const NoiseLevel& level : levels) {
+      series->push_back({"noise " + levelName(level), {}, true});
     }
     for (const TableRow& variant : variants) {
       std::vector<std::string> row{variant.label()};
       double violations = 0.0;
-      for (std::size_t level = 0; level < kNoiseLevels.size(); ++level) {
+      for (std::size_t level = 0; level < levels.size(); ++level) {
         const double trc = cellMean(level, variant, column);
         const double ratio = trc / cellMean(level, greedy, column);
         std::string paper_trc, paper_ratio;
-        if (auto it = kPaperTable1.find(variant.horizon); it != kPaperTable1.end()) {
-          paper_trc = " (" + format("%.4f", it->second[level].first) + ")";
-          paper_ratio = " (" + format("%.2f", it->second[level].second) + ")";
+        const auto paper = kPaperTable1.find(variant.horizon);
+        const auto paper_column = paperColumn(levels[level]);
+        if (paper != kPaperTable1.end() && paper_column) {
+          paper_trc = " (" + format("%.4f", paper->second[*paper_column].first) + ")";
+          paper_ratio = " (" + format("%.2f", paper->second[*paper_column].second) + ")";
         }
         row.push_back(format("%.5f", trc) + paper_trc);
         row.push_back(format("%.2f", ratio) + paper_ratio);
@@ -415,16 +495,21 @@ void runTable1(const ExperimentOptions& options) {
                                std::to_string(steps) + "\n\n" + markdownTable(table) + "\n" +
                                markdownTable(reference_table);
   writeMarkdown(options.out + "/table.md", markdown);
-  const ReportParameters parameters{{"scenario", options.scenario},
-                                    {"trials", std::to_string(options.trials)},
-                                    {"steps", std::to_string(steps)},
-                                    {"base seed", std::to_string(options.base_seed)},
-                                    {"noise levels",
-                                     "velocity variance (m/s)^2 / turn-rate "
-                                     "variance (deg/s)^2"},
-                                    {"initial pose covariance",
-                                     "one step of process noise from an exact start (F2 Sigma "
-                                     "F2^T at the initial pose)"}};
+  const ReportParameters parameters{
+      {"scenario", options.scenario},
+      {"trials", std::to_string(options.trials)},
+      {"steps", std::to_string(steps)},
+      {"base seed", std::to_string(options.base_seed)},
+      {"noise levels",
+       "velocity variance (m/s)^2 / turn-rate "
+       "variance (deg/s)^2"},
+      {"initial pose covariance",
+       options.initial_covariance == InitialCovariance::kOneStepProcessNoise
+           ? "one step of process noise from an exact start (F2 "
+             "Sigma F2^T at the initial pose)"
+           : "the scenario's initial_pose_stddev at every level"},
+      {"simulated control noise",
+       format("%g", options.simulated_noise_scale) + " x the level's (the filter's)"}};
   writeTextFile(options.out + "/report.html",
                 experimentReportHtml("Table 1: SPLAM under increasing process noise", parameters,
                                      {table, reference_table}, figures));

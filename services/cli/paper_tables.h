@@ -7,6 +7,25 @@
 
 namespace igmpc::cli {
 
+/// A process-noise level of Table 1: velocity variance [(m/s)^2] and turn-rate variance
+/// [(deg/s)^2], the paper's "sigma^2 Vel noise" and "sigma^2 Turn noise".
+struct NoiseLevel {
+  double velocity_variance;
+  double turn_variance_deg2;
+};
+
+/// The paper's four levels, 0.03/3 to 0.06/6.
+const std::vector<NoiseLevel>& paperNoiseLevels();
+
+/// Parses "VELOCITY/TURN" (e.g. "0.03/3"); throws std::invalid_argument saying what was expected.
+NoiseLevel parseNoiseLevel(const std::string& text);
+
+/// How table1 sets P(0)'s robot block at each noise level.
+enum class InitialCovariance {
+  kOneStepProcessNoise,  ///< F2 Sigma F2^T of the level at the initial pose (the shipped reading).
+  kScenario,             ///< The scenario's initial_pose_stddev at every level.
+};
+
 /// Settings of `igmpc experiment table1|table2`.
 struct ExperimentOptions {
   std::string scenario;  ///< Base scenario file.
@@ -19,11 +38,15 @@ struct ExperimentOptions {
   /// longest, since a receding-horizon plan never depends on T0).
   std::vector<int> steps;
   std::optional<int> max_doublings;  ///< Replaces the scenario's planner.max_doublings.
+  std::vector<NoiseLevel> noise_levels = paperNoiseLevels();  ///< table1's columns.
+  InitialCovariance initial_covariance = InitialCovariance::kOneStepProcessNoise;  ///< table1.
+  /// table1: the simulated robot's control noise over the level's (the filter's), >= 0.
+  double simulated_noise_scale = 1.0;
 };
 
-/// Table 1 of the paper (Section 4.1.2): SPLAM, sensor limits removed, Nw = 3, four process-noise
-/// levels; strategies fixed, greedy and MPC with `horizons`; Trc = mean trace(P)/rows, R =
-/// Trc / Trc(greedy).
+/// Table 1 of the paper (Section 4.1.2): SPLAM, sensor limits removed, Nw = 3, one column per
+/// process-noise level (the paper's four by default); strategies fixed, greedy and MPC with
+/// `horizons`; Trc = mean trace(P)/rows, R = Trc / Trc(greedy).
 void runTable1(const ExperimentOptions& options);
 
 /// Table 2 of the paper (Section 4.2.1): geolocation, Nw = 3; fixed, greedy and MPC with

@@ -42,11 +42,49 @@ std::string clockText(double seconds) {
 }  // namespace
 
 TrialRunner::TrialRunner(std::string csv_path, std::vector<std::string> label_columns,
-                         std::vector<std::string> metric_columns)
+                         std::vector<std::string> metric_columns, const std::string& settings)
     : csv_path_(std::move(csv_path)),
       label_columns_(std::move(label_columns)),
       metric_columns_(std::move(metric_columns)) {
+  checkSettings(settings);
   loadExisting();
+}
+
+void TrialRunner::checkSettings(const std::string& settings) const {
+  const std::filesystem::path csv(csv_path_);
+  const std::filesystem::path path = csv.parent_path() / "settings.txt";
+  std::ifstream existing(path);
+  if (!existing) {
+    if (std::filesystem::exists(csv)) {
+      log()->warn(
+          "{}: no settings.txt beside it (an older run); its trials are reused as they "
+          "are and these settings recorded",
+          csv_path_);
+    }
+    if (csv.has_parent_path()) std::filesystem::create_directories(csv.parent_path());
+    std::ofstream created(path);
+    created << settings;
+    if (!created) throw std::runtime_error(path.string() + ": cannot write");
+    return;
+  }
+  std::stringstream stored;
+  stored << existing.rdbuf();
+  if (stored.str() == settings) return;
+  std::istringstream was(stored.str()), now(settings);
+  std::string was_line, now_line;
+  int line = 0;
+  while (true) {
+    ++line;
+    const bool more_was = static_cast<bool>(std::getline(was, was_line));
+    const bool more_now = static_cast<bool>(std::getline(now, now_line));
+    if (!more_was) was_line = "(end)";
+    if (!more_now) now_line = "(end)";
+    if (was_line != now_line || (!more_was && !more_now)) break;
+  }
+  throw std::runtime_error(path.string() + ":" + std::to_string(line) +
+                           ": these trials were run with other settings (was: " + was_line +
+                           "; now: " + now_line +
+                           "); choose another --out, or remove the directory to start afresh");
 }
 
 void TrialRunner::loadExisting() {

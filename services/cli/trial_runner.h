@@ -27,15 +27,19 @@ class TrialRunner {
  public:
   using TrialFunction = std::function<std::vector<double>(const TrialSpec&)>;
 
-  /// Throws std::runtime_error if an existing results.csv has another header.
+  /// `settings` is everything the trials depend on besides their labels (the scenario's text,
+  /// mission length, options); it is kept in settings.txt beside results.csv, and a directory
+  /// whose trials were run with other settings is refused rather than mixed. Throws
+  /// std::runtime_error if so, or if an existing results.csv has another header.
   TrialRunner(std::string csv_path, std::vector<std::string> label_columns,
-              std::vector<std::string> metric_columns);
+              std::vector<std::string> metric_columns, const std::string& settings);
 
   /// Every trial's row, in the order of `trials`.
   std::vector<TrialRow> run(const std::vector<TrialSpec>& trials, const TrialFunction& function,
                             int jobs, const std::string& experiment_name);
 
  private:
+  void checkSettings(const std::string& settings) const;
   void loadExisting();
   void appendRow(const TrialRow& row);
 

@@ -33,8 +33,33 @@ awk -F, 'NR>1 && $7 != 0 {bad=1} END {exit bad}' "$out/t2/results.csv" \
   || fail "table2: a trial violated a constraint"
 awk -F, 'NR>1 && $7 != 0 {bad=1} END {exit bad}' "$out/t1/results.csv" \
   || fail "table1: a trial violated a constraint"
+# table1's own columns: two levels, one of them the paper's (paper values beside it only), with
+# the scenario's P(0) at both; a malformed level is refused before anything runs.
+"$igmpc" experiment table1 --trials 2 --steps 12 --horizons 3 --jobs 2 --noise-levels 0.03/3,0.12/12 \
+  --initial-covariance scenario --out "$out/t1levels" >"$out/t1levels.log" 2>&1 \
+  || { cat "$out/t1levels.log"; fail "table1 --noise-levels exited non-zero"; }
+[ "$(($(wc -l <"$out/t1levels/results.csv") - 1))" -eq 12 ] || fail "table1 --noise-levels rows"
+grep -q '| Trc 0.03/3 | R 0.03/3 | Trc 0.12/12 | R 0.12/12 |' "$out/t1levels/table.md" \
+  || fail "table1 --noise-levels: header"
+grep -E '^\| 1 \(greedy\) \|' "$out/t1levels/table.md" | head -1 \
+  | grep -qE '^\| 1 \(greedy\) \| [0-9.]+ \(0\.0057\) \| 1\.00 \(1\.00\) \| [0-9.]+ \| 1\.00 \|' \
+  || fail "table1 --noise-levels: paper values beside the paper's level only"
+grep -q "the scenario&#39;s initial_pose_stddev at every level" "$out/t1levels/report.html" \
+  || fail "table1 --initial-covariance scenario: not in the report"
+# Resuming with a setting that changes the trials is refused, and nothing in the directory changes.
+cp "$out/t1levels/results.csv" "$out/t1levels.csv"
+status=0
+"$igmpc" experiment table1 --trials 2 --steps 12 --horizons 3 --jobs 2 --noise-levels 0.03/3,0.12/12 \
+  --initial-covariance scenario --simulated-noise-scale 0 --out "$out/t1levels" >"$out/t1mixed.log" 2>&1 || status=$?
+[ "$status" -eq 1 ] && grep -q "settings.txt:5: these trials were run with other settings" "$out/t1mixed.log" \
+  && cmp -s "$out/t1levels/results.csv" "$out/t1levels.csv" \
+  || { cat "$out/t1mixed.log"; fail "a resume with another --simulated-noise-scale was not refused"; }
+status=0
+"$igmpc" experiment table1 --noise-levels 0.03 --out "$out/bad" >"$out/bad.log" 2>&1 || status=$?
+[ "$status" -eq 2 ] && grep -q "noise level '0.03': expected VELOCITY_VARIANCE/TURN_RATE_VARIANCE" "$out/bad.log" \
+  && [ ! -e "$out/bad" ] || { cat "$out/bad.log"; fail "a malformed --noise-levels was not refused"; }
 # Resume: a second run reuses every trial and runs none again.
 "$igmpc" experiment table2 --trials 2 --steps 4,8 --horizons 2 --out "$out/t2" >"$out/t2b.log" 2>&1
 grep -q "6 of 6 trials already in" "$out/t2b.log" || fail "table2 did not resume"
 [ "$(($(wc -l <"$out/t2/results.csv") - 1))" -eq 6 ] || fail "resume duplicated rows"
-echo "experiment files and invariants: 2 passed, 0 failed"
+echo "experiment files and invariants: 5 passed, 0 failed"

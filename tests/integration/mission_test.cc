@@ -1,10 +1,13 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <variant>
 
 #include "igmpc/mission/geolocation_mission.h"
 #include "igmpc/mission/splam_mission.h"
+#include "igmpc/models/unicycle_model.h"
 #include "igmpc/scenario/run_record_io.h"
 #include "igmpc/scenario/scenario.h"
 #include "igmpc/scenario/scenario_overrides.h"
@@ -97,6 +100,34 @@ TEST(Mission, ObjectiveScheduleSwitchesTheObjectiveMidMission) {
   EXPECT_EQ(record.objective_names[2], "min_eig(information)");
   EXPECT_EQ(record.objective_names[3], "trace(information)");
   EXPECT_EQ(record.final_objective_name, "min_eig(information)");
+}
+
+TEST(Mission, SplamRobotFollowsItsControlsExactlyWhenTheSimulatedNoiseIsScaledToZero) {
+  Scenario scenario = shipped("splam_table1.textproto");
+  auto& config = std::get<SplamMissionConfig>(scenario.mission);
+  config.steps = 20;
+  config.planner.horizon = 3;
+  const UnicycleModel motion(config.control_noise);
+  // The largest gap between each recorded true pose and the noise-free propagation of the one
+  // before it under the recorded control.
+  auto largestDeviation = [&](double scale) {
+    config.simulated_noise_scale = scale;
+    const MissionRecord record = runSplamMission(config);
+    const auto& robot = record.robots.front();
+    double largest = 0.0;
+    for (std::size_t k = 0; k + 1 < robot.poses.size(); ++k) {
+      const PlanarPose from(robot.poses[k][0], robot.poses[k][1], robot.poses[k][2]);
+      const PlanarPose to(robot.poses[k + 1][0], robot.poses[k + 1][1], robot.poses[k + 1][2]);
+      const UnicycleControl control{robot.controls[k][0], robot.controls[k][1]};
+      const PlanarPose expected =
+          motion.propagate(from, control, config.step_seconds, Eigen::Vector2d::Zero());
+      largest = std::max(largest, (expected - to).head<2>().norm());
+    }
+    EXPECT_FALSE(std::isnan(record.final_objective_value));
+    return largest;
+  };
+  EXPECT_LT(largestDeviation(0.0), 1e-12);
+  EXPECT_GT(largestDeviation(1.0), 1e-3);  // the realised noise, at the filter's level
 }
 
 }  // namespace

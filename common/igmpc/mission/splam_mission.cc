@@ -23,8 +23,9 @@ MissionRecord runSplamMission(const SplamMissionConfig& config, const ProgressCa
   const RangeBearingSensor sensor(config.sensor);
   const EkfSlam filter(motion, sensor);
   const MissionSeeds seeds = MissionSeeds::from(config.seed);
-  SplamSimulator simulator(motion, sensor, config.initial_pose, config.features,
-                           config.step_seconds, seeds.simulator);
+  SplamSimulator simulator(UnicycleModel(config.simulated_noise_scale * config.control_noise),
+                           sensor, config.initial_pose, config.features, config.step_seconds,
+                           seeds.simulator);
   std::mt19937_64 random(seeds.planner);
   std::vector<UnicycleControl> options;
   for (double turn_rate : config.turn_rate_options) options.push_back({config.velocity, turn_rate});

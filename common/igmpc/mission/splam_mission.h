@@ -28,6 +28,10 @@ struct SplamMissionConfig {
   std::vector<double> turn_rate_options;  ///< Nw turn rates [rad/s], in tie-break order.
   double fixed_turn_rate = 0.0;           ///< Turn rate of the fixed strategy [rad/s].
   Eigen::Matrix2d control_noise = Eigen::Matrix2d::Identity() * 0.01;  ///< Sigma.
+  /// The simulated robot's control noise is this times Sigma; the filter and planner keep Sigma.
+  /// 1: the filter's model is exact; 0: the robot follows its controls exactly (a study of how
+  /// much the realised noise, rather than the modelled one, costs the planner).
+  double simulated_noise_scale = 1.0;
   RangeBearingParameters sensor;
   std::vector<SimulatedFeature> features;
   double safety_distance = 0.3;  ///< Added to each feature's 95% ellipse [m].
