@@ -14,13 +14,17 @@ variants, each removing one more way the noise level can act:
   C  as B, and the simulated robot follows its controls exactly (--simulated-noise-scale 0):
      the filter and planner still model the level's Q; only the measurement noise is realised.
   D  the shipped sensor and no realised process noise: only the modelled noise grows.
+  E  as A, with P(0) the scenario's (the lowest level's) at every level (--initial-covariance
+     scenario), the reading of P(0) that does not grow with the noise.
 
 For each it prints R of the EKF's P and of the truth-linearised P (docs/results.md, Table 1),
-the standard error of the mean per-trial ratio, and the horizon doublings per mission of N = 7.
+the standard error of the mean per-trial ratio, and the horizon doublings per mission of N = 7;
+then each strategy's EKF overconfidence, its mean EKF Trc over its mean truth-linearised Trc
+(R of the EKF = R truth-linearised x o_N / o_greedy, exactly).
 
 Usage: docs/studies/table1_noise_trend.py [--bin build/bin/igmpc] [--work runs/noise-trend]
                                           [--trials 10] [--steps 200] [--jobs 2]
-About 17 minutes on 2 cores; rerun with the same --work to resume. docs/results.md quotes it.
+About 21 minutes on 2 cores; rerun with the same --work to resume. docs/results.md quotes it.
 """
 import argparse, collections, csv, math, os, re, statistics, subprocess
 
@@ -43,13 +47,15 @@ def scaled_sensor(base, k):
     return text
 
 
-def experiment(args, out, levels, scenario, simulated_noise_scale):
+def experiment(args, out, levels, scenario, simulated_noise_scale, initial='one-step'):
     command = [args.bin, 'experiment', 'table1', '--trials', str(args.trials), '--steps',
                str(args.steps), '--horizons', ','.join(map(str, HORIZONS)), '--jobs',
                str(args.jobs), '--noise-levels', ','.join(levels), '--scenario', scenario,
-               '--simulated-noise-scale', str(simulated_noise_scale), '--out', out]
+               '--simulated-noise-scale', str(simulated_noise_scale), '--initial-covariance',
+               initial, '--out', out]
     print('$ ' + ' '.join(command), flush=True)
-    subprocess.run(command, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    # The experiment's progress lines (trials done, ETA) go to stderr; its table is not needed.
+    subprocess.run(command, check=True, stdout=subprocess.DEVNULL)
     cells = collections.defaultdict(dict)  # (level, strategy/horizon) -> trial -> row
     with open(os.path.join(out, 'results.csv')) as f:
         for row in csv.DictReader(f):
@@ -81,9 +87,10 @@ def main():
         base = f.read()
 
     results = {}  # (variant, k) -> (cells, level)
-    for name, simulated in (('A', 1), ('D', 0)):
+    for name, simulated, initial in (('A', 1, 'one-step'), ('D', 0, 'one-step'),
+                                     ('E', 1, 'scenario')):
         cells = experiment(args, os.path.join(args.work, name), [level(k) for k in SCALES],
-                           shipped, simulated)
+                           shipped, simulated, initial)
         for k in SCALES:
             results[(name, k)] = cells
     for name, simulated in (('B', 1), ('C', 0)):
@@ -98,11 +105,11 @@ def main():
                                             [level(k)], scenario, simulated)
 
     titles = {'A': 'A shipped', 'B': 'B sensor x k', 'C': 'C sensor x k, exact motion',
-              'D': 'D exact motion'}
+              'D': 'D exact motion', 'E': 'E P(0) fixed'}
     print('\n| variant | k | level | R N=3 (EKF) | R N=7 (EKF) | R N=7 (truth-lin.) '
           '| doublings N=7 |')
     print('|---|---|---|---|---|---|---|')
-    for name in 'ABCD':
+    for name in 'ABCDE':
         for k in SCALES:
             cells, lvl = results[(name, k)], level(k)
             r3, e3 = summary(cells, lvl, 'mpc/3', 'trc')
@@ -112,6 +119,17 @@ def main():
                                         for r in cells[(lvl, 'mpc/7')].values())
             print('| %s | %d | %s | %.2f +- %.3f | %.2f +- %.3f | %.2f +- %.3f | %.1f |' %
                   (titles[name], k, lvl, r3, e3, r7, e7, t7, f7, doublings))
+
+    strategies = ['fixed/0', 'greedy/1', 'mpc/3', 'mpc/7']
+    print('\n| variant | k | ' + ' | '.join('o ' + s for s in strategies) + ' |')
+    print('|---|---|' + '---|' * len(strategies))
+    for name in 'ABCDE':
+        for k in SCALES:
+            cells, lvl = results[(name, k)], level(k)
+            o = [statistics.mean(float(r['trc']) for r in cells[(lvl, s)].values()) /
+                 statistics.mean(float(r['trc_truth_linearised']) for r in cells[(lvl, s)].values())
+                 for s in strategies]
+            print('| %s | %d | ' % (name, k) + ' | '.join('%.2f' % x for x in o) + ' |')
 
 
 if __name__ == '__main__':
