@@ -61,30 +61,28 @@ CLI::App* addTable(CLI::App* experiment, const std::string& name, const std::str
 
 /// table1's own options: the noise levels (its columns) and how P(0) is set at each.
 void addTable1Options(CLI::App* table, const std::shared_ptr<ExperimentOptions>& options) {
-  const CLI::Validator noise_level(
-      [](std::string& text) {
-        try {
-          parseNoiseLevel(text);
-          return std::string();
-        } catch (const std::invalid_argument& error) {
-          return std::string(error.what());
-        }
-      },
-      "VELOCITY/TURN");
+  std::string paper_levels;
+  for (const NoiseLevel& level : paperNoiseLevels()) {
+    paper_levels += (paper_levels.empty() ? "" : ",") + noiseLevelName(level);
+  }
   table
       ->add_option_function<std::vector<std::string>>(
           "--noise-levels",
           [options](const std::vector<std::string>& texts) {
             options->noise_levels.clear();
             for (const std::string& text : texts) {
-              options->noise_levels.push_back(parseNoiseLevel(text));
+              try {
+                options->noise_levels.push_back(parseNoiseLevel(text));
+              } catch (const std::invalid_argument& error) {
+                throw CLI::ValidationError("--noise-levels", error.what());
+              }
             }
           },
           "Process-noise levels, the table's columns: velocity variance [(m/s)^2] / turn-rate "
           "variance [(deg/s)^2], comma separated")
       ->delimiter(',')
-      ->check(noise_level)
-      ->default_str("0.03/3,0.04/4,0.05/5,0.06/6");
+      ->type_name("VELOCITY/TURN")
+      ->default_str(paper_levels);
   const std::map<std::string, InitialCovariance> readings{
       {"one-step", InitialCovariance::kOneStepProcessNoise},
       {"scenario", InitialCovariance::kScenario}};

@@ -102,17 +102,9 @@ const std::map<int, std::vector<std::pair<double, double>>> kPaperTable1{
 std::optional<std::size_t> paperColumn(const NoiseLevel& level) {
   const auto& levels = paperNoiseLevels();
   for (std::size_t column = 0; column < levels.size(); ++column) {
-    if (std::abs(levels[column].velocity_variance - level.velocity_variance) < 1e-12 &&
-        std::abs(levels[column].turn_variance_deg2 - level.turn_variance_deg2) < 1e-12) {
-      return column;
-    }
+    if (noiseLevelName(levels[column]) == noiseLevelName(level)) return column;
   }
   return std::nullopt;
-}
-
-/// "0.03/3": how a level is labelled in results.csv and in the table's header.
-std::string levelName(const NoiseLevel& level) {
-  return format("%g", level.velocity_variance) + "/" + format("%g", level.turn_variance_deg2);
 }
 
 /// P(0)'s robot block for Table 1: the covariance of one step of process noise from an exactly
@@ -130,25 +122,17 @@ Eigen::Matrix3d oneStepProcessCovariance(const SplamMissionConfig& config) {
 }
 
 /// What an experiment's trials depend on besides their labels, for TrialRunner's settings.txt:
-/// the mission length, the options that change a trial, and the scenario file's text.
+/// the mission length, the options that change a trial (`own_settings`: the experiment's own,
+/// one "name: value" line each) and the scenario file's text.
 std::string trialSettings(const ExperimentOptions& options, const std::string& experiment,
-                          int steps) {
+                          int steps, const std::string& own_settings = "") {
   std::ifstream scenario(options.scenario);
   std::stringstream text;
   text << scenario.rdbuf();
-  std::string settings = "experiment: " + experiment + "\nsteps: " + std::to_string(steps) +
-                         "\nmax_doublings: " +
-                         (options.max_doublings ? std::to_string(*options.max_doublings)
-                                                : std::string("the scenario's")) +
-                         "\n";
-  if (experiment == "table1") {
-    settings +=
-        std::string("initial_covariance: ") +
-        (options.initial_covariance == InitialCovariance::kOneStepProcessNoise ? "one-step"
-                                                                               : "scenario") +
-        "\nsimulated_noise_scale: " + format("%.17g", options.simulated_noise_scale) + "\n";
-  }
-  return settings + "scenario text:\n" + text.str();
+  return "experiment: " + experiment + "\nsteps: " + std::to_string(steps) + "\nmax_doublings: " +
+         (options.max_doublings ? std::to_string(*options.max_doublings)
+                                : std::string("the scenario's")) +
+         "\n" + own_settings + "scenario text:\n" + text.str();
 }
 
 void saveTrialRecord(const ExperimentOptions& options, const std::string& name,
@@ -188,6 +172,10 @@ NoiseLevel parseNoiseLevel(const std::string& text) {
     return value;
   };
   return {number(text.substr(0, slash)), number(text.substr(slash + 1))};
+}
+
+std::string noiseLevelName(const NoiseLevel& level) {
+  return format("%g", level.velocity_variance) + "/" + format("%g", level.turn_variance_deg2);
 }
 
 void runTable2(const ExperimentOptions& options) {
@@ -344,27 +332,31 @@ void runTable1(const ExperimentOptions& options) {
     throw std::runtime_error(options.scenario + ": table1 needs a SPLAM scenario");
   const int steps = options.steps.front();
   const std::vector<TableRow> variants = variantsFor(options.horizons);
-  TrialRunner runner(options.out + "/results.csv",
-                     {"noise_level", "strategy", "horizon", "trial", "seed"},
-                     {"trc", "constraint_violations", "horizon_doublings", "features_mapped",
-                      "mean_planning_ms", "max_planning_ms", "trc_truth_linearised"},
-                     trialSettings(options, "table1", steps));
+  const bool one_step = options.initial_covariance == InitialCovariance::kOneStepProcessNoise;
+  const std::string initial_covariance = one_step ? "one-step" : "scenario";
+  TrialRunner runner(
+      options.out + "/results.csv", {"noise_level", "strategy", "horizon", "trial", "seed"},
+      {"trc", "constraint_violations", "horizon_doublings", "features_mapped", "mean_planning_ms",
+       "max_planning_ms", "trc_truth_linearised"},
+      trialSettings(options, "table1", steps,
+                    "initial_covariance: " + initial_covariance + "\n" + "simulated_noise_scale: " +
+                        format("%.17g", options.simulated_noise_scale) + "\n"));
   std::vector<TrialSpec> trials;
   const std::vector<NoiseLevel>& levels = options.noise_levels;
   if (levels.empty()) throw std::runtime_error("table1 needs at least one noise level");
   // A level's index in `levels`, from its results.csv label.
   std::map<std::string, std::size_t> level_index;
   for (std::size_t level = 0; level < levels.size(); ++level) {
-    if (!level_index.emplace(levelName(levels[level]), level).second) {
-      throw std::runtime_error("noise level " + levelName(levels[level]) + " is given twice");
+    if (!level_index.emplace(noiseLevelName(levels[level]), level).second) {
+      throw std::runtime_error("noise level " + noiseLevelName(levels[level]) + " is given twice");
     }
   }
   for (const NoiseLevel& level : levels) {
     for (const TableRow& variant : variants) {
       for (int trial = 0; trial < options.trials; ++trial) {
-        trials.push_back(
-            {{levelName(level), strategyName(variant.strategy), std::to_string(variant.horizon),
-              std::to_string(trial), std::to_string(options.base_seed + trial)}});
+        trials.push_back({{noiseLevelName(level), strategyName(variant.strategy),
+                           std::to_string(variant.horizon), std::to_string(trial),
+                           std::to_string(options.base_seed + trial)}});
       }
     }
   }
@@ -379,7 +371,7 @@ void runTable1(const ExperimentOptions& options) {
                                                                             degreesToRadians(1.0))
                                    .asDiagonal();
         config.simulated_noise_scale = options.simulated_noise_scale;
-        if (options.initial_covariance == InitialCovariance::kOneStepProcessNoise) {
+        if (one_step) {
           config.initial_covariance = oneStepProcessCovariance(config);
         }
         config.planner.strategy = parseStrategy(spec.labels[1]);
@@ -413,7 +405,7 @@ void runTable1(const ExperimentOptions& options) {
   }
   auto cellMean = [&](std::size_t level, const TableRow& variant, std::size_t column) {
     std::vector<double> values;
-    for (const auto& metric : cells[levelName(levels[level]) + "/" + variantKey(variant)]) {
+    for (const auto& metric : cells[noiseLevelName(levels[level]) + "/" + variantKey(variant)]) {
       values.push_back(metric[column]);
     }
     return mean(values);
@@ -429,12 +421,12 @@ void runTable1(const ExperimentOptions& options) {
                     "; R = Trc / Trc(greedy); paper values in brackets";
     table.header = {"N"};
     for (const NoiseLevel& level : levels) {
-      table.header.push_back("Trc " + levelName(level));
-      table.header.push_back("R " + levelName(level));
+      table.header.push_back("Trc " + noiseLevelName(level));
+      table.header.push_back("R " + noiseLevelName(level));
     }
     table.header.push_back("violations");
     for (const NoiseLevel& level : levels) {
-      series->push_back({"noise " + levelName(level), {}, true});
+      series->push_back({"noise " + noiseLevelName(level), {}, true});
     }
     for (const TableRow& variant : variants) {
       std::vector<std::string> row{variant.label()};
@@ -503,11 +495,9 @@ void runTable1(const ExperimentOptions& options) {
       {"noise levels",
        "velocity variance (m/s)^2 / turn-rate "
        "variance (deg/s)^2"},
-      {"initial pose covariance",
-       options.initial_covariance == InitialCovariance::kOneStepProcessNoise
-           ? "one step of process noise from an exact start (F2 "
-             "Sigma F2^T at the initial pose)"
-           : "the scenario's initial_pose_stddev at every level"},
+      {"initial pose covariance", one_step ? "one step of process noise from an exact start (F2 "
+                                             "Sigma F2^T at the initial pose)"
+                                           : "the scenario's initial_pose_stddev at every level"},
       {"simulated control noise",
        format("%g", options.simulated_noise_scale) + " x the level's (the filter's)"}};
   writeTextFile(options.out + "/report.html",

@@ -20,6 +20,10 @@ const std::vector<NoiseLevel>& paperNoiseLevels();
 /// Parses "VELOCITY/TURN" (e.g. "0.03/3"); throws std::invalid_argument saying what was expected.
 NoiseLevel parseNoiseLevel(const std::string& text);
 
+/// "0.03/3": how a level is written on the command line, labelled in results.csv and headed in
+/// the table. Two levels are the same level when their names are.
+std::string noiseLevelName(const NoiseLevel& level);
+
 /// How table1 sets P(0)'s robot block at each noise level.
 enum class InitialCovariance {
   kOneStepProcessNoise,  ///< F2 Sigma F2^T of the level at the initial pose (the shipped reading).
