@@ -3,8 +3,8 @@
 
 The paper's Table 1 has R = Trc / Trc(greedy) rise towards 1 as the process noise grows, fastest
 for N = 7. This study runs `igmpc experiment table1` (200 steps, 10 trials, fixed, greedy and
-N = 3, 7) at k = 1, 2, 4, 8 times the paper's lowest level (0.03 (m/s)^2, 3 (deg/s)^2) in four
-variants, each removing one more way the noise level can act:
+N = 3, 7) at k = 1, 2, 4, 8 times the paper's lowest level (0.03 (m/s)^2, 3 (deg/s)^2) in five
+variants: B to D each remove one more way the noise level can act, E reads P(0) otherwise:
 
   A  the shipped scenario: the filter's Q, P(0) (one step of the level's noise) and the robot's
      realised noise all grow with k; the sensor stays the same.
@@ -19,8 +19,8 @@ variants, each removing one more way the noise level can act:
 
 For each it prints R of the EKF's P and of the truth-linearised P (docs/results.md, Table 1),
 the standard error of the mean per-trial ratio, and the horizon doublings per mission of N = 7;
-then each strategy's EKF overconfidence, its mean EKF Trc over its mean truth-linearised Trc
-(R of the EKF = R truth-linearised x o_N / o_greedy, exactly).
+then each strategy's o, its mean EKF Trc over its mean truth-linearised Trc: how far the EKF's P
+falls below the reference (R of the EKF = R truth-linearised x o_N / o_greedy, exactly).
 
 Usage: docs/studies/table1_noise_trend.py [--bin build/bin/igmpc] [--work runs/noise-trend]
                                           [--trials 10] [--steps 200] [--jobs 2]
