@@ -99,8 +99,8 @@ GeolocationPrediction GeolocationWorkload::problem() const {
   const Objective objective =
       objectiveAt(config_.objective_schedule, MatrixKind::kInformation, step_);
   return GeolocationPrediction(planner_.config().uavs, simulator_.poses(), belief_,
-                               planner_.safeRegion(belief_), objective, config_.step_seconds,
-                               config_.arc_samples);
+                               planner_.planningRegion(simulator_.poses(), belief_), objective,
+                               config_.step_seconds, config_.arc_samples);
 }
 
 void GeolocationWorkload::advance(const Plan<double>& plan) {

@@ -10,6 +10,7 @@ add_library(igmpc_core
   igmpc/estimation/ekf_slam.cc
   igmpc/estimation/geolocation_belief.cc
   igmpc/estimation/information_filter.cc
+  igmpc/mission/constraint_audit.cc
   igmpc/mission/geolocation_mission.cc
   igmpc/mission/geolocation_recorder.cc
   igmpc/mission/geolocation_step.cc
@@ -26,6 +27,7 @@ add_library(igmpc_core
   igmpc/planning/plan.cc
   igmpc/planning/splam_prediction.cc
   igmpc/planning/strategy.cc
+  igmpc/planning/zone_shift.cc
   igmpc/sensors/bearing_elevation_camera.cc
   igmpc/sensors/range_bearing_sensor.cc
   igmpc/simulation/geolocation_simulator.cc

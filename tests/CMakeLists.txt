@@ -6,6 +6,9 @@ if(IGMPC_FUZZ)
   add_subdirectory(fuzz)
 endif()
 
+# The independent run checker (a library the stress command links too).
+add_subdirectory(checker)
+
 # The planning tests run the search templates their headers define, and brute-force references:
 # they keep the build type's optimisation.
 add_subdirectory(unit/planning)

@@ -191,7 +191,9 @@ void runTable2(const ExperimentOptions& options) {
   std::vector<std::string> metrics;
   for (int checkpoint : checkpoints) metrics.push_back("info_at_" + std::to_string(checkpoint));
   for (const char* name : {"constraint_violations", "horizon_doublings", "targets_observed",
-                           "mean_planning_ms", "max_planning_ms"}) {
+                           "mean_planning_ms", "max_planning_ms", "violations_avoidable",
+                           "violations_start_inside", "violations_estimate_jump",
+                           "area_violation_steps"}) {
     metrics.push_back(name);
   }
   TrialRunner runner(options.out + "/results.csv", {"strategy", "horizon", "trial", "seed"},
@@ -233,6 +235,10 @@ void runTable2(const ExperimentOptions& options) {
         values.push_back(observed);
         values.push_back(1000.0 * mean(seconds));
         values.push_back(1000.0 * *std::max_element(seconds.begin(), seconds.end()));
+        values.push_back(record.violations.avoidable);
+        values.push_back(record.violations.start_inside);
+        values.push_back(record.violations.estimate_jump);
+        values.push_back(record.violations.area);
         return values;
       },
       options.jobs, "table2");
@@ -247,12 +253,36 @@ void runTable2(const ExperimentOptions& options) {
     for (const auto& metric : by_variant[variantKey(variant)]) values.push_back(metric[column]);
     return mean(values);
   };
+  // Violations are counted, never averaged: a mean of 0.1 would print as 0.
+  auto violationText = [&](const TableRow& variant) {
+    const std::size_t column = checkpoints.size();  // constraint_violations
+    const auto& metrics = by_variant[variantKey(variant)];
+    double steps = 0.0, avoidable = 0.0, jumps = 0.0, start_inside = 0.0, area = 0.0;
+    int trials_with_any = 0;
+    for (const auto& metric : metrics) {
+      steps += metric[column];
+      avoidable += metric[column + 5];
+      start_inside += metric[column + 6];
+      jumps += metric[column + 7];
+      area += metric[column + 8];
+      trials_with_any += metric[column] > 0.0 ? 1 : 0;
+    }
+    std::string text = format("%.0f", steps) + " in " + std::to_string(trials_with_any) + " of " +
+                       std::to_string(metrics.size()) + " trials";
+    if (steps > 0.0) {
+      text += " (UAV-steps: " + format("%.0f", avoidable) + " avoidable, " +
+              format("%.0f", jumps) + " estimate jump, " + format("%.0f", start_inside) +
+              " start inside, " + format("%.0f", area) + " area)";
+    }
+    return text;
+  };
   const TableRow greedy{Strategy::kGreedy, 1};
   ReportTable table;
   table.caption = "Table 2: Info = min eig(I(T0)) averaged over " + std::to_string(options.trials) +
                   " trials; Ratio = Info / Info(greedy)";
-  table.header = {"N",          "Loop",        "Nw",         "Info",          "Ratio",
-                  "paper Info", "paper Ratio", "violations", "mean plan [ms]"};
+  table.header = {"N",          "Loop",        "Nw",
+                  "Info",       "Ratio",       "paper Info",
+                  "paper Ratio", "steps violating a constraint", "mean plan [ms]"};
   std::vector<LineSeries> series;
   for (std::size_t c = 0; c < checkpoints.size(); ++c) {
     LineSeries line{"Loop " + std::to_string(checkpoints[c]), {}, true};
@@ -273,7 +303,7 @@ void runTable2(const ExperimentOptions& options) {
       table.rows.push_back({variant.label(), std::to_string(checkpoints[c]),
                             variant.strategy == Strategy::kFixed ? "NA" : "3", format("%.4f", info),
                             format("%.2f", ratio), paper_info, paper_ratio,
-                            format("%.0f", metricMean(variant, checkpoints.size())),
+                            violationText(variant),
                             format("%.1f", metricMean(variant, checkpoints.size() + 3))});
       line.points.emplace_back(variant.horizon, ratio);
     }
@@ -281,10 +311,9 @@ void runTable2(const ExperimentOptions& options) {
   }
   // Section 4.2.1's check of the fixed path.
   const TableRow fixed{Strategy::kFixed, 0};
-  const double fixed_violations = metricMean(fixed, checkpoints.size());
   const double fixed_observed = metricMean(fixed, checkpoints.size() + 2);
-  std::string check = "Fixed path check (Section 4.2.1): mean no-go-zone/boundary violations " +
-                      format("%.1f", fixed_violations) + ", mean targets observed " +
+  std::string check = "Fixed path check (Section 4.2.1): steps violating a no-go zone or the "
+                      "boundary " + violationText(fixed) + ", mean targets observed " +
                       format("%.1f", fixed_observed) + " of " +
                       std::to_string(base->targets.size()) + ".";
 

@@ -197,8 +197,14 @@ void printSummary(const MissionRecord& record, const std::string& run_json, doub
   std::printf("steps        %d of %g s\n", record.steps, record.step_seconds);
   std::printf("final        %s = %.6g\n", record.final_objective_name.c_str(),
               record.final_objective_value);
-  std::printf("violations   %d constraint violations, %d infeasible steps, %d planner timeouts\n",
+  std::printf("violations   %d steps broke a constraint, %d infeasible steps, %d planner timeouts\n",
               record.constraint_violations, record.infeasible_steps, record.planner_timeouts);
+  if (record.mission == "geolocation") {
+    std::printf("             UAV-steps: %d avoidable, %d start inside a zone, %d estimate jump, "
+                "%d outside the area\n",
+                record.violations.avoidable, record.violations.start_inside,
+                record.violations.estimate_jump, record.violations.area);
+  }
   std::printf("doublings    %d\n", record.horizon_doublings);
   if (record.refinements_tried > 0) {
     std::printf("refinements  %d tried, %d accepted\n", record.refinements_tried,
@@ -233,6 +239,11 @@ void run(const RunRequest& request) {
 
   log()->info("running {} ({}) with {}, writing {}", scenarioName(scenario), missionKind(scenario),
               strategyName(settings.strategy), run_json);
+  if (const auto* geolocation = std::get_if<GeolocationMissionConfig>(&scenario.mission)) {
+    for (const std::string& warning : startInsideZoneWarnings(*geolocation)) {
+      log()->warn("{}: {}", scenario.source, warning);
+    }
+  }
   ProgressReporter progress(scenarioName(scenario) + " " + strategyName(settings.strategy));
   const auto start = std::chrono::steady_clock::now();
   MissionRecord record;

@@ -292,6 +292,9 @@ CoordinatorReport GeolocationCoordinatorNode::run() {
   log()->info("coordinator: {} in {} mode, strategy {}{}", config_.name,
               dds::stepModeName(options_.mode), strategyName(config_.planner.strategy),
               refiner_ != nullptr ? " with refinement" : "");
+  for (const std::string& warning : startInsideZoneWarnings(config_)) {
+    log()->warn("coordinator: {}", warning);
+  }
 
   auto posesOf = [&](int step) {
     std::vector<UavPose> poses;
@@ -379,8 +382,8 @@ CoordinatorReport GeolocationCoordinatorNode::run() {
     const std::vector<UavPose> next_poses = posesOf(next);
     std::vector<double> applied;
     for (const UavPose& pose : next_poses) applied.push_back(pose.roll);
-    recorder.recordPlanning(result, planning_seconds,
-                            !planner.feasibleStep(poses, belief, applied));
+    recorder.recordPlanning(result, planning_seconds);
+    recorder.recordConstraints(k, poses, applied, planner.safeRegion(belief));
     recorder.recordControls(applied);
     std::vector<CameraObservation> observations;
     for (const GeolocationUavConfig& uav : config_.uavs) {

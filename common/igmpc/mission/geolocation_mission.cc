@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <map>
 
 #include "igmpc/core/error.h"
@@ -46,6 +47,7 @@ GeolocationPlannerConfig geolocationPlannerConfig(const GeolocationMissionConfig
   }
   planner.area = config.area;
   planner.safety_distance = config.safety_distance;
+  planner.zone_shift_sigmas = config.zone_shift_sigmas;
   planner.step_seconds = config.step_seconds;
   planner.arc_samples = config.arc_samples;
   planner.settings = config.planner;
@@ -63,6 +65,27 @@ GeolocationSimulator geolocationSimulator(const GeolocationMissionConfig& config
   }
   return GeolocationSimulator(std::move(uavs), std::move(targets), config.step_seconds,
                               MissionSeeds::from(config.seed).simulator);
+}
+
+std::vector<std::string> startInsideZoneWarnings(const GeolocationMissionConfig& config) {
+  const GeolocationPlanner planner(geolocationPlannerConfig(config));
+  const SafeRegion region = planner.safeRegion(initialGeolocationBelief(config));
+  std::vector<std::string> warnings;
+  for (const GeolocationUavConfig& uav : config.uavs) {
+    const Eigen::Vector2d start(uav.initial_pose.x, uav.initial_pose.y);
+    for (const NoGoZone& zone : region.zones()) {
+      if (!zone.contains(start)) continue;
+      char text[256];
+      std::snprintf(text, sizeof(text),
+                    "UAV %d starts %.1f m inside the no-go zone of target %d (radius %.1f m "
+                    "around its prior estimate): its first steps count as start-inside "
+                    "violations",
+                    uav.id.value, zone.radius - (start - zone.centre).norm(), zone.feature.value,
+                    zone.radius);
+      warnings.emplace_back(text);
+    }
+  }
+  return warnings;
 }
 
 MissionRecord runGeolocationMission(const GeolocationMissionConfig& config,
@@ -85,8 +108,8 @@ MissionRecord runGeolocationMission(const GeolocationMissionConfig& config,
     previous = result.plan;
     const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
     const std::vector<double> controls = planner.firstControls(result, simulator.poses());
-    recorder.recordPlanning(result, seconds,
-                            !planner.feasibleStep(simulator.poses(), belief, controls));
+    recorder.recordPlanning(result, seconds);
+    recorder.recordConstraints(k, simulator.poses(), controls, planner.safeRegion(belief));
     recorder.recordControls(controls);
 
     simulator.advance(controls);

@@ -44,6 +44,9 @@ struct GeolocationMissionConfig {
   std::vector<GeolocationTargetConfig> targets;
   TargetInitialisation initialisation;
   double safety_distance = 20.0;
+  /// Zones are widened by this many standard deviations of the next update's shift when
+  /// planning (GeolocationPlannerConfig::zone_shift_sigmas); 0: the paper's zones only.
+  double zone_shift_sigmas = 3.0;
   WorkingArea area;
   int arc_samples = 4;
   PlannerSettings planner;
@@ -61,6 +64,10 @@ struct MissionSeeds {
 GeolocationBelief initialGeolocationBelief(const GeolocationMissionConfig& config);
 GeolocationPlannerConfig geolocationPlannerConfig(const GeolocationMissionConfig& config);
 GeolocationSimulator geolocationSimulator(const GeolocationMissionConfig& config);
+
+/// One sentence per UAV that starts inside a no-go zone of the initial belief (its first steps
+/// then count as start-inside violations): for the caller to show before the mission.
+std::vector<std::string> startInsideZoneWarnings(const GeolocationMissionConfig& config);
 
 /// Called after every step with (steps done, total).
 using ProgressCallback = std::function<void(int, int)>;

@@ -5,6 +5,16 @@
 namespace igmpc {
 namespace {
 
+ConstraintAudit auditOf(const GeolocationMissionConfig& config) {
+  std::vector<RobotId> robots;
+  std::vector<UavModel> models;
+  for (const GeolocationUavConfig& uav : config.uavs) {
+    robots.push_back(uav.id);
+    models.emplace_back(uav.model);
+  }
+  return ConstraintAudit(std::move(robots), std::move(models), config.step_seconds);
+}
+
 std::vector<Eigen::Matrix3d> informationBlocks(const GeolocationBelief& belief) {
   std::vector<Eigen::Matrix3d> blocks;
   for (const TargetBelief& target : belief.targets()) blocks.push_back(target.information);
@@ -13,7 +23,8 @@ std::vector<Eigen::Matrix3d> informationBlocks(const GeolocationBelief& belief) 
 
 }  // namespace
 
-GeolocationRecorder::GeolocationRecorder(const GeolocationMissionConfig& config) : config_(config) {
+GeolocationRecorder::GeolocationRecorder(const GeolocationMissionConfig& config)
+    : config_(config), audit_(auditOf(config)) {
   record_.scenario = config.name;
   record_.mission = "geolocation";
   record_.strategy = strategyName(config.planner.strategy);
@@ -59,8 +70,7 @@ void GeolocationRecorder::recordState(int step, const std::vector<UavPose>& pose
   record_.objective_values.push_back(objective.value(std::span<const Eigen::Matrix3d>(blocks)));
 }
 
-void GeolocationRecorder::recordPlanning(const GeolocationPlanningResult& result, double seconds,
-                                         bool violation) {
+void GeolocationRecorder::recordPlanning(const GeolocationPlanningResult& result, double seconds) {
   record_.planning_seconds.push_back(seconds);
   record_.horizon_steps.push_back(result.plan.horizonSteps());
   record_.horizon_doublings += result.plan.doublings;
@@ -68,7 +78,12 @@ void GeolocationRecorder::recordPlanning(const GeolocationPlanningResult& result
   record_.infeasible_steps += result.plan.status == PlannerStatus::kInfeasible ? 1 : 0;
   record_.refinements_tried += result.refinement_tried ? 1 : 0;
   record_.refinements_accepted += result.refinement_accepted ? 1 : 0;
-  record_.constraint_violations += violation ? 1 : 0;
+}
+
+void GeolocationRecorder::recordConstraints(int step, const std::vector<UavPose>& poses,
+                                            const std::vector<double>& controls,
+                                            const SafeRegion& region) {
+  audit_.audit(step, poses, controls, region);
 }
 
 void GeolocationRecorder::recordControls(const std::vector<double>& rolls) {
@@ -103,6 +118,9 @@ MissionRecord GeolocationRecorder::finish(const GeolocationBelief& belief,
       Objective(config_.objective_schedule.front().measure, MatrixKind::kInformation)
           .value(std::span<const Eigen::Matrix3d>(blocks));
   record_.final_zones = zoneRecords(final_region);
+  record_.constraint_violations = audit_.violatingSteps();
+  record_.violations = audit_.counts();
+  record_.violation_events = audit_.events();
   return std::move(record_);
 }
 

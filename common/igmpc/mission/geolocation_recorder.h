@@ -4,6 +4,7 @@
 
 #include "igmpc/constraints/no_go_zone.h"
 #include "igmpc/estimation/geolocation_belief.h"
+#include "igmpc/mission/constraint_audit.h"
 #include "igmpc/mission/mission_record.h"
 #include "igmpc/models/uav_model.h"
 #include "igmpc/planning/geolocation_planner.h"
@@ -21,7 +22,12 @@ class GeolocationRecorder {
 
   /// Poses, estimates and objective after the update of `step` (0 = the initial state).
   void recordState(int step, const std::vector<UavPose>& poses, const GeolocationBelief& belief);
-  void recordPlanning(const GeolocationPlanningResult& result, double seconds, bool violation);
+  void recordPlanning(const GeolocationPlanningResult& result, double seconds);
+  /// Audits the step each UAV flew from `poses` (step `step`) under `controls` against the
+  /// constraints it was planned with (`region`: the area and the paper's zones of the belief at
+  /// that step), and counts what broke them by cause (ConstraintAudit).
+  void recordConstraints(int step, const std::vector<UavPose>& poses,
+                         const std::vector<double>& controls, const SafeRegion& region);
   void recordControls(const std::vector<double>& rolls);
   void recordObservations(const std::vector<CameraObservation>& observations);
   void recordInitialZones(const SafeRegion& region);
@@ -32,6 +38,7 @@ class GeolocationRecorder {
  private:
   const GeolocationMissionConfig& config_;
   MissionRecord record_;
+  ConstraintAudit audit_;
 };
 
 }  // namespace igmpc

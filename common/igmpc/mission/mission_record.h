@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "igmpc/constraints/no_go_zone.h"
+#include "igmpc/mission/constraint_audit.h"
 #include "igmpc/core/ids.h"
 
 namespace igmpc {
@@ -61,7 +62,12 @@ struct MissionRecord {
 
   std::vector<double> planning_seconds;  ///< Per step 0..T-1.
   std::vector<int> horizon_steps;        ///< Steps the plan of each step looked ahead.
+  /// Steps at which some robot broke a hard constraint in force when the step was planned, for
+  /// any cause (geolocation: see `violations`; SPLAM: the applied control was infeasible).
   int constraint_violations = 0;
+  /// Geolocation: UAV-steps by cause (ConstraintAudit), and each of them.
+  ViolationCounts violations;
+  std::vector<ViolationEvent> violation_events;
   int horizon_doublings = 0;
   int planner_timeouts = 0;
   int infeasible_steps = 0;

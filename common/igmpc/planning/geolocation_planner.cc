@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "igmpc/core/error.h"
+#include "igmpc/planning/zone_shift.h"
 
 namespace igmpc {
 
@@ -28,6 +29,15 @@ SafeRegion GeolocationPlanner::safeRegion(const GeolocationBelief& belief) const
   return SafeRegion(config_.area, std::move(zones));
 }
 
+SafeRegion GeolocationPlanner::planningRegion(const std::vector<UavPose>& poses,
+                                              const GeolocationBelief& belief) const {
+  SafeRegion region = safeRegion(belief);
+  if (!(config_.zone_shift_sigmas > 0.0)) return region;
+  return widenedForNextUpdate(
+      region, nextUpdateShiftStddev(config_.uavs, poses, belief, config_.step_seconds),
+      config_.zone_shift_sigmas, poses);
+}
+
 std::vector<double> GeolocationPlanner::firstControls(const GeolocationPlanningResult& result,
                                                       const std::vector<UavPose>& poses) const {
   if (!result.plan.empty()) return result.plan.controls.front();
@@ -47,7 +57,7 @@ std::vector<double> GeolocationPlanner::safeFallback(const std::vector<UavPose>&
                                                      const GeolocationBelief& belief) const {
   // Constraints bind each UAV alone, so each takes its first option that is feasible and leaves
   // an escape, or else the option nearest its current roll.
-  const SafeRegion region = safeRegion(belief);
+  const SafeRegion region = planningRegion(poses, belief);
   std::vector<double> controls;
   for (std::size_t i = 0; i < poses.size(); ++i) {
     const GeolocationPrediction alone({config_.uavs[i]}, {poses[i]}, belief, region,
@@ -103,8 +113,8 @@ GeolocationPlanningResult GeolocationPlanner::plan(const std::vector<UavPose>& p
                                                    std::mt19937_64& random,
                                                    const Deadline& deadline,
                                                    const Plan<double>* previous_plan) const {
-  const GeolocationPrediction problem(config_.uavs, poses, belief, safeRegion(belief), objective,
-                                      config_.step_seconds, config_.arc_samples);
+  const GeolocationPrediction problem(config_.uavs, poses, belief, planningRegion(poses, belief),
+                                      objective, config_.step_seconds, config_.arc_samples);
   GeolocationPlanningResult result;
   if (config_.settings.strategy == Strategy::kMpc &&
       config_.settings.team_search == TeamSearch::kCoordinateDescent) {

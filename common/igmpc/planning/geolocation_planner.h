@@ -21,6 +21,9 @@ struct GeolocationPlannerConfig {
   std::vector<double> fixed_rolls;  ///< Per UAV: the constant roll of the fixed strategy [rad].
   WorkingArea area;
   double safety_distance = 20.0;    ///< Added to each target's 95% ellipse major axis [m].
+  /// The planner keeps clear of each zone widened by this many standard deviations of the shift
+  /// the next update can give its estimate (nextUpdateShiftStddev); 0: the zones alone.
+  double zone_shift_sigmas = 3.0;
   double step_seconds = 1.0;
   int arc_samples = 4;
   PlannerSettings settings;
@@ -47,8 +50,13 @@ class GeolocationPlanner {
 
   const GeolocationPlannerConfig& config() const { return config_; }
 
-  /// The safe region for the current belief.
+  /// The safe region for the current belief: the area and the paper's zones (Section 4.2.2).
+  /// Constraints are judged and recorded against it.
   SafeRegion safeRegion(const GeolocationBelief& belief) const;
+  /// The region plans keep inside of: safeRegion with each zone widened for the shift the next
+  /// update can give its estimate (zone_shift_sigmas, widenedForNextUpdate).
+  SafeRegion planningRegion(const std::vector<UavPose>& poses,
+                            const GeolocationBelief& belief) const;
 
   /// True if applying `controls` (one roll per UAV) for one step from `poses` satisfies every
   /// hard constraint in force for `belief`: the check of an executed step.

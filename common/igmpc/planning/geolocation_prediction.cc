@@ -136,6 +136,14 @@ GeolocationPrediction::Arc GeolocationPrediction::makeArc(const UavModel& model,
   }
   arc.cos_swept = std::cos(arc.swept);
   arc.sin_swept = std::sin(arc.swept);
+  // Sagitta of a sub-arc of length l sweeping t: (l / t)(1 - cos(t / 2)) = (l / t) 2 sin^2(t / 4),
+  // written so it stays exact as t -> 0 (straight flight: 0).
+  const double sub_swept = std::abs(arc.swept) / arc_samples_;
+  const double sub_length = speed * step_seconds_ / arc_samples_;
+  if (sub_swept > 0.0) {
+    const double quarter = std::sin(0.25 * sub_swept);
+    arc.bulge = sub_length / sub_swept * 2.0 * quarter * quarter;
+  }
   return arc;
 }
 
@@ -149,23 +157,29 @@ const GeolocationPrediction::Arc& GeolocationPrediction::arcFor(int uav, double 
   return *scratch;
 }
 
-bool GeolocationPrediction::pathClear(int uav, std::span<const Eigen::Vector2d> points) const {
-  // WorkingArea::contains, inlined: the box is convex, so the vertices suffice.
-  const Eigen::Vector2d& low = safe_region_.area().min_corner;
-  const Eigen::Vector2d& high = safe_region_.area().max_corner;
-  for (const Eigen::Vector2d& point : points) {
-    if (!(point.x() >= low.x() && point.y() >= low.y() && point.x() <= high.x() &&
-          point.y() <= high.y())) {
+bool GeolocationPrediction::pathClear(int uav, std::span<const Eigen::Vector2d> points,
+                                      double bulge) const {
+  // WorkingArea::contains, inlined: the box is convex, so the vertices of the chords suffice, and
+  // the arc stays within `bulge` of its chords: the sub-samples must be that far inside.
+  const Eigen::Vector2d low = safe_region_.area().min_corner.array() + bulge;
+  const Eigen::Vector2d high = safe_region_.area().max_corner.array() - bulge;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Eigen::Vector2d& point = points[i];
+    const double margin = i == 0 ? bulge : 0.0;  // the start is a pose already flown to
+    if (!(point.x() >= low.x() - margin && point.y() >= low.y() - margin &&
+          point.x() <= high.x() + margin && point.y() <= high.y() + margin)) {
       return false;
     }
   }
   const Eigen::Vector2d& start = points.front();
   const double reach = reach_[uav];
   for (const NoGoZone& zone : safe_region_.zones()) {
-    const double far = zone.radius + reach + 1e-6 * (1.0 + zone.radius + reach);
+    const double far = zone.radius + bulge + reach + 1e-6 * (1.0 + zone.radius + reach);
     if ((start - zone.centre).squaredNorm() > far * far) continue;  // out of reach this step
-    if (zone.contains(start)) {
-      // The zone grew over the UAV: the path must lead out of it (as SafeRegion::containsPath).
+    const NoGoZone widened{zone.feature, zone.centre, zone.radius + bulge};
+    if (widened.contains(start)) {
+      // The zone grew over the UAV, or the UAV is within the arc's bulge of its edge: the path
+      // must lead out of it (as SafeRegion::containsPath).
       double previous = (start - zone.centre).squaredNorm();
       for (std::size_t i = 1; i < points.size(); ++i) {
         const double distance = (points[i] - zone.centre).squaredNorm();
@@ -175,7 +189,7 @@ bool GeolocationPrediction::pathClear(int uav, std::span<const Eigen::Vector2d> 
       continue;
     }
     for (std::size_t i = 0; i + 1 < points.size(); ++i) {
-      if (zone.intersectsSegment(points[i], points[i + 1])) return false;
+      if (widened.intersectsSegment(points[i], points[i + 1])) return false;
     }
   }
   return true;
@@ -193,7 +207,7 @@ bool GeolocationPrediction::flyStep(int uav, const Arc& arc, UavPose* pose,
     points[s + 1] =
         start + Eigen::Vector2d(ch * body.x() - sh * body.y(), sh * body.x() + ch * body.y());
   }
-  if (!pathClear(uav, std::span(points.data(), arc_samples_ + 1))) return false;
+  if (!pathClear(uav, std::span(points.data(), arc_samples_ + 1), arc.bulge)) return false;
   pose->x = points[arc_samples_].x();
   pose->y = points[arc_samples_].y();
   pose->heading = wrapStep(pose->heading + arc.swept);

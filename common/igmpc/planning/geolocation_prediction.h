@@ -158,6 +158,10 @@ class GeolocationPrediction {
     double sin_swept = 0.0;
     /// (forward, left) of sub-samples 1..arc_samples [m].
     std::array<Eigen::Vector2d, kMaxArcSamples> points;
+    /// How far the arc bulges out of the chord between two sub-samples (the sagitta) [m]: the
+    /// chords are checked against zones widened, and an area narrowed, by it, so the flown arc
+    /// itself keeps clear.
+    double bulge = 0.0;
   };
 
   Arc makeArc(const UavModel& model, double roll) const;
@@ -166,8 +170,9 @@ class GeolocationPrediction {
   /// Moves `pose` one step along `arc`; false if the roll is inadmissible or the arc leaves the
   /// safe region. `direction` is (cos, sin) of the heading, updated with it.
   bool flyStep(int uav, const Arc& arc, UavPose* pose, Eigen::Vector2d* direction) const;
-  /// SafeRegion::containsPath with zones out of reach of the step skipped.
-  bool pathClear(int uav, std::span<const Eigen::Vector2d> points) const;
+  /// SafeRegion::containsPath with zones out of reach of the step skipped, for the chords of an
+  /// arc that bulges `bulge` beyond them.
+  bool pathClear(int uav, std::span<const Eigen::Vector2d> points, double bulge) const;
   /// Calls visit(target, H^T R^-1 H) for every target the UAV sees from `pose`.
   template <typename Visit>
   void observe(int uav, const UavPose& pose, const Eigen::Vector2d& direction, const Arc& arc,

@@ -17,8 +17,10 @@ namespace {
 
 namespace pb = igmpc::proto;
 
-/// The run.json format this code writes and reads (RunRecord.version).
-constexpr int kRunRecordVersion = 1;
+/// The run.json format this code writes (RunRecord.version); it reads this one and version 1
+/// (which has no violation causes: they read as zero).
+constexpr int kRunRecordVersion = 2;
+constexpr int kOldestReadableVersion = 1;
 
 /// Width shared by every row of `rows`, which must be non-empty and equal; 0 if there are none.
 int rowWidth(const std::vector<std::vector<double>>& rows, const std::string& what) {
@@ -46,6 +48,14 @@ pb::Zone zoneMessage(const ZoneRecord& zone) {
   message.set_centre_y(zone.centre_y);
   message.set_radius(zone.radius);
   return message;
+}
+
+ViolationCause causeNamed(const std::string& name, const std::string& source) {
+  for (ViolationCause cause : {ViolationCause::kAvoidable, ViolationCause::kStartInside,
+                               ViolationCause::kEstimateJump}) {
+    if (name == violationCauseName(cause)) return cause;
+  }
+  throw std::runtime_error(source + ": violation_events: unknown cause '" + name + "'");
 }
 
 ZoneRecord zoneRecord(const pb::Zone& message) {
@@ -80,6 +90,19 @@ pb::RunRecord toMessage(const MissionRecord& record, bool include_timing) {
   message.set_infeasible_steps(record.infeasible_steps);
   message.set_refinements_tried(record.refinements_tried);
   message.set_refinements_accepted(record.refinements_accepted);
+  message.set_violations_avoidable(record.violations.avoidable);
+  message.set_violations_start_inside(record.violations.start_inside);
+  message.set_violations_estimate_jump(record.violations.estimate_jump);
+  message.set_area_violation_steps(record.violations.area);
+  for (const ViolationEvent& event : record.violation_events) {
+    pb::ViolationEvent* out = message.add_violation_events();
+    out->set_step(event.step);
+    out->set_robot(event.robot.value);
+    out->set_area(!event.target.has_value());
+    out->set_target(event.target ? event.target->value : 0);
+    out->set_cause(violationCauseName(event.cause));
+    out->set_depth(event.depth);
+  }
   message.set_area_min_x(record.area_min_x);
   message.set_area_min_y(record.area_min_y);
   message.set_area_max_x(record.area_max_x);
@@ -166,9 +189,11 @@ std::vector<std::vector<double>> rows(const Repeated& flat, int width, const std
 }
 
 MissionRecord fromMessage(const pb::RunRecord& message, const std::string& source) {
-  if (message.version() != kRunRecordVersion) {
-    throw std::runtime_error(source + ": version: must be " + std::to_string(kRunRecordVersion) +
-                             " (the run.json format this igmpc reads), got " +
+  if (message.version() < kOldestReadableVersion || message.version() > kRunRecordVersion) {
+    throw std::runtime_error(source + ": version: must be " +
+                             std::to_string(kOldestReadableVersion) + " to " +
+                             std::to_string(kRunRecordVersion) +
+                             " (the run.json formats this igmpc reads), got " +
                              std::to_string(message.version()));
   }
   MissionRecord record;
@@ -195,6 +220,14 @@ MissionRecord fromMessage(const pb::RunRecord& message, const std::string& sourc
   record.infeasible_steps = message.infeasible_steps();
   record.refinements_tried = message.refinements_tried();
   record.refinements_accepted = message.refinements_accepted();
+  record.violations = {message.violations_avoidable(), message.violations_start_inside(),
+                       message.violations_estimate_jump(), message.area_violation_steps()};
+  for (const pb::ViolationEvent& in : message.violation_events()) {
+    record.violation_events.push_back(
+        {in.step(), RobotId(in.robot()),
+         in.area() ? std::nullopt : std::optional<TargetId>(TargetId(in.target())),
+         causeNamed(in.cause(), source), in.depth()});
+  }
   record.area_min_x = message.area_min_x();
   record.area_min_y = message.area_min_y();
   record.area_max_x = message.area_max_x();

@@ -439,6 +439,13 @@ class ScenarioReader {
     if (file.has_safety_distance()) {
       config.safety_distance = nonNegative(path + ".safety_distance", file.safety_distance());
     }
+    if (file.has_zone_shift_sigmas()) {
+      const std::string field = path + ".zone_shift_sigmas";
+      if (!(file.zone_shift_sigmas() >= 0.0 && file.zone_shift_sigmas() <= 10.0)) {
+        fail(field, "must be in [0, 10]", numberText(file.zone_shift_sigmas()));
+      }
+      config.zone_shift_sigmas = file.zone_shift_sigmas();
+    }
     if (file.has_arc_samples()) {
       config.arc_samples =
           integerInRange(path + ".arc_samples", file.arc_samples(), 1, kMaxArcSamples);

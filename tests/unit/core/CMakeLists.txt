@@ -3,6 +3,7 @@ if(NOT IGMPC_UNIT_TESTS)
 endif()
 add_executable(igmpc_core_tests
   bearing_elevation_camera_test.cc
+  constraint_audit_test.cc
   ekf_slam_test.cc
   filter_consistency_test.cc
   geolocation_belief_test.cc

@@ -12,6 +12,7 @@ add_executable(igmpc_planning_tests
   geolocation_planner_test.cc
   splam_prediction_test.cc
   symmetric_eigen3_test.cc
+  zone_shift_test.cc
 )
 # It replaces the global operator new and delete: in a unity source GCC would see the replaced
 # delete inlined against what it takes for the library's new (-Wmismatched-new-delete).

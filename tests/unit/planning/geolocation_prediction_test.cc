@@ -39,7 +39,27 @@ std::optional<GeolocationReference> referenceRollout(
             uav.model.propagate(pose, joint[i], problem.stepSeconds() * s / problem.arcSamples());
         arc.emplace_back(sample.x, sample.y);
       }
-      if (!problem.safeRegion().containsPath(arc)) return std::nullopt;
+      // The arc bulges beyond its chords by the sagitta R (1 - cos(t / 2)) of a sub-arc
+      // sweeping t: zones are checked widened, and the area narrowed, by it.
+      // (As 2 R sin^2(t / 4), with R = sub-arc length / t, the library's rounding.)
+      const double sub_swept =
+          std::abs(uav.model.turnRate(joint[i]) * problem.stepSeconds()) / problem.arcSamples();
+      const double sub_length =
+          uav.model.parameters().speed * problem.stepSeconds() / problem.arcSamples();
+      const double quarter = std::sin(0.25 * sub_swept);
+      const double bulge = sub_swept > 0.0 ? sub_length / sub_swept * 2.0 * quarter * quarter : 0.0;
+      std::vector<NoGoZone> zones = problem.safeRegion().zones();
+      for (NoGoZone& zone : zones) {
+        if (!zone.contains(arc.front())) zone.radius += bulge;
+      }
+      WorkingArea narrowed = problem.safeRegion().area();
+      narrowed.min_corner.array() += bulge;
+      narrowed.max_corner.array() -= bulge;
+      for (std::size_t k = 1; k < arc.size(); ++k) {
+        if (!narrowed.contains(arc[k])) return std::nullopt;
+      }
+      if (!SafeRegion(WorkingArea{}, zones).containsPath(arc)) return std::nullopt;
+      if (!problem.safeRegion().area().contains(arc.front())) return std::nullopt;
       pose = sample;
       const Eigen::Matrix3d axes = cameraAxes(pose.heading, pose.roll);
       for (int j = 0; j < problem.targetCount(); ++j) {

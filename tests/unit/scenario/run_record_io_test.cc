@@ -42,6 +42,10 @@ MissionRecord awkwardRecord() {
   record.infeasible_steps = 4;
   record.refinements_tried = 5;
   record.refinements_accepted = 6;
+  record.violations = {7, 8, 9, 10};
+  record.violation_events.push_back({1, RobotId(3), TargetId(0), ViolationCause::kEstimateJump,
+                                     1.0 / 3.0});
+  record.violation_events.push_back({0, RobotId(8), std::nullopt, ViolationCause::kAvoidable, 2.5});
   record.area_min_x = -1e18;
   record.area_min_y = -kPi;
   record.area_max_x = 1e18;
@@ -88,6 +92,20 @@ void expectSameRecord(const MissionRecord& actual, const MissionRecord& expected
   EXPECT_EQ(actual.infeasible_steps, expected.infeasible_steps);
   EXPECT_EQ(actual.refinements_tried, expected.refinements_tried);
   EXPECT_EQ(actual.refinements_accepted, expected.refinements_accepted);
+  EXPECT_EQ(actual.violations.avoidable, expected.violations.avoidable);
+  EXPECT_EQ(actual.violations.start_inside, expected.violations.start_inside);
+  EXPECT_EQ(actual.violations.estimate_jump, expected.violations.estimate_jump);
+  EXPECT_EQ(actual.violations.area, expected.violations.area);
+  ASSERT_EQ(actual.violation_events.size(), expected.violation_events.size());
+  for (std::size_t i = 0; i < actual.violation_events.size(); ++i) {
+    const ViolationEvent& a = actual.violation_events[i];
+    const ViolationEvent& e = expected.violation_events[i];
+    EXPECT_EQ(a.step, e.step);
+    EXPECT_EQ(a.robot, e.robot);
+    EXPECT_EQ(a.target, e.target);
+    EXPECT_EQ(a.cause, e.cause);
+    EXPECT_EQ(a.depth, e.depth);
+  }
   EXPECT_EQ(actual.area_min_x, expected.area_min_x);
   EXPECT_EQ(actual.area_min_y, expected.area_min_y);
   EXPECT_EQ(actual.area_max_x, expected.area_max_x);
@@ -199,13 +217,15 @@ TEST(RunRecordJson, BadJsonNamesTheSource) {
         << error.what();
   }
   try {
-    runRecordFromJson("{\"version\":2}", "runs/x/run.json");
+    runRecordFromJson("{\"version\":3}", "runs/x/run.json");
     FAIL() << "another version was accepted";
   } catch (const std::runtime_error& error) {
     EXPECT_STREQ(error.what(),
-                 "runs/x/run.json: version: must be 1 (the run.json format this igmpc reads), "
-                 "got 2");
+                 "runs/x/run.json: version: must be 1 to 2 (the run.json formats this igmpc "
+                 "reads), got 3");
   }
+  // Version 1 (no violation causes) is still read.
+  EXPECT_EQ(runRecordFromJson("{\"version\":1}", "old").violations.avoidable, 0);
 }
 
 TEST(RunRecordJson, InconsistentSizesAreRejected) {

@@ -1,0 +1,87 @@
+#pragma once
+
+#include <map>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "igmpc/constraints/no_go_zone.h"
+#include "igmpc/core/ids.h"
+#include "igmpc/models/uav_model.h"
+
+namespace igmpc {
+
+/// Why a UAV's step broke a hard constraint in force when it was planned.
+enum class ViolationCause {
+  kAvoidable,     ///< Some admissible roll of that step would have kept clear (a choice).
+  kStartInside,   ///< The UAV has been inside this zone since step 0 (it started there).
+  kEstimateJump,  ///< No admissible roll could keep clear, after an update moved a zone
+                  ///< out of its previous disc within the last few steps.
+};
+
+const char* violationCauseName(ViolationCause cause);
+
+/// One UAV-step that broke a constraint: a target's zone, or (no target) the working area.
+struct ViolationEvent {
+  int step = 0;
+  RobotId robot;
+  std::optional<TargetId> target;
+  ViolationCause cause = ViolationCause::kAvoidable;
+  double depth = 0.0;  ///< How far inside the zone, or outside the area, the step went [m].
+};
+
+/// Counts of UAV-steps by cause; `area` counts steps that left (or stayed outside) the area.
+struct ViolationCounts {
+  int avoidable = 0;
+  int start_inside = 0;
+  int estimate_jump = 0;
+  int area = 0;
+};
+
+/// Audits every executed step of a geolocation mission against the constraints it was planned
+/// with: the working area and the paper's no-go zones of the belief at that step (not the
+/// planner's widened ones). The flown arc is sampled finely from the model. A step that enters
+/// a zone is avoidable if any of a sweep of admissible rolls (bank and roll-rate limits) would
+/// have kept clear of every zone, and of the area if it started inside; otherwise it is an
+/// estimate jump if some zone moved out of its previous disc (or appeared) in the last
+/// kJumpMemory steps, else avoidable (an earlier choice led into a pocket). A step that starts
+/// inside a zone takes the cause that put the UAV there: start inside at step 0, the cause of
+/// the step that entered it, or an estimate jump if the zone moved over the UAV between two
+/// steps; it is avoidable instead if it ends nearer the zone's centre when some admissible roll
+/// would not have. tests/checker has an independent implementation of the same rules.
+class ConstraintAudit {
+ public:
+  static constexpr int kJumpMemory = 8;
+  static constexpr int kArcSamples = 32;
+  static constexpr int kRollSweep = 41;
+
+  ConstraintAudit(std::vector<RobotId> robots, std::vector<UavModel> models, double step_seconds);
+
+  /// Audits the step from `poses` (step `step`) under `controls` against `region`; returns the
+  /// events it found (also kept in events()).
+  std::vector<ViolationEvent> audit(int step, const std::vector<UavPose>& poses,
+                                    const std::vector<double>& controls, const SafeRegion& region);
+
+  const ViolationCounts& counts() const { return counts_; }
+  const std::vector<ViolationEvent>& events() const { return events_; }
+  /// Steps with at least one event.
+  int violatingSteps() const { return violating_steps_; }
+
+ private:
+  std::vector<Eigen::Vector2d> arc(std::size_t uav, const UavPose& pose, double roll) const;
+  std::vector<double> admissibleRolls(std::size_t uav, const UavPose& pose) const;
+  bool zonesMovedRecently(int step) const;
+
+  std::vector<RobotId> robots_;
+  std::vector<UavModel> models_;
+  double step_seconds_;
+  ViolationCounts counts_;
+  std::vector<ViolationEvent> events_;
+  int violating_steps_ = 0;
+  std::map<int, NoGoZone> last_zones_;  ///< By target id: the zones of the last audited step.
+  std::map<int, int> zone_moved_at_;    ///< By target id: the last step its zone moved out.
+  /// (UAV, target) -> why the UAV is inside that zone, while it is.
+  std::map<std::pair<std::size_t, int>, ViolationCause> inside_because_;
+};
+
+}  // namespace igmpc
