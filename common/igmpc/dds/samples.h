@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "igmpc/core/ids.h"
+#include "igmpc/core/wire_limits.h"
 #include "igmpc/estimation/geolocation_belief.h"
 #include "igmpc/estimation/information_filter.h"
 #include "igmpc/estimation/slam_belief.h"
@@ -42,9 +43,9 @@ std::string_view topicName(Topic topic);
 std::string_view topicShortName(Topic topic);
 
 /// Bounds of the wire types (idl/igmpc.idl): larger samples cannot be written.
-inline constexpr std::size_t kMaxTargets = 256;
-inline constexpr std::size_t kMaxPlanSteps = 512;
-inline constexpr std::size_t kMaxNameLength = 64;
+using wire::kMaxNameLength;
+using wire::kMaxPlanSteps;
+using wire::kMaxTargets;
 
 /// The simulator's step clock: poses and observations of `step` have been published.
 struct StepClockSample {

@@ -11,6 +11,7 @@
 #include <variant>
 
 #include "igmpc.h"
+#include "igmpc/core/wire_limits.h"
 #include "igmpc/dds/samples.h"
 #include "igmpcPubSubTypes.h"
 
@@ -32,6 +33,11 @@ class SafePubSubType : public Generated {
     }
   }
 };
+
+// The bounds the scenario loader checks (igmpc/core/wire_limits.h) are those of the IDL.
+static_assert(static_cast<std::size_t>(msg::kMaxTargets) == wire::kMaxTargets);
+static_assert(static_cast<std::size_t>(msg::kMaxPlanSteps) == wire::kMaxPlanSteps);
+static_assert(static_cast<std::size_t>(msg::kMaxNameLength) == wire::kMaxNameLength);
 
 template <typename SampleType>
 struct Wire;

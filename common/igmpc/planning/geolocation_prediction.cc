@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "igmpc/core/angles.h"
 #include "igmpc/core/error.h"
@@ -73,7 +74,8 @@ GeolocationPrediction::GeolocationPrediction(std::vector<PlanningUav> uavs,
   }
   if (!(step_seconds > 0.0)) throw InvalidArgument("GeolocationPrediction: step_seconds > 0");
   if (arc_samples < 1 || arc_samples > kMaxArcSamples) {
-    throw InvalidArgument("GeolocationPrediction: arc_samples must be in [1, 64]");
+    throw InvalidArgument("GeolocationPrediction: arc_samples must be in [1, " +
+                          std::to_string(kMaxArcSamples) + "], got " + std::to_string(arc_samples));
   }
   for (const PlanningUav& uav : uavs_) {
     if (uav.roll_options.empty()) throw InvalidArgument("GeolocationPrediction: no roll options");

@@ -142,11 +142,14 @@ class GeolocationPrediction {
   const Objective& objective() const { return objective_; }
   double stepSeconds() const { return step_seconds_; }
   int arcSamples() const { return arc_samples_; }
+
+  /// Most sub-points per step `arc_samples` may ask for: each option's arc is precomputed into a
+  /// fixed array of this size (no allocation while the tree is searched). At 64, a 30 m step at the
+  /// paper's 30 deg bank is checked as chords of 0.47 m that stray 0.2 mm from the arc.
+  static constexpr int kMaxArcSamples = 64;
   const SafetyLookahead& safety() const { return safety_; }
 
  private:
-  static constexpr int kMaxArcSamples = 64;
-
   /// One step at a constant roll, in the body frame of the step's start pose: a step from any
   /// pose is this arc rotated by the heading (no trigonometry per sub-sample).
   struct Arc {

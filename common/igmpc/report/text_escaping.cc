@@ -1,6 +1,7 @@
 #include "igmpc/report/text_escaping.h"
 
 #include <cstdint>
+#include <cstdio>
 
 namespace igmpc::report {
 namespace {
@@ -38,7 +39,57 @@ std::size_t validSequenceLength(std::string_view text, std::size_t i) {
   return length;
 }
 
+/// The code point of the valid UTF-8 sequence of `length` bytes at text[i].
+std::uint32_t codePointAt(std::string_view text, std::size_t i, std::size_t length) {
+  const auto byte = [&](std::size_t k) { return static_cast<std::uint8_t>(text[k]); };
+  if (length == 1) return byte(i);
+  std::uint32_t code = byte(i) & (0xFF >> (length + 1));
+  for (std::size_t k = 1; k < length; ++k) code = (code << 6) | (byte(i + k) & 0x3F);
+  return code;
+}
+
+/// Code points a terminal acts on rather than shows: C1 controls, bidirectional formatting
+/// characters (they reorder the text around them: "Trojan Source") and line separators.
+bool invisibleControl(std::uint32_t code) {
+  return (code >= 0x80 && code <= 0x9F) || code == 0x061C || code == 0x200E || code == 0x200F ||
+         (code >= 0x202A && code <= 0x202E) || (code >= 0x2066 && code <= 0x2069) ||
+         code == 0x2028 || code == 0x2029;
+}
+
 }  // namespace
+
+std::string escapeForTerminal(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  char escaped[16];
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const auto byte = static_cast<std::uint8_t>(text[i]);
+    const std::size_t length = validSequenceLength(text, i);
+    if (length == 0) {
+      std::snprintf(escaped, sizeof(escaped), "\\x%02x", byte);
+      out += escaped;
+      ++i;
+      continue;
+    }
+    const std::uint32_t code = codePointAt(text, i, length);
+    if (code == '\n') {
+      out += "\\n";
+    } else if (code == '\r') {
+      out += "\\r";
+    } else if (code < 0x20 || code == 0x7F) {
+      std::snprintf(escaped, sizeof(escaped), "\\x%02x", static_cast<unsigned>(code));
+      out += escaped;
+    } else if (invisibleControl(code)) {
+      std::snprintf(escaped, sizeof(escaped), "\\u%04x", static_cast<unsigned>(code));
+      out += escaped;
+    } else {
+      out.append(text.substr(i, length));
+    }
+    i += length;
+  }
+  return out;
+}
 
 std::string escapeXml(std::string_view text) {
   std::string out;

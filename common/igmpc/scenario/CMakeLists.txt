@@ -1,6 +1,8 @@
 # igmpc::scenario: Protobuf scenario files -> core configs, and run records <-> JSON. The
-# generated Protobuf code stays private: the public headers speak only core types.
+# generated Protobuf code stays private: the public headers speak only core types. It quotes
+# what a file holds with igmpc::report's terminal escaping (report/text_escaping.h).
 add_library(igmpc_scenario
+  input_file.cc
   run_record_io.cc
   scenario.cc
   scenario_overrides.cc
@@ -22,4 +24,4 @@ target_include_directories(igmpc_scenario
   PRIVATE ${IGMPC_SCENARIO_GENERATED_DIR})
 target_link_libraries(igmpc_scenario
   PUBLIC igmpc::core
-  PRIVATE protobuf::libprotobuf igmpc_warnings)
+  PRIVATE protobuf::libprotobuf igmpc::report igmpc_warnings)

@@ -3,13 +3,18 @@
 #include <google/protobuf/util/json_util.h>
 #include <unistd.h>
 
+#include <Eigen/Core>
+#include <Eigen/Eigenvalues>
+
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <memory>
 #include <stdexcept>
 
 #include "igmpc/core/error.h"
+#include "igmpc/scenario/input_file.h"
 #include "igmpc/scenario/run_record.pb.h"
 
 namespace igmpc {
@@ -50,6 +55,118 @@ pb::Zone zoneMessage(const ZoneRecord& zone) {
 
 ZoneRecord zoneRecord(const pb::Zone& message) {
   return {TargetId(message.target()), message.centre_x(), message.centre_y(), message.radius()};
+}
+
+/// Finds the first number of a record that is not finite and says where it is.
+class FiniteCheck {
+ public:
+  void number(const std::string& field, double value) {
+    if (problem_.empty() && !std::isfinite(value)) {
+      problem_ = field + " is " + (std::isnan(value) ? "NaN" : "infinite");
+    }
+  }
+  /// A per-step list: element k belongs to step k.
+  void perStep(const std::string& field, const std::vector<double>& values) {
+    for (std::size_t k = 0; k < values.size() && problem_.empty(); ++k) {
+      number(field + " at step " + std::to_string(k), values[k]);
+    }
+  }
+  /// Rows of numbers, row k at step k (poses, controls, estimates).
+  void rowsPerStep(const std::string& field, const std::vector<std::vector<double>>& rows) {
+    for (std::size_t k = 0; k < rows.size() && problem_.empty(); ++k) {
+      for (std::size_t i = 0; i < rows[k].size(); ++i) {
+        number(field + "[" + std::to_string(i) + "] at step " + std::to_string(k), rows[k][i]);
+      }
+    }
+  }
+  void list(const std::string& field, const std::vector<double>& values) {
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      number(field + "[" + std::to_string(i) + "]", values[i]);
+    }
+  }
+  const std::string& problem() const { return problem_; }
+
+ private:
+  std::string problem_;
+};
+
+/// Throws if any number of `record` is NaN or infinite, or a final matrix has a negative
+/// eigenvalue: JSON has no non-finite numbers (the printer would write strings), and a record
+/// holding one comes from a computation that broke down, so its summary cannot be trusted
+/// either.
+void requireSoundNumbers(const MissionRecord& record) {
+  FiniteCheck check;
+  check.number("step_seconds", record.step_seconds);
+  check.perStep("objective_values", record.objective_values);
+  check.number("final_objective_value", record.final_objective_value);
+  check.perStep("planning_seconds", record.planning_seconds);
+  check.number("area_min_x", record.area_min_x);
+  check.number("area_min_y", record.area_min_y);
+  check.number("area_max_x", record.area_max_x);
+  check.number("area_max_y", record.area_max_y);
+  for (std::size_t r = 0; r < record.robots.size(); ++r) {
+    const RobotTrack& track = record.robots[r];
+    const std::string name =
+        "robots[" + std::to_string(r) + "] (robot " + std::to_string(track.id.value) + ")";
+    check.rowsPerStep(name + ".poses", track.poses);
+    check.rowsPerStep(name + ".estimated_poses", track.estimated_poses);
+    check.rowsPerStep(name + ".controls", track.controls);
+  }
+  for (std::size_t t = 0; t < record.targets.size(); ++t) {
+    const TargetTrack& track = record.targets[t];
+    const std::string name =
+        "targets[" + std::to_string(t) + "] (target " + std::to_string(track.id.value) + ")";
+    check.list(name + ".truth", track.truth);
+    check.rowsPerStep(name + ".estimates", track.estimates);
+    check.list(name + ".final_matrix", track.final_matrix);
+  }
+  for (std::size_t i = 0; i < record.observations.size(); ++i) {
+    const ObservationRecord& observation = record.observations[i];
+    check.list("observations[" + std::to_string(i) + "] (robot " +
+                   std::to_string(observation.robot.value) + ", target " +
+                   std::to_string(observation.target.value) + ", step " +
+                   std::to_string(observation.step) + ").values",
+               observation.values);
+  }
+  const auto zones = [&](const std::string& field, const std::vector<ZoneRecord>& list) {
+    for (std::size_t z = 0; z < list.size(); ++z) {
+      const std::string name = field + "[" + std::to_string(z) + "]";
+      check.number(name + ".centre_x", list[z].centre_x);
+      check.number(name + ".centre_y", list[z].centre_y);
+      check.number(name + ".radius", list[z].radius);
+    }
+  };
+  zones("initial_zones", record.initial_zones);
+  zones("final_zones", record.final_zones);
+  if (!check.problem().empty()) {
+    throw std::runtime_error("run record of " + record.scenario + ": " + check.problem() +
+                             "; not written (the computation broke down: see the ranges in "
+                             "docs/scenarios.md)");
+  }
+  // An information or covariance matrix is positive semidefinite: a clearly negative eigenvalue
+  // means the filter's arithmetic lost its precision (a target prior of 1e-9 m against 5 m made
+  // the smallest eigenvalue of its information matrix negative), however plausible the rest.
+  for (std::size_t t = 0; t < record.targets.size(); ++t) {
+    const std::vector<double>& flat = record.targets[t].final_matrix;
+    if (flat.empty()) continue;
+    int rows = 0;
+    while (static_cast<std::size_t>(rows * rows) < flat.size()) ++rows;
+    if (static_cast<std::size_t>(rows * rows) != flat.size()) continue;  // toMessage refuses it.
+    const Eigen::MatrixXd matrix = Eigen::Map<const Eigen::MatrixXd>(flat.data(), rows, rows);
+    const Eigen::VectorXd eigenvalues =
+        Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(0.5 * (matrix + matrix.transpose()),
+                                                       Eigen::EigenvaluesOnly)
+            .eigenvalues();
+    const double largest = eigenvalues.cwiseAbs().maxCoeff();
+    if (eigenvalues.minCoeff() < -1e-9 * largest) {
+      throw std::runtime_error(
+          "run record of " + record.scenario + ": targets[" + std::to_string(t) + "] (target " +
+          std::to_string(record.targets[t].id.value) + ").final_matrix has the eigenvalue " +
+          std::to_string(eigenvalues.minCoeff()) + ", but an " + record.matrix_kind +
+          " matrix has none below 0; not written (the computation lost its precision: see the "
+          "ranges in docs/scenarios.md)");
+    }
+  }
 }
 
 pb::RunRecord toMessage(const MissionRecord& record, bool include_timing) {
@@ -257,6 +374,7 @@ using File = std::unique_ptr<std::FILE, int (*)(std::FILE*)>;
 }  // namespace
 
 std::string runRecordToJson(const MissionRecord& record, bool include_timing) {
+  requireSoundNumbers(record);
   google::protobuf::util::JsonPrintOptions options;
   options.preserve_proto_field_names = true;
   options.always_print_primitive_fields = true;
@@ -304,17 +422,7 @@ void writeRunRecord(const MissionRecord& record, const std::string& path) {
 }
 
 MissionRecord readRunRecord(const std::string& path) {
-  errno = 0;
-  File file(std::fopen(path.c_str(), "rb"), &std::fclose);
-  if (!file) throw std::runtime_error(path + ": cannot open: " + std::strerror(errno));
-  std::string json;
-  char buffer[65536];
-  std::size_t read = 0;
-  while ((read = std::fread(buffer, 1, sizeof(buffer), file.get())) > 0) json.append(buffer, read);
-  if (std::ferror(file.get())) {
-    throw std::runtime_error(path + ": cannot read: " + std::strerror(errno));
-  }
-  return runRecordFromJson(json, path);
+  return runRecordFromJson(readInputFile(path, kMaxRunRecordBytes, "a run record"), path);
 }
 
 }  // namespace igmpc

@@ -11,7 +11,11 @@ namespace igmpc {
 /// and estimates become flat row-major lists with their width beside them; doubles print with
 /// enough digits to read back exactly. `include_timing` false drops the timing fields
 /// (planning_seconds is written empty) so two runs of one seed compare equal.
-/// Throws InvalidArgument if a track's rows differ in width (they cannot be flattened).
+/// Throws InvalidArgument if a track's rows differ in width (they cannot be flattened), and
+/// std::runtime_error naming the field and the step if a number is NaN or infinite, or naming
+/// the target if its final information or covariance matrix has a negative eigenvalue: such a
+/// record comes from arithmetic that broke down and is never written (its summary would look
+/// plausible).
 std::string runRecordToJson(const MissionRecord& record, bool include_timing = true);
 
 /// Parses run.json back (for experiments and reports): exactly the record that was written.

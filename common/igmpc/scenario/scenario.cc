@@ -6,17 +6,17 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
 #include <cmath>
-#include <cstdio>
-#include <cstring>
 #include <limits>
 #include <map>
-#include <memory>
 #include <optional>
 
 #include "igmpc/core/angles.h"
 #include "igmpc/core/error.h"
+#include "igmpc/core/wire_limits.h"
+#include "igmpc/planning/geolocation_prediction.h"
+#include "igmpc/report/text_escaping.h"
+#include "igmpc/scenario/input_file.h"
 #include "igmpc/scenario/number_text.h"
 #include "igmpc/scenario/scenario.pb.h"
 
@@ -31,29 +31,47 @@ using google::protobuf::Reflection;
 /// Largest mission length accepted [steps]: far beyond the paper's 1000, small enough that a typo
 /// of several extra digits is caught before it runs for days.
 constexpr int kMaxSteps = 10'000'000;
-/// Largest number of arc sub-points checked per step.
-constexpr int kMaxArcSamples = 1000;
+/// Largest number of arc sub-points checked per step: what the planner's precomputed arcs hold.
+constexpr int kMaxArcSamples = GeolocationPrediction::kMaxArcSamples;
 
-/// `text` with every control character written as an escape (\r, \x01, ...), so text quoted back
-/// to the user can never break the one-line message.
-std::string escapedControlCharacters(const std::string& text) {
-  std::string result;
-  for (const char c : text) {
-    const auto byte = static_cast<unsigned char>(c);
-    if (c == '\n') {
-      result += "\\n";
-    } else if (c == '\r') {
-      result += "\\r";
-    } else if (byte < 0x20 || byte == 0x7f) {
-      char escaped[8];
-      std::snprintf(escaped, sizeof(escaped), "\\x%02x", byte);
-      result += escaped;
-    } else {
-      result += c;
-    }
-  }
-  return result;
-}
+/// An interval a value must lie in ([low, high], or (low, high] with `low_open`) and why, as
+/// the message says it. The ranges are where the models and the filters' arithmetic still hold;
+/// docs/scenarios.md ("Ranges") derives each.
+struct Range {
+  double low;
+  double high;
+  bool low_open;
+  const char* why;
+};
+/// Coordinates and lengths [m]: the world is a flat ENU frame, meaningless beyond the Earth's
+/// radius (6.4e6 m); within it squared distances and their inverses stay exact to 1e-9 m.
+constexpr Range kCoordinate{-1e7, 1e7, false, "metres of the flat ENU frame"};
+constexpr Range kDistance{0.0, 1e7, false, "metres of the flat ENU frame"};
+constexpr Range kPositiveDistance{0.0, 1e7, true, "metres of the flat ENU frame"};
+/// Standard deviations of lengths [m] (priors, range noise, the ground height): below 1 mm the
+/// information 1/sigma^2 outweighs the rest by more than double precision can add to.
+constexpr Range kLengthStddev{1e-3, 1e7, false, "a standard deviation in metres"};
+/// Standard deviations of measured angles [deg]: below 1e-4 deg one observation's information
+/// swamps the prior's; beyond 90 deg a wrapped error is nearly uniform, not Gaussian.
+constexpr Range kAngleStddev{1e-4, 90.0, false, "a measured angle's standard deviation"};
+/// A heading [deg]: one turn either way; the loader wraps it.
+constexpr Range kHeading{-360.0, 360.0, false, "a heading, at most a turn either way"};
+/// A prior heading's standard deviation [deg]: half a turn is a heading not known at all.
+constexpr Range kHeadingStddev{0.0, 180.0, false, "at most half a turn"};
+/// The step [s]: one control is held for a whole step.
+constexpr Range kStepSeconds{0.0, 1e4, true, "seconds a control is held"};
+/// Speeds [m/s]: with the longest step a step stays inside the frame.
+constexpr Range kSpeed{0.0, 1e3, true, "metres per second"};
+/// The regulariser of a first ray's information [1/m^2]: at most a prior of 1 mm.
+constexpr Range kRegulariser{0.0, 1e6, false, "the information of a 1 mm prior at most"};
+/// A target prior's largest standard deviation over its smallest: the prior's condition number
+/// (the ratio squared) must leave the smallest eigenvalue of the information matrix, the
+/// min_eig objective, its digits: at 1e-7 m against 15 m it came out negative.
+constexpr double kMaxPriorStddevRatio = 1e5;
+/// Largest heading change of one SPLAM step [deg]: the unicycle's step (eq. 1) is periodic in
+/// turn rate x step, so beyond half a turn options alias and the EKF's linearisation about the
+/// mean heading (eq. 11) no longer describes the step.
+constexpr double kMaxTurnPerStepDeg = 180.0;
 
 /// Keeps the first syntax error protobuf's text parser reports (0-based line and column).
 class FirstSyntaxError : public google::protobuf::io::ErrorCollector {
@@ -61,8 +79,9 @@ class FirstSyntaxError : public google::protobuf::io::ErrorCollector {
   void AddError(int line, google::protobuf::io::ColumnNumber column,
                 const std::string& message) override {
     if (error_) return;
-    // The parser quotes the offending token as it is, and a token may hold a carriage return.
-    error_ = Error{line, column, escapedControlCharacters(message)};
+    // The parser quotes the offending token as it is, and a token may hold a carriage return or
+    // a bidirectional override.
+    error_ = Error{line, column, report::escapeForTerminal(message)};
     // At the end of the text the parser quotes an empty token ("Expected identifier, got: ").
     if (message.size() >= 5 && message.compare(message.size() - 5, 5, "got: ") == 0) {
       error_->message += "end of file";
@@ -86,8 +105,9 @@ class FirstSyntaxError : public google::protobuf::io::ErrorCollector {
   std::optional<Error> error_;
 };
 
-/// `text` in double quotes with quotes, backslashes and control characters escaped, so a value
-/// quoted back to the user can never break the one-line message.
+/// `text` in double quotes with quotes, backslashes, control and bidirectional characters
+/// escaped, so a value quoted back to the user can neither break the one-line message nor
+/// reorder it on the terminal.
 std::string quoted(const std::string& text) {
   std::string escaped;
   for (const char c : text) {
@@ -96,7 +116,7 @@ std::string quoted(const std::string& text) {
   }
   // Appended, not "\"" + ... + "\"": GCC 12 warns (-Wrestrict) about the latter at -O3.
   std::string result = "\"";
-  result += escapedControlCharacters(escaped);
+  result += report::escapeForTerminal(escaped);
   result += '"';
   return result;
 }
@@ -115,6 +135,12 @@ class ScenarioReader {
     requireFinite(file, "");
     const std::string& name = file.name();
     if (name.empty()) fail("name", "must be set (it names the run's output folder)");
+    if (name.size() > wire::kMaxNameLength) {
+      fail("name",
+           "must have at most " + std::to_string(wire::kMaxNameLength) +
+               " characters (every heartbeat of the fleet carries it)",
+           std::to_string(name.size()));
+    }
     for (char c : name) {
       const bool allowed =
           std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '-' || c == '_' || c == '.';
@@ -183,10 +209,6 @@ class ScenarioReader {
     if (!(value > 0.0)) fail(path, "must be > 0", numberText(value));
     return value;
   }
-  double nonNegative(const std::string& path, double value) const {
-    if (!(value >= 0.0)) fail(path, "must be >= 0", numberText(value));
-    return value;
-  }
   /// value in (low, high) or, with `closed_high`, in (low, high].
   double inRange(const std::string& path, double value, double low, double high,
                  bool closed_high = false) const {
@@ -194,6 +216,18 @@ class ScenarioReader {
     if (!inside) {
       fail(path,
            "must be in (" + numberText(low) + ", " + numberText(high) + (closed_high ? "]" : ")"),
+           numberText(value));
+    }
+    return value;
+  }
+  /// value in `range`.
+  double within(const std::string& path, double value, const Range& range) const {
+    const bool inside =
+        (range.low_open ? value > range.low : value >= range.low) && value <= range.high;
+    if (!inside) {
+      fail(path,
+           std::string("must be in ") + (range.low_open ? "(" : "[") + numberText(range.low) +
+               ", " + numberText(range.high) + "] (" + range.why + ")",
            numberText(value));
     }
     return value;
@@ -207,8 +241,23 @@ class ScenarioReader {
     return static_cast<int>(value);
   }
 
+  /// A step's observations and the fused estimate carry every target: no more than the wire's
+  /// bound, or the mission could run in one process but not as a fleet.
+  void atMostWireTargets(const std::string& path, int count) const {
+    if (static_cast<std::size_t>(count) > wire::kMaxTargets) {
+      fail(path,
+           "must list at most " + std::to_string(wire::kMaxTargets) +
+               " (what one sample of the fleet carries)",
+           std::to_string(count));
+    }
+  }
+
   WorkingArea area(const std::string& path, bool present, const pb::WorkingArea& file) const {
     if (!present) fail(path, "must be set (min_x, min_y, max_x, max_y in metres)");
+    within(path + ".min_x", file.min_x(), kCoordinate);
+    within(path + ".min_y", file.min_y(), kCoordinate);
+    within(path + ".max_x", file.max_x(), kCoordinate);
+    within(path + ".max_y", file.max_y(), kCoordinate);
     if (!(file.min_x() < file.max_x())) {
       fail(path + ".max_x", "must be > min_x (" + numberText(file.min_x()) + ")",
            numberText(file.max_x()));
@@ -364,7 +413,7 @@ class ScenarioReader {
     GeolocationMissionConfig config;
     config.name = name;
     if (file.has_step_seconds()) {
-      config.step_seconds = positive(path + ".step_seconds", file.step_seconds());
+      config.step_seconds = within(path + ".step_seconds", file.step_seconds(), kStepSeconds);
     }
     if (file.has_steps())
       config.steps = integerInRange(path + ".steps", file.steps(), 1, kMaxSteps);
@@ -380,21 +429,33 @@ class ScenarioReader {
     }
 
     if (file.targets().empty()) fail(path + ".targets", "must list at least one target", "none");
+    atMostWireTargets(path + ".targets", file.targets_size());
     std::map<int, int> target_ids;
     for (int i = 0; i < file.targets_size(); ++i) {
       const pb::GroundTarget& entry = file.targets(i);
       const std::string at = indexed(path + ".targets", i);
       GeolocationTargetConfig target;
       target.id = TargetId(uniqueId(path + ".targets", i, entry, &target_ids));
-      target.position = {entry.x(), entry.y(), entry.z()};
+      target.position = {within(at + ".x", entry.x(), kCoordinate),
+                         within(at + ".y", entry.y(), kCoordinate),
+                         within(at + ".z", entry.z(), kCoordinate)};
       if (entry.has_known_at_start()) target.known_at_start = entry.known_at_start();
       if (entry.has_prior_stddev_horizontal()) {
         target.prior_stddev_horizontal =
-            positive(at + ".prior_stddev_horizontal", entry.prior_stddev_horizontal());
+            within(at + ".prior_stddev_horizontal", entry.prior_stddev_horizontal(), kLengthStddev);
       }
       if (entry.has_prior_stddev_vertical()) {
         target.prior_stddev_vertical =
-            positive(at + ".prior_stddev_vertical", entry.prior_stddev_vertical());
+            within(at + ".prior_stddev_vertical", entry.prior_stddev_vertical(), kLengthStddev);
+      }
+      const double ratio = target.prior_stddev_horizontal / target.prior_stddev_vertical;
+      if (ratio > kMaxPriorStddevRatio || ratio < 1.0 / kMaxPriorStddevRatio) {
+        fail(at,
+             "prior_stddev_horizontal / prior_stddev_vertical must be in [" +
+                 numberText(1.0 / kMaxPriorStddevRatio) + ", " + numberText(kMaxPriorStddevRatio) +
+                 "] (the information matrix's smallest eigenvalue keeps its digits)",
+             numberText(target.prior_stddev_horizontal) + " / " +
+                 numberText(target.prior_stddev_vertical));
       }
       config.targets.push_back(target);
     }
@@ -427,17 +488,38 @@ class ScenarioReader {
     if (file.has_initialisation()) {
       const pb::TargetInitialisation& entry = file.initialisation();
       const std::string at = path + ".initialisation";
-      if (entry.has_ground_height()) config.initialisation.ground_height = entry.ground_height();
+      if (entry.has_ground_height()) {
+        config.initialisation.ground_height =
+            within(at + ".ground_height", entry.ground_height(), kCoordinate);
+      }
       if (entry.has_ground_height_stddev()) {
         config.initialisation.ground_height_stddev =
-            positive(at + ".ground_height_stddev", entry.ground_height_stddev());
+            within(at + ".ground_height_stddev", entry.ground_height_stddev(), kLengthStddev);
       }
       if (entry.has_regulariser()) {
-        config.initialisation.regulariser = nonNegative(at + ".regulariser", entry.regulariser());
+        config.initialisation.regulariser =
+            within(at + ".regulariser", entry.regulariser(), kRegulariser);
+      }
+    }
+    // A target unknown at start is placed where its first ray meets the ground plane: the plane
+    // must lie below every UAV, or the ray never reaches it.
+    const bool any_unknown =
+        std::any_of(config.targets.begin(), config.targets.end(),
+                    [](const GeolocationTargetConfig& target) { return !target.known_at_start; });
+    if (any_unknown) {
+      for (int i = 0; i < file.robots_size(); ++i) {
+        const double altitude = config.uavs[i].initial_pose.altitude;
+        if (!(config.initialisation.ground_height < altitude)) {
+          fail(path + ".initialisation.ground_height",
+               "must be below every UAV (a target unknown at start is placed where its first ray "
+               "meets it; " +
+                   indexed(path + ".robots", i) + ".altitude is " + numberText(altitude) + ")",
+               numberText(config.initialisation.ground_height));
+        }
       }
     }
     if (file.has_safety_distance()) {
-      config.safety_distance = nonNegative(path + ".safety_distance", file.safety_distance());
+      config.safety_distance = within(path + ".safety_distance", file.safety_distance(), kDistance);
     }
     if (file.has_arc_samples()) {
       config.arc_samples =
@@ -457,7 +539,7 @@ class ScenarioReader {
       bank_limit_deg = inRange(path + ".bank_limit_deg", file.bank_limit_deg(), 0.0, 90.0);
       uav.model.bank_limit = degreesToRadians(bank_limit_deg);
     }
-    if (file.has_speed()) uav.model.speed = positive(path + ".speed", file.speed());
+    if (file.has_speed()) uav.model.speed = within(path + ".speed", file.speed(), kSpeed);
     if (file.has_roll_rate_limit_deg_per_step()) {
       uav.model.roll_rate_limit = degreesToRadians(
           positive(path + ".roll_rate_limit_deg_per_step", file.roll_rate_limit_deg_per_step()));
@@ -474,10 +556,11 @@ class ScenarioReader {
     }
     uav.initial_pose.x = pose.x();
     uav.initial_pose.y = pose.y();
-    uav.initial_pose.heading = wrapAngle(degreesToRadians(pose.heading_deg()));
+    uav.initial_pose.heading = wrapAngle(
+        degreesToRadians(within(path + ".initial_pose.heading_deg", pose.heading_deg(), kHeading)));
     uav.initial_pose.roll = degreesToRadians(pose.roll_deg());
     if (!file.has_altitude()) fail(path + ".altitude", "must be set");
-    uav.initial_pose.altitude = file.altitude();
+    uav.initial_pose.altitude = within(path + ".altitude", file.altitude(), kCoordinate);
 
     if (file.has_camera()) {
       const pb::Camera& camera = file.camera();
@@ -487,12 +570,12 @@ class ScenarioReader {
             inRange(at + ".half_field_of_view_deg", camera.half_field_of_view_deg(), 0.0, 90.0));
       }
       if (camera.has_bearing_stddev_deg()) {
-        uav.camera.bearing_stddev =
-            degreesToRadians(positive(at + ".bearing_stddev_deg", camera.bearing_stddev_deg()));
+        uav.camera.bearing_stddev = degreesToRadians(
+            within(at + ".bearing_stddev_deg", camera.bearing_stddev_deg(), kAngleStddev));
       }
       if (camera.has_elevation_stddev_deg()) {
-        uav.camera.elevation_stddev =
-            degreesToRadians(positive(at + ".elevation_stddev_deg", camera.elevation_stddev_deg()));
+        uav.camera.elevation_stddev = degreesToRadians(
+            within(at + ".elevation_stddev_deg", camera.elevation_stddev_deg(), kAngleStddev));
       }
     }
     uav.roll_options = optionsInRadians(path + ".roll_options_deg", file.roll_options_deg(),
@@ -514,7 +597,7 @@ class ScenarioReader {
     SplamMissionConfig config;
     config.name = name;
     if (file.has_step_seconds()) {
-      config.step_seconds = positive(path + ".step_seconds", file.step_seconds());
+      config.step_seconds = within(path + ".step_seconds", file.step_seconds(), kStepSeconds);
     }
     if (file.has_steps())
       config.steps = integerInRange(path + ".steps", file.steps(), 1, kMaxSteps);
@@ -533,29 +616,44 @@ class ScenarioReader {
     if (!robot.has_initial_pose()) fail(at + ".initial_pose", "must be set");
     const pb::PlanarPose& pose = robot.initial_pose();
     insideArea(at + ".initial_pose", config.area, pose.x(), pose.y());
-    config.initial_pose = {pose.x(), pose.y(), wrapAngle(degreesToRadians(pose.heading_deg()))};
+    config.initial_pose = {pose.x(), pose.y(),
+                           wrapAngle(degreesToRadians(within(at + ".initial_pose.heading_deg",
+                                                             pose.heading_deg(), kHeading)))};
     if (robot.has_initial_pose_stddev()) {
       const pb::PlanarPoseStddev& stddev = robot.initial_pose_stddev();
       const std::string s = at + ".initial_pose_stddev";
       const Eigen::Vector3d sigma(
-          nonNegative(s + ".x", stddev.x()), nonNegative(s + ".y", stddev.y()),
-          degreesToRadians(nonNegative(s + ".heading_deg", stddev.heading_deg())));
+          within(s + ".x", stddev.x(), kDistance), within(s + ".y", stddev.y(), kDistance),
+          degreesToRadians(within(s + ".heading_deg", stddev.heading_deg(), kHeadingStddev)));
       config.initial_covariance = sigma.cwiseProduct(sigma).asDiagonal();
     }
-    if (robot.has_velocity()) config.velocity = positive(at + ".velocity", robot.velocity());
+    if (robot.has_velocity()) config.velocity = within(at + ".velocity", robot.velocity(), kSpeed);
+    // Turn rates [deg/s]: at most half a turn in one step.
+    const double max_turn_rate = kMaxTurnPerStepDeg / config.step_seconds;
+    const std::string turn_limit =
+        "half a turn in a step of " + numberText(config.step_seconds) + " s";
     config.turn_rate_options =
         optionsInRadians(at + ".turn_rate_options_deg_per_s", robot.turn_rate_options_deg_per_s(),
-                         std::numeric_limits<double>::infinity(), "");
+                         max_turn_rate, turn_limit);
     if (robot.has_fixed_turn_rate_deg_per_s()) {
-      config.fixed_turn_rate = degreesToRadians(robot.fixed_turn_rate_deg_per_s());
+      const double rate = robot.fixed_turn_rate_deg_per_s();
+      if (!(std::abs(rate) <= max_turn_rate)) {
+        fail(at + ".fixed_turn_rate_deg_per_s",
+             "must be in [" + numberText(-max_turn_rate) + ", " + numberText(max_turn_rate) +
+                 "] (" + turn_limit + ")",
+             numberText(rate));
+      }
+      config.fixed_turn_rate = degreesToRadians(rate);
     }
     if (robot.has_control_noise()) {
       const pb::ControlNoise& noise = robot.control_noise();
       const std::string n = at + ".control_noise";
       const double velocity_variance =
-          nonNegative(n + ".velocity_variance", noise.velocity_variance());
+          within(n + ".velocity_variance", noise.velocity_variance(),
+                 {0.0, kSpeed.high * kSpeed.high, false, "the square of the fastest speed"});
       const double turn_rate_stddev = degreesToRadians(
-          nonNegative(n + ".turn_rate_stddev_deg_per_s", noise.turn_rate_stddev_deg_per_s()));
+          within(n + ".turn_rate_stddev_deg_per_s", noise.turn_rate_stddev_deg_per_s(),
+                 {0.0, max_turn_rate, false, turn_limit.c_str()}));
       config.control_noise =
           Eigen::Vector2d(velocity_variance, turn_rate_stddev * turn_rate_stddev).asDiagonal();
     }
@@ -576,22 +674,24 @@ class ScenarioReader {
         config.sensor.half_field_of_view = kPi;
       }
       if (sensor.has_max_range()) {
-        config.sensor.max_range = positive(s + ".max_range", sensor.max_range());
+        config.sensor.max_range = within(s + ".max_range", sensor.max_range(), kPositiveDistance);
       }
       if (sensor.has_half_field_of_view_deg()) {
         config.sensor.half_field_of_view = degreesToRadians(inRange(
             s + ".half_field_of_view_deg", sensor.half_field_of_view_deg(), 0.0, 180.0, true));
       }
       if (sensor.has_range_stddev()) {
-        config.sensor.range_stddev = positive(s + ".range_stddev", sensor.range_stddev());
+        config.sensor.range_stddev =
+            within(s + ".range_stddev", sensor.range_stddev(), kLengthStddev);
       }
       if (sensor.has_bearing_stddev_deg()) {
-        config.sensor.bearing_stddev =
-            degreesToRadians(positive(s + ".bearing_stddev_deg", sensor.bearing_stddev_deg()));
+        config.sensor.bearing_stddev = degreesToRadians(
+            within(s + ".bearing_stddev_deg", sensor.bearing_stddev_deg(), kAngleStddev));
       }
     }
 
     if (file.features().empty()) fail(path + ".features", "must list at least one feature", "none");
+    atMostWireTargets(path + ".features", file.features_size());
     std::map<int, int> feature_ids;
     for (int i = 0; i < file.features_size(); ++i) {
       const pb::Feature& entry = file.features(i);
@@ -602,7 +702,7 @@ class ScenarioReader {
       config.features.push_back(feature);
     }
     if (file.has_safety_distance()) {
-      config.safety_distance = nonNegative(path + ".safety_distance", file.safety_distance());
+      config.safety_distance = within(path + ".safety_distance", file.safety_distance(), kDistance);
     }
     config.planner = planner(path + ".planner", file.planner(), /*refinable=*/false);
     config.objective_schedule =
@@ -628,18 +728,12 @@ Scenario parseScenario(const std::string& text, const std::string& source) {
 }
 
 Scenario loadScenario(const std::string& path) {
-  errno = 0;
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> file(std::fopen(path.c_str(), "rb"),
-                                                       &std::fclose);
-  if (!file) throw ScenarioError(path + ": cannot open: " + std::strerror(errno));
   std::string text;
-  char buffer[65536];
-  while (true) {
-    const std::size_t read = std::fread(buffer, 1, sizeof(buffer), file.get());
-    text.append(buffer, read);
-    if (read < sizeof(buffer)) break;
+  try {
+    text = readInputFile(path, kMaxScenarioBytes, "a scenario");
+  } catch (const InputFileError& error) {
+    throw ScenarioError(error.what());
   }
-  if (std::ferror(file.get())) throw ScenarioError(path + ": cannot read: " + std::strerror(errno));
   return parseScenario(text, path);
 }
 

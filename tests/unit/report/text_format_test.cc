@@ -36,6 +36,26 @@ TEST(EscapeXml, EscapedTextIsWellFormedInsideAnElement) {
   EXPECT_EQ(testing::xmlWellFormednessError(document), "");
 }
 
+TEST(EscapeForTerminal, ShowsControlAndBidiCharactersAndBadBytesAsEscapes) {
+  EXPECT_EQ(escapeForTerminal("two\nlines\r\x1b[31m\x7f"), "two\\nlines\\r\\x1b[31m\\x7f");
+  // U+202E RIGHT-TO-LEFT OVERRIDE, U+2066 LEFT-TO-RIGHT ISOLATE, U+200F RIGHT-TO-LEFT MARK, U+0085
+  // NEXT LINE (C1), U+2028 LINE SEPARATOR.
+  EXPECT_EQ(escapeForTerminal("a\xE2\x80\xAE"
+                              "b\xE2\x81\xA6"
+                              "c\xE2\x80\x8F"
+                              "d\xC2\x85"
+                              "e\xE2\x80\xA8"),
+            "a\\u202eb\\u2066c\\u200fd\\u0085e\\u2028");
+  EXPECT_EQ(escapeForTerminal(std::string("nul\0\xFF\xC0\xAF", 7)), "nul\\x00\\xff\\xc0\\xaf");
+}
+
+TEST(EscapeForTerminal, KeepsPrintableTextAndIsIdempotent) {
+  const std::string text = "\xCF\x83 = 2 m, path C:\\dir \"quoted\" \xE2\x80\xA6";  // σ, …
+  EXPECT_EQ(escapeForTerminal(text), text);
+  const std::string nasty = "x\xE2\x80\xAEy\n\x01";
+  EXPECT_EQ(escapeForTerminal(escapeForTerminal(nasty)), escapeForTerminal(nasty));
+}
+
 TEST(TruncateText, CutsAtCodePointsAndMarksTheCut) {
   EXPECT_EQ(truncateText("short", 10), "short");
   EXPECT_EQ(truncateText("abcdefghij", 5), "abcd\u2026");

@@ -3,6 +3,7 @@
 if(IGMPC_UNIT_TESTS)
   add_executable(igmpc_scenario_tests
     bad_scenario_corpus_test.cc
+    input_file_test.cc
     run_record_io_test.cc
     scenario_overrides_test.cc
     scenario_test.cc

@@ -31,9 +31,9 @@ MissionRecord awkwardRecord() {
   record.step_seconds = 0.1 + 0.2;
   record.matrix_kind = "information";
   record.objective_names = {"min_eig(information)", "min_eig(information)", "trace(information)"};
-  record.objective_values = {1.0 / 3.0, 5e-324, std::numeric_limits<double>::infinity()};
+  record.objective_values = {1.0 / 3.0, 5e-324, std::numeric_limits<double>::max()};
   record.final_objective_name = "min_eig(information)";
-  record.final_objective_value = -std::numeric_limits<double>::infinity();
+  record.final_objective_value = -std::numeric_limits<double>::max();
   record.planning_seconds = {1.2345678901234567e-3, 2.0 / 3.0};
   record.horizon_steps = {5, 10};
   record.constraint_violations = 1;
@@ -213,6 +213,62 @@ TEST(RunRecordJson, InconsistentSizesAreRejected) {
   const std::string from = "\"pose_size\":3";
   json.replace(json.find(from), from.size(), "\"pose_size\":4");
   EXPECT_THROW(runRecordFromJson(json, "test"), std::runtime_error);
+}
+
+/// The message runRecordToJson throws for `record`, or "" if it writes it.
+std::string refusalOf(const MissionRecord& record) {
+  try {
+    runRecordToJson(record);
+  } catch (const std::runtime_error& error) {
+    return error.what();
+  }
+  return "";
+}
+
+TEST(RunRecordJson, NonFiniteNumberIsRefusedNamingItsFieldAndStep) {
+  EXPECT_EQ(refusalOf(awkwardRecord()), "");
+  MissionRecord record = awkwardRecord();
+  record.targets[0].estimates[2][1] = std::nan("");
+  EXPECT_EQ(refusalOf(record),
+            "run record of awkward: targets[0] (target 0).estimates[1] at step 2 is NaN; not "
+            "written (the computation broke down: see the ranges in docs/scenarios.md)");
+  record = awkwardRecord();
+  record.objective_values[2] = std::numeric_limits<double>::infinity();
+  EXPECT_NE(refusalOf(record).find(": objective_values at step 2 is infinite;"), std::string::npos)
+      << refusalOf(record);
+  record = awkwardRecord();
+  record.robots[1].poses[1][2] = -std::numeric_limits<double>::infinity();
+  EXPECT_NE(refusalOf(record).find(": robots[1] (robot 8).poses[2] at step 1 is infinite;"),
+            std::string::npos)
+      << refusalOf(record);
+  record = awkwardRecord();
+  record.observations[1].values[0] = std::nan("");
+  EXPECT_NE(
+      refusalOf(record).find(": observations[1] (robot 8, target 0, step 2).values[0] is NaN;"),
+      std::string::npos)
+      << refusalOf(record);
+}
+
+TEST(RunRecordJson, MatrixWithANegativeEigenvalueIsRefused) {
+  MissionRecord record = awkwardRecord();
+  // Symmetric, eigenvalues 1, 2 and -42.6 (what a 1e-9 m prior gave): not an information matrix.
+  record.targets[0].final_matrix = {1, 0, 0, 0, 2, 0, 0, 0, -42.6};
+  EXPECT_EQ(refusalOf(record),
+            "run record of awkward: targets[0] (target 0).final_matrix has the eigenvalue "
+            "-42.600000, but an information matrix has none below 0; not written (the "
+            "computation lost its precision: see the ranges in docs/scenarios.md)");
+  // Rounding far below the matrix's scale is not a negative eigenvalue.
+  record.targets[0].final_matrix = {1, 0, 0, 0, 2, 0, 0, 0, -1e-15};
+  EXPECT_EQ(refusalOf(record), "");
+}
+
+TEST(RunRecordFile, RefusedRecordLeavesNoFile) {
+  const fs::path directory = freshDirectory("run_record_refused");
+  MissionRecord record = awkwardRecord();
+  record.step_seconds = std::nan("");
+  EXPECT_THROW(writeRunRecord(record, (directory / "run.json").string()), std::runtime_error);
+  EXPECT_TRUE(fs::is_empty(directory));
+  fs::remove_all(directory);
 }
 
 TEST(RunRecordFile, WriteThenReadGivesTheSameRecordAndLeavesNoTemporaryFile) {

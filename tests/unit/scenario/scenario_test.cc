@@ -325,5 +325,112 @@ TEST(ScenarioError, ErrorMessagesAreOneLine) {
   }
 }
 
+TEST(ScenarioFleetBounds, NameOfSixtyFourCharactersLoadsAndSixtyFiveDoNot) {
+  const std::string name64(64, 'n');
+  EXPECT_EQ(errorOf(replaced(kGeolocation, "name: \"small\"", "name: \"" + name64 + "\"")), "");
+  EXPECT_EQ(errorOf(replaced(kGeolocation, "name: \"small\"", "name: \"" + name64 + "n\"")),
+            "test.textproto: name: must have at most 64 characters (every heartbeat of the fleet "
+            "carries it), got 65");
+}
+
+TEST(ScenarioFleetBounds, TwoHundredFiftySixFeaturesLoadAndOneMoreDoesNot) {
+  std::string features;
+  for (int i = 0; i < 256; ++i) {
+    features += "  features { id: " + std::to_string(i) + " x: " + std::to_string(1 + i % 18) +
+                " y: " + std::to_string(1 + i / 18) + " }\n";
+  }
+  const std::string from = "  features { id: 0 x: 5 y: 5 }\n  features { id: 1 x: 15 y: 5 }\n";
+  EXPECT_EQ(errorOf(replaced(kSplam, from, features)), "");
+  EXPECT_EQ(errorOf(replaced(kSplam, from, features + "  features { id: 256 x: 2 y: 2 }\n")),
+            "test.textproto: splam.features: must list at most 256 (what one sample of the fleet "
+            "carries), got 257");
+}
+
+TEST(ScenarioFleetBounds, EveryArcSampleCountTheLoaderAcceptsRuns) {
+  for (const int samples : {1, 64}) {
+    const Scenario scenario =
+        parseScenario(replaced(kGeolocation, "  area {",
+                               "  arc_samples: " + std::to_string(samples) + "\n  area {"),
+                      "test.textproto");
+    GeolocationMissionConfig config = std::get<GeolocationMissionConfig>(scenario.mission);
+    config.steps = 2;
+    EXPECT_EQ(runGeolocationMission(config).steps, 2) << samples;
+  }
+  EXPECT_EQ(errorOf(replaced(kGeolocation, "  area {", "  arc_samples: 65\n  area {")),
+            "test.textproto: geolocation.arc_samples: must be in [1, 64], got 65");
+}
+
+TEST(ScenarioRanges, TheBoundsThemselvesLoadAndBeyondThemNothingDoes) {
+  // (field as in kGeolocation or kSplam, value at the bound, value beyond it, the message's end)
+  struct Case {
+    const std::string* text;
+    std::string from, at_bound, beyond, message;
+  };
+  const std::vector<Case> cases{
+      {&kGeolocation, "bearing_stddev_deg: 1", "bearing_stddev_deg: 0.0001",
+       "bearing_stddev_deg: 1e-300",
+       "geolocation.robots[0].camera.bearing_stddev_deg: must be in [1e-04, 90] (a measured "
+       "angle's standard deviation), got 1e-300"},
+      {&kGeolocation, "elevation_stddev_deg: 2", "elevation_stddev_deg: 90",
+       "elevation_stddev_deg: 90.5",
+       "geolocation.robots[0].camera.elevation_stddev_deg: must be in [1e-04, 90] (a measured "
+       "angle's standard deviation), got 90.5"},
+      {&kGeolocation, "altitude: 120", "altitude: 10000000", "altitude: 1e308",
+       "geolocation.robots[1].altitude: must be in [-1e+07, 1e+07] (metres of the flat ENU "
+       "frame), got 1e+308"},
+      {&kGeolocation, "prior_stddev_horizontal: 12", "prior_stddev_horizontal: 0.001",
+       "prior_stddev_horizontal: 1e-9",
+       "geolocation.targets[1].prior_stddev_horizontal: must be in [0.001, 1e+07] (a standard "
+       "deviation in metres), got 1e-09"},
+      {&kGeolocation, "prior_stddev_horizontal: 12", "prior_stddev_horizontal: 1000000",
+       "prior_stddev_horizontal: 1000001",
+       "geolocation.targets[1]: prior_stddev_horizontal / prior_stddev_vertical must be in "
+       "[1e-05, 1e+05] (the information matrix's smallest eigenvalue keeps its digits), got "
+       "1000001 / 10"},
+      {&kGeolocation, "heading_deg: 90", "heading_deg: -360", "heading_deg: 1e308",
+       "geolocation.robots[0].initial_pose.heading_deg: must be in [-360, 360] (a heading, at "
+       "most a turn either way), got 1e+308"},
+      {&kGeolocation, "speed: 25", "speed: 1000", "speed: 1e308",
+       "geolocation.robots[0].speed: must be in (0, 1000] (metres per second), got 1e+308"},
+      {&kGeolocation, "step_seconds: 1", "step_seconds: 10000", "step_seconds: 1e308",
+       "geolocation.step_seconds: must be in (0, 10000] (seconds a control is held), got 1e+308"},
+      {&kSplam, "turn_rate_options_deg_per_s: [0, -20, 20]",
+       "turn_rate_options_deg_per_s: [0, -450, 450]",
+       "turn_rate_options_deg_per_s: [0, -20, 1e308]",
+       "splam.robot.turn_rate_options_deg_per_s[2]: must be in [-450, 450] (half a turn in a "
+       "step of 0.4 s), got 1e+308"},
+      {&kSplam, "fixed_turn_rate_deg_per_s: 10", "fixed_turn_rate_deg_per_s: -450",
+       "fixed_turn_rate_deg_per_s: 451",
+       "splam.robot.fixed_turn_rate_deg_per_s: must be in [-450, 450] (half a turn in a step of "
+       "0.4 s), got 451"},
+      {&kSplam, "turn_rate_stddev_deg_per_s: 3", "turn_rate_stddev_deg_per_s: 450",
+       "turn_rate_stddev_deg_per_s: 1e308",
+       "splam.robot.control_noise.turn_rate_stddev_deg_per_s: must be in [0, 450] (half a turn "
+       "in a step of 0.4 s), got 1e+308"},
+      {&kSplam, "heading_deg: 0.5", "heading_deg: 180", "heading_deg: 1e9",
+       "splam.robot.initial_pose_stddev.heading_deg: must be in [0, 180] (at most half a turn), "
+       "got 1e+09"},
+      {&kSplam, "range_stddev: 0.5", "range_stddev: 10000000", "range_stddev: 1e308",
+       "splam.sensor.range_stddev: must be in [0.001, 1e+07] (a standard deviation in metres), "
+       "got 1e+308"},
+  };
+  for (const Case& c : cases) {
+    EXPECT_EQ(errorOf(replaced(*c.text, c.from, c.at_bound)), "") << c.at_bound;
+    EXPECT_EQ(errorOf(replaced(*c.text, c.from, c.beyond)), "test.textproto: " + c.message);
+  }
+}
+
+TEST(ScenarioRanges, TheGroundPlaneOfTargetsUnknownAtStartLiesBelowEveryUav) {
+  // kGeolocation's target 4 is unknown at start; its UAVs fly at 100 and 120 m.
+  EXPECT_EQ(errorOf(replaced(kGeolocation, "  area {",
+                             "  initialisation { ground_height: 99 }\n  area {")),
+            "");
+  EXPECT_EQ(errorOf(replaced(kGeolocation, "  area {",
+                             "  initialisation { ground_height: 100 }\n  area {")),
+            "test.textproto: geolocation.initialisation.ground_height: must be below every UAV (a "
+            "target unknown at start is placed where its first ray meets it; "
+            "geolocation.robots[0].altitude is 100), got 100");
+}
+
 }  // namespace
 }  // namespace igmpc
