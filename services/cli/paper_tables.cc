@@ -4,10 +4,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <numeric>
-#include <sstream>
 #include <stdexcept>
 
 #include "igmpc/core/angles.h"
@@ -21,6 +19,7 @@
 #include "igmpc/report/markdown_table.h"
 #include "igmpc/report/path_figure.h"
 #include "igmpc/report/text_file.h"
+#include "igmpc/scenario/input_file.h"
 #include "igmpc/scenario/run_record_io.h"
 #include "igmpc/scenario/scenario.h"
 #include "igmpc/scenario/scenario_overrides.h"
@@ -126,13 +125,11 @@ Eigen::Matrix3d oneStepProcessCovariance(const SplamMissionConfig& config) {
 /// one "name: value" line each) and the scenario file's text.
 std::string trialSettings(const ExperimentOptions& options, const std::string& experiment,
                           int steps, const std::string& own_settings = "") {
-  std::ifstream scenario(options.scenario);
-  std::stringstream text;
-  text << scenario.rdbuf();
+  const std::string text = readInputFile(options.scenario, kMaxScenarioBytes, "a scenario");
   return "experiment: " + experiment + "\nsteps: " + std::to_string(steps) + "\nmax_doublings: " +
          (options.max_doublings ? std::to_string(*options.max_doublings)
                                 : std::string("the scenario's")) +
-         "\n" + own_settings + "scenario text:\n" + text.str();
+         "\n" + own_settings + "scenario text:\n" + text;
 }
 
 void saveTrialRecord(const ExperimentOptions& options, const std::string& name,

@@ -14,6 +14,21 @@ add_test(NAME ExperimentCommands.ReducedTablesProduceConsistentFiles
 set_tests_properties(ExperimentCommands.ReducedTablesProduceConsistentFiles PROPERTIES
                      LABELS integration TIMEOUT 600)
 
+# What experiments do with their directory under a full disk, a read-only file system, a
+# hand-cut results.csv and a second experiment on the same --out (docs/reliability.md).
+foreach(case_and_name
+        "full-disk;FullDiskStopsTheRunAndLosesNoRow"
+        "read-only;ReadOnlyDirectoryIsRefusedAndLeftUnchanged"
+        "damaged;DamagedLastRowIsSetAsideAndItsTrialRerun"
+        "lock;SecondExperimentOnOneDirectoryIsRefused")
+  list(GET case_and_name 0 case)
+  list(GET case_and_name 1 name)
+  add_test(NAME ExperimentFiles.${name}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/experiment_files_test.sh $<TARGET_FILE:igmpc>
+                   ${PROJECT_SOURCE_DIR} ${case})
+  set_tests_properties(ExperimentFiles.${name} PROPERTIES LABELS integration TIMEOUT 120)
+endforeach()
+
 add_test(NAME BenchCommand.QuickRunWritesFilesAndExactPlannersAgree
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bench_test.sh $<TARGET_FILE:igmpc> ${PROJECT_SOURCE_DIR})
 set_tests_properties(BenchCommand.QuickRunWritesFilesAndExactPlannersAgree PROPERTIES
