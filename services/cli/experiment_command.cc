@@ -1,12 +1,15 @@
 // `igmpc experiment table1|table2`: the paper's Tables 1 and 2 from one command each.
 #include <CLI/CLI.hpp>
 
+#include <cstdint>
+#include <limits>
 #include <map>
 #include <memory>
 #include <stdexcept>
 #include <thread>
 
 #include "igmpc/scenario/scenario.h"
+#include "igmpc/scenario/scenario_overrides.h"
 #include "paper_tables.h"
 #include "subcommand_registry.h"
 
@@ -23,7 +26,9 @@ CLI::App* addTable(CLI::App* experiment, const std::string& name, const std::str
   table->add_option("--trials", options->trials, "Trials per cell (seeds SEED..SEED+trials-1)")
       ->capture_default_str()
       ->check(CLI::Range(1, 1000));
-  table->add_option("--seed", options->base_seed, "Seed of trial 0")->capture_default_str();
+  table->add_option("--seed", options->base_seed, "Seed of trial 0")
+      ->capture_default_str()
+      ->transform(CLI::Validator(checkSeedFlag, "in [0, 2^64 - 1]"));
   table->add_option("--jobs", options->jobs, "Trials run in parallel (default: the cores)")
       ->capture_default_str()
       ->check(CLI::Range(1, 256));
@@ -47,6 +52,14 @@ CLI::App* addTable(CLI::App* experiment, const std::string& name, const std::str
   table->callback([options, run, steps_max, name]() {
     if (steps_max == 1 && options->steps.size() != 1) {
       throw CommandFailure(2, "igmpc experiment " + name + ": --steps takes one value");
+    }
+    // Trial t runs with seed SEED + t: the last one must not wrap around to seed 0.
+    if (options->base_seed > std::numeric_limits<std::uint64_t>::max() -
+                                 static_cast<std::uint64_t>(options->trials - 1)) {
+      throw CommandFailure(2, "igmpc experiment " + name + ": --seed " +
+                                  std::to_string(options->base_seed) + " with --trials " +
+                                  std::to_string(options->trials) +
+                                  ": the last trial's seed would exceed 2^64 - 1");
     }
     try {
       run(*options);

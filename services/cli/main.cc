@@ -4,11 +4,20 @@
 
 #include <exception>
 #include <iostream>
+#include <string>
 
+#include "igmpc/report/text_escaping.h"
 #include "subcommand_registry.h"
 
 int main(int argc, char** argv) {
+  using igmpc::report::escapeForTerminal;
   CLI::App app{"igmpc: planning under uncertainty with MPC for information gathering"};
+  // Usage errors quote the flag values they refuse: escaped like every other message. Set
+  // before the subcommands are added, which inherit it.
+  app.failure_message([](const CLI::App* failed, const CLI::Error& error) {
+    const std::string raw = error.what();
+    return escapeForTerminal(raw) + CLI::FailureMessage::simple(failed, error).substr(raw.size());
+  });
   app.require_subcommand(1);
   igmpc::cli::SubcommandRegistry::instance().addAllTo(app);
   try {
@@ -18,10 +27,12 @@ int main(int argc, char** argv) {
     const int code = app.exit(error);
     return code == 0 ? 0 : 2;
   } catch (const igmpc::cli::CommandFailure& failure) {
-    std::cerr << failure.what() << '\n';  // Exactly the one line, e.g. FILE:LINE:COLUMN: ...
+    // Exactly the one line, e.g. FILE:LINE:COLUMN: ...; what it quotes from files and flags is
+    // escaped, so it stays one line and shows as it is.
+    std::cerr << escapeForTerminal(failure.what()) << '\n';
     return failure.exitCode();
   } catch (const std::exception& error) {
-    std::cerr << "igmpc: error: " << error.what() << '\n';
+    std::cerr << "igmpc: error: " << escapeForTerminal(error.what()) << '\n';
     return 1;
   }
   return 0;

@@ -299,7 +299,8 @@ void addRunCommand(CLI::App& app) {
           ->type_name("T");
   request->seed_flag =
       command->add_option("--seed", request->seed, "Seed of every random stream of the run")
-          ->type_name("S");
+          ->type_name("S")
+          ->transform(CLI::Validator(checkSeedFlag, "in [0, 2^64 - 1]"));
   command
       ->add_option("--out", request->out,
                    "Output folder (created if missing); default "

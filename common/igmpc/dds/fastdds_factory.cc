@@ -6,7 +6,12 @@
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/dds/log/Log.hpp>
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <memory>
 #include <mutex>
@@ -96,10 +101,25 @@ void applySecurity(const FastDdsOptions& options, fdds::DomainParticipantQos& qo
   properties.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
   for (const auto& [name, file] : files) {
     const std::filesystem::path path = dir / file;
-    if (!std::filesystem::is_regular_file(path)) {
-      throw InvalidArgument("security: " + path.string() + " missing (make it with " +
-                            "deploy/security/make-test-pki.sh)");
+    // Say what is wrong with the file: Fast DDS itself reports only that security failed.
+    std::error_code error;
+    const std::filesystem::file_status status = std::filesystem::status(path, error);
+    if (!std::filesystem::exists(status)) {
+      throw InvalidArgument("security: " + path.string() +
+                            (error && error != std::errc::no_such_file_or_directory
+                                 ? ": cannot read: " + error.message()
+                                 : std::string(" missing (make it with "
+                                               "deploy/security/make-test-pki.sh)")));
     }
+    if (!std::filesystem::is_regular_file(status)) {
+      throw InvalidArgument("security: " + path.string() + ": not a regular file");
+    }
+    const int descriptor = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (descriptor < 0) {
+      throw InvalidArgument("security: " + path.string() +
+                            ": cannot open: " + std::strerror(errno));
+    }
+    ::close(descriptor);
     properties.emplace_back(name, "file://" + path.string());
   }
 }

@@ -264,6 +264,8 @@ struct FastDdsTransport::Impl {
   int domain_id = 0;
   fdds::DomainParticipantQos qos;
   bool secure = false;
+  std::string security_dir;       // With security: the folder of the PKI,
+  std::string security_identity;  // and the identity whose files this process uses.
   DropCounters drops;
   // Outlives every participant: leave() deletes them first.
   ParticipantDiscoveryListener discovery;
@@ -309,8 +311,13 @@ struct FastDdsTransport::Impl {
         entry.topic, std::string(topicName(topic)), entry.writer_listener.get(),
         fdds::StatusMask::offered_incompatible_qos());
     if (entry.writer == nullptr) {
+      fdds::DataWriterQos probe;
+      const bool has_profile =
+          publisher->get_datawriter_qos_from_profile(std::string(topicName(topic)), probe) ==
+          ReturnCode_t::RETCODE_OK;
       throw std::runtime_error("FastDdsTransport: no writer for " + std::string(topicName(topic)) +
-                               " (is its data_writer profile in the QoS profiles?)");
+                               (partition.empty() ? "" : " in partition " + partition) + ": " +
+                               refusal("data_writer", has_profile, "publish"));
     }
     const fdds::DataWriterQos qos = entry.writer->get_qos();
     keeps_history[static_cast<int>(topic)] =
@@ -344,24 +351,39 @@ struct FastDdsTransport::Impl {
         fdds::StatusMask::data_available()
             << fdds::StatusMask::requested_incompatible_qos() << fdds::StatusMask::sample_lost());
     if (reader == nullptr) {
+      fdds::DataReaderQos probe;
+      const bool has_profile =
+          in->get_datareader_qos_from_profile(std::string(topicName(topic)), probe) ==
+          ReturnCode_t::RETCODE_OK;
       throw std::runtime_error(
           "FastDdsTransport: no reader for " + std::string(topicName(topic)) +
-          (listener->partition().empty() ? "" : " in partition " + listener->partition()) +
-          " (is its data_reader profile in the QoS profiles? may this identity subscribe to it?)");
+          (listener->partition().empty() ? "" : " in partition " + listener->partition()) + ": " +
+          refusal("data_reader", has_profile, "subscribe to"));
     }
     entry.readers.emplace_back(in, reader);
+  }
+
+  // Why Fast DDS refused to create a `kind` ("data_writer") entity whose profile exists or not:
+  // a missing profile, or (with security) the permissions; never one reported as the other.
+  std::string refusal(const std::string& kind, bool has_profile, const std::string& verb) const {
+    if (!has_profile) return "no " + kind + " profile of that name in the QoS profiles";
+    if (secure) {
+      return "refused by DDS-Security access control: the permissions of identity '" +
+             security_identity + "' (" + security_dir + "/permissions-" + security_identity +
+             ".p7s) do not allow it to " + verb + " this topic there";
+    }
+    return "Fast DDS refused it (see its error above)";
   }
 
   // The participant, its publisher and its default subscriber. Caller holds `mutex`.
   void join() {
     fdds::DomainParticipantFactory* factory = fdds::DomainParticipantFactory::get_instance();
     // No status of the entities reaches `discovery`: they have listeners of their own.
-    participant =
-        factory->create_participant(domain_id, qos, &discovery, fdds::StatusMask::none());
+    participant = factory->create_participant(domain_id, qos, &discovery, fdds::StatusMask::none());
     if (participant == nullptr) {
-      throw std::runtime_error(
-          "FastDdsTransport: cannot create a participant in domain " + std::to_string(domain_id) +
-          (secure ? " (security on: see the fastdds errors above)" : ""));
+      throw std::runtime_error("FastDdsTransport: cannot create a participant in domain " +
+                               std::to_string(domain_id) +
+                               (secure ? " (security on: see the fastdds errors above)" : ""));
     }
     fdds::PublisherQos publisher_qos = fdds::PUBLISHER_QOS_DEFAULT;
     if (!partition.empty()) publisher_qos.partition().push_back(partition.c_str());
@@ -444,6 +466,8 @@ FastDdsTransport::FastDdsTransport(const FastDdsOptions& options)
   impl_->qos = qos;
   impl_->domain_id = options.domain_id;
   impl_->secure = !options.security_dir.empty();
+  impl_->security_dir = options.security_dir;
+  impl_->security_identity = options.security_identity;
   impl_->partition = options.partition;
   impl_->robots = options.robots;
   {

@@ -1,5 +1,7 @@
 #include "igmpc/scenario/scenario_overrides.h"
 
+#include <charconv>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -73,6 +75,19 @@ Scenario applyOverrides(const Scenario& scenario, const ScenarioOverrides& overr
     if (overrides.seed) splam.seed = *overrides.seed;
   }
   return result;
+}
+
+std::string checkSeedFlag(std::string& text) {
+  const bool digits_only =
+      !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+  std::uint64_t value = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (!digits_only || error != std::errc() || end != text.data() + text.size()) {
+    return "must be a whole number in [0, " +
+           std::to_string(std::numeric_limits<std::uint64_t>::max()) + "], got " + text;
+  }
+  text = std::to_string(value);
+  return "";
 }
 
 }  // namespace igmpc

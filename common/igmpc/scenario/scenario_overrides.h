@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <string>
 
 #include "igmpc/planning/strategy.h"
 #include "igmpc/scenario/scenario.h"
@@ -26,5 +27,12 @@ struct ScenarioOverrides {
 /// the flag, for example "scenarios/x.textproto: --options: must be in [1, 3] (the options of
 /// geolocation.robots[0]), got 5"; the input is left unchanged.
 Scenario applyOverrides(const Scenario& scenario, const ScenarioOverrides& overrides);
+
+/// Checks `text` as the value of a seed flag (--seed) and returns what is wrong with it, or ""
+/// if nothing. A seed is decimal digits only, at most 2^64 - 1. The flag parser alone read "-1",
+/// 2^64 and any longer number as 2^64 - 1 (and "010" as octal 8), so such seeds ran with a seed
+/// nobody asked for. Leading zeros are removed from `text` so that the parser reads the digits as
+/// decimal. Written for CLI11: `->transform(CLI::Validator(checkSeedFlag, "SEED"))`.
+std::string checkSeedFlag(std::string& text);
 
 }  // namespace igmpc

@@ -44,6 +44,23 @@ if(TARGET igmpc)
   endif()
   add_test(NAME IgmpcRun.HelpDocumentsEveryFlag
            COMMAND ${CMAKE_COMMAND} -DIGMPC=$<TARGET_FILE:igmpc> -DMODE=help -P ${cli_test})
+  # What the binaries read, which seeds they take and what their messages echo (issue 23).
+  add_test(NAME IgmpcInput.DevicesFifosAndHugeFilesAreRefusedAtOnce
+           COMMAND ${CMAKE_COMMAND} -DIGMPC=$<TARGET_FILE:igmpc>
+                   -DSIMULATOR=$<TARGET_FILE:igmpc-simulator> -DMODE=input
+                   -DSCENARIO=${PROJECT_SOURCE_DIR}/scenarios/geolocation_paper.textproto
+                   -DOUT=${cli_out}/input -P ${cli_test})
+  add_test(NAME IgmpcInput.OutOfRangeSeedsAreRefused
+           COMMAND ${CMAKE_COMMAND} -DIGMPC=$<TARGET_FILE:igmpc>
+                   -DSIMULATOR=$<TARGET_FILE:igmpc-simulator> -DMODE=seed
+                   -DSCENARIO=${PROJECT_SOURCE_DIR}/scenarios/geolocation_paper.textproto
+                   -DOUT=${cli_out}/seed -P ${cli_test})
+  add_test(NAME IgmpcInput.RuntimeBinariesRefuseWhatTheFleetCannotCarry
+           COMMAND ${CMAKE_COMMAND} -DSIMULATOR=$<TARGET_FILE:igmpc-simulator> -DMODE=fleet
+                   -DBAD_DIR=${CMAKE_CURRENT_SOURCE_DIR}/bad -P ${cli_test})
+  add_test(NAME IgmpcInput.MessagesEscapeWhatTheyEcho
+           COMMAND ${CMAKE_COMMAND} -DIGMPC=$<TARGET_FILE:igmpc> -DMODE=escape
+                   -DOUT=${cli_out}/escape -P ${cli_test})
   get_property(cli_tests DIRECTORY PROPERTY TESTS)
   set_tests_properties(${cli_tests} PROPERTIES LABELS cli)
 endif()

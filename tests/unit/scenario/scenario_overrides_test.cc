@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace igmpc {
 namespace {
@@ -94,6 +96,28 @@ TEST(ScenarioOverrides, BadHorizonStepsAndRefineAreErrors) {
             kScenarioDirectory +
                 "/splam_paper.textproto: --refine: must be none (only geolocation plans can be "
                 "refined), got ipopt");
+}
+
+TEST(SeedFlag, TakesDecimalNumbersUpToTwoToTheSixtyFourMinusOne) {
+  for (const auto& [given, read] : std::vector<std::pair<std::string, std::string>>{
+           {"0", "0"},
+           {"7", "7"},
+           {"18446744073709551615", "18446744073709551615"},
+           {"010", "10"},
+           {"000", "0"}}) {
+    std::string text = given;
+    EXPECT_EQ(checkSeedFlag(text), "") << given;
+    EXPECT_EQ(text, read) << given;
+  }
+}
+
+TEST(SeedFlag, RefusesWhatTheFlagParserWouldHaveWrapped) {
+  for (const char* given :
+       {"-1", "18446744073709551616", "12345678901234567890123", "0x10", "1e3", "", " 7", "+7"}) {
+    std::string text = given;
+    EXPECT_EQ(checkSeedFlag(text),
+              "must be a whole number in [0, 18446744073709551615], got " + std::string(given));
+  }
 }
 
 }  // namespace

@@ -6,11 +6,19 @@
 #include "igmpc/dds/publisher_partition.h"
 #include "igmpc/dds/stop_signal.h"
 #include "igmpc/logging.h"
+#include "igmpc/report/text_escaping.h"
+#include "igmpc/scenario/input_file.h"
 #include "igmpc/scenario/scenario_overrides.h"
 
 namespace igmpc::dds {
 
 void addRuntimeFlags(CLI::App& app, RuntimeFlags& flags) {
+  // Usage errors quote the values they refuse: escaped like every other message (runProcess).
+  app.failure_message([](const CLI::App* failed, const CLI::Error& error) {
+    const std::string raw = error.what();
+    return report::escapeForTerminal(raw) +
+           CLI::FailureMessage::simple(failed, error).substr(raw.size());
+  });
   app.add_option("scenario", flags.scenario_path,
                  "Scenario file in Protobuf text format (docs/scenarios.md)")
       ->required();
@@ -21,7 +29,18 @@ void addRuntimeFlags(CLI::App& app, RuntimeFlags& flags) {
   app.add_option("--qos", flags.qos,
                  "Fast DDS XML QoS profiles (deploy/fastdds_profiles.xml); default "
                  "$FASTRTPS_DEFAULT_PROFILES_FILE, else the copy built into the binary")
-      ->check(CLI::ExistingFile);
+      ->check(
+          [](const std::string& path) {
+            // What Fast DDS would only report as "cannot load": missing, unreadable (and why),
+            // not a regular file (a FIFO would block it), or absurdly large.
+            try {
+              readInputFile(path, kMaxScenarioBytes, "a QoS profiles file");
+              return std::string();
+            } catch (const InputFileError& error) {
+              return std::string(error.what());
+            }
+          },
+          "FILE");
   app.add_option("--network", flags.network,
                  "shm: shared memory between processes of this host plus UDP; udp: UDPv4 only "
                  "(network namespaces, several hosts)")
@@ -55,6 +74,7 @@ void addRuntimeFlags(CLI::App& app, RuntimeFlags& flags) {
       ->check(CLI::Range(0.0, 1.0));
   app.add_option("--inject-seed", flags.datagram_faults.seed,
                  "Fault tests: seed of the --inject-duplicate and --inject-reorder draws")
+      ->transform(CLI::Validator(checkSeedFlag, "SEED"))
       ->capture_default_str();
   app.add_option("--rejoin-after", flags.rejoin_after_seconds,
                  "Before the mission starts: rejoin the DDS domain as a new participant when a "
@@ -70,8 +90,8 @@ void addRuntimeFlags(CLI::App& app, RuntimeFlags& flags) {
   flags.options_flag = app.add_option("--options", flags.options,
                                       "Keep the first K control options of every robot (Nw)");
   flags.steps_flag = app.add_option("--steps", flags.steps, "Override the mission length T_0");
-  flags.seed_flag =
-      app.add_option("--seed", flags.seed, "Override the seed of every random stream");
+  flags.seed_flag = app.add_option("--seed", flags.seed, "Override the seed of every random stream")
+                        ->transform(CLI::Validator(checkSeedFlag, "SEED"));
 }
 
 Scenario loadRuntimeScenario(const RuntimeFlags& flags) {
@@ -126,13 +146,13 @@ int runProcess(const RuntimeFlags& flags, const std::function<int()>& body) {
     installStopSignalHandlers();
     return body();
   } catch (const ScenarioError& error) {
-    log()->error("{}", error.what());
+    log()->error("{}", report::escapeForTerminal(error.what()));
     return 2;
   } catch (const InvalidArgument& error) {
-    log()->error("{}", error.what());
+    log()->error("{}", report::escapeForTerminal(error.what()));
     return 2;
   } catch (const std::exception& error) {
-    log()->error("{}", error.what());
+    log()->error("{}", report::escapeForTerminal(error.what()));
     return 1;
   }
 }
