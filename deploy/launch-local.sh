@@ -115,9 +115,9 @@ common=("$scenario" --domain "$domain" --network "$network" --mode "$mode" --qos
         --out "$out" --log-level "$log_level" "${overrides[@]}")
 if [ -n "$secure" ]; then
   if [ ! -d "$secure" ] || [ -z "$(ls -A "$secure" 2>/dev/null)" ]; then
-    highest=0
-    for robot in $robots; do [ "$robot" -lt "$highest" ] || highest=$((robot + 1)); done
-    if ! "$root/deploy/security/make-test-pki.sh" "$secure" --robots "$highest" \
+    # Identities for the scenario's robots only (not 0 .. the highest id: one huge id would ask
+    # for billions of certificates).
+    if ! "$root/deploy/security/make-test-pki.sh" "$secure" --robot-ids "${robots// /,}" \
          >"$out/make-test-pki.log" 2>&1; then
       echo "launch-local: make-test-pki.sh failed (see $out/make-test-pki.log)" >&2
       exit 1

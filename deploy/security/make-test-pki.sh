@@ -3,8 +3,12 @@
 # authentication, Access-Permissions access control, AES-GCM-GMAC encryption), with openssl and
 # ECDSA prime256v1 keys. docs/security.md says what it protects.
 #
-# Usage: deploy/security/make-test-pki.sh OUTDIR [--robots N] [--days D] [--org NAME]
-#   --robots N   agent identities agent-0 .. agent-(N-1) (default 2)
+# Usage: deploy/security/make-test-pki.sh OUTDIR [--robots N | --robot-ids LIST] [--days D]
+#                                       [--org NAME]
+#   --robots N   agent identities agent-0 .. agent-(N-1) (default 2; at most 1000)
+#   --robot-ids LIST
+#                agent identities for exactly these robot ids, comma separated ("0,7,12"):
+#                a scenario's robots, however large their ids (launch-local.sh passes them)
 #   --days D     validity of every certificate and permissions grant (default 3650)
 #   --org NAME   organisation in every subject (default igmpc-test). Two PKIs made with the same
 #                names are still strangers: each has its own CA keys.
@@ -22,12 +26,15 @@ usage() { sed -n '2,/^set -euo/p' "${BASH_SOURCE[0]}" | sed '$d' | sed 's/^# \{0
 
 out=""
 robots=2
+robot_ids=""
+robots_given=0
 days=3650
 org="igmpc-test"
 while [ $# -gt 0 ]; do
   case "$1" in
     -h|--help) usage; exit 0 ;;
-    --robots) robots="$2"; shift 2 ;;
+    --robots) robots="$2"; robots_given=1; shift 2 ;;
+    --robot-ids) robot_ids="$2"; shift 2 ;;
     --days) days="$2"; shift 2 ;;
     --org) org="$2"; shift 2 ;;
     -*) echo "make-test-pki: unknown flag $1 (see --help)" >&2; exit 2 ;;
@@ -38,6 +45,23 @@ while [ $# -gt 0 ]; do
 done
 [ -n "$out" ] || { echo "make-test-pki: OUTDIR missing (see --help)" >&2; exit 2; }
 case "$robots" in ''|*[!0-9]*) echo "make-test-pki: --robots takes a count" >&2; exit 2 ;; esac
+# One certificate per robot id: a count is only for small fleets numbered from 0.
+[ ${#robots} -le 4 ] && [ "$robots" -le 1000 ] ||
+  { echo "make-test-pki: --robots $robots: at most 1000 (--robot-ids names ids)" >&2; exit 2; }
+ids=()
+if [ -n "$robot_ids" ]; then
+  [ "$robots_given" = 0 ] || { echo "make-test-pki: --robots or --robot-ids, not both" >&2; exit 2; }
+  IFS=, read -r -a given <<<"$robot_ids"
+  for id in "${given[@]}"; do
+    # A robot id is an int32 >= 0 (scenario.proto): at most 10 digits and 2147483647.
+    case "$id" in ''|*[!0-9]*) echo "make-test-pki: --robot-ids: '$id' is not a robot id" >&2; exit 2 ;; esac
+    [ ${#id} -le 10 ] && [ "$id" -le 2147483647 ] ||
+      { echo "make-test-pki: --robot-ids: $id is beyond 2147483647" >&2; exit 2; }
+    case " ${ids[*]} " in *" $((10#$id)) "*) ;; *) ids+=("$((10#$id))") ;; esac
+  done
+else
+  for ((robot = 0; robot < robots; robot++)); do ids+=("$robot"); done
+fi
 command -v openssl >/dev/null || { echo "make-test-pki: openssl not found" >&2; exit 1; }
 
 mkdir -p "$out/ca"
@@ -83,7 +107,7 @@ make_ca identity_ca
 make_ca permissions_ca
 
 processes=(simulator coordinator)
-for ((robot = 0; robot < robots; robot++)); do processes+=("agent-$robot"); done
+for robot in "${ids[@]}"; do processes+=("agent-$robot"); done
 
 serial=1
 for process in "${processes[@]}"; do
@@ -191,7 +215,7 @@ EOF
 }
 permissions simulator simulator "${simulator_topics[@]}"
 permissions coordinator coordinator "${coordinator_topics[@]}"
-for ((robot = 0; robot < robots; robot++)); do
+for robot in "${ids[@]}"; do
   permissions "agent-$robot" "robot-$robot" "${agent_topics[@]}"
 done
 

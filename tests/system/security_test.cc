@@ -10,11 +10,14 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "system_test_support.h"
 
@@ -95,6 +98,58 @@ TEST(SecureLockstep, ProcessWithoutTheFilesOfItsIdentityRefusesToStart) {
   EXPECT_EQ(status, 2);
   EXPECT_NE(readText(out + "/agent.log").find("agent-1.key.pem missing"), std::string::npos)
       << readText(out + "/agent.log");
+}
+
+TEST(SecureLockstep, PkiHoldsTheScenariosRobotsOnly) {
+  // geolocation_paper with robot 1 renumbered 2147483646: launch-local.sh used to make
+  // identities for every id up to the highest, 2^31 certificates.
+  const std::string dir = freshRunDir("secure-huge-id");
+  std::string text = readText(scenario("geolocation_paper"));
+  const std::string from = "\n    id: 1\n";
+  ASSERT_NE(text.find(from), std::string::npos);
+  text.replace(text.find(from), from.size(), "\n    id: 2147483646\n");
+  const std::string file = dir + "/huge_id.textproto";
+  { std::ofstream(file) << text; }
+  const std::string pki = dir + "/pki";  // Missing: launch-local.sh makes it.
+  const std::string out = freshRunDir("secure-huge-id-run");
+  ASSERT_EQ(launchLocal(file, out, testDomain(), "--steps 3 --network udp --secure " + pki), 0)
+      << launchLog(out);
+  std::vector<std::string> agents;
+  for (const auto& entry : std::filesystem::directory_iterator(pki)) {
+    const std::string name = entry.path().filename().string();
+    if (name.starts_with("agent-") && name.ends_with(".cert.pem")) agents.push_back(name);
+  }
+  std::sort(agents.begin(), agents.end());
+  EXPECT_EQ(agents, (std::vector<std::string>{"agent-0.cert.pem", "agent-2147483646.cert.pem"}));
+  EXPECT_TRUE(std::filesystem::exists(out + "/agent-2147483646.json"));
+}
+
+TEST(SecureLockstep, PermissionRefusalIsReportedAsSuch) {
+  // Agent 1's permissions, signed by the permissions CA, without the heartbeat topic: access
+  // control refuses it the writer.
+  const std::string pki = makePki("secure-refused-pki");
+  const std::string permissions = pki + "/permissions-agent-1";
+  std::string xml = readText(permissions + ".xml");
+  const std::string topic = "<topic>igmpc/heartbeat</topic>";
+  ASSERT_NE(xml.find(topic), std::string::npos);
+  xml.erase(xml.find(topic), topic.size());
+  { std::ofstream(permissions + ".xml") << xml; }
+  ASSERT_EQ(run("openssl smime -sign -text -in " + permissions + ".xml -out " + permissions +
+                ".p7s -signer " + pki + "/permissions_ca.pem -inkey " + pki +
+                "/ca/permissions_ca.key.pem"),
+            0);
+  const std::string out = freshRunDir("secure-refused");
+  const int status = run(binDir() + "/igmpc-agent " + scenario("geolocation_paper") +
+                         " --robot 1 --network udp" + " --secure " + pki + " --domain " +
+                         std::to_string(testDomain()) + " >" + out + "/agent.log 2>&1");
+  const std::string log = readText(out + "/agent.log");
+  EXPECT_NE(status, 0);
+  EXPECT_NE(log.find("no writer for igmpc/heartbeat in partition robot-1: refused by DDS-Security "
+                     "access control: the permissions of identity 'agent-1' (" +
+                     pki + "/permissions-agent-1.p7s)"),
+            std::string::npos)
+      << log;
+  EXPECT_EQ(log.find("QoS profiles"), std::string::npos) << log;
 }
 
 TEST(SecureFaultInjection, ParticipantsWithoutCertificateOrFromAnotherCaInjectNothing) {
@@ -275,6 +330,10 @@ TEST(SecureTraffic, CapturedUdpPayloadsHoldNoPlaintext) {
   secured_capture.stop();
   EXPECT_GT(secured_capture.bytes().size(), 10000u);
   EXPECT_EQ(secured_capture.bytes().find(plaintext), std::string::npos);
+  // What security does not hide (docs/security.md): the handshake carries each process's signed
+  // permissions document in the clear, so its topic names and partitions.
+  EXPECT_NE(secured_capture.bytes().find("<topic>igmpc/heartbeat</topic>"), std::string::npos);
+  EXPECT_NE(secured_capture.bytes().find("<partition>robot-0</partition>"), std::string::npos);
   expectSameRun(in_process, secured);
 }
 
