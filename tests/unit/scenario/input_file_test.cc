@@ -2,12 +2,12 @@
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <string>
 
+#include "fresh_directory.h"
 #include "igmpc/scenario/run_record_io.h"
 #include "igmpc/scenario/scenario.h"
 
@@ -15,15 +15,7 @@ namespace igmpc {
 namespace {
 
 namespace fs = std::filesystem;
-
-/// A fresh empty folder under the system's temporary directory.
-fs::path freshInputDirectory(const std::string& name) {
-  const fs::path directory =
-      fs::temp_directory_path() / ("igmpc_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(directory);
-  fs::create_directories(directory);
-  return directory;
-}
+using test_support::freshDirectory;
 
 /// The message readInputFile throws for `path` with a cap of `max_bytes`, or "" if it reads it.
 std::string readError(const std::string& path, std::size_t max_bytes = 1000) {
@@ -36,7 +28,7 @@ std::string readError(const std::string& path, std::size_t max_bytes = 1000) {
 }
 
 TEST(InputFile, ReadsARegularFileWhole) {
-  const fs::path directory = freshInputDirectory("input_file_regular");
+  const fs::path directory = freshDirectory("input_file_regular");
   const std::string path = (directory / "text").string();
   std::ofstream(path) << std::string(5000, 'x') << "end";
   EXPECT_EQ(readInputFile(path, 5003, "a test file"), std::string(5000, 'x') + "end");
@@ -46,7 +38,7 @@ TEST(InputFile, ReadsARegularFileWhole) {
 }
 
 TEST(InputFile, DevicesFifosAndDirectoriesAreRefusedWithoutReading) {
-  const fs::path directory = freshInputDirectory("input_file_special");
+  const fs::path directory = freshDirectory("input_file_special");
   const std::string fifo = (directory / "fifo").string();
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   // No writer ever opens the FIFO: reading it would wait for ever.
@@ -62,7 +54,7 @@ TEST(InputFile, DevicesFifosAndDirectoriesAreRefusedWithoutReading) {
 }
 
 TEST(InputFile, AFileOverTheCapIsRefused) {
-  const fs::path directory = freshInputDirectory("input_file_large");
+  const fs::path directory = freshDirectory("input_file_large");
   const std::string path = (directory / "large").string();
   std::ofstream(path) << std::string(1001, 'x');
   EXPECT_EQ(readError(path, 1000),
@@ -72,7 +64,7 @@ TEST(InputFile, AFileOverTheCapIsRefused) {
 }
 
 TEST(InputFile, AMissingFileSaysWhy) {
-  const fs::path directory = freshInputDirectory("input_file_missing");
+  const fs::path directory = freshDirectory("input_file_missing");
   const std::string path = (directory / "missing").string();
   EXPECT_EQ(readError(path), path + ": cannot open: No such file or directory");
   fs::remove_all(directory);

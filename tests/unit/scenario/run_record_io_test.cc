@@ -1,7 +1,6 @@
 #include "igmpc/scenario/run_record_io.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -9,6 +8,7 @@
 #include <limits>
 #include <string>
 
+#include "fresh_directory.h"
 #include "igmpc/core/angles.h"
 #include "igmpc/mission/geolocation_mission.h"
 #include "igmpc/scenario/scenario.h"
@@ -17,6 +17,7 @@ namespace igmpc {
 namespace {
 
 namespace fs = std::filesystem;
+using test_support::freshDirectory;
 
 /// A record full of doubles that print badly with too few digits.
 MissionRecord awkwardRecord() {
@@ -124,15 +125,6 @@ void expectSameRecord(const MissionRecord& actual, const MissionRecord& expected
   };
   expectSameZones(actual.initial_zones, expected.initial_zones);
   expectSameZones(actual.final_zones, expected.final_zones);
-}
-
-/// A fresh empty folder under the system's temporary directory.
-fs::path freshDirectory(const std::string& name) {
-  const fs::path directory =
-      fs::temp_directory_path() / ("igmpc_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(directory);
-  fs::create_directories(directory);
-  return directory;
 }
 
 TEST(RunRecordJson, RoundTripIsExactForAwkwardDoubles) {
