@@ -18,6 +18,7 @@
 #include "igmpc/report/line_chart.h"
 #include "igmpc/report/markdown_table.h"
 #include "igmpc/report/path_figure.h"
+#include "igmpc/report/text_escaping.h"
 #include "igmpc/report/text_file.h"
 #include "igmpc/scenario/input_file.h"
 #include "igmpc/scenario/run_record_io.h"
@@ -319,7 +320,7 @@ void runTable2(const ExperimentOptions& options) {
       options.out + "/report.html",
       experimentReportHtml("Table 2: multi-robot geolocation", parameters, {table}, figures));
   std::printf("%s", markdown.c_str());
-  std::printf("\nreport: %s/report.html\n", options.out.c_str());
+  std::printf("\nreport: %s/report.html\n", report::escapeForTerminal(options.out).c_str());
 }
 
 void runTable1(const ExperimentOptions& options) {
@@ -501,7 +502,7 @@ void runTable1(const ExperimentOptions& options) {
                 experimentReportHtml("Table 1: SPLAM under increasing process noise", parameters,
                                      {table, reference_table}, figures));
   std::printf("%s", markdown.c_str());
-  std::printf("\nreport: %s/report.html\n", options.out.c_str());
+  std::printf("\nreport: %s/report.html\n", report::escapeForTerminal(options.out).c_str());
 }
 
 }  // namespace igmpc::cli

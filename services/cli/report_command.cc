@@ -9,6 +9,7 @@
 #include "igmpc/report/objective_figure.h"
 #include "igmpc/report/path_figure.h"
 #include "igmpc/report/run_report.h"
+#include "igmpc/report/text_escaping.h"
 #include "igmpc/report/text_file.h"
 #include "igmpc/scenario/run_record_io.h"
 #include "subcommand_registry.h"
@@ -47,7 +48,8 @@ void addReportCommand(CLI::App& app) {
     } catch (const std::exception& error) {
       throw CommandFailure(1, error.what());
     }
-    std::printf("report       %s\n", (out / "report.html").string().c_str());
+    std::printf("report       %s\n",
+                report::escapeForTerminal((out / "report.html").string()).c_str());
   });
 }
 

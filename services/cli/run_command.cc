@@ -21,6 +21,7 @@
 #include "igmpc/report/objective_figure.h"
 #include "igmpc/report/path_figure.h"
 #include "igmpc/report/run_report.h"
+#include "igmpc/report/text_escaping.h"
 #include "igmpc/report/text_file.h"
 #include "igmpc/scenario/run_record_io.h"
 #include "igmpc/scenario/scenario.h"
@@ -206,7 +207,7 @@ void printSummary(const MissionRecord& record, const std::string& run_json, doub
   }
   std::printf("planning     mean %.3f ms, max %.3f ms per step (wall %s)\n", 1e3 * mean, 1e3 * max,
               durationText(wall_seconds).c_str());
-  std::printf("run record   %s\n", run_json.c_str());
+  std::printf("run record   %s\n", report::escapeForTerminal(run_json).c_str());
 }
 
 void run(const RunRequest& request) {
@@ -232,7 +233,7 @@ void run(const RunRequest& request) {
   const std::string run_json = (out / "run.json").string();
 
   log()->info("running {} ({}) with {}, writing {}", scenarioName(scenario), missionKind(scenario),
-              strategyName(settings.strategy), run_json);
+              strategyName(settings.strategy), report::escapeForTerminal(run_json));
   ProgressReporter progress(scenarioName(scenario) + " " + strategyName(settings.strategy));
   const auto start = std::chrono::steady_clock::now();
   MissionRecord record;
@@ -253,7 +254,8 @@ void run(const RunRequest& request) {
     throw CommandFailure(1, failure.what());
   }
   printSummary(record, run_json, wall);
-  std::printf("report       %s\n", (out / "report.html").string().c_str());
+  std::printf("report       %s\n",
+              report::escapeForTerminal((out / "report.html").string()).c_str());
 }
 
 }  // namespace

@@ -17,6 +17,7 @@
 #include <thread>
 
 #include "igmpc/logging.h"
+#include "igmpc/report/text_escaping.h"
 #include "igmpc/report/text_file.h"
 #include "igmpc/scenario/input_file.h"
 
@@ -146,7 +147,7 @@ void TrialRunner::checkSettings(const std::string& settings) const {
       log()->warn(
           "{}: no settings.txt beside it (an older run); its trials are reused as they "
           "are and these settings recorded",
-          csv_path_);
+          report::escapeForTerminal(csv_path_));
     }
     writeTextFile(path.string(), settings);
     return;
@@ -258,8 +259,10 @@ void TrialRunner::setAsideDamagedLastRow(const std::string& text, std::size_t of
     throw std::runtime_error(csv_path_ +
                              ": cannot cut off its damaged last row: " + systemError(errno));
   }
-  log()->warn("{}:{}: damaged last row ({}) moved to {}; its trial runs again", csv_path_,
-              line_number, problem, side);
+  // The problem quotes the file's own bytes, the paths come from --out: both escaped.
+  log()->warn("{}:{}: damaged last row ({}) moved to {}; its trial runs again",
+              report::escapeForTerminal(csv_path_), line_number, report::escapeForTerminal(problem),
+              report::escapeForTerminal(side));
 }
 
 void TrialRunner::appendRow(const TrialRow& row) {
@@ -300,7 +303,7 @@ std::vector<TrialRow> TrialRunner::run(const std::vector<TrialSpec>& trials,
   const std::size_t reused = total - pending.size();
   if (reused > 0) {
     log()->info("{}: {} of {} trials already in {}, resuming", experiment_name, reused, total,
-                csv_path_);
+                report::escapeForTerminal(csv_path_));
   }
   std::atomic<std::size_t> next{0};
   std::size_t finished = 0;

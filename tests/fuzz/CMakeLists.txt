@@ -29,7 +29,7 @@ endif()
 # Coverage feedback from the code under test, not just from the fuzz targets. Everything that
 # links these libraries then needs the coverage callbacks, hence the interface link option (a
 # no-op next to -fsanitize=address, which provides them).
-foreach(library igmpc_core igmpc_scenario igmpc_dds igmpc_dds_types)
+foreach(library igmpc_core igmpc_scenario igmpc_report igmpc_dds igmpc_dds_types)
   target_compile_options(${library} PRIVATE -fsanitize=fuzzer-no-link)
 endforeach()
 target_link_options(igmpc_core INTERFACE -fsanitize=fuzzer-no-link)
