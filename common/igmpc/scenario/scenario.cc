@@ -54,8 +54,9 @@ constexpr Range kLengthStddev{1e-3, 1e7, false, "a standard deviation in metres"
 /// Standard deviations of measured angles [deg]: below 1e-4 deg one observation's information
 /// swamps the prior's; beyond 90 deg a wrapped error is nearly uniform, not Gaussian.
 constexpr Range kAngleStddev{1e-4, 90.0, false, "a measured angle's standard deviation"};
-/// A heading [deg]: one turn either way; the loader wraps it.
-constexpr Range kHeading{-360.0, 360.0, false, "a heading, at most a turn either way"};
+/// A heading [deg], which the loader wraps to (-180, 180]: within 1e6 deg (2778 turns) the wrap
+/// keeps it to 4e-12 rad; 1e308 deg overflowed as radians and made every pose NaN.
+constexpr Range kHeading{-1e6, 1e6, false, "degrees, wrapped to (-180, 180]"};
 /// A prior heading's standard deviation [deg]: half a turn is a heading not known at all.
 constexpr Range kHeadingStddev{0.0, 180.0, false, "at most half a turn"};
 /// The step [s]: one control is held for a whole step.

@@ -387,9 +387,9 @@ TEST(ScenarioRanges, TheBoundsThemselvesLoadAndBeyondThemNothingDoes) {
        "geolocation.targets[1]: prior_stddev_horizontal / prior_stddev_vertical must be in "
        "[1e-05, 1e+05] (the information matrix's smallest eigenvalue keeps its digits), got "
        "1000001 / 10"},
-      {&kGeolocation, "heading_deg: 90", "heading_deg: -360", "heading_deg: 1e308",
-       "geolocation.robots[0].initial_pose.heading_deg: must be in [-360, 360] (a heading, at "
-       "most a turn either way), got 1e+308"},
+      {&kGeolocation, "heading_deg: 90", "heading_deg: -1000000", "heading_deg: 1e308",
+       "geolocation.robots[0].initial_pose.heading_deg: must be in [-1e+06, 1e+06] (degrees, "
+       "wrapped to (-180, 180]), got 1e+308"},
       {&kGeolocation, "speed: 25", "speed: 1000", "speed: 1e308",
        "geolocation.robots[0].speed: must be in (0, 1000] (metres per second), got 1e+308"},
       {&kGeolocation, "step_seconds: 1", "step_seconds: 10000", "step_seconds: 1e308",
