@@ -3,6 +3,7 @@
 # this file (services/ comes first in the build); the first include defines the target.
 if(NOT TARGET igmpc_bench_workloads)
   add_library(igmpc_bench_workloads STATIC
+    ${CMAKE_CURRENT_LIST_DIR}/deadline_sweep.cc
     ${CMAKE_CURRENT_LIST_DIR}/planning_sweep.cc
     ${CMAKE_CURRENT_LIST_DIR}/sample_statistics.cc
     ${CMAKE_CURRENT_LIST_DIR}/workloads.cc

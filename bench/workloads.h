@@ -44,6 +44,10 @@ class GeolocationWorkload {
   /// Applies the plan's first control, observes and fuses.
   void advance(const Plan<double>& plan);
   int step() const { return step_; }
+  /// The true poses and the fused belief of the current step (what GeolocationPlanner::plan
+  /// takes).
+  const std::vector<UavPose>& poses() const { return simulator_.poses(); }
+  const GeolocationBelief& belief() const { return belief_; }
 
  private:
   GeolocationMissionConfig config_;

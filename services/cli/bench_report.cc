@@ -242,6 +242,9 @@ ReportTable anytimeTable(const BenchRun& run) {
   return table;
 }
 
+/// How late a planner may answer [ms] (issue 18).
+constexpr double kDeadlineTolerance = 10.0;
+
 struct Target {
   std::string name;
   std::string measured;
@@ -318,12 +321,19 @@ std::vector<Target> targets(const BenchRun& run) {
                         " steps of trees >= 100 ms (" +
                         (where.empty() ? std::string("none measured") : where) + ")",
                     verdict(std::isfinite(threads), threads >= 1.8)});
+  const double late = maxDeadlineLateness(run);
+  std::size_t calls = 0;
+  for (const bench::DeadlineRun& deadline_run : run.deadlines) calls += deadline_run.samples.size();
+  result.push_back({"every deadline met to within 10 ms, with and without Ipopt (issue 18)",
+                    "max " + fixed(late, 3) + " ms past the deadline over " +
+                        std::to_string(calls) + " planning calls",
+                    verdict(std::isfinite(late), late <= kDeadlineTolerance)});
   return result;
 }
 
 ReportTable targetTable(const BenchRun& run) {
   ReportTable table;
-  table.caption = "Targets of issue 6 (this run)";
+  table.caption = "Targets of issues 6 and 18 (this run)";
   table.header = {"target", "measured", "met"};
   for (const Target& target : targets(run)) {
     table.rows.push_back({target.name, target.measured, target.met});
@@ -431,6 +441,126 @@ ReportTable anytimeProfileTable(const BenchRun& run) {
   return table;
 }
 
+std::string deadlineCaseName(const bench::DeadlineCase& configuration) {
+  return std::string(configuration.team_search == TeamSearch::kExact ? "exact" : "CD") +
+         (configuration.refine ? " + Ipopt" : "");
+}
+
+std::vector<double> latenessOf(const bench::DeadlineRun& run, bool bound_only) {
+  std::vector<double> late;
+  for (const bench::DeadlineSample& sample : run.samples) {
+    if (!bound_only || sample.deadline_bound) late.push_back(sample.late_milliseconds);
+  }
+  return late;
+}
+
+ReportTable deadlineTable(const BenchRun& run) {
+  ReportTable table;
+  table.caption =
+      "Planning under a deadline (issue 18): wall time of each planning call minus its deadline "
+      "[ms], negative when early; \"bound\": steps whose search timed out or whose refinement "
+      "was cut short by the deadline";
+  table.header = {"n",
+                  "m",
+                  "planner",
+                  "deadline s",
+                  "steps",
+                  "bound",
+                  "refined: accepted / skipped",
+                  "median ms late",
+                  "p90 ms late",
+                  "max ms late",
+                  "calls > 10 ms late"};
+  for (const bench::DeadlineRun& deadline_run : run.deadlines) {
+    const bench::DeadlineCase& c = deadline_run.configuration;
+    int bound = 0, accepted = 0, skipped = 0, tried = 0, over = 0;
+    for (const bench::DeadlineSample& sample : deadline_run.samples) {
+      bound += sample.deadline_bound ? 1 : 0;
+      tried += sample.refinement ? 1 : 0;
+      accepted += sample.refinement_accepted ? 1 : 0;
+      skipped += sample.refinement == RefinementStatus::kSkipped ? 1 : 0;
+      over += sample.late_milliseconds > kDeadlineTolerance ? 1 : 0;
+    }
+    const std::vector<double> late = latenessOf(deadline_run, false);
+    char deadline[32];
+    std::snprintf(deadline, sizeof(deadline), "%g", c.deadline);
+    table.rows.push_back({std::to_string(c.robots), std::to_string(c.targets), deadlineCaseName(c),
+                          deadline, std::to_string(deadline_run.samples.size()),
+                          std::to_string(bound),
+                          c.refine ? std::to_string(tried) + ": " + std::to_string(accepted) +
+                                         " / " + std::to_string(skipped)
+                                   : "-",
+                          fixed(bench::median(late), 3), fixed(bench::quantile(late, 0.9), 3),
+                          fixed(bench::quantile(late, 1.0), 3), std::to_string(over)});
+  }
+  return table;
+}
+
+/// Lower edge of the lateness figure [ms]: earlier calls are drawn there.
+constexpr double kFigureEarliest = -25.0;
+
+/// Quantile plot of the lateness of the calls the deadline bound, per planner.
+std::optional<Figure> deadlineFigure(const BenchRun& run) {
+  LineChart chart;
+  chart.title = "Planning calls ended by their deadline";
+  chart.x_label = "fraction of those calls";
+  chart.y_label = "planning time - deadline [ms]";
+  chart.reference_y = kDeadlineTolerance;
+  chart.reference_label = "10 ms tolerance";
+  for (TeamSearch search : {TeamSearch::kExact, TeamSearch::kCoordinateDescent}) {
+    for (bool refine : {false, true}) {
+      std::vector<double> late;
+      std::string name;
+      for (const bench::DeadlineRun& deadline_run : run.deadlines) {
+        if (deadline_run.configuration.team_search != search ||
+            deadline_run.configuration.refine != refine) {
+          continue;
+        }
+        name = deadlineCaseName(deadline_run.configuration);
+        const std::vector<double> bound = latenessOf(deadline_run, true);
+        late.insert(late.end(), bound.begin(), bound.end());
+      }
+      if (late.empty()) continue;
+      std::sort(late.begin(), late.end());
+      LineSeries series;
+      series.name = name + " (" + std::to_string(late.size()) + " calls)";
+      for (std::size_t k = 0; k < late.size(); ++k) {
+        series.points.emplace_back((k + 1.0) / static_cast<double>(late.size()),
+                                   std::max(late[k], kFigureEarliest));
+      }
+      chart.series.push_back(std::move(series));
+    }
+  }
+  if (chart.series.empty()) return std::nullopt;
+  Figure figure;
+  figure.file = "deadline_lateness.svg";
+  figure.caption =
+      "Every planning call the deadline ended (the search timed out or the refinement was cut "
+      "short), sorted: how long after its deadline it returned (calls more than 25 ms early, "
+      "mostly refinements not started because their set-up would not end in time, are drawn at "
+      "-25 ms); all generated teams and deadlines pooled per planner";
+  figure.svg = lineChartSvg(chart);
+  return figure;
+}
+
+std::string deadlinesCsv(const BenchRun& run) {
+  std::ostringstream csv;
+  csv << "robots,targets,planner,refine,deadline_s,step,milliseconds,late_ms,status,refinement,"
+         "refinement_accepted,deadline_bound\n";
+  for (const bench::DeadlineRun& deadline_run : run.deadlines) {
+    const bench::DeadlineCase& c = deadline_run.configuration;
+    for (const bench::DeadlineSample& sample : deadline_run.samples) {
+      csv << c.robots << "," << c.targets << "," << teamSearchName(c.team_search) << ","
+          << (c.refine ? 1 : 0) << "," << exactText(c.deadline) << "," << sample.step << ","
+          << fixed(sample.milliseconds, 4) << "," << fixed(sample.late_milliseconds, 4) << ","
+          << plannerStatusName(sample.status) << ","
+          << (sample.refinement ? refinementStatusName(*sample.refinement) : "") << ","
+          << (sample.refinement_accepted ? 1 : 0) << "," << (sample.deadline_bound ? 1 : 0) << "\n";
+    }
+  }
+  return csv.str();
+}
+
 std::string benchCsv(const BenchRun& run) {
   std::ostringstream csv;
   csv << "section,robots,horizon,targets,sequences,variant,exact,steps,median_ms,p90_ms,max_ms,"
@@ -506,6 +636,15 @@ std::string plansCsv(const BenchRun& run) {
 
 }  // namespace
 
+double maxDeadlineLateness(const BenchRun& run) {
+  std::vector<double> late;
+  for (const bench::DeadlineRun& deadline_run : run.deadlines) {
+    const std::vector<double> all = latenessOf(deadline_run, false);
+    late.insert(late.end(), all.begin(), all.end());
+  }
+  return bench::quantile(late, 1.0);
+}
+
 int exactMismatches(const BenchRun& run) {
   int mismatches = 0;
   for (const Measurement& measurement : run.grid) {
@@ -530,6 +669,7 @@ std::string writeBenchReport(const BenchRun& run, const std::string& directory) 
   add(againstAxis(run, "N", 2, 3, true));
   add(againstAxis(run, "n", 3, 10, true));
   add(anytimeFigure(run));
+  add(deadlineFigure(run));
 
   std::vector<ReportTable> tables = {targetTable(run), gridTable(run)};
   if (!run.splam.runs.empty()) {
@@ -540,6 +680,7 @@ std::string writeBenchReport(const BenchRun& run, const std::string& directory) 
   }
   if (!run.anytime.empty()) tables.push_back(anytimeTable(run));
   if (!run.anytime_profile.empty()) tables.push_back(anytimeProfileTable(run));
+  if (!run.deadlines.empty()) tables.push_back(deadlineTable(run));
 
   std::ostringstream markdown;
   markdown << "# igmpc bench\n\n"
@@ -559,6 +700,13 @@ std::string writeBenchReport(const BenchRun& run, const std::string& directory) 
     markdown << "Load average (1 min) " << run.grid.front().load_before << " at the start, "
              << run.grid.back().load_after << " after the grid.\n\n";
   }
+  if (!run.deadlines.empty()) {
+    markdown << "The deadline runs plan every step of their mission under the deadline (the "
+                "deadline is set when the planning call starts; the time is that call's wall "
+                "clock); load average (1 min) "
+             << run.deadlines.front().load_before << " at the start, "
+             << run.deadlines.back().load_after << " at the end.\n\n";
+  }
   for (const ReportTable& table : tables) markdown << markdownTable(table, 3);
   if (!run.anytime.empty()) {
     const AnytimeSummary summary = anytimeSummary(run);
@@ -576,6 +724,7 @@ std::string writeBenchReport(const BenchRun& run, const std::string& directory) 
 
   writeTextFile(directory + "/bench.csv", benchCsv(run));
   writeTextFile(directory + "/plans.csv", plansCsv(run));
+  writeTextFile(directory + "/deadlines.csv", deadlinesCsv(run));
   writeTextFile(directory + "/bench.md", markdown.str());
   std::vector<ReportFigure> report_figures;
   for (const Figure& figure : figures) {

@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "deadline_sweep.h"
 #include "planning_sweep.h"
 
 namespace igmpc::cli {
@@ -20,6 +21,7 @@ struct BenchRun {
   double long_deadline = 30.0;  ///< [s]
   std::vector<bench::AnytimeStep> anytime;
   std::vector<bench::AnytimePoint> anytime_profile;  ///< The first step under several deadlines.
+  std::vector<bench::DeadlineRun> deadlines;         ///< Every planner under a deadline.
   std::string started, finished;  ///< Local times.
 };
 
@@ -27,8 +29,13 @@ struct BenchRun {
 /// step: objective or status. Zero when the exact planners agree, as they must.
 int exactMismatches(const BenchRun& run);
 
+/// How far past its deadline a planner answered, at most, over every call of the deadline
+/// measurement [ms] (negative: all early; NaN: none measured).
+double maxDeadlineLateness(const BenchRun& run);
+
 /// Writes DIR/bench.csv (one row per workload and planner), DIR/plans.csv (one row per planning
-/// call), DIR/bench.md, the SVG figures and DIR/report.html; returns the Markdown text.
+/// call), DIR/deadlines.csv (one row per planning call under a deadline), DIR/bench.md, the SVG
+/// figures and DIR/report.html; returns the Markdown text.
 std::string writeBenchReport(const BenchRun& run, const std::string& directory);
 
 }  // namespace igmpc::cli

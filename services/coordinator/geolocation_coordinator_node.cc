@@ -384,6 +384,7 @@ CoordinatorReport GeolocationCoordinatorNode::run() {
     for (const UavPose& pose : next_poses) applied.push_back(pose.roll);
     recorder.recordPlanning(result, planning_seconds);
     recorder.recordConstraints(k, poses, applied, planner.safeRegion(belief));
+    recorder.recordDeadline(budget, planning_seconds);
     recorder.recordControls(applied);
     std::vector<CameraObservation> observations;
     for (const GeolocationUavConfig& uav : config_.uavs) {

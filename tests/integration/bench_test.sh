@@ -15,11 +15,11 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 
 for file in bench.csv bench.md plans.csv report.html planning_time_vs_horizon.svg \
             planning_time_vs_robots.svg planning_time_vs_targets.svg nodes_vs_horizon.svg \
-            nodes_vs_robots.svg anytime_profile.svg; do
+            nodes_vs_robots.svg anytime_profile.svg deadlines.csv deadline_lateness.svg; do
   [ -s "$out/bench/$file" ] || fail "$file missing or empty"
 done
 grep -q "<svg" "$out/bench/report.html" || fail "report.html has no figure"
-grep -q "Targets of issue 6" "$out/bench/bench.md" || fail "bench.md has no target table"
+grep -q "Targets of issues 6 and 18" "$out/bench/bench.md" || fail "bench.md has no target table"
 
 # plans.csv: section,robots,horizon,targets,step,variant,exact,status,objective,milliseconds,nodes
 awk -F, 'NR > 1 && $7 == 1 {
@@ -46,4 +46,9 @@ grep -q '^anytime,' "$out/bench/bench.csv" || fail "bench.csv: no anytime row"
 # The bench's own count of differing plans is zero everywhere.
 awk -F, 'NR > 1 && $13 != "" && $13 != 0 {bad = 1} END {exit bad}' "$out/bench/bench.csv" \
   || fail "bench.csv: plans_differing is not zero"
+# Deadlines: 2 teams x 2 planners x with and without Ipopt x 3 steps, each a row of
+# robots,targets,planner,refine,deadline_s,step,milliseconds,late_ms,...
+[ "$(awk -F, 'NR > 1' "$out/bench/deadlines.csv" | wc -l)" -eq 24 ] \
+  || fail "deadlines.csv: not every planner was measured under a deadline"
+grep -q "Planning under a deadline" "$out/bench/bench.md" || fail "bench.md has no deadline table"
 echo "bench files and exactness: passed"

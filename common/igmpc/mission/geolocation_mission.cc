@@ -110,6 +110,7 @@ MissionRecord runGeolocationMission(const GeolocationMissionConfig& config,
     const std::vector<double> controls = planner.firstControls(result, simulator.poses());
     recorder.recordPlanning(result, seconds);
     recorder.recordConstraints(k, simulator.poses(), controls, planner.safeRegion(belief));
+    recorder.recordDeadline(config.planner.deadline_seconds, seconds);
     recorder.recordControls(controls);
 
     simulator.advance(controls);

@@ -86,6 +86,10 @@ void GeolocationRecorder::recordConstraints(int step, const std::vector<UavPose>
   audit_.audit(step, poses, controls, region);
 }
 
+void GeolocationRecorder::recordDeadline(double budget_seconds, double planning_seconds) {
+  igmpc::recordDeadline(budget_seconds, planning_seconds, &record_);
+}
+
 void GeolocationRecorder::recordControls(const std::vector<double>& rolls) {
   for (std::size_t i = 0; i < rolls.size(); ++i) record_.robots[i].controls.push_back({rolls[i]});
 }

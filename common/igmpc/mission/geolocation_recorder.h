@@ -28,6 +28,8 @@ class GeolocationRecorder {
   /// that step), and counts what broke them by cause (ConstraintAudit).
   void recordConstraints(int step, const std::vector<UavPose>& poses,
                          const std::vector<double>& controls, const SafeRegion& region);
+  /// The step's planning budget and the wall time planning took [s] (recordDeadline).
+  void recordDeadline(double budget_seconds, double planning_seconds);
   void recordControls(const std::vector<double>& rolls);
   void recordObservations(const std::vector<CameraObservation>& observations);
   void recordInitialZones(const SafeRegion& region);

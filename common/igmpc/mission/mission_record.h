@@ -74,6 +74,15 @@ struct MissionRecord {
   int refinements_tried = 0;
   int refinements_accepted = 0;
 
+  // Deadlines (recordDeadline), per step 0..T-1.
+  /// The planning budget of step k [s]; 0 where none was set.
+  std::vector<double> deadline_seconds;
+  /// planning_seconds[k] <= deadline_seconds[k] (timing: empty when written without it).
+  std::vector<bool> deadline_met;
+  /// max(0, planning_seconds[k] - deadline_seconds[k]) [s] (timing).
+  std::vector<double> deadline_overrun_seconds;
+  int deadlines_missed = 0;  ///< Steps whose deadline was not met (timing).
+
   double area_min_x = 0.0, area_min_y = 0.0, area_max_x = 0.0, area_max_y = 0.0;
   std::vector<RobotTrack> robots;
   std::vector<TargetTrack> targets;
@@ -84,5 +93,9 @@ struct MissionRecord {
 
 /// The zones of `region` as they are recorded (initial_zones, final_zones).
 std::vector<ZoneRecord> zoneRecords(const SafeRegion& region);
+
+/// Appends one step's deadline to `record`: the budget the planner was given [s] (1e9 or more:
+/// none, recorded as 0) and the wall time it took [s].
+void recordDeadline(double budget_seconds, double planning_seconds, MissionRecord* record);
 
 }  // namespace igmpc

@@ -104,6 +104,7 @@ MissionRecord runSplamMission(const SplamMissionConfig& config, const ProgressCa
     plan = planWithStrategy(problem, config.planner, std::span(&fixed, 1), random,
                             Deadline::in(config.planner.deadline_seconds), &plan);
     record.planning_seconds.push_back(std::chrono::duration<double>(Clock::now() - start).count());
+    recordDeadline(config.planner.deadline_seconds, record.planning_seconds.back(), &record);
     record.horizon_steps.push_back(plan.horizonSteps());
     record.horizon_doublings += plan.doublings;
     record.planner_timeouts += plan.status == PlannerStatus::kTimeout ? 1 : 0;

@@ -40,9 +40,11 @@ struct TreeSearchOptions {
 };
 
 /// A problem that can precompute, once per search, what makes its nodes cheap and bounded:
-/// `SearchTables Problem::searchTables(int decisions, int hold_steps) const`, where
-///   `bool valid()`: false if the tables were not built (too large); the search then uses
-///     `Problem::expand` and no bound;
+/// `SearchTables Problem::searchTables(int decisions, int hold_steps, const Deadline&) const`,
+/// where
+///   `bool valid()`: false if the tables were not built: too large (the search then uses
+///     `Problem::expand` and no bound) or the deadline passed while building them (the search
+///     then ends with status kTimeout);
 ///   `bool expand(const Node& parent, int depth, std::span<const int> sequences, Node* child)`:
 ///     the child of `parent` (at `depth`) whose robots' own option sequences are `sequences`
 ///     (length depth + 1, see below); must equal `Problem::expand` with that joint option,
@@ -56,8 +58,8 @@ concept HasSearchTables = requires(const Problem& problem,
                                    const typename Problem::SearchTables& tables,
                                    const typename Problem::Node& node,
                                    typename Problem::Node* child, std::span<const int> sequences,
-                                   int depth) {
-  { problem.searchTables(depth, depth) } -> std::same_as<typename Problem::SearchTables>;
+                                   int depth, const Deadline& deadline) {
+  { problem.searchTables(depth, depth, deadline) } -> std::same_as<typename Problem::SearchTables>;
   { tables.valid() } -> std::convertible_to<bool>;
   { tables.expand(node, depth, sequences, child) } -> std::convertible_to<bool>;
   { tables.upperBound(node, depth, sequences) } -> std::convertible_to<double>;
@@ -117,6 +119,14 @@ struct Candidate {
 /// `max_doublings` times (Section 3.3.1). Ties keep the first sequence in enumeration order, so
 /// results are reproducible.
 ///
+/// Deadline: every phase looks at the clock (building the search tables, the greedy seed, every
+/// `deadline_check_interval` nodes and after every viability check), and no horizon doubling
+/// starts once it has passed. At the deadline the plan is the incumbent, which is always within
+/// the hard constraints: the best viable full-horizon plan of the search that ran out of time,
+/// else that of an earlier, shorter horizon (which gained nothing), else no plan at all (the
+/// caller's safety fallback acts); status kTimeout. A prefix that may end where no escape is left
+/// is never returned at the deadline.
+///
 /// Branch and bound (for problems with search tables, on by default) returns the same plan: an
 /// incumbent is seeded by a greedy rollout, children are visited best bound first, and a subtree
 /// is skipped only when its upper bound is below the incumbent's score, or equal to it with every
@@ -164,12 +174,20 @@ class ExhaustiveTreeSearch {
           continue;  // nothing can be gained: this horizon would be doubled anyway
         }
       }
+      if (deadline.passed()) return timedOut(std::move(plan));
       bool any_gain = false;
-      plan = searchOnce(problem, hold, deadline, &any_gain);
-      plan.doublings = doubling;
+      Plan<Control> searched = searchOnce(problem, hold, deadline, &any_gain);
+      searched.doublings = doubling;
       any_leaf_gained_ = any_gain;
-      if (plan.gains_information || plan.status == PlannerStatus::kTimeout) break;
-      if (any_gain) break;
+      if (searched.status == PlannerStatus::kTimeout) {
+        // The incumbent of this horizon if it has one, else the shorter horizon's full plan.
+        if (!searched.empty()) return searched;
+        Plan<Control> shorter = timedOut(std::move(plan));
+        shorter.nodes_expanded = searched.nodes_expanded;
+        return shorter;
+      }
+      plan = std::move(searched);
+      if (plan.gains_information || any_gain) break;
     }
     return plan;
   }
@@ -442,7 +460,10 @@ class ExhaustiveTreeSearch {
       refreshIncumbent();
       const int depth = shared_.decisions;
       if (!incumbent_.beatenBy(depth, score, path_)) return;
-      if (!shared_.problem->viable(leaf)) return;
+      const bool viable = shared_.problem->viable(leaf);
+      // A viability check costs far more than a node: look at the clock after each.
+      if (shared_.deadline->passed()) shared_.timed_out.store(true, std::memory_order_relaxed);
+      if (!viable) return;
       std::lock_guard<std::mutex> lock(shared_.mutex);
       if (shared_.incumbent.beatenBy(depth, score, path_)) {
         shared_.incumbent.assign(depth, score, path_);
@@ -528,10 +549,16 @@ class ExhaustiveTreeSearch {
     shared.check_interval = options_.deadline_check_interval;
     if constexpr (kHasTables) {
       if (options_.search_tables || options_.branch_and_bound) {
-        tables = problem.searchTables(options_.decisions, hold);
+        tables = problem.searchTables(options_.decisions, hold, deadline);
         if (tables.valid()) {
           shared.tables = &tables;
           shared.branch_and_bound = options_.branch_and_bound;
+        } else if (deadline.passed()) {
+          Plan<Control> plan;  // out of time before a single node: no incumbent
+          plan.hold_steps = hold;
+          plan.status = PlannerStatus::kTimeout;
+          *any_gain = false;
+          return plan;
         }
       }
     }
@@ -622,7 +649,10 @@ class ExhaustiveTreeSearch {
       plan.nodes_expanded += worker->nodesExpanded();
       *any_gain = *any_gain || worker->anyGain();
       const Candidate& prefix = worker->bestPrefix();
-      if (prefix.depth >= 0 && best.beatenBy(prefix.depth, prefix.score, prefix.path)) {
+      // At the deadline only a viable full-horizon incumbent is a plan: a prefix is kept only
+      // when the whole tree was searched and none exists (kInfeasible).
+      if (!shared.timed_out && prefix.depth >= 0 &&
+          best.beatenBy(prefix.depth, prefix.score, prefix.path)) {
         best = prefix;
       }
     }
@@ -641,6 +671,15 @@ class ExhaustiveTreeSearch {
     }
     *any_gain = *any_gain || plan.gains_information;
     return plan;
+  }
+
+  /// The plan at a deadline reached before or between searches: `shorter` if it is the full plan
+  /// of a shorter horizon, else nothing (a prefix may end where no escape is left), marked
+  /// kTimeout.
+  static Plan<Control> timedOut(Plan<Control> shorter) {
+    if (shorter.status != PlannerStatus::kExactSolution) shorter = Plan<Control>();
+    shorter.status = PlannerStatus::kTimeout;
+    return shorter;
   }
 
   TreeSearchOptions options_;

@@ -1,5 +1,6 @@
 #include "igmpc/planning/geolocation_planner.h"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
@@ -7,6 +8,13 @@
 #include "igmpc/planning/zone_shift.h"
 
 namespace igmpc {
+namespace {
+
+/// Kept in hand by the strategy's search at the deadline [s], or this share of the budget.
+constexpr double kSearchMargin = 1e-3;
+constexpr double kSearchMarginShare = 0.005;
+
+}  // namespace
 
 GeolocationPlanner::GeolocationPlanner(GeolocationPlannerConfig config,
                                        GeolocationRefiner* refiner)
@@ -127,18 +135,29 @@ GeolocationPlanningResult GeolocationPlanner::plan(const std::vector<UavPose>& p
     result.team_search_status = team.status;
     result.team_search_rounds = team.rounds;
   } else {
+    // The search ends early enough for what may follow it in time (the safety fallback for
+    // every UAV, the check of the previous plan): it keeps in hand what coordinate descent
+    // does, max(1 ms, 0.5% of the budget).
+    const double budget = deadline.secondsLeft();
+    const Deadline search_deadline =
+        std::isfinite(budget)
+            ? deadline.earlier(std::max(kSearchMargin, kSearchMarginShare * budget))
+            : deadline;
     result.plan = planWithStrategy(problem, config_.settings, std::span(config_.fixed_rolls),
-                                   random, deadline, previous_plan);
+                                   random, search_deadline, previous_plan);
   }
-  if (result.plan.empty()) result.plan.controls.push_back(safeFallback(poses, belief));
+  // No plan (none feasible, or none found by the deadline): the safety fallback's one step.
+  const bool searched = !result.plan.empty();
+  if (!searched) result.plan.controls.push_back(safeFallback(poses, belief));
   result.seed_score = result.plan.score;
-  const bool refinable = config_.settings.refine && refiner_ != nullptr && !result.plan.empty() &&
+  const bool refinable = config_.settings.refine && refiner_ != nullptr && searched &&
                          config_.settings.strategy == Strategy::kMpc &&
                          result.plan.status != PlannerStatus::kInfeasible;
   if (!refinable) return result;
   result.refinement_tried = true;
   RefinementOutcome outcome = refiner_->refine(problem, result.plan, deadline);
   result.refinement_status = outcome.solver_status;
+  result.refinement = outcome.status;
   if (!outcome.controls) return result;
   // Accept only on the true objective with every hard constraint (Section 3.3.2), ending in a
   // state from which the UAVs can keep clear, as the EETS demands of its own leaves.

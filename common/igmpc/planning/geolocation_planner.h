@@ -36,6 +36,8 @@ struct GeolocationPlanningResult {
   bool refinement_accepted = false;
   double seed_score = 0.0;
   std::string refinement_status;
+  /// How the refinement ended, when one was tried.
+  std::optional<RefinementStatus> refinement;
   /// Set when the team was planned by coordinate descent (settings.team_search): how it ended
   /// and how many improvement rounds it ran.
   std::optional<CoordinateDescentStatus> team_search_status;

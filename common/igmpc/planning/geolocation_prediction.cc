@@ -15,6 +15,9 @@ namespace {
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 /// Own-tree nodes (summed over UAVs, times (1 + targets)) above which no tables are built.
 constexpr double kMaxTableEntries = 4.0e6;
+/// Decisions flown (or bounded) while building search tables between two looks at the clock:
+/// one costs hold_steps arcs and field-of-view tests of every target, 1-10 us.
+constexpr int kDecisionsPerClockCheck = 64;
 /// Relative slack added to a bound that is not exact: covers the rounding of the eigenvalues
 /// (closed form, within 1e-12 of exact) and of the accumulated sums, by a wide margin.
 constexpr double kBoundSlack = 1e-9;
@@ -96,6 +99,16 @@ GeolocationPrediction::GeolocationPrediction(std::vector<PlanningUav> uavs,
     root_.information.push_back(target.information);
     if (cachesEigenvalues()) root_.eigenvalues.push_back(symmetricEigenvalues3(target.information));
   }
+}
+
+GeolocationBelief GeolocationPrediction::rootBelief() const {
+  std::vector<TargetBelief> targets(estimates_.size());
+  for (std::size_t j = 0; j < targets.size(); ++j) {
+    targets[j].id = TargetId(static_cast<int>(j));
+    targets[j].estimate = estimates_[j];
+    targets[j].information = root_.information[j];
+  }
+  return GeolocationBelief(std::move(targets));
 }
 
 bool GeolocationPrediction::cachesEigenvalues() const {
@@ -336,8 +349,8 @@ std::optional<GeolocationPrediction::Node> GeolocationPrediction::rollout(
   return node;
 }
 
-GeolocationPrediction::SearchTables GeolocationPrediction::searchTables(int decisions,
-                                                                        int hold_steps) const {
+GeolocationPrediction::SearchTables GeolocationPrediction::searchTables(
+    int decisions, int hold_steps, const Deadline& deadline) const {
   if (decisions < 1 || hold_steps < 1) {
     throw InvalidArgument("GeolocationPrediction::searchTables: decisions and hold_steps >= 1");
   }
@@ -352,6 +365,12 @@ GeolocationPrediction::SearchTables GeolocationPrediction::searchTables(int deci
   }
   SearchTables tables;
   if (entries > kMaxTableEntries) return tables;  // invalid: expand node by node
+  int decisions_flown = 0;
+  // True once the deadline has passed (the tables are then left invalid); looks at the first
+  // decision and every kDecisionsPerClockCheck after it.
+  auto outOfTime = [&] {
+    return decisions_flown++ % kDecisionsPerClockCheck == 0 && deadline.passed();
+  };
 
   tables.decisions_ = decisions;
   tables.hold_steps_ = hold_steps;
@@ -377,6 +396,7 @@ GeolocationPrediction::SearchTables GeolocationPrediction::searchTables(int deci
       for (int s = 0; s < parents; ++s) {
         const SearchTables::Edge& from = tree.edges[tree.level_offsets[depth] + s];
         for (int c = 0; c < tree.option_count; ++c) {
+          if (outOfTime()) return SearchTables();
           SearchTables::Edge& edge =
               tree.edges[tree.level_offsets[depth + 1] + s * tree.option_count + c];
           edge.first_increment = static_cast<int>(tree.increments.size());
@@ -421,6 +441,7 @@ GeolocationPrediction::SearchTables GeolocationPrediction::searchTables(int deci
     for (int depth = decisions - 1; depth >= 0; --depth) {
       const int parents = tree.level_offsets[depth + 1] - tree.level_offsets[depth];
       for (int s = 0; s < parents; ++s) {
+        if (outOfTime()) return SearchTables();
         const int node = tree.level_offsets[depth] + s;
         double* gains = tree.gains.data() + static_cast<std::ptrdiff_t>(node) * width;
         for (int c = 0; c < tree.option_count; ++c) {

@@ -10,6 +10,7 @@
 #include "igmpc/estimation/geolocation_belief.h"
 #include "igmpc/models/uav_model.h"
 #include "igmpc/objectives/objective.h"
+#include "igmpc/planning/plan.h"
 #include "igmpc/sensors/bearing_elevation_camera.h"
 
 namespace igmpc {
@@ -128,9 +129,12 @@ class GeolocationPrediction {
   /// No plan can then change the objective (the search skips such a horizon when it may double).
   bool canObserveWithin(int steps) const;
 
-  /// Tables for a search of `decisions` decisions of `hold_steps` steps; invalid (the search then
-  /// expands nodes one by one) if the UAVs' own trees would be too large to hold.
-  SearchTables searchTables(int decisions, int hold_steps) const;
+  /// Tables for a search of `decisions` decisions of `hold_steps` steps; invalid if the UAVs' own
+  /// trees would be too large to hold (the search then expands nodes one by one) or if
+  /// `deadline` passes while they are built (up to 4e6 entries; the clock is read every 64
+  /// decisions flown).
+  SearchTables searchTables(int decisions, int hold_steps,
+                            const Deadline& deadline = Deadline::never()) const;
 
   /// Rolls out a whole control sequence `controls[t][i]` from the root; nullopt if any hard
   /// constraint (bank, roll rate, area, no-go zone) is violated. The true objective of a plan.
@@ -138,6 +142,9 @@ class GeolocationPrediction {
 
   const std::vector<PlanningUav>& uavs() const { return uavs_; }
   const std::vector<Eigen::Vector3d>& estimates() const { return estimates_; }
+  /// The belief the prediction starts from: per target (ids 0, 1, ... in order) its held
+  /// estimate and the root's information, for building a variant of this problem.
+  GeolocationBelief rootBelief() const;
   const SafeRegion& safeRegion() const { return safe_region_; }
   const Objective& objective() const { return objective_; }
   double stepSeconds() const { return step_seconds_; }

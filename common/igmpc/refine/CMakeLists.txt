@@ -3,6 +3,7 @@
 add_library(igmpc_refine
   geolocation_refinement_nlp.cc
   ipopt_geolocation_refiner.cc
+  observation_reach.cc
 )
 add_library(igmpc::refine ALIAS igmpc_refine)
 target_include_directories(igmpc_refine PUBLIC ${PROJECT_SOURCE_DIR}/common)

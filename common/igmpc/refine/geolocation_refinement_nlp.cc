@@ -76,7 +76,27 @@ struct GeolocationRefinementNlp::Prediction {
 GeolocationRefinementNlp::GeolocationRefinementNlp(
     const GeolocationPrediction& problem, const std::vector<std::vector<double>>& seed_controls,
     const RefinementNlpSettings& settings)
-    : problem_(problem), settings_(settings) {
+    : GeolocationRefinementNlp(problem, settings, Uninitialised{}) {
+  build(seed_controls, Deadline::never());
+}
+
+GeolocationRefinementNlp::GeolocationRefinementNlp(const GeolocationPrediction& problem,
+                                                   const RefinementNlpSettings& settings,
+                                                   Uninitialised)
+    : problem_(problem), settings_(settings) {}
+
+std::optional<GeolocationRefinementNlp> GeolocationRefinementNlp::create(
+    const GeolocationPrediction& problem, const std::vector<std::vector<double>>& seed_controls,
+    const RefinementNlpSettings& settings, const Deadline& deadline) {
+  GeolocationRefinementNlp nlp(problem, settings, Uninitialised{});
+  if (!nlp.build(seed_controls, deadline)) return std::nullopt;
+  return nlp;
+}
+
+bool GeolocationRefinementNlp::build(const std::vector<std::vector<double>>& seed_controls,
+                                     const Deadline& deadline) {
+  const GeolocationPrediction& problem = problem_;
+  const RefinementNlpSettings& settings = settings_;
   if (const std::string error = settings.validate(); !error.empty()) {
     throw InvalidArgument("RefinementNlpSettings: " + error);
   }
@@ -97,6 +117,7 @@ GeolocationRefinementNlp::GeolocationRefinementNlp(
           "view above 0.01 rad");
     }
   }
+  if (deadline.passed()) return false;
   const int variables = variableCount();
   const SafeRegion& region = problem.safeRegion();
   const WorkingArea& area = region.area();
@@ -197,6 +218,7 @@ GeolocationRefinementNlp::GeolocationRefinementNlp(
   };
   for (int t = 0; t < steps_; ++t) {
     for (int i = 0; i < robots_; ++i) {
+      if (deadline.passed()) return false;
       const UavPose& root = problem.root().poses[i];
       const double speed = problem.uavs()[i].model.parameters().speed;
       for (int a = 1; a <= samples; ++a) {
@@ -241,9 +263,12 @@ GeolocationRefinementNlp::GeolocationRefinementNlp(
     for (int i = 0; i < robots_; ++i) seed_point_(rollIndex(t, i)) = seed_controls[t][i];
   }
   target_scale_.assign(targets_, 1.0);  // placeholders: the information does not depend on them
+  Prediction seed;
+  if (!predict(seed_point_, &seed, false, deadline)) return false;
   std::vector<double> scales;
   double smallest = kInfinity;
-  for (const Eigen::Matrix3d& information : smoothInformation(seed_point_)) {
+  for (const Entries& entries : seed.information) {
+    const Eigen::Matrix3d information = symmetricFromEntries(entries);
     smallest = std::min(smallest, Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(
                                       information, Eigen::EigenvaluesOnly)
                                       .eigenvalues()(0));
@@ -252,10 +277,11 @@ GeolocationRefinementNlp::GeolocationRefinementNlp(
   target_scale_ = std::move(scales);
   epigraph_scale_ = std::max(std::abs(smallest), 1e-12);
   seed_point_(epigraphIndex()) = (smallest - 1e-3 * std::abs(smallest)) / epigraph_scale_;
+  return true;
 }
 
-void GeolocationRefinementNlp::predict(const Eigen::VectorXd& x, Prediction* prediction,
-                                       bool derivatives) const {
+bool GeolocationRefinementNlp::predict(const Eigen::VectorXd& x, Prediction* prediction,
+                                       bool derivatives, const Deadline& deadline) const {
   if (x.size() != variableCount()) {
     throw InvalidArgument("GeolocationRefinementNlp: " + std::to_string(variableCount()) +
                           " variables expected, got " + std::to_string(x.size()));
@@ -315,6 +341,7 @@ void GeolocationRefinementNlp::predict(const Eigen::VectorXd& x, Prediction* pre
         Eigen::Matrix<double, 2, Eigen::Dynamic>::Zero(2, derivatives ? variables : 0);
 
     for (int t = 0; t < steps_; ++t) {
+      if (deadline.passed()) return false;
       const int column = rollIndex(t, i);
       const double roll = x(column);
       const StepScalar start_x(pose_x, 4, 0), start_y(pose_y, 4, 1), start_heading(heading, 4, 2),
@@ -432,20 +459,27 @@ void GeolocationRefinementNlp::predict(const Eigen::VectorXd& x, Prediction* pre
       }
     }
   }
+  return true;
 }
 
 void GeolocationRefinementNlp::evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* constraints,
                                         Eigen::MatrixXd* jacobian) const {
+  evaluate(x, constraints, jacobian, Deadline::never());
+}
+
+bool GeolocationRefinementNlp::evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* constraints,
+                                        Eigen::MatrixXd* jacobian, const Deadline& deadline) const {
   Prediction prediction;
-  predict(x, &prediction, jacobian != nullptr);
+  if (!predict(x, &prediction, jacobian != nullptr, deadline)) return false;
   if (constraints != nullptr) *constraints = std::move(prediction.constraints);
   if (jacobian != nullptr) *jacobian = std::move(prediction.jacobian);
+  return true;
 }
 
 std::vector<Eigen::Matrix3d> GeolocationRefinementNlp::smoothInformation(
     const Eigen::VectorXd& x) const {
   Prediction prediction;
-  predict(x, &prediction, false);
+  predict(x, &prediction, false, Deadline::never());
   std::vector<Eigen::Matrix3d> information;
   for (const Entries& entries : prediction.information) {
     information.push_back(symmetricFromEntries(entries));

@@ -1,11 +1,13 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "igmpc/planning/geolocation_prediction.h"
+#include "igmpc/planning/plan.h"
 
 namespace igmpc {
 
@@ -75,6 +77,13 @@ class GeolocationRefinementNlp {
                            const std::vector<std::vector<double>>& seed_controls,
                            const RefinementNlpSettings& settings = {});
 
+  /// The same, built by `deadline`: nothing if it passes before the set-up is done (a seed of
+  /// N steps for n UAVs near many zones has O(N^2 n zones) Jacobian entries to lay out, and the
+  /// scales need one pass over the horizon). Throws as the constructor on bad input.
+  static std::optional<GeolocationRefinementNlp> create(
+      const GeolocationPrediction& problem, const std::vector<std::vector<double>>& seed_controls,
+      const RefinementNlpSettings& settings, const Deadline& deadline);
+
   int robotCount() const { return robots_; }
   int horizonSteps() const { return steps_; }
   int variableCount() const { return robots_ * steps_ + 1; }
@@ -104,6 +113,10 @@ class GeolocationRefinementNlp {
   /// g(x) and, if `jacobian` is given, dg/dx (dense, constraintCount() x variableCount()).
   void evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* constraints,
                 Eigen::MatrixXd* jacobian = nullptr) const;
+  /// The same, abandoned (false, outputs unspecified) if `deadline` passes before it is done:
+  /// the clock is read once per UAV and step of the horizon.
+  bool evaluate(const Eigen::VectorXd& x, Eigen::VectorXd* constraints, Eigen::MatrixXd* jacobian,
+                const Deadline& deadline) const;
 
   /// I_j(N) per target (belief order) under the smooth field-of-view weight.
   std::vector<Eigen::Matrix3d> smoothInformation(const Eigen::VectorXd& x) const;
@@ -114,7 +127,14 @@ class GeolocationRefinementNlp {
 
  private:
   struct Prediction;
-  void predict(const Eigen::VectorXd& x, Prediction* prediction, bool derivatives) const;
+  struct Uninitialised {};
+  GeolocationRefinementNlp(const GeolocationPrediction& problem,
+                           const RefinementNlpSettings& settings, Uninitialised);
+  /// The constructor's work; false if `deadline` passed first.
+  bool build(const std::vector<std::vector<double>>& seed_controls, const Deadline& deadline);
+  /// False if `deadline` passed before the pass over the horizon was done.
+  bool predict(const Eigen::VectorXd& x, Prediction* prediction, bool derivatives,
+               const Deadline& deadline) const;
 
   const GeolocationPrediction& problem_;
   RefinementNlpSettings settings_;

@@ -2,29 +2,47 @@
 
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
-#include <IpTNLP.hpp>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <exception>
 #include <limits>
 #include <mutex>
 #include <optional>
+#include <string>
 
 #include "igmpc/core/error.h"
 #include "igmpc/logging.h"
+#include "igmpc/refine/observation_reach.h"
+#include "igmpc/refine/refinement_tnlp_internal.h"
 
 namespace igmpc {
 namespace {
 
-/// Ipopt's own limits for "no bound" (nlp_lower_bound_inf / nlp_upper_bound_inf are +-1e19).
-constexpr double kIpoptInfinity = 1e20;
+using internal::DeadlineReached;
+using internal::PlanJudge;
+using internal::PlanScore;
+using internal::RefinementTnlp;
+
 /// Below this many seconds left there is no point starting a solve.
 constexpr double kMinimumSeconds = 1e-3;
+/// Kept in hand at the deadline besides twice the measured cost of judging a plan (the caller
+/// checks the result the same way): the scheduler can take a few milliseconds from a thread.
+constexpr double kSchedulerMargin = 1e-3;
+/// NLPs from this many Jacobian entries on teach the refiner what Ipopt's set-up costs per entry
+/// (smaller ones are dominated by fixed costs and the scheduler).
+constexpr double kSetupModelEntries = 1e4;
+/// How often a refinement waiting for another's Ipopt solve looks at its deadline.
+constexpr std::chrono::milliseconds kLockPoll{1};
 
 /// Ipopt 3.11.9 is not thread-safe (two applications in two threads crash inside MUMPS).
-std::mutex& ipoptMutex() {
-  static std::mutex mutex;
+std::timed_mutex& ipoptMutex() {
+  static std::timed_mutex mutex;
   return mutex;
+}
+
+double secondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
 std::string statusName(Ipopt::ApplicationReturnStatus status) {
@@ -71,208 +89,6 @@ std::string statusName(Ipopt::ApplicationReturnStatus status) {
   return "Unknown_Ipopt_Status";
 }
 
-double ipoptBound(double value) { return std::clamp(value, -kIpoptInfinity, kIpoptInfinity); }
-
-/// How a candidate plan ranks: first by its objective with every camera's cone narrowed by the
-/// field-of-view margin (predicted observations that survive an estimate error), then by the
-/// exact objective. Both are the exact objective when the margin is 0.
-struct PlanScore {
-  double robust = -std::numeric_limits<double>::infinity();
-  double exact = -std::numeric_limits<double>::infinity();
-
-  bool operator>(const PlanScore& other) const {
-    return robust > other.robust || (robust == other.robust && exact > other.exact);
-  }
-};
-
-/// Scores plans by the exact rollout (every hard constraint, and a viable end state).
-class PlanJudge {
- public:
-  PlanJudge(const GeolocationPrediction& problem, double margin) : problem_(problem) {
-    if (margin <= 0.0) return;
-    std::vector<PlanningUav> uavs = problem.uavs();
-    for (PlanningUav& uav : uavs) {
-      CameraParameters camera = uav.camera.parameters();
-      if (!(camera.half_field_of_view - margin > 0.01)) {
-        throw InvalidArgument(
-            "RefinementNlpSettings: field_of_view_margin must leave every camera a half field of "
-            "view above 0.01 rad");
-      }
-      camera.half_field_of_view -= margin;
-      uav.camera = BearingElevationCamera(camera);
-    }
-    std::vector<TargetBelief> targets;
-    for (int j = 0; j < problem.targetCount(); ++j) {
-      TargetBelief target;
-      target.id = TargetId(j);
-      target.estimate = problem.estimates()[j];
-      target.information = problem.root().information[j];
-      targets.push_back(target);
-    }
-    narrowed_.emplace(std::move(uavs), problem.root().poses, GeolocationBelief(std::move(targets)),
-                      problem.safeRegion(), problem.objective(), problem.stepSeconds(),
-                      problem.arcSamples());
-  }
-
-  /// Nullopt if the plan breaks a hard constraint or ends where the UAVs cannot keep clear.
-  std::optional<PlanScore> score(const std::vector<std::vector<double>>& controls) const {
-    const auto node = problem_.rollout(controls);
-    if (!node || !problem_.viable(*node)) return std::nullopt;
-    PlanScore score;
-    score.exact = problem_.score(*node);
-    score.robust = score.exact;
-    if (narrowed_) {
-      const auto narrowed = narrowed_->rollout(controls);
-      score.robust = narrowed ? narrowed_->score(*narrowed) : score.robust;
-    }
-    return score;
-  }
-
- private:
-  const GeolocationPrediction& problem_;
-  std::optional<GeolocationPrediction> narrowed_;
-};
-
-/// Ipopt's view of GeolocationRefinementNlp. Caches g and its Jacobian per point (Ipopt asks
-/// for both at the same x) and, on every new point, scores its projected controls with the exact
-/// rollout to remember the best plan seen (PlanJudge) whose exact objective beats the seed's.
-class RefinementTnlp final : public Ipopt::TNLP {
- public:
-  RefinementTnlp(const GeolocationRefinementNlp& nlp, const PlanJudge& judge,
-                 const Deadline& deadline, const PlanScore& seed, const PlanScore& best)
-      : nlp_(nlp), judge_(judge), deadline_(deadline), seed_(seed), best_(best) {}
-
-  bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
-                    Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) override {
-    n = nlp_.variableCount();
-    m = nlp_.constraintCount();
-    nnz_jac_g = static_cast<Ipopt::Index>(nlp_.jacobianStructure().size());
-    nnz_h_lag = 0;
-    index_style = C_STYLE;
-    return true;
-  }
-
-  bool get_bounds_info(Ipopt::Index n, Ipopt::Number* x_l, Ipopt::Number* x_u, Ipopt::Index m,
-                       Ipopt::Number* g_l, Ipopt::Number* g_u) override {
-    for (Ipopt::Index v = 0; v < n; ++v) {
-      x_l[v] = ipoptBound(nlp_.variableLower()(v));
-      x_u[v] = ipoptBound(nlp_.variableUpper()(v));
-    }
-    for (Ipopt::Index row = 0; row < m; ++row) {
-      g_l[row] = ipoptBound(nlp_.constraintLower()(row));
-      g_u[row] = ipoptBound(nlp_.constraintUpper()(row));
-    }
-    return true;
-  }
-
-  bool get_starting_point(Ipopt::Index n, bool init_x, Ipopt::Number* x, bool init_z,
-                          Ipopt::Number*, Ipopt::Number*, Ipopt::Index, bool init_lambda,
-                          Ipopt::Number*) override {
-    if (!init_x || init_z || init_lambda) return false;
-    const Eigen::VectorXd start = nlp_.seedPoint();
-    std::copy(start.data(), start.data() + n, x);
-    return true;
-  }
-
-  bool eval_f(Ipopt::Index n, const Ipopt::Number* x, bool new_x,
-              Ipopt::Number& obj_value) override {
-    if (!update(n, x, new_x)) return false;
-    obj_value = -x[nlp_.epigraphIndex()];
-    return true;
-  }
-
-  bool eval_grad_f(Ipopt::Index n, const Ipopt::Number* x, bool new_x,
-                   Ipopt::Number* grad_f) override {
-    if (!update(n, x, new_x)) return false;
-    std::fill(grad_f, grad_f + n, 0.0);
-    grad_f[nlp_.epigraphIndex()] = -1.0;
-    return true;
-  }
-
-  bool eval_g(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Index m,
-              Ipopt::Number* g) override {
-    if (!update(n, x, new_x)) return false;
-    std::copy(constraints_.data(), constraints_.data() + m, g);
-    return true;
-  }
-
-  bool eval_jac_g(Ipopt::Index n, const Ipopt::Number* x, bool new_x, Ipopt::Index,
-                  Ipopt::Index nele_jac, Ipopt::Index* iRow, Ipopt::Index* jCol,
-                  Ipopt::Number* values) override {
-    const auto& structure = nlp_.jacobianStructure();
-    if (values == nullptr) {
-      for (Ipopt::Index k = 0; k < nele_jac; ++k) {
-        iRow[k] = structure[k].first;
-        jCol[k] = structure[k].second;
-      }
-      return true;
-    }
-    if (!update(n, x, new_x)) return false;
-    for (Ipopt::Index k = 0; k < nele_jac; ++k) {
-      values[k] = jacobian_(structure[k].first, structure[k].second);
-    }
-    return true;
-  }
-
-  void finalize_solution(Ipopt::SolverReturn, Ipopt::Index n, const Ipopt::Number* x,
-                         const Ipopt::Number*, const Ipopt::Number*, Ipopt::Index,
-                         const Ipopt::Number*, const Ipopt::Number*, Ipopt::Number,
-                         const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
-    final_point_ = Eigen::Map<const Eigen::VectorXd>(x, n);
-    update(n, x, true);
-  }
-
-  bool intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index, Ipopt::Number, Ipopt::Number,
-                             Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number,
-                             Ipopt::Number, Ipopt::Number, Ipopt::Index, const Ipopt::IpoptData*,
-                             Ipopt::IpoptCalculatedQuantities*) override {
-    return !deadline_.passed();  // wall clock; max_cpu_time alone misses time spent waiting
-  }
-
-  const Eigen::VectorXd& finalPoint() const { return final_point_; }
-  bool improved() const { return !best_controls_.empty(); }
-  const std::vector<std::vector<double>>& bestControls() const { return best_controls_; }
-  const PlanScore& bestScore() const { return best_; }
-  int evaluations() const { return evaluations_; }
-
- private:
-  /// Evaluates g and its Jacobian at a new x; false if that threw or gave a non-finite number.
-  bool update(Ipopt::Index n, const Ipopt::Number* x, bool new_x) {
-    const Eigen::Map<const Eigen::VectorXd> point(x, n);
-    if (!new_x && evaluated_ && point == point_) return healthy_;
-    point_ = point;
-    evaluated_ = true;
-    ++evaluations_;
-    try {
-      nlp_.evaluate(point_, &constraints_, &jacobian_);
-      healthy_ = constraints_.allFinite() && jacobian_.allFinite();
-      const std::vector<std::vector<double>> controls = nlp_.controls(point_);
-      if (const auto score = judge_.score(controls);
-          score && score->exact > seed_.exact && *score > best_) {
-        best_ = *score;
-        best_controls_ = controls;
-      }
-    } catch (const std::exception& error) {
-      log()->warn("IpoptGeolocationRefiner: evaluation failed: {}", error.what());
-      healthy_ = false;
-    }
-    return healthy_;
-  }
-
-  const GeolocationRefinementNlp& nlp_;
-  const PlanJudge& judge_;
-  const Deadline& deadline_;
-  const PlanScore seed_;
-  Eigen::VectorXd point_, final_point_;
-  Eigen::VectorXd constraints_;
-  Eigen::MatrixXd jacobian_;
-  bool evaluated_ = false;
-  bool healthy_ = false;
-  int evaluations_ = 0;
-  PlanScore best_;
-  std::vector<std::vector<double>> best_controls_;
-};
-
 }  // namespace
 
 std::string IpoptRefinerOptions::validate() const {
@@ -291,6 +107,11 @@ std::string IpoptRefinerOptions::validate() const {
   if (!(bound_push > 0.0 && bound_push <= 0.5)) return "bound_push must be in (0, 0.5]";
   if (!(initial_barrier > 0.0)) return "initial_barrier must be > 0";
   if (mumps_memory_percent < 0) return "mumps_memory_percent must be >= 0";
+  if (!(max_jacobian_entries >= 1.0)) return "max_jacobian_entries must be >= 1";
+  if (!(setup_seconds_per_jacobian_entry >= 0.0 &&
+        std::isfinite(setup_seconds_per_jacobian_entry))) {
+    return "setup_seconds_per_jacobian_entry must be finite and >= 0";
+  }
   return "";
 }
 
@@ -298,7 +119,7 @@ IpoptGeolocationRefiner::IpoptGeolocationRefiner()
     : IpoptGeolocationRefiner(IpoptRefinerOptions()) {}
 
 IpoptGeolocationRefiner::IpoptGeolocationRefiner(const IpoptRefinerOptions& options)
-    : options_(options) {
+    : options_(options), setup_seconds_per_entry_(options.setup_seconds_per_jacobian_entry) {
   if (const std::string error = options.validate(); !error.empty()) {
     throw InvalidArgument("IpoptRefinerOptions: " + error);
   }
@@ -308,6 +129,7 @@ RefinementOutcome IpoptGeolocationRefiner::refine(const GeolocationPrediction& p
                                                   const Plan<double>& seed,
                                                   const Deadline& deadline) {
   RefinementOutcome outcome;
+  outcome.status = RefinementStatus::kUnsupported;
   const Objective& objective = problem.objective();
   if (objective.measure() != Measure::kMinEigenvalue ||
       objective.kind() != MatrixKind::kInformation) {
@@ -322,44 +144,101 @@ RefinementOutcome IpoptGeolocationRefiner::refine(const GeolocationPrediction& p
     outcome.solver_status = "no targets";
     return outcome;
   }
+  // Every phase below ends by the deadline.
+  outcome.status = RefinementStatus::kDeadline;
+  if (deadline.passed()) {
+    outcome.solver_status = "deadline passed";
+    return outcome;
+  }
+  const Clock::time_point judging = Clock::now();
   const PlanJudge judge(problem, options_.nlp.field_of_view_margin);
   const PlanScore seed_score = judge.score(seed.controls).value_or(PlanScore());
+  const double judge_seconds = secondsSince(judging);
+  if (noPlanCanExceed(problem, seed.horizonSteps(), seed_score.exact)) {
+    outcome.status = RefinementStatus::kSkipped;
+    outcome.solver_status =
+        "skipped: a target that bounds the objective is out of reach within the horizon";
+    log()->debug("IpoptGeolocationRefiner: {} ({} steps, seed {:.6g})", outcome.solver_status,
+                 seed.horizonSteps(), seed_score.exact);
+    return outcome;
+  }
+  // The caller rolls the result out once more: keep twice what judging the seed cost in hand.
+  const Deadline solves = deadline.earlier(2.0 * judge_seconds + kSchedulerMargin);
 
-  const std::lock_guard<std::mutex> lock(ipoptMutex());
+  std::unique_lock<std::timed_mutex> lock(ipoptMutex(), std::defer_lock);
+  while (!lock.try_lock_for(kLockPoll)) {
+    if (solves.passed()) {
+      outcome.solver_status = "deadline passed waiting for another refinement";
+      return outcome;
+    }
+  }
   std::vector<std::vector<double>> start = seed.controls;
   PlanScore best_score = seed_score;
   std::vector<double> schedule{options_.nlp.field_of_view_softness};
   schedule.insert(schedule.end(), options_.continuation_softness.begin(),
                   options_.continuation_softness.end());
   std::string status = "deadline passed";
+  bool out_of_time = false;
+  bool skipped = false;
+  Clock::duration longest_gap = Clock::duration::zero();  ///< Of Ipopt's own work, so far.
   for (double softness : schedule) {
-    const double seconds = std::min(options_.max_seconds, deadline.secondsLeft());
-    if (!(seconds > kMinimumSeconds)) break;
+    const double seconds = std::min(options_.max_seconds, solves.secondsLeft());
+    if (!(solves.secondsLeft() >
+          std::max(kMinimumSeconds, internal::kStretchSafety *
+                                        std::chrono::duration<double>(longest_gap).count()))) {
+      out_of_time = true;
+      break;
+    }
     RefinementNlpSettings settings = options_.nlp;
     settings.field_of_view_softness = softness;
-    const GeolocationRefinementNlp nlp(problem, start, settings);
-    Ipopt::SmartPtr<Ipopt::IpoptApplication> application = IpoptApplicationFactory();
-    Ipopt::SmartPtr<Ipopt::OptionsList> ipopt_options = application->Options();
-    ipopt_options->SetStringValue("option_file_name", "");
-    ipopt_options->SetIntegerValue("print_level", 0);
-    ipopt_options->SetStringValue("sb", "yes");
-    ipopt_options->SetStringValue("linear_solver", "mumps");
-    ipopt_options->SetStringValue("hessian_approximation", "limited-memory");
-    ipopt_options->SetIntegerValue("limited_memory_max_history", options_.memory);
-    ipopt_options->SetIntegerValue("max_iter", options_.max_iterations);
-    ipopt_options->SetNumericValue("max_cpu_time", seconds);
-    ipopt_options->SetNumericValue("tol", options_.tolerance);
-    ipopt_options->SetNumericValue("bound_push", options_.bound_push);
-    ipopt_options->SetNumericValue("bound_frac", options_.bound_push);
-    ipopt_options->SetNumericValue("mu_init", options_.initial_barrier);
-    ipopt_options->SetIntegerValue("mumps_mem_percent", options_.mumps_memory_percent);
-    if (application->Initialize("") != Ipopt::Solve_Succeeded) {
+    const std::optional<GeolocationRefinementNlp> nlp =
+        GeolocationRefinementNlp::create(problem, start, settings, solves);
+    if (!nlp) {
+      status = "deadline passed while setting up the NLP";
+      out_of_time = true;
+      break;
+    }
+    const double entries = static_cast<double>(nlp->jacobianStructure().size());
+    if (entries > options_.max_jacobian_entries) {
+      status = "skipped: the NLP has " + std::to_string(nlp->jacobianStructure().size()) +
+               " Jacobian entries, more than max_jacobian_entries";
+      skipped = true;
+      break;
+    }
+    // Ipopt's set-up of a solve (the first factorisation, mostly) cannot be interrupted: start
+    // only if it ends in time.
+    const double setup_seconds = setup_seconds_per_entry_ * entries;
+    if (!(setup_seconds < solves.secondsLeft())) {
+      status = "deadline: the solve's set-up (" + std::to_string(std::lround(1e3 * setup_seconds)) +
+               " ms expected) would end after it";
+      out_of_time = true;
+      break;
+    }
+    Ipopt::SmartPtr<Ipopt::IpoptApplication> application =
+        internal::refinementApplication(options_, seconds);
+    if (!IsValid(application)) {
       status = "Ipopt initialisation failed";
+      outcome.status = RefinementStatus::kFailed;
       break;
     }
     Ipopt::SmartPtr<RefinementTnlp> tnlp =
-        new RefinementTnlp(nlp, judge, deadline, seed_score, best_score);
-    status = statusName(application->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(tnlp))));
+        new RefinementTnlp(*nlp, judge, solves, seed_score, best_score, longest_gap);
+    const Ipopt::ApplicationReturnStatus returned =
+        application->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(tnlp)));
+    status = statusName(returned);
+    longest_gap = tnlp->longestGap();
+    if (entries >= kSetupModelEntries) {
+      setup_seconds_per_entry_ = std::max(
+          setup_seconds_per_entry_, std::chrono::duration<double>(longest_gap).count() / entries);
+    }
+    outcome.evaluations += tnlp->calls();
+    outcome.late_evaluations += tnlp->lateCalls();
+    // Ipopt's CPU limit is the deadline's when that is nearer than max_seconds.
+    if (tnlp->outOfTime() ||
+        (returned == Ipopt::Maximum_CpuTime_Exceeded && seconds < options_.max_seconds)) {
+      out_of_time = true;
+      status = "deadline passed after " + std::to_string(tnlp->calls()) + " calls (" + status + ")";
+    }
     if (Ipopt::SmartPtr<Ipopt::SolveStatistics> statistics = application->Statistics();
         IsValid(statistics)) {
       outcome.iterations += statistics->IterationCount();
@@ -369,8 +248,8 @@ RefinementOutcome IpoptGeolocationRefiner::refine(const GeolocationPrediction& p
         outcome.controls = tnlp->bestControls();
         best_score = tnlp->bestScore();
       }
-    } else if (tnlp->finalPoint().size() == nlp.variableCount()) {
-      const std::vector<std::vector<double>> controls = nlp.controls(tnlp->finalPoint());
+    } else if (!out_of_time && tnlp->finalPoint().size() == nlp->variableCount()) {
+      const std::vector<std::vector<double>> controls = nlp->controls(tnlp->finalPoint());
       if (const auto score = judge.score(controls);
           score && score->exact > seed_score.exact && *score > best_score) {
         outcome.controls = controls;
@@ -379,13 +258,27 @@ RefinementOutcome IpoptGeolocationRefiner::refine(const GeolocationPrediction& p
     }
     if (outcome.controls) start = *outcome.controls;
     log()->debug(
-        "IpoptGeolocationRefiner: softness {} rad: {} after {} evaluations, seed {:.6g} "
-        "(narrowed cone {:.6g}), best {:.6g} ({:.6g})",
-        softness, status, tnlp->evaluations(), seed_score.exact, seed_score.robust,
-        best_score.exact, best_score.robust);
+        "IpoptGeolocationRefiner: softness {} rad: {} after {} points ({} Jacobian entries, "
+        "longest stretch of Ipopt's own {:.1f} ms), seed {:.6g} (narrowed cone {:.6g}), best "
+        "{:.6g} ({:.6g})",
+        softness, status, tnlp->points(), nlp->jacobianStructure().size(),
+        1e3 * std::chrono::duration<double>(longest_gap).count(), seed_score.exact,
+        seed_score.robust, best_score.exact, best_score.robust);
+    if (out_of_time) break;
   }
   outcome.solver_status = status;
+  if (out_of_time) {
+    outcome.status = RefinementStatus::kDeadline;
+  } else if (skipped && !outcome.controls) {
+    outcome.status = RefinementStatus::kSkipped;
+  } else if (outcome.status != RefinementStatus::kFailed) {
+    outcome.status =
+        outcome.controls ? RefinementStatus::kImproved : RefinementStatus::kNoImprovement;
+  }
   if (!outcome.controls) outcome.solver_status += " (no improvement on the seed)";
+  log()->debug("IpoptGeolocationRefiner: {} [{}] ({} steps, {} calls, {} after the deadline)",
+               outcome.solver_status, refinementStatusName(outcome.status), seed.horizonSteps(),
+               outcome.evaluations, outcome.late_evaluations);
   return outcome;
 }
 

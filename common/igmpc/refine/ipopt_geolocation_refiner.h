@@ -12,7 +12,8 @@ namespace igmpc {
 struct IpoptRefinerOptions {
   RefinementNlpSettings nlp;  ///< Smoothing and clearances of the NLP.
   int max_iterations = 40;    ///< Ipopt's max_iter, per solve (stage).
-  /// Upper bound [s] on one solve's CPU time; the deadline's time left caps it further.
+  /// Upper bound [s] on one solve's CPU time (Ipopt's max_cpu_time, reproducible on a loaded
+  /// machine where a wall-clock bound is not); the deadline bounds the wall time.
   double max_seconds = 5.0;
   double tolerance = 1e-6;  ///< Ipopt's (scaled) convergence tolerance `tol`.
   int memory = 6;  ///< Pairs kept by the limited-memory quasi-Newton Hessian approximation.
@@ -30,6 +31,16 @@ struct IpoptRefinerOptions {
   /// Further solves after the first, each with this field-of-view softness [rad] and started
   /// from the best true plan so far (continuation from a soft to a sharper surrogate).
   std::vector<double> continuation_softness{0.03};
+  /// No solve for an NLP with more Jacobian entries than this: a bound on the cost that does not
+  /// depend on the machine. A 6-UAV plan of 40 steps near 30 zones has 5e5 (a solve then took
+  /// 10-16 s and found nothing better); the paper's two UAVs at 40 steps 2.9e4.
+  double max_jacobian_entries = 1e5;
+  /// Expected wall time [s] of Ipopt's set-up of a solve (its first factorisation, which cannot
+  /// be interrupted) per Jacobian entry, before the refiner has measured it: a solve starts
+  /// only if the deadline leaves that much. The refiner raises it to the largest rate it
+  /// measures on NLPs of 1e4 entries or more. 2e-5 s is the largest measured on the 2-core
+  /// build machine under load (docs/refinement.md).
+  double setup_seconds_per_jacobian_entry = 2e-5;
 
   /// Empty if valid, else the first bad field and why.
   std::string validate() const;
@@ -45,14 +56,25 @@ struct IpoptRefinerOptions {
 /// all within the same deadline.
 ///
 /// Only Measure::kMinEigenvalue on information is refined; any other objective returns no
-/// controls and solver_status "unsupported objective". The outcome carries controls only if they
-/// pass the exact rollout, end in a viable state (GeolocationPrediction::viable, the recursive
-/// feasibility the EETS demands of its leaves) and have a true objective strictly above the
-/// seed's, so a caller that accepts "at least as good" never swaps an equal plan. solver_status
-/// is the last solve's Ipopt status, with " (no improvement on the seed)" appended when no
-/// controls are returned. Ipopt 3.11 is not thread-safe: every
-/// solve in the process is serialised by one mutex (time waiting for it counts against the
-/// deadline). Never reads ./ipopt.opt and never prints.
+/// controls, status kUnsupported and solver_status "unsupported objective". No solve is run
+/// either (kSkipped) when no plan of the seed's horizon can beat the seed (noPlanCanExceed: a
+/// target that bounds the objective is out of every UAV's reach), or when the NLP has more than
+/// max_jacobian_entries Jacobian entries (a bound on the cost). The outcome carries controls
+/// only if they pass the exact rollout, end in a viable state (GeolocationPrediction::viable, the
+/// recursive feasibility the EETS demands of its leaves) and have a true objective strictly above
+/// the seed's, so a caller that accepts "at least as good" never swaps an equal plan.
+/// solver_status is the last solve's Ipopt status, with " (no improvement on the seed)" appended
+/// when no controls are returned.
+///
+/// Deadline: every phase ends by the deadline, keeping twice the measured cost of judging the
+/// seed in hand for the caller's own check of the result: the wait
+/// for the Ipopt lock, the NLP's set-up (GeolocationRefinementNlp::create), each evaluation (the
+/// first call that finds the deadline passed ends the solve at once) and Ipopt's work between
+/// calls (a solve starts only if its set-up is expected to end in time, and stops when the time
+/// left is below twice the longest such stretch measured). Then
+/// status kDeadline, with the best plan found before it, if any. Ipopt 3.11 is not thread-safe:
+/// every solve in the process is serialised by one mutex. Never reads ./ipopt.opt and never
+/// prints.
 class IpoptGeolocationRefiner final : public GeolocationRefiner {
  public:
   IpoptGeolocationRefiner();
@@ -66,6 +88,9 @@ class IpoptGeolocationRefiner final : public GeolocationRefiner {
 
  private:
   IpoptRefinerOptions options_;
+  /// What Ipopt's set-up costs per Jacobian entry [s], as measured so far (guarded by the Ipopt
+  /// lock).
+  double setup_seconds_per_entry_;
 };
 
 }  // namespace igmpc

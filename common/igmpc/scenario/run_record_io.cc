@@ -110,6 +110,13 @@ void requireSoundNumbers(const MissionRecord& record) {
   check.perStep("objective_values", record.objective_values);
   check.number("final_objective_value", record.final_objective_value);
   check.perStep("planning_seconds", record.planning_seconds);
+  check.perStep("deadline_seconds", record.deadline_seconds);
+  check.perStep("deadline_overrun_seconds", record.deadline_overrun_seconds);
+  for (const ViolationEvent& event : record.violation_events) {
+    check.number("violation_events (robot " + std::to_string(event.robot.value) + ", step " +
+                     std::to_string(event.step) + ").depth",
+                 event.depth);
+  }
   check.number("area_min_x", record.area_min_x);
   check.number("area_min_y", record.area_min_y);
   check.number("area_max_x", record.area_max_x);
@@ -219,6 +226,14 @@ pb::RunRecord toMessage(const MissionRecord& record, bool include_timing) {
     out->set_target(event.target ? event.target->value : 0);
     out->set_cause(violationCauseName(event.cause));
     out->set_depth(event.depth);
+  }
+  message.mutable_deadline_seconds()->Add(record.deadline_seconds.begin(),
+                                          record.deadline_seconds.end());
+  if (include_timing) {
+    for (bool met : record.deadline_met) message.add_deadline_met(met);
+    message.mutable_deadline_overrun_seconds()->Add(record.deadline_overrun_seconds.begin(),
+                                                    record.deadline_overrun_seconds.end());
+    message.set_deadlines_missed(record.deadlines_missed);
   }
   message.set_area_min_x(record.area_min_x);
   message.set_area_min_y(record.area_min_y);
@@ -345,6 +360,12 @@ MissionRecord fromMessage(const pb::RunRecord& message, const std::string& sourc
          in.area() ? std::nullopt : std::optional<TargetId>(TargetId(in.target())),
          causeNamed(in.cause(), source), in.depth()});
   }
+  record.deadline_seconds.assign(message.deadline_seconds().begin(),
+                                 message.deadline_seconds().end());
+  record.deadline_met.assign(message.deadline_met().begin(), message.deadline_met().end());
+  record.deadline_overrun_seconds.assign(message.deadline_overrun_seconds().begin(),
+                                         message.deadline_overrun_seconds().end());
+  record.deadlines_missed = message.deadlines_missed();
   record.area_min_x = message.area_min_x();
   record.area_min_y = message.area_min_y();
   record.area_max_x = message.area_max_x();

@@ -4,7 +4,9 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <optional>
 #include <random>
 
 #include "igmpc/core/error.h"
@@ -238,6 +240,30 @@ TEST(GeolocationRefinementNlp, ZoneThatGrewOverTheUavOnlyDemandsThatItLeaves) {
       EXPECT_GT(violated, 0);
     }
   }
+}
+
+TEST(GeolocationRefinementNlp, SetUpAndEvaluationStopAtAPassedDeadline) {
+  const PlannedInstance planned = plannedInstance(710, 5);
+  Deadline passed;
+  passed.at = Clock::now() - std::chrono::seconds(1);
+  EXPECT_FALSE(GeolocationRefinementNlp::create(planned.problem, planned.seed, {}, passed));
+  const std::optional<GeolocationRefinementNlp> built =
+      GeolocationRefinementNlp::create(planned.problem, planned.seed, {}, Deadline::never());
+  ASSERT_TRUE(built.has_value());
+  // The deadline-free constructor builds the same NLP.
+  const GeolocationRefinementNlp nlp(planned.problem, planned.seed);
+  EXPECT_EQ(built->seedPoint(), nlp.seedPoint());
+  EXPECT_EQ(built->constraintLower(), nlp.constraintLower());
+  EXPECT_EQ(built->jacobianStructure(), nlp.jacobianStructure());
+  Eigen::VectorXd g, g_in_time;
+  Eigen::MatrixXd jacobian, jacobian_in_time;
+  EXPECT_FALSE(nlp.evaluate(nlp.seedPoint(), &g, &jacobian, passed));
+  nlp.evaluate(nlp.seedPoint(), &g, &jacobian);
+  ASSERT_TRUE(nlp.evaluate(nlp.seedPoint(), &g_in_time, &jacobian_in_time, Deadline::never()));
+  EXPECT_EQ(g_in_time, g);
+  EXPECT_EQ(jacobian_in_time, jacobian);
+  // Bad input is refused before the deadline is looked at.
+  EXPECT_THROW(GeolocationRefinementNlp::create(planned.problem, {}, {}, passed), InvalidArgument);
 }
 
 TEST(GeolocationRefinementNlp, RejectsRaggedSeedsAndNamesBadSettings) {

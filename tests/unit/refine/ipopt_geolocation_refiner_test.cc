@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -75,6 +76,17 @@ GeolocationPrediction predictionOf(const ConstructedInstance& instance,
   return GeolocationPrediction(instance.config.uavs, instance.poses, instance.belief,
                                planner.safeRegion(instance.belief), objective,
                                instance.config.step_seconds, instance.config.arc_samples);
+}
+
+/// The plan of `instance`'s planner without refinement (its EETS plan), without a deadline.
+template <typename Instance>
+Plan<double> eetsPlanOf(const Instance& instance, std::uint64_t seed) {
+  GeolocationPlannerConfig config = instance.config;
+  config.settings.refine = false;
+  std::mt19937_64 random(seed);
+  return GeolocationPlanner(config)
+      .plan(instance.poses, instance.belief, kMinEigenvalue, random, Deadline::never())
+      .plan;
 }
 
 // 45 random instances in three blocks of 15 seeds, so ctest can run the blocks side by side
@@ -179,6 +191,7 @@ TEST(IpoptGeolocationRefiner, UnsupportedObjectiveReturnsNoControls) {
     const RefinementOutcome outcome = refiner.refine(problem, seed, Deadline::never());
     EXPECT_FALSE(outcome.controls.has_value()) << objective.name();
     EXPECT_EQ(outcome.solver_status, "unsupported objective");
+    EXPECT_EQ(outcome.status, RefinementStatus::kUnsupported);
     EXPECT_EQ(outcome.iterations, 0);
   }
 }
@@ -193,8 +206,86 @@ TEST(IpoptGeolocationRefiner, PassedDeadlineReturnsNoControls) {
   passed.at = Clock::now() - std::chrono::seconds(1);
   const RefinementOutcome outcome = refiner.refine(problem, seed, passed);
   EXPECT_FALSE(outcome.controls.has_value());
+  EXPECT_EQ(outcome.status, RefinementStatus::kDeadline);
   EXPECT_EQ(outcome.iterations, 0);
+  EXPECT_EQ(outcome.evaluations, 0);
   EXPECT_NE(outcome.solver_status.find("deadline passed"), std::string::npos);
+}
+
+TEST(IpoptGeolocationRefiner, TinyDeadlineKeepsTheSeedPlanAndSaysSo) {
+  // 0.1 ms: less than one Ipopt solve needs to start; the seed is the EETS plan.
+  const ConstructedInstance instance = constructedInstance();
+  const Plan<double> eets = eetsPlanOf(instance, 1);
+  ASSERT_EQ(eets.status, PlannerStatus::kExactSolution);
+  IpoptGeolocationRefiner refiner;
+  const RefinementOutcome outcome =
+      refiner.refine(predictionOf(instance, kMinEigenvalue), eets, Deadline::in(1e-4));
+  EXPECT_EQ(outcome.status, RefinementStatus::kDeadline) << outcome.solver_status;
+  EXPECT_FALSE(outcome.controls.has_value());  // the caller keeps the seed
+  EXPECT_EQ(outcome.evaluations, 0);
+  // Without a deadline the same seed is refined.
+  EXPECT_EQ(refiner.refine(predictionOf(instance, kMinEigenvalue), eets, Deadline::never()).status,
+            RefinementStatus::kImproved);
+}
+
+TEST(IpoptGeolocationRefiner, DeadlineInMidSolveKeepsTheBestPlanFoundBeforeIt) {
+  // Deadlines at fractions of a whole refinement's time, so that most pass in mid-solve: at most
+  // one evaluation call begins after the deadline (the one that ends the solve; the refiner
+  // often stops before it, where Ipopt's next stretch of work would end late), and controls
+  // returned are a strictly better plan found before it (RefinementTnlp's tests put the
+  // deadline at an exact call).
+  const testing::RefinementInstance instance = testing::randomRefinementInstance(2003, 5);
+  const GeolocationPlanner planner(instance.config);
+  const GeolocationPrediction problem(instance.config.uavs, instance.poses, instance.belief,
+                                      planner.safeRegion(instance.belief), kMinEigenvalue,
+                                      instance.config.step_seconds, instance.config.arc_samples);
+  const Plan<double> seed = eetsPlanOf(instance, 3);
+  IpoptGeolocationRefiner refiner;
+  const Clock::time_point start = Clock::now();
+  const RefinementOutcome whole = refiner.refine(problem, seed, Deadline::never());
+  const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  ASSERT_GT(whole.evaluations, 20) << whole.solver_status;
+  int ended_mid_solve = 0;
+  for (double fraction : {0.2, 0.4, 0.6, 0.8}) {
+    const RefinementOutcome outcome =
+        refiner.refine(problem, seed, Deadline::in(fraction * seconds));
+    EXPECT_LE(outcome.late_evaluations, 1) << fraction << ": " << outcome.solver_status;
+    if (outcome.status == RefinementStatus::kDeadline && outcome.evaluations > 0) ++ended_mid_solve;
+    if (outcome.controls) {
+      EXPECT_GT(checkedScore(problem, *outcome.controls), checkedScore(problem, seed.controls));
+    }
+  }
+  EXPECT_GT(ended_mid_solve, 0);
+}
+
+TEST(IpoptGeolocationRefiner, SkipsWithoutASolveWhenTheTargetIsOutOfReach) {
+  // The constructed target, whose view the refinement wins, moved out of reach (2 km away), or
+  // 100 m abeam, hidden inside a zone wider than the camera's footprint at the bank limit (80 tan
+  // 45 deg = 80 m): no plan can beat the seed, so no solve runs.
+  IpoptGeolocationRefiner refiner;
+  Plan<double> seed;
+  seed.controls.assign(3, std::vector<double>{0.0});
+  ConstructedInstance far = constructedInstance();
+  TargetBelief target = far.belief.targets()[0];
+  target.estimate = Eigen::Vector3d(0.0, 2000.0, 0.0);
+  far.belief = GeolocationBelief({target});
+  ConstructedInstance hidden = constructedInstance();
+  hidden.config.safety_distance = 65.0;  // zone radius 2.45 * 8 + 65 = 84.6 m
+  target = hidden.belief.targets()[0];
+  target.estimate = Eigen::Vector3d(0.0, 100.0, 0.0);  // the level seed passes 100 m off
+  hidden.belief = GeolocationBelief({target});
+  for (const ConstructedInstance* instance : {&far, &hidden}) {
+    const RefinementOutcome outcome =
+        refiner.refine(predictionOf(*instance, kMinEigenvalue), seed, Deadline::never());
+    EXPECT_EQ(outcome.status, RefinementStatus::kSkipped) << outcome.solver_status;
+    EXPECT_FALSE(outcome.controls.has_value());
+    EXPECT_EQ(outcome.evaluations, 0);
+  }
+  // In reach and in view of a steep roll: refined
+  // (ContinuousRollSeesATargetTheDiscreteOptionsMiss).
+  const RefinementOutcome outcome =
+      refiner.refine(predictionOf(constructedInstance(), kMinEigenvalue), seed, Deadline::never());
+  EXPECT_EQ(outcome.status, RefinementStatus::kImproved) << outcome.solver_status;
 }
 
 TEST(IpoptGeolocationRefiner, IgnoresAnIpoptOptFileAndPrintsNothing) {

@@ -47,6 +47,10 @@ MissionRecord awkwardRecord() {
   record.violation_events.push_back({1, RobotId(3), TargetId(0), ViolationCause::kEstimateJump,
                                      1.0 / 3.0});
   record.violation_events.push_back({0, RobotId(8), std::nullopt, ViolationCause::kAvoidable, 2.5});
+  record.deadline_seconds = {0.0, 0.1 + 0.2};
+  record.deadline_met = {true, false};
+  record.deadline_overrun_seconds = {0.0, 1.0 / 3.0};
+  record.deadlines_missed = 1;
   record.area_min_x = -1e18;
   record.area_min_y = -kPi;
   record.area_max_x = 1e18;
@@ -107,6 +111,10 @@ void expectSameRecord(const MissionRecord& actual, const MissionRecord& expected
     EXPECT_EQ(a.cause, e.cause);
     EXPECT_EQ(a.depth, e.depth);
   }
+  EXPECT_EQ(actual.deadline_seconds, expected.deadline_seconds);
+  EXPECT_EQ(actual.deadline_met, expected.deadline_met);
+  EXPECT_EQ(actual.deadline_overrun_seconds, expected.deadline_overrun_seconds);
+  EXPECT_EQ(actual.deadlines_missed, expected.deadlines_missed);
   EXPECT_EQ(actual.area_min_x, expected.area_min_x);
   EXPECT_EQ(actual.area_min_y, expected.area_min_y);
   EXPECT_EQ(actual.area_max_x, expected.area_max_x);
@@ -151,13 +159,18 @@ TEST(RunRecordJson, RoundTripIsExactForAwkwardDoubles) {
   expectSameRecord(runRecordFromJson(json, "test"), record);
 }
 
-TEST(RunRecordJson, RoundTripIsExactForARealMission) {
+/// The shipped paper mission, shortened to `steps` steps of horizon 2.
+GeolocationMissionConfig shortPaperMission(int steps) {
   Scenario scenario =
       loadScenario(std::string(IGMPC_SCENARIOS_DIR) + "/geolocation_paper.textproto");
-  auto& mission = std::get<GeolocationMissionConfig>(scenario.mission);
-  mission.steps = 4;
+  GeolocationMissionConfig mission = std::get<GeolocationMissionConfig>(scenario.mission);
+  mission.steps = steps;
   mission.planner.horizon = 2;
-  const MissionRecord record = runGeolocationMission(mission);
+  return mission;
+}
+
+TEST(RunRecordJson, RoundTripIsExactForARealMission) {
+  const MissionRecord record = runGeolocationMission(shortPaperMission(4));
   const std::string json = runRecordToJson(record);
   const MissionRecord back = runRecordFromJson(json, "test");
   expectSameRecord(back, record);
@@ -187,11 +200,43 @@ TEST(RunRecordJson, WithoutTimingDropsPlanningSeconds) {
   MissionRecord first = awkwardRecord();
   MissionRecord second = awkwardRecord();
   second.planning_seconds = {9.0, 8.0};
+  second.deadline_met = {false, false};
+  second.deadline_overrun_seconds = {8.7, 7.7};
+  second.deadlines_missed = 2;
   const std::string json = runRecordToJson(first, /*include_timing=*/false);
   EXPECT_EQ(json, runRecordToJson(second, /*include_timing=*/false));
   EXPECT_NE(runRecordToJson(first), runRecordToJson(second));
   EXPECT_TRUE(runRecordFromJson(json, "test").planning_seconds.empty());
   EXPECT_NE(json.find("\"planning_seconds\":[]"), std::string::npos);
+  // The deadline's outcomes are timing too; the budgets are not.
+  const MissionRecord back = runRecordFromJson(json, "test");
+  EXPECT_TRUE(back.deadline_met.empty());
+  EXPECT_TRUE(back.deadline_overrun_seconds.empty());
+  EXPECT_EQ(back.deadlines_missed, 0);
+  EXPECT_EQ(back.deadline_seconds, first.deadline_seconds);
+}
+
+TEST(RunRecordJson, RecordsWhetherEachStepsDeadlineWasMet) {
+  GeolocationMissionConfig mission = shortPaperMission(3);
+  const MissionRecord unbounded = runGeolocationMission(mission);
+  ASSERT_EQ(unbounded.deadline_seconds.size(), 3u);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(unbounded.deadline_seconds[k], 0.0);  // none
+    EXPECT_TRUE(unbounded.deadline_met[k]);
+    EXPECT_EQ(unbounded.deadline_overrun_seconds[k], 0.0);
+  }
+  EXPECT_EQ(unbounded.deadlines_missed, 0);
+  // A budget no planning call can meet (1 ns): every step is late, by its planning time less it.
+  mission.planner.deadline_seconds = 1e-9;
+  const MissionRecord late = runGeolocationMission(mission);
+  EXPECT_EQ(late.deadlines_missed, 3);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(late.deadline_seconds[k], 1e-9);
+    EXPECT_FALSE(late.deadline_met[k]);
+    EXPECT_EQ(late.deadline_overrun_seconds[k], late.planning_seconds[k] - 1e-9);
+  }
+  const MissionRecord back = runRecordFromJson(runRecordToJson(late), "test");
+  EXPECT_EQ(back.deadline_overrun_seconds, late.deadline_overrun_seconds);
 }
 
 TEST(RunRecordJson, RaggedRowsCannotBeWritten) {
