@@ -234,6 +234,12 @@ int main(int argc, char** argv) {
   if (options.refine) options.threads = 1;
 
   std::filesystem::create_directories(options.out);
+  // failures/ holds this run's findings only: an earlier run's would read as this one's.
+  const std::filesystem::path old_failures = std::filesystem::path(options.out) / "failures";
+  if (const auto removed = std::filesystem::remove_all(old_failures); removed > 0) {
+    igmpc::log()->info("stress: removed {} files of an earlier run from {}", removed - 1,
+                       old_failures.string());
+  }
   std::vector<int> indices;
   if (options.only >= 0) {
     indices.push_back(options.only);

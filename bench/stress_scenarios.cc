@@ -13,6 +13,8 @@ namespace {
 
 constexpr double kGravity = 9.80665;
 constexpr double kDegrees = 3.14159265358979323846 / 180.0;
+/// Draws of one scenario index before the generator gives up (no safe start found).
+constexpr int kMaxAttempts = 10000;
 
 struct DrawnUav {
   double speed, bank_deg, rate_deg;  // rate_deg <= 0: no limit
@@ -34,29 +36,64 @@ struct DrawnTarget {
   double prior_h, prior_v;
 };
 
-/// True if a circle at the bank limit, turning left or right from the pose, stays in the area
-/// and clear of every zone of the scenario's step-0 belief (the safe manoeuvre every start must
-/// have, so that a UAV can always stay inside). `margin` covers the roll-in.
-bool hasSafeLoiter(const GeolocationMissionConfig& config, std::size_t uav, double margin) {
+/// True if the UAV, rolling from its start towards the bank limit of one side at its roll-rate
+/// limit and then circling there, stays in the area and clear of every zone of the scenario's
+/// step-0 belief by 1 m (the safe manoeuvre every start must have, so that a UAV can always keep
+/// clear). The roll-in is flown with the model and sampled at 32 points a step; the circle is
+/// judged in closed form.
+bool hasSafeLoiter(const GeolocationMissionConfig& config, std::size_t uav) {
+  constexpr double kMargin = 1.0;
+  constexpr int kSamples = 32;
   const GeolocationPlanner planner(geolocationPlannerConfig(config));
   const SafeRegion region = planner.safeRegion(initialGeolocationBelief(config));
   const GeolocationUavConfig& drawn = config.uavs[uav];
-  const double radius =
-      drawn.model.speed * drawn.model.speed / (kGravity * std::tan(drawn.model.bank_limit));
-  const Eigen::Vector2d position(drawn.initial_pose.x, drawn.initial_pose.y);
-  const Eigen::Vector2d left(-std::sin(drawn.initial_pose.heading),
-                             std::cos(drawn.initial_pose.heading));
-  for (double side : {1.0, -1.0}) {
-    const Eigen::Vector2d centre = position + side * radius * left;
-    const double reach = radius + margin;
-    bool clear = (centre.array() - reach >= region.area().min_corner.array()).all() &&
-                 (centre.array() + reach <= region.area().max_corner.array()).all();
-    for (const NoGoZone& zone : region.zones()) {
-      clear = clear && (centre - zone.centre).norm() >= reach + zone.radius;
+  const UavModel model(drawn.model);
+  const double bank = drawn.model.bank_limit;
+  const double rate = drawn.model.roll_rate_limit;
+  const double radius = drawn.model.speed * drawn.model.speed / (kGravity * std::tan(bank));
+  auto clear = [&](const Eigen::Vector2d& point) {
+    const WorkingArea& area = region.area();
+    if (!((point.array() - kMargin >= area.min_corner.array()).all() &&
+          (point.array() + kMargin <= area.max_corner.array()).all())) {
+      return false;
     }
-    if (clear) return true;
+    return std::none_of(region.zones().begin(), region.zones().end(), [&](const NoGoZone& zone) {
+      return (point - zone.centre).norm() < zone.radius + kMargin;
+    });
+  };
+  for (double side : {1.0, -1.0}) {
+    UavPose pose = drawn.initial_pose;
+    bool ok = clear({pose.x, pose.y});
+    for (int step = 0; ok && std::abs(side * bank - pose.roll) > rate + 1e-12; ++step) {
+      const double roll = pose.roll + std::copysign(rate, side * bank - pose.roll);
+      for (int s = 1; s <= kSamples && ok; ++s) {
+        const UavPose sample = model.propagate(pose, roll, config.step_seconds * s / kSamples);
+        ok = clear({sample.x, sample.y});
+      }
+      pose = model.propagate(pose, roll, config.step_seconds);
+    }
+    if (!ok) continue;
+    const Eigen::Vector2d left(-std::sin(pose.heading), std::cos(pose.heading));
+    const Eigen::Vector2d centre = Eigen::Vector2d(pose.x, pose.y) + side * radius * left;
+    const double reach = radius + kMargin;
+    ok = (centre.array() - reach >= region.area().min_corner.array()).all() &&
+         (centre.array() + reach <= region.area().max_corner.array()).all();
+    for (const NoGoZone& zone : region.zones()) {
+      const double distance = (centre - zone.centre).norm();
+      ok = ok && (distance >= reach + zone.radius || distance + zone.radius + kMargin <= radius);
+    }
+    if (ok) return true;
   }
   return false;
+}
+
+/// True if the UAV starts inside a zone of the scenario's step-0 belief.
+bool startsInsideZone(const GeolocationMissionConfig& config, std::size_t uav) {
+  const GeolocationPlanner planner(geolocationPlannerConfig(config));
+  const SafeRegion region = planner.safeRegion(initialGeolocationBelief(config));
+  const Eigen::Vector2d start(config.uavs[uav].initial_pose.x, config.uavs[uav].initial_pose.y);
+  return std::any_of(region.zones().begin(), region.zones().end(),
+                     [&](const NoGoZone& zone) { return zone.contains(start); });
 }
 
 std::string numberList(const std::vector<double>& values) {
@@ -229,10 +266,19 @@ StressScenario stressScenario(std::uint64_t seed, int index, int steps, double d
     const auto& config = std::get<GeolocationMissionConfig>(scenario.mission);
     bool viable = true;
     for (std::size_t i = 0; i < config.uavs.size() && viable; ++i) {
-      if (i == 0 && result.start_inside_zone) continue;
-      viable = hasSafeLoiter(config, i, uavs[i].rollInDistance(step_seconds));
+      if (i == 0 && result.start_inside_zone) {
+        // Placed inside a zone, unless the clamp into the area moved it out: then it is an
+        // ordinary start and must have a safe loiter.
+        result.start_inside_zone = startsInsideZone(config, i);
+        if (result.start_inside_zone) continue;
+      }
+      viable = hasSafeLoiter(config, i);
     }
-    if (viable || attempt >= 50) return result;
+    if (viable) return result;
+    if (attempt >= kMaxAttempts) {
+      throw std::runtime_error("stress scenario " + std::to_string(index) + ": no start with a " +
+                               "safe loiter in " + std::to_string(kMaxAttempts) + " draws");
+    }
   }
 }
 

@@ -47,9 +47,9 @@ experiment() {  # experiment OUT TRIALS [extra flags]
   local out=$1 trials=$2; shift 2
   "$igmpc" experiment table2 --trials "$trials" --steps 2 --horizons 2 --jobs 2 --out "$out" "$@"
 }
-# Rows with a whole line of 10 cells; the rest is what is wrong.
+# Rows with a whole line of 14 cells; the rest is what is wrong.
 check_rows() {  # check_rows CSV EXPECTED_ROWS
-  awk -F, 'NR > 1 && NF != 10 {print FILENAME ":" NR ": " NF " cells"; bad = 1} END {exit bad}' "$1" \
+  awk -F, 'NR > 1 && NF != 14 {print FILENAME ":" NR ": " NF " cells"; bad = 1} END {exit bad}' "$1" \
     || fail "$1 has a damaged row"
   [ -z "$(tail -c 1 "$1")" ] || fail "$1 does not end with a newline"
   local rows=$(($(wc -l <"$1") - 1))
@@ -141,9 +141,9 @@ damaged)
     [ "$(numbers "$out/results.csv")" = "$(numbers "$work/complete.csv")" ] || fail "the rerun trial differs"
   done
   # A row with an empty number and its newline (an edit, not a cut) is damaged too.
-  { head -n -1 "$work/complete.csv"; echo "$(echo "$last" | cut -d, -f1-9),"; } >"$out/results.csv"
+  { head -n -1 "$work/complete.csv"; echo "$(echo "$last" | cut -d, -f1-13),"; } >"$out/results.csv"
   experiment "$out" 2 >"$work/resume.log" 2>&1 || { cat "$work/resume.log"; fail "resume after an empty cell"; }
-  grep -q "results.csv:7: damaged last row (max_planning_ms '' is not a number)" "$work/resume.log" \
+  grep -q "results.csv:7: damaged last row (area_violation_steps '' is not a number)" "$work/resume.log" \
     || { cat "$work/resume.log"; fail "the empty cell was not named"; }
   check_rows "$out/results.csv" 6
   # Before the last row a damaged row (two glued together) or a repeated trial is refused.
@@ -152,7 +152,7 @@ damaged)
   cp "$out/results.csv" "$work/glued.csv"
   status=0
   experiment "$out" 2 >"$work/glued.log" 2>&1 || status=$?
-  [ "$status" -eq 1 ] && grep -q "results.csv:2: damaged row (15 cells, expected 10) before the last row" "$work/glued.log" \
+  [ "$status" -eq 1 ] && grep -q "results.csv:2: damaged row (19 cells, expected 14) before the last row" "$work/glued.log" \
     && cmp -s "$out/results.csv" "$work/glued.csv" || { cat "$work/glued.log"; fail "a glued row was not refused"; }
   { cat "$work/complete.csv"; sed -n 3p "$work/complete.csv"; } >"$out/results.csv"
   status=0

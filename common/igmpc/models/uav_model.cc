@@ -49,6 +49,12 @@ bool UavModel::admissible(const UavPose& pose, double roll_command) const {
   return std::abs(roll_command - pose.roll) <= parameters_.roll_rate_limit + 1e-12;
 }
 
+double UavModel::rollTowards(double current, double target) const {
+  const double rate = parameters_.roll_rate_limit;
+  if (std::abs(target - current) <= rate + 1e-12) return target;
+  return target > current ? current + rate : current - rate;
+}
+
 double UavModel::turnRate(double roll) const {
   return kGravity * std::tan(roll) / parameters_.speed;
 }

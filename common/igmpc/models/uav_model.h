@@ -72,6 +72,9 @@ class UavModel {
   /// True if the command respects the bank limit and, from the pose's current roll, the
   /// roll-rate limit (the admissible set U_i(k) of eq. 2).
   bool admissible(const UavPose& pose, double roll_command) const;
+  /// The roll command nearest `target` that the roll-rate limit allows from roll `current`:
+  /// `target` itself if it is within one step (admissible's tolerance), else one step towards it.
+  double rollTowards(double current, double target) const;
 
   /// Turn rate [rad/s] for a roll [rad].
   double turnRate(double roll) const;

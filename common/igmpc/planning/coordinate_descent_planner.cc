@@ -43,8 +43,7 @@ GeolocationPrediction blockProblem(const GeolocationPrediction& joint, const Blo
   }
   return GeolocationPrediction(std::move(uavs), std::move(poses),
                                GeolocationBelief(std::move(targets)), joint.safeRegion(),
-                               objective, joint.stepSeconds(), joint.arcSamples(),
-                               joint.safety());
+                               objective, joint.stepSeconds(), joint.arcSamples());
 }
 
 /// The extreme-eigenvalue objectives are flat wherever the extreme target is out of reach: no

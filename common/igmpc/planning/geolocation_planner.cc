@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <optional>
 
 #include "igmpc/core/error.h"
@@ -16,8 +17,7 @@ constexpr double kSearchMarginShare = 0.005;
 
 }  // namespace
 
-GeolocationPlanner::GeolocationPlanner(GeolocationPlannerConfig config,
-                                       GeolocationRefiner* refiner)
+GeolocationPlanner::GeolocationPlanner(GeolocationPlannerConfig config, GeolocationRefiner* refiner)
     : config_(std::move(config)), refiner_(refiner) {
   if (config_.fixed_rolls.size() != config_.uavs.size()) {
     throw InvalidArgument("GeolocationPlanner: one fixed roll per UAV expected");
@@ -61,48 +61,99 @@ std::vector<double> GeolocationPlanner::firstControls(const GeolocationPlanningR
   return controls;
 }
 
-std::vector<double> GeolocationPlanner::safeFallback(const std::vector<UavPose>& poses,
-                                                     const GeolocationBelief& belief) const {
-  // Constraints bind each UAV alone, so each takes its first option that is feasible and leaves
-  // an escape, or else the option nearest its current roll.
-  const SafeRegion region = planningRegion(poses, belief);
-  std::vector<double> controls;
-  for (std::size_t i = 0; i < poses.size(); ++i) {
-    const GeolocationPrediction alone({config_.uavs[i]}, {poses[i]}, belief, region,
-                                      Objective(Measure::kTrace, MatrixKind::kInformation),
-                                      config_.step_seconds, config_.arc_samples);
-    const std::vector<double>& options = config_.uavs[i].roll_options;
-    double chosen = options.front();
-    for (double option : options) {
-      if (std::abs(option - poses[i].roll) < std::abs(chosen - poses[i].roll)) chosen = option;
-    }
-    // The options first; if none keeps clear (an estimate update can move a zone next to the
-    // UAV), every admissible roll within the bank limit, steepest last, so a UAV turns harder
-    // than its options rather than enter a zone.
-    std::vector<double> candidates = options;
-    const double bank_limit = config_.uavs[i].model.parameters().bank_limit;
-    constexpr int kRollSamples = 12;  // per side of level
-    for (int k = 0; k <= kRollSamples; ++k) {
-      const double roll = bank_limit * k / kRollSamples;
-      candidates.push_back(roll);
-      if (k > 0) candidates.push_back(-roll);
-    }
-    GeolocationPrediction::Node next;
-    bool viable_found = false;
-    std::optional<double> feasible;
+namespace {
+
+/// UAV `uav`'s controls of `plan` step by step (each decision held for its hold_steps).
+std::vector<double> stepControls(const Plan<double>& plan, std::size_t uav) {
+  std::vector<double> rolls;
+  for (const std::vector<double>& joint : plan.controls) {
+    if (uav >= joint.size()) return {};
+    rolls.insert(rolls.end(), std::max(plan.hold_steps, 1), joint[uav]);
+  }
+  return rolls;
+}
+
+}  // namespace
+
+std::vector<double> GeolocationPlanner::lastResort(
+    std::span<const std::unique_ptr<GeolocationPrediction>> alone) const {
+  // The options first; if none keeps clear (an estimate update can move a zone next to the UAV),
+  // a sweep of the admissible rolls, steepest last, so a UAV turns harder than its options
+  // rather than enter a zone.
+  const UavPose& pose = alone.front()->root().poses.front();
+  const std::span<const double> options = alone.front()->options(0);
+  double nearest = options.front();
+  for (double option : options) {
+    if (std::abs(option - pose.roll) < std::abs(nearest - pose.roll)) nearest = option;
+  }
+  // The admissible rolls of this step (bank and roll-rate limits), 25 of them, level first.
+  const UavParameters& limits = alone.front()->uavs().front().model.parameters();
+  const double low = std::max(-limits.bank_limit, pose.roll - limits.roll_rate_limit);
+  const double high = std::min(limits.bank_limit, pose.roll + limits.roll_rate_limit);
+  constexpr int kRollSamples = 24;
+  std::vector<double> sweep;
+  for (int k = 0; k <= kRollSamples; ++k) sweep.push_back(low + (high - low) * k / kRollSamples);
+  std::stable_sort(sweep.begin(), sweep.end(),
+                   [](double a, double b) { return std::abs(a) < std::abs(b); });
+  std::vector<double> candidates(options.begin(), options.end());
+  candidates.insert(candidates.end(), sweep.begin(), sweep.end());
+  // Viable in the first region that has such a roll, else feasible in the first that has one.
+  GeolocationPrediction::Node next;
+  std::optional<double> feasible;
+  for (const std::unique_ptr<GeolocationPrediction>& problem : alone) {
     for (double candidate : candidates) {
-      if (!alone.expand(alone.root(), std::span(&candidate, 1), 1, &next)) continue;
-      if (alone.viable(next)) {
-        chosen = candidate;
-        viable_found = true;
-        break;
-      }
+      if (!problem->expand(problem->root(), std::span(&candidate, 1), 1, &next)) continue;
+      if (problem->viable(next)) return {candidate};
       if (!feasible) feasible = candidate;
     }
-    if (!viable_found && feasible) chosen = *feasible;
-    controls.push_back(chosen);
   }
-  return controls;
+  return {feasible.value_or(nearest)};
+}
+
+Plan<double> GeolocationPlanner::safeFallback(const std::vector<UavPose>& poses,
+                                              const GeolocationBelief& belief,
+                                              const Plan<double>* previous_plan) const {
+  // Constraints bind each UAV alone, so each UAV takes the first of: what remains of its part of
+  // the previous plan, if it is still clear and ends where a loiter is (the plan that made this
+  // state safe); the shortest safe manoeuvre (GeolocationPrediction::safeManoeuvre) against the
+  // planning region, then against the paper's zones; the last resort.
+  const std::array<SafeRegion, 2> regions = {planningRegion(poses, belief), safeRegion(belief)};
+  const int steps = std::max(config_.settings.horizon, 1);
+  const Objective objective(Measure::kTrace, MatrixKind::kInformation);
+  std::vector<std::vector<double>> per_uav;
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    std::vector<std::unique_ptr<GeolocationPrediction>> alone;
+    for (const SafeRegion& region : regions) {
+      alone.push_back(std::make_unique<GeolocationPrediction>(
+          std::vector<PlanningUav>{config_.uavs[i]}, std::vector<UavPose>{poses[i]}, belief, region,
+          objective, config_.step_seconds, config_.arc_samples));
+    }
+    std::vector<double> rolls;
+    if (previous_plan != nullptr) {
+      std::vector<double> remaining = stepControls(*previous_plan, i);
+      if (!remaining.empty()) remaining.erase(remaining.begin());
+      std::vector<std::vector<double>> controls;
+      for (double roll : remaining) controls.push_back({roll});
+      const auto end = controls.empty() ? std::nullopt : alone.front()->rollout(controls);
+      if (end && alone.front()->viable(*end)) rolls = std::move(remaining);
+    }
+    for (std::size_t r = 0; r < alone.size() && rolls.empty(); ++r) {
+      rolls = alone[r]->safeManoeuvre(0, steps).value_or(std::vector<double>{});
+    }
+    if (rolls.empty()) rolls = lastResort(alone);
+    per_uav.push_back(std::move(rolls));
+  }
+  std::size_t length = 0;
+  for (const std::vector<double>& rolls : per_uav) length = std::max(length, rolls.size());
+  Plan<double> plan;
+  for (std::size_t t = 0; t < length; ++t) {
+    std::vector<double> joint;
+    for (const std::vector<double>& rolls : per_uav) {
+      joint.push_back(rolls[std::min(t, rolls.size() - 1)]);  // the shorter ones hold their last
+    }
+    plan.controls.push_back(std::move(joint));
+  }
+  return plan;
 }
 
 bool GeolocationPlanner::feasibleStep(const std::vector<UavPose>& poses,
@@ -115,12 +166,9 @@ bool GeolocationPlanner::feasibleStep(const std::vector<UavPose>& poses,
   return problem.expand(problem.root(), controls, 1, &next);
 }
 
-GeolocationPlanningResult GeolocationPlanner::plan(const std::vector<UavPose>& poses,
-                                                   const GeolocationBelief& belief,
-                                                   const Objective& objective,
-                                                   std::mt19937_64& random,
-                                                   const Deadline& deadline,
-                                                   const Plan<double>* previous_plan) const {
+GeolocationPlanningResult GeolocationPlanner::plan(
+    const std::vector<UavPose>& poses, const GeolocationBelief& belief, const Objective& objective,
+    std::mt19937_64& random, const Deadline& deadline, const Plan<double>* previous_plan) const {
   const GeolocationPrediction problem(config_.uavs, poses, belief, planningRegion(poses, belief),
                                       objective, config_.step_seconds, config_.arc_samples);
   GeolocationPlanningResult result;
@@ -146,9 +194,15 @@ GeolocationPlanningResult GeolocationPlanner::plan(const std::vector<UavPose>& p
     result.plan = planWithStrategy(problem, config_.settings, std::span(config_.fixed_rolls),
                                    random, search_deadline, previous_plan);
   }
-  // No plan (none feasible, or none found by the deadline): the safety fallback's one step.
-  const bool searched = !result.plan.empty();
-  if (!searched) result.plan.controls.push_back(safeFallback(poses, belief));
+  // No plan of the full horizon (none feasible, or none found by the deadline): the safety
+  // fallback, never the prefix of an infeasible plan (it may lead where no continuation is safe).
+  const bool searched = !result.plan.empty() && result.plan.status != PlannerStatus::kInfeasible;
+  if (!searched) {
+    Plan<double> fallback = safeFallback(poses, belief, previous_plan);
+    result.plan.controls = std::move(fallback.controls);
+    result.plan.options.clear();
+    result.plan.hold_steps = 1;
+  }
   result.seed_score = result.plan.score;
   const bool refinable = config_.settings.refine && refiner_ != nullptr && searched &&
                          config_.settings.strategy == Strategy::kMpc &&

@@ -1,7 +1,9 @@
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <random>
+#include <span>
 #include <vector>
 
 #include "igmpc/constraints/no_go_zone.h"
@@ -20,7 +22,7 @@ struct GeolocationPlannerConfig {
   std::vector<PlanningUav> uavs;
   std::vector<double> fixed_rolls;  ///< Per UAV: the constant roll of the fixed strategy [rad].
   WorkingArea area;
-  double safety_distance = 20.0;    ///< Added to each target's 95% ellipse major axis [m].
+  double safety_distance = 20.0;  ///< Added to each target's 95% ellipse major axis [m].
   /// The planner keeps clear of each zone widened by this many standard deviations of the shift
   /// the next update can give its estimate (nextUpdateShiftStddev); 0: the zones alone.
   double zone_shift_sigmas = 3.0;
@@ -70,23 +72,33 @@ class GeolocationPlanner {
   std::vector<double> firstControls(const GeolocationPlanningResult& result,
                                     const std::vector<UavPose>& poses) const;
 
-  /// The joint control when the strategy found no plan at all: per UAV, its first option that
-  /// is feasible and viable, else the first feasible and viable roll of a sweep of the whole
-  /// bank range (level first, steepest last), else the first feasible one, else the option
-  /// nearest its current roll. plan() uses it, so a result's plan is never empty.
-  std::vector<double> safeFallback(const std::vector<UavPose>& poses,
-                                   const GeolocationBelief& belief) const;
+  /// The plan when the strategy found none of the full horizon (recursive feasibility, docs/
+  /// models.md "Plans that can always go on"). Per UAV: what remains of its part of
+  /// `previous_plan` (may be null) if that is still clear and ends where a loiter is; else the
+  /// shortest safe manoeuvre from its pose (turn, level, loiter; back into the area first if it
+  /// is outside) against the planning region, then against the paper's zones; else the last
+  /// resort (lastResort). Never empty; its length is the horizon or the committed remainder's.
+  Plan<double> safeFallback(const std::vector<UavPose>& poses, const GeolocationBelief& belief,
+                            const Plan<double>* previous_plan = nullptr) const;
 
   /// `previous_plan` (may be null) is the plan of the previous step: coordinate descent
   /// (settings.team_search) seeds from it shifted by one step, and MPC flies it on (shifted by
   /// one step) when it scores as well as the new optimum, so that an observation predicted at
   /// the end of the horizon is not postponed step after step (see keepCommittedPlanOnTies).
-  GeolocationPlanningResult plan(const std::vector<UavPose>& poses,
-                                 const GeolocationBelief& belief, const Objective& objective,
-                                 std::mt19937_64& random, const Deadline& deadline,
+  GeolocationPlanningResult plan(const std::vector<UavPose>& poses, const GeolocationBelief& belief,
+                                 const Objective& objective, std::mt19937_64& random,
+                                 const Deadline& deadline,
                                  const Plan<double>* previous_plan = nullptr) const;
 
  private:
+  /// One UAV's roll when no safe manoeuvre exists (a zone moved onto it), from its problems
+  /// `alone` against the planning region and then the paper's zones: in the first of them that
+  /// has one, its first option that is feasible and viable, else the first feasible and viable roll
+  /// of a sweep of the rolls the bank and roll-rate limits admit this step (level first, steepest
+  /// last), else the first feasible one, else the option nearest its current roll.
+  std::vector<double> lastResort(
+      std::span<const std::unique_ptr<GeolocationPrediction>> alone) const;
+
   GeolocationPlannerConfig config_;
   GeolocationRefiner* refiner_;
 };

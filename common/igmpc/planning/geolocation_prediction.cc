@@ -64,14 +64,12 @@ GeolocationPrediction::GeolocationPrediction(std::vector<PlanningUav> uavs,
                                              std::vector<UavPose> poses,
                                              const GeolocationBelief& belief,
                                              SafeRegion safe_region, Objective objective,
-                                             double step_seconds, int arc_samples,
-                                             SafetyLookahead safety)
+                                             double step_seconds, int arc_samples)
     : uavs_(std::move(uavs)),
       safe_region_(std::move(safe_region)),
       objective_(objective),
       step_seconds_(step_seconds),
-      arc_samples_(arc_samples),
-      safety_(safety) {
+      arc_samples_(arc_samples) {
   if (poses.size() != uavs_.size()) {
     throw InvalidArgument("GeolocationPrediction: one pose per UAV expected");
   }
@@ -89,6 +87,22 @@ GeolocationPrediction::GeolocationPrediction(std::vector<PlanningUav> uavs,
     arcs_.push_back(std::move(arcs));
     // Every sub-point lies within the arc length of the step's start (chord <= arc).
     reach_.push_back(uav.model.parameters().speed * step_seconds_);
+    const double bank = uav.model.parameters().bank_limit;
+    const double rate = uav.model.parameters().roll_rate_limit;
+    std::vector<std::array<std::vector<Arc>, 2>> roll_ins;
+    for (double roll : uav.roll_options) {
+      std::array<std::vector<Arc>, 2> sides;
+      for (int side = 0; side < 2; ++side) {
+        const double target = side == 0 ? bank : -bank;
+        for (double now = roll; rate > 0.0 && uav.model.rollTowards(now, target) != target;) {
+          now = uav.model.rollTowards(now, target);
+          sides[side].push_back(makeArc(uav.model, now));
+        }
+      }
+      roll_ins.push_back(std::move(sides));
+    }
+    roll_ins_.push_back(std::move(roll_ins));
+    loiter_bulge_.push_back(makeArc(uav.model, bank).bulge);
   }
   root_.poses = std::move(poses);
   for (const UavPose& pose : root_.poses) {
@@ -173,12 +187,14 @@ const GeolocationPrediction::Arc& GeolocationPrediction::arcFor(int uav, double 
 }
 
 bool GeolocationPrediction::pathClear(int uav, std::span<const Eigen::Vector2d> points,
-                                      double bulge) const {
+                                      double bulge, bool returning) const {
   // WorkingArea::contains, inlined: the box is convex, so the vertices of the chords suffice, and
   // the arc stays within `bulge` of its chords: the sub-samples must be that far inside.
   const Eigen::Vector2d low = safe_region_.area().min_corner.array() + bulge;
   const Eigen::Vector2d high = safe_region_.area().max_corner.array() - bulge;
-  for (std::size_t i = 0; i < points.size(); ++i) {
+  // A returning UAV (outside the area, flying back) is held to the zones alone.
+  const std::size_t area_checked = returning ? 0 : points.size();
+  for (std::size_t i = 0; i < area_checked; ++i) {
     const Eigen::Vector2d& point = points[i];
     const double margin = i == 0 ? bulge : 0.0;  // the start is a pose already flown to
     if (!(point.x() >= low.x() - margin && point.y() >= low.y() - margin &&
@@ -211,7 +227,7 @@ bool GeolocationPrediction::pathClear(int uav, std::span<const Eigen::Vector2d> 
 }
 
 bool GeolocationPrediction::flyStep(int uav, const Arc& arc, UavPose* pose,
-                                    Eigen::Vector2d* direction) const {
+                                    Eigen::Vector2d* direction, bool returning) const {
   if (!uavs_[uav].model.admissible(*pose, arc.roll)) return false;
   std::array<Eigen::Vector2d, kMaxArcSamples + 1> points;
   const Eigen::Vector2d start(pose->x, pose->y);
@@ -222,7 +238,9 @@ bool GeolocationPrediction::flyStep(int uav, const Arc& arc, UavPose* pose,
     points[s + 1] =
         start + Eigen::Vector2d(ch * body.x() - sh * body.y(), sh * body.x() + ch * body.y());
   }
-  if (!pathClear(uav, std::span(points.data(), arc_samples_ + 1), arc.bulge)) return false;
+  if (!pathClear(uav, std::span(points.data(), arc_samples_ + 1), arc.bulge, returning)) {
+    return false;
+  }
   pose->x = points[arc_samples_].x();
   pose->y = points[arc_samples_].y();
   pose->heading = wrapStep(pose->heading + arc.swept);
@@ -290,19 +308,67 @@ bool GeolocationPrediction::expand(const Node& parent, std::span<const double> j
   return true;
 }
 
-bool GeolocationPrediction::escapes(int uav, const UavPose& pose, const Eigen::Vector2d& direction,
-                                    int decisions_left) const {
-  if (decisions_left == 0) return true;
-  for (const Arc& arc : arcs_[uav]) {
+double GeolocationPrediction::loiterRadius(int uav) const {
+  const UavParameters& parameters = uavs_[uav].model.parameters();
+  return parameters.speed / std::abs(uavs_[uav].model.turnRate(parameters.bank_limit));
+}
+
+bool GeolocationPrediction::circleClear(int uav, const UavPose& pose,
+                                        const Eigen::Vector2d& direction, double roll,
+                                        double margin) const {
+  // Turning left (roll > 0) the centre lies to the left of the heading, at the circle's radius.
+  const double radius = loiterRadius(uav);
+  const Eigen::Vector2d left(-direction.y(), direction.x());
+  const Eigen::Vector2d centre =
+      Eigen::Vector2d(pose.x, pose.y) + (roll > 0.0 ? radius : -radius) * left;
+  const WorkingArea& area = safe_region_.area();
+  const double reach = radius + margin;
+  if (!((centre.array() - reach >= area.min_corner.array()).all() &&
+        (centre.array() + reach <= area.max_corner.array()).all())) {
+    return false;
+  }
+  // The circle misses a zone's disc if the disc lies wholly outside it or wholly within it.
+  for (const NoGoZone& zone : safe_region_.zones()) {
+    const double distance = (centre - zone.centre).norm();
+    const bool outside = distance >= radius + zone.radius + margin;
+    const bool within = distance + zone.radius + margin <= radius;
+    if (!outside && !within) return false;
+  }
+  return true;
+}
+
+std::optional<double> GeolocationPrediction::loiterRoll(int uav, const UavPose& pose,
+                                                        const Eigen::Vector2d& direction) const {
+  const UavModel& model = uavs_[uav].model;
+  const UavParameters& parameters = model.parameters();
+  const double bank = parameters.bank_limit;
+  if (!(bank > 0.0)) return std::nullopt;  // a UAV that cannot turn has no loiter
+  const double margin = loiter_bulge_[uav] + 1e-6 * (1.0 + loiterRadius(uav));
+  const std::vector<double>& options = uavs_[uav].roll_options;
+  int option = -1;
+  for (std::size_t c = 0; c < options.size() && option < 0; ++c) {
+    if (options[c] == pose.roll) option = static_cast<int>(c);
+  }
+  for (int side = 0; side < 2; ++side) {
+    const double target = side == 0 ? bank : -bank;
     UavPose next = pose;
     Eigen::Vector2d next_direction = direction;
     bool clear = true;
-    for (int step = 0; step < safety_.hold_steps && clear; ++step) {
-      clear = flyStep(uav, arc, &next, &next_direction);
+    if (option >= 0) {  // the roll-in arcs are precomputed for every option's roll
+      for (const Arc& arc : roll_ins_[uav][option][side]) {
+        if (!(clear = flyStep(uav, arc, &next, &next_direction))) break;
+      }
+    } else {
+      const double rate = parameters.roll_rate_limit;
+      while (clear && rate > 0.0 && model.rollTowards(next.roll, target) != target) {
+        clear = flyStep(uav, makeArc(model, model.rollTowards(next.roll, target)), &next,
+                        &next_direction);
+      }
     }
-    if (clear && escapes(uav, next, next_direction, decisions_left - 1)) return true;
+    if (!clear || model.rollTowards(next.roll, target) != target) continue;
+    if (circleClear(uav, next, next_direction, target, margin)) return target;
   }
-  return false;
+  return std::nullopt;
 }
 
 bool GeolocationPrediction::viable(const Node& node) const {
@@ -310,7 +376,7 @@ bool GeolocationPrediction::viable(const Node& node) const {
   for (std::size_t i = 0; i < uavs_.size(); ++i) {
     const Eigen::Vector2d direction =
         cached ? node.heading_directions[i] : headingDirection(node.poses[i].heading);
-    if (!escapes(static_cast<int>(i), node.poses[i], direction, safety_.decisions)) return false;
+    if (!loiterRoll(static_cast<int>(i), node.poses[i], direction)) return false;
   }
   return true;
 }

@@ -22,17 +22,6 @@ struct PlanningUav {
   std::vector<double> roll_options;  ///< [rad]
 };
 
-/// Recursive feasibility: a plan's last pose must leave each UAV a way to keep clear of every
-/// zone and the boundary for `decisions` more decisions of `hold_steps` steps each (a cheap
-/// search over positions only). Without it a short-sighted plan can fly into a pocket from which
-/// every option enters a zone. decisions = 0 switches it off.
-/// The default (3 decisions of 4 steps) covers a half turn of a UAV at its bank limit for the
-/// shipped scenarios; SPLAM uses the same count of its shorter steps.
-struct SafetyLookahead {
-  int decisions = 3;
-  int hold_steps = 4;
-};
-
 /// The N-step prediction of the geolocation mission (eq. 26) under Assumptions I and II: target
 /// estimates are held at time k, visibility is predicted from them, information accumulates
 /// H^T R^-1 H, and the safe region is fixed over the horizon. A tree-search problem for
@@ -110,16 +99,34 @@ class GeolocationPrediction {
   /// `arc_samples` is how many sub-points of each step's arc are checked against the zones.
   GeolocationPrediction(std::vector<PlanningUav> uavs, std::vector<UavPose> poses,
                         const GeolocationBelief& belief, SafeRegion safe_region,
-                        Objective objective, double step_seconds, int arc_samples = 4,
-                        SafetyLookahead safety = {});
+                        Objective objective, double step_seconds, int arc_samples = 4);
 
   int robotCount() const { return static_cast<int>(uavs_.size()); }
   int targetCount() const { return static_cast<int>(estimates_.size()); }
   std::span<const double> options(int robot) const { return uavs_[robot].roll_options; }
   const Node& root() const { return root_; }
   bool expand(const Node& parent, std::span<const double> joint, int hold_steps, Node* child) const;
-  /// True if every UAV can still keep clear of the zones after `node` (SafetyLookahead).
+  /// True if every UAV can loiter clear of everything from `node` (loiterClear): the terminal
+  /// condition of every plan, which makes the constraints recursively feasible.
   bool viable(const Node& node) const;
+  /// The terminal set (recursive feasibility, docs/models.md "Plans that can always go on"): the
+  /// roll of a loiter the UAV can fly for ever from `pose` (heading (cos, sin) `direction`): roll
+  /// towards the bank limit of one side at the roll-rate limit, then hold it, with every roll-in
+  /// step clear as any step and the circle inside the area and clear of every zone by the arcs'
+  /// bulge (closed form). Left first; nullopt if neither side is clear. What remains of such a
+  /// manoeuvre after a step is one again, so a plan that ends here leaves the next step a safe
+  /// continuation, whatever the options are, while the zones do not move (Assumption I).
+  std::optional<double> loiterRoll(int uav, const UavPose& pose,
+                                   const Eigen::Vector2d& direction) const;
+  /// The rolls of the first `steps` steps of the shortest safe manoeuvre from UAV `uav`'s root
+  /// pose: turn towards one side at the roll-rate limit for k steps, roll towards level for m
+  /// steps, then loiter (loiterRoll), k + m smallest, left before right at equal length. A UAV
+  /// outside the working area may fly outside it until it is back in (the shortest return);
+  /// the zones are kept clear throughout. nullopt if no such manoeuvre of at most a full turn
+  /// and a crossing of the area exists.
+  std::optional<std::vector<double>> safeManoeuvre(int uav, int steps) const;
+  /// Radius of UAV `uav`'s loiter circle at its bank limit [m].
+  double loiterRadius(int uav) const;
   double score(const Node& node) const { return objective_.score(value(node)); }
   double value(const Node& node) const;
   int observations(const Node& node) const { return node.observations; }
@@ -154,7 +161,6 @@ class GeolocationPrediction {
   /// fixed array of this size (no allocation while the tree is searched). At 64, a 30 m step at the
   /// paper's 30 deg bank is checked as chords of 0.47 m that stray 0.2 mm from the arc.
   static constexpr int kMaxArcSamples = 64;
-  const SafetyLookahead& safety() const { return safety_; }
 
  private:
   /// One step at a constant roll, in the body frame of the step's start pose: a step from any
@@ -178,17 +184,22 @@ class GeolocationPrediction {
   /// The UAV's precomputed arc for `roll` if it is one of its options, else `scratch` filled.
   const Arc& arcFor(int uav, double roll, Arc* scratch) const;
   /// Moves `pose` one step along `arc`; false if the roll is inadmissible or the arc leaves the
-  /// safe region. `direction` is (cos, sin) of the heading, updated with it.
-  bool flyStep(int uav, const Arc& arc, UavPose* pose, Eigen::Vector2d* direction) const;
+  /// safe region. `direction` is (cos, sin) of the heading, updated with it. With `returning`
+  /// the working area is not enforced (a UAV outside it, flying back); the zones are.
+  bool flyStep(int uav, const Arc& arc, UavPose* pose, Eigen::Vector2d* direction,
+               bool returning = false) const;
   /// SafeRegion::containsPath with zones out of reach of the step skipped, for the chords of an
-  /// arc that bulges `bulge` beyond them.
-  bool pathClear(int uav, std::span<const Eigen::Vector2d> points, double bulge) const;
+  /// arc that bulges `bulge` beyond them; the area only unless `returning`.
+  bool pathClear(int uav, std::span<const Eigen::Vector2d> points, double bulge,
+                 bool returning = false) const;
+  /// True if the circle the UAV flies from `pose` at roll `roll` (|roll| > 0) is inside the area
+  /// and clear of every zone by `margin` [m].
+  bool circleClear(int uav, const UavPose& pose, const Eigen::Vector2d& direction, double roll,
+                   double margin) const;
   /// Calls visit(target, H^T R^-1 H) for every target the UAV sees from `pose`.
   template <typename Visit>
   void observe(int uav, const UavPose& pose, const Eigen::Vector2d& direction, const Arc& arc,
                Visit&& visit) const;
-  bool escapes(int uav, const UavPose& pose, const Eigen::Vector2d& direction,
-               int decisions_left) const;
   bool cachesEigenvalues() const;
 
   std::vector<PlanningUav> uavs_;
@@ -197,10 +208,13 @@ class GeolocationPrediction {
   Objective objective_;
   double step_seconds_;
   int arc_samples_;
-  SafetyLookahead safety_;
   Node root_;
   std::vector<std::vector<Arc>> arcs_;  ///< Per UAV and roll option.
-  std::vector<double> reach_;           ///< Per UAV: farthest a sub-point gets in a step [m].
+  /// Per UAV, option and side (left, right): the roll-in arcs of loiterRoll from that option's
+  /// roll, and the bulge of the bank-limit arc (the circle's margin).
+  std::vector<std::vector<std::array<std::vector<Arc>, 2>>> roll_ins_;
+  std::vector<double> loiter_bulge_;
+  std::vector<double> reach_;  ///< Per UAV: farthest a sub-point gets in a step [m].
 };
 
 }  // namespace igmpc

@@ -8,7 +8,7 @@
 #include "igmpc/constraints/no_go_zone.h"
 #include "igmpc/estimation/ekf_slam.h"
 #include "igmpc/objectives/objective.h"
-#include "igmpc/planning/geolocation_prediction.h"
+#include "igmpc/planning/safety_lookahead.h"
 
 namespace igmpc {
 

@@ -34,9 +34,9 @@ TeamSearch parseTeamSearch(const std::string& text);
 /// Planner settings shared by both missions.
 struct PlannerSettings {
   Strategy strategy = Strategy::kMpc;
-  int horizon = 5;             ///< N (decisions) for mpc; greedy always uses 1.
-  int max_doublings = 3;       ///< Horizon doublings allowed when nothing is gained.
-  bool refine = false;         ///< Continuous refinement of the EETS plan (mpc only).
+  int horizon = 5;                 ///< N (decisions) for mpc; greedy always uses 1.
+  int max_doublings = 3;           ///< Horizon doublings allowed when nothing is gained.
+  bool refine = false;             ///< Continuous refinement of the EETS plan (mpc only).
   double deadline_seconds = 1e30;  ///< Planning budget per step; the best-so-far is used after.
   TeamSearch team_search = TeamSearch::kExact;  ///< mpc only.
   /// Threads of the exact search (TreeSearchOptions::threads), in [1, 256]; the plan is the same
@@ -71,13 +71,13 @@ Plan<typename Problem::Control> planWithStrategy(
       return plan;
     }
     case Strategy::kFixed: {
-      // The constant control, unless its next step breaks a hard constraint: then no plan, and
-      // the mission's safety fallback acts (as the paper's random robot stops and turns at the
-      // border).
+      // The constant control, unless its next step breaks a hard constraint or ends where no
+      // safe continuation exists (viable): then no plan, and the mission's safety fallback acts
+      // (as the paper's random robot stops and turns at the border).
       Plan<Control> plan;
       std::vector<Control> joint(fixed_controls.begin(), fixed_controls.end());
       typename Problem::Node child;
-      if (!problem.expand(problem.root(), joint, 1, &child)) return plan;
+      if (!problem.expand(problem.root(), joint, 1, &child) || !problem.viable(child)) return plan;
       plan.controls.push_back(std::move(joint));
       plan.status = PlannerStatus::kExactSolution;
       return plan;
@@ -89,12 +89,14 @@ Plan<typename Problem::Control> planWithStrategy(
       typename Problem::Node child;
       while (true) {
         std::vector<Control> joint;
-        for (int i = 0; i < problem.robotCount(); ++i) joint.push_back(problem.options(i)[digits[i]]);
+        for (int i = 0; i < problem.robotCount(); ++i)
+          joint.push_back(problem.options(i)[digits[i]]);
         if (problem.expand(problem.root(), joint, 1, &child) && problem.viable(child)) {
           feasible.push_back(std::move(joint));
         }
         int i = problem.robotCount() - 1;
-        while (i >= 0 && ++digits[i] == static_cast<int>(problem.options(i).size())) digits[i--] = 0;
+        while (i >= 0 && ++digits[i] == static_cast<int>(problem.options(i).size()))
+          digits[i--] = 0;
         if (i < 0) break;
       }
       Plan<Control> plan;  // empty when nothing is feasible: the mission's fallback acts

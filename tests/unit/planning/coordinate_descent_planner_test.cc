@@ -59,11 +59,10 @@ TEST(CoordinateDescentPlanner, EqualsTheExactOptimumForOneRobot) {
     SCOPED_TRACE(instance);
     const int decisions = 2 + instance % 4;
     const GeolocationPrediction problem =
-        instance % 2 == 0
-            ? testing::randomGeolocationInstance(random, 1, 1 + instance % 4,
-                                                 measureNumber(instance / 2))
-            : testing::spreadGeolocationInstance(random, 1, 2 + instance % 3,
-                                                 measureNumber(instance / 2));
+        instance % 2 == 0 ? testing::randomGeolocationInstance(random, 1, 1 + instance % 4,
+                                                               measureNumber(instance / 2))
+                          : testing::spreadGeolocationInstance(random, 1, 2 + instance % 3,
+                                                               measureNumber(instance / 2));
     TreeSearchOptions options;
     options.decisions = decisions;
     options.max_doublings = 2;
@@ -102,8 +101,7 @@ GeolocationPrediction withEqualPriors(const GeolocationPrediction& problem) {
   }
   return GeolocationPrediction(problem.uavs(), problem.root().poses,
                                GeolocationBelief(std::move(targets)), problem.safeRegion(),
-                               problem.objective(), problem.stepSeconds(), problem.arcSamples(),
-                               problem.safety());
+                               problem.objective(), problem.stepSeconds(), problem.arcSamples());
 }
 
 bool nearlyEqual(double a, double b) { return std::abs(a - b) <= 1e-12 * std::abs(b); }
@@ -116,8 +114,8 @@ TEST(CoordinateDescentPlanner, NeverBeatsTheExactOptimumForSmallTeams) {
     const int robots = 2 + instance % 2;
     const int decisions = robots == 2 ? 3 + instance % 2 : 3;
     const int targets = 3 + instance % 4;
-    const Measure measure = instance % 3 == 0 ? measureNumber(instance / 3)
-                                              : Measure::kMinEigenvalue;
+    const Measure measure =
+        instance % 3 == 0 ? measureNumber(instance / 3) : Measure::kMinEigenvalue;
     const GeolocationPrediction drawn =
         instance % 2 == 0 ? testing::randomGeolocationInstance(random, robots, targets, measure)
                           : testing::spreadGeolocationInstance(random, robots, targets, measure);
@@ -135,10 +133,10 @@ TEST(CoordinateDescentPlanner, NeverBeatsTheExactOptimumForSmallTeams) {
       TreeSearchOptions options;
       options.decisions = decisions;
       options.max_doublings = 1;
-      EXPECT_NE(
-          ExhaustiveTreeSearch<GeolocationPrediction>(options).solve(problem, Deadline::never())
-              .status,
-          PlannerStatus::kExactSolution);
+      EXPECT_NE(ExhaustiveTreeSearch<GeolocationPrediction>(options)
+                    .solve(problem, Deadline::never())
+                    .status,
+                PlannerStatus::kExactSolution);
       continue;
     }
     ++compared;
@@ -288,10 +286,9 @@ TEST(CoordinateDescentPlanner, SeedsFromThePreviousPlanShiftedByOneStep) {
       targets[j].estimate = problem.estimates()[j];
       targets[j].information = problem.root().information[j];
     }
-    const GeolocationPrediction next(problem.uavs(), moved->poses,
-                                     GeolocationBelief(std::move(targets)), problem.safeRegion(),
-                                     problem.objective(), problem.stepSeconds(),
-                                     problem.arcSamples(), problem.safety());
+    const GeolocationPrediction next(
+        problem.uavs(), moved->poses, GeolocationBelief(std::move(targets)), problem.safeRegion(),
+        problem.objective(), problem.stepSeconds(), problem.arcSamples());
     const CoordinateDescentResult second = planner.solve(next, Deadline::never(), &first.plan);
     if (second.plan.empty()) continue;
     expectFeasibleTeamPlan(next, second, decisions);
@@ -360,8 +357,9 @@ TEST(CoordinateDescentPlanner, IsTheGeolocationPlannersTeamSearchWhenConfigured)
   EXPECT_EQ(*result.team_search_status, CoordinateDescentStatus::kConverged);
   // The same as the planner on the problem GeolocationPlanner builds.
   const GeolocationPrediction built(instance.config.uavs, instance.poses, instance.belief,
-                                    planner.safeRegion(instance.belief), objective,
-                                    instance.config.step_seconds, instance.config.arc_samples);
+                                    planner.planningRegion(instance.poses, instance.belief),
+                                    objective, instance.config.step_seconds,
+                                    instance.config.arc_samples);
   const CoordinateDescentResult direct =
       CoordinateDescentPlanner(descentOptions(3, 1)).solve(built, Deadline::never());
   EXPECT_EQ(result.plan.controls, direct.plan.controls);

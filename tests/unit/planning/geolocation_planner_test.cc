@@ -18,7 +18,8 @@ GeolocationPlannerConfig oneUavConfig() {
   parameters.bank_limit = degreesToRadians(45.0);
   parameters.roll_rate_limit = degreesToRadians(60.0);
   GeolocationPlannerConfig config;
-  config.uavs.push_back({UavModel(parameters), BearingElevationCamera(CameraParameters()),
+  config.uavs.push_back({UavModel(parameters),
+                         BearingElevationCamera(CameraParameters()),
                          {0.0, degreesToRadians(-30.0), degreesToRadians(30.0)}});
   config.fixed_rolls = {0.0};
   config.area.min_corner = Eigen::Vector2d(-1000.0, -1000.0);
@@ -58,7 +59,7 @@ TEST(SafeFallback, BanksHarderThanItsOptionsRatherThanEnterAZone) {
   for (double option : config.uavs[0].roll_options) {
     ASSERT_FALSE(planner.feasibleStep({pose}, belief, {option})) << "option " << option;
   }
-  const std::vector<double> fallback = planner.safeFallback({pose}, belief);
+  const std::vector<double> fallback = planner.safeFallback({pose}, belief).controls.front();
   EXPECT_TRUE(planner.feasibleStep({pose}, belief, fallback));
   EXPECT_GT(std::abs(fallback[0]), degreesToRadians(30.0));
   EXPECT_LE(std::abs(fallback[0]), config.uavs[0].model.parameters().bank_limit);
@@ -87,7 +88,8 @@ TEST(SafeFallback, IsFeasibleWheneverAnyAdmissibleRollIs) {
       option_feasible = option_feasible || planner.feasibleStep({pose}, belief, {option});
     }
     no_option_feasible += option_feasible ? 0 : 1;
-    EXPECT_TRUE(planner.feasibleStep({pose}, belief, planner.safeFallback({pose}, belief)))
+    EXPECT_TRUE(
+        planner.feasibleStep({pose}, belief, planner.safeFallback({pose}, belief).controls.front()))
         << "instance " << instance;
   }
   // The instances exercise both paths: an option suffices, and only a harder bank does.
