@@ -317,7 +317,8 @@ bool GeolocationPrediction::circleClear(int uav, const UavPose& pose,
                                         const Eigen::Vector2d& direction, double roll,
                                         double margin) const {
   // Turning left (roll > 0) the centre lies to the left of the heading, at the circle's radius.
-  const double radius = loiterRadius(uav);
+  const double radius =
+      uavs_[uav].model.parameters().speed / std::abs(uavs_[uav].model.turnRate(roll));
   const Eigen::Vector2d left(-direction.y(), direction.x());
   const Eigen::Vector2d centre =
       Eigen::Vector2d(pose.x, pose.y) + (roll > 0.0 ? radius : -radius) * left;
@@ -343,6 +344,15 @@ std::optional<double> GeolocationPrediction::loiterRoll(int uav, const UavPose& 
   const UavParameters& parameters = model.parameters();
   const double bank = parameters.bank_limit;
   if (!(bank > 0.0)) return std::nullopt;  // a UAV that cannot turn has no loiter
+  // The circle the UAV is on: holding its roll needs no roll-in (the fixed strategy's path).
+  if (pose.roll != 0.0 && std::abs(pose.roll) <= bank + 1e-12) {
+    Arc scratch;
+    const Arc& arc = arcFor(uav, pose.roll, &scratch);
+    const double radius = parameters.speed / std::abs(model.turnRate(pose.roll));
+    if (circleClear(uav, pose, direction, pose.roll, arc.bulge + 1e-6 * (1.0 + radius))) {
+      return pose.roll;
+    }
+  }
   const double margin = loiter_bulge_[uav] + 1e-6 * (1.0 + loiterRadius(uav));
   const std::vector<double>& options = uavs_[uav].roll_options;
   int option = -1;

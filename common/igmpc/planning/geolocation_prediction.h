@@ -110,10 +110,11 @@ class GeolocationPrediction {
   /// condition of every plan, which makes the constraints recursively feasible.
   bool viable(const Node& node) const;
   /// The terminal set (recursive feasibility, docs/models.md "Plans that can always go on"): the
-  /// roll of a loiter the UAV can fly for ever from `pose` (heading (cos, sin) `direction`): roll
-  /// towards the bank limit of one side at the roll-rate limit, then hold it, with every roll-in
-  /// step clear as any step and the circle inside the area and clear of every zone by the arcs'
-  /// bulge (closed form). Left first; nullopt if neither side is clear. What remains of such a
+  /// roll of a loiter the UAV can fly for ever from `pose` (heading (cos, sin) `direction`): the
+  /// circle of its current roll if that is not level, else roll towards the bank limit of one
+  /// side at the roll-rate limit and hold it, with every roll-in step clear as any step; the
+  /// circle inside the area and clear of every zone by the arcs' bulge (closed form). Left before
+  /// right; nullopt if no circle is clear. What remains of such a
   /// manoeuvre after a step is one again, so a plan that ends here leaves the next step a safe
   /// continuation, whatever the options are, while the zones do not move (Assumption I).
   std::optional<double> loiterRoll(int uav, const UavPose& pose,
@@ -192,8 +193,8 @@ class GeolocationPrediction {
   /// arc that bulges `bulge` beyond them; the area only unless `returning`.
   bool pathClear(int uav, std::span<const Eigen::Vector2d> points, double bulge,
                  bool returning = false) const;
-  /// True if the circle the UAV flies from `pose` at roll `roll` (|roll| > 0) is inside the area
-  /// and clear of every zone by `margin` [m].
+  /// True if the circle the UAV flies from `pose` holding roll `roll` (|roll| > 0) is inside the
+  /// area and clear of every zone by `margin` [m].
   bool circleClear(int uav, const UavPose& pose, const Eigen::Vector2d& direction, double roll,
                    double margin) const;
   /// Calls visit(target, H^T R^-1 H) for every target the UAV sees from `pose`.

@@ -100,8 +100,10 @@ TEST(LoiterRoll, IsClearExactlyWhenTheFlownCircleIs) {
   const WorkingArea area = square(700.0);
   const UavModel model(gentleUav());
   const double bank = gentleUav().bank_limit;
-  const int full_turn =
-      static_cast<int>(std::ceil(2.0 * kPi / (std::abs(model.turnRate(bank)) * kStep))) + 1;
+  // Steps of a full circle at `roll`, and one more.
+  auto fullTurn = [&](double roll) {
+    return static_cast<int>(std::ceil(2.0 * kPi / (std::abs(model.turnRate(roll)) * kStep))) + 1;
+  };
   std::mt19937_64 random(18);
   int clear = 0, blocked = 0;
   for (int instance = 0; instance < 600; ++instance) {
@@ -110,9 +112,11 @@ TEST(LoiterRoll, IsClearExactlyWhenTheFlownCircleIs) {
     const Eigen::Vector2d direction(std::cos(c.pose.heading), std::sin(c.pose.heading));
     const std::optional<double> loiter = problem.loiterRoll(0, c.pose, direction);
     double best = -std::numeric_limits<double>::infinity();
-    for (double side : {bank, -bank}) {
+    std::vector<double> circles{bank, -bank};
+    if (c.pose.roll != 0.0) circles.push_back(c.pose.roll);  // the circle it is on
+    for (double side : circles) {
       const double flown =
-          clearance(model, c.pose, rollIn(model, c.pose.roll, side), full_turn, c.zones, area);
+          clearance(model, c.pose, rollIn(model, c.pose.roll, side), fullTurn(side), c.zones, area);
       if (loiter && side == *loiter) {
         EXPECT_GE(flown, 0.0) << "instance " << instance;
       }
@@ -188,8 +192,10 @@ TEST(SafeManoeuvre, BringsAUavFromOutsideTheAreaBackAndLoitersInside) {
     EXPECT_LE(outside * step, beyond + kPi * radius + 2.0 * radius + 3.0 * step)
         << "instance " << instance;
     EXPECT_LE(farthest, beyond + 2.0 * radius + 2.0 * step);
-    // It ends circling at the bank limit.
-    EXPECT_EQ(std::abs(rolls->back()), gentleUav().bank_limit);
+    // It ends circling: the last 100 rolls are one turning roll.
+    EXPECT_NE(rolls->back(), 0.0);
+    EXPECT_TRUE(std::all_of(rolls->end() - 100, rolls->end(),
+                            [&](double roll) { return roll == rolls->back(); }));
   }
 }
 
