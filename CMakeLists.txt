@@ -1,5 +1,6 @@
 cmake_minimum_required(VERSION 3.25)
-project(igmpc VERSION 0.1.0 LANGUAGES CXX)
+project(igmpc VERSION 0.2.0 LANGUAGES CXX
+        DESCRIPTION "Planning under uncertainty with Model Predictive Control for information gathering")
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
