@@ -13,8 +13,18 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(IGMPC_WERROR "Treat warnings in igmpc's own code as errors" ON)
-option(IGMPC_BUILD_TESTS "Build the test suite" ON)
+# The parts of igmpc and what each needs besides Eigen (the core needs Eigen alone). A part whose
+# dependency is missing is turned off with one configure message (igmpc_part_off) unless
+# IGMPC_REQUIRE_ALL_PARTS is on, as in deploy/test.sh, which tests everything.
+option(IGMPC_BUILD_SCENARIO
+       "igmpc::scenario (Protobuf): scenario files and run records; the igmpc command" ON)
+option(IGMPC_BUILD_REFINER "igmpc::refine (Ipopt): continuous refinement of plans" ON)
+option(IGMPC_BUILD_RUNTIME
+       "igmpc::dds and igmpc::runtime (Fast DDS, fastddsgen): the fleet's processes" ON)
+option(IGMPC_BUILD_TESTS "Build the test suite (needs every part and GoogleTest)" ON)
 option(IGMPC_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)
+option(IGMPC_REQUIRE_ALL_PARTS "Fail the configure if a part would be off for a missing dependency"
+       OFF)
 # deploy/test.sh turns it off in build/: the unit tests run in its sanitized build instead.
 option(IGMPC_UNIT_TESTS "Build the unit test executables (tests/unit, ctest label unit)" ON)
 option(IGMPC_SANITIZE "Build every target with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
@@ -37,24 +47,26 @@ target_compile_options(igmpc_warnings INTERFACE -Wall -Wextra -Wpedantic
                        $<$<BOOL:${IGMPC_WERROR}>:-Werror>)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(spdlog REQUIRED)
-find_package(Protobuf REQUIRED)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
-find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+include(cmake/igmpc_parts.cmake)
 
 add_subdirectory(common)
 add_subdirectory(services)
 
 if(IGMPC_BUILD_TESTS)
   enable_testing()
-  find_package(GTest REQUIRED)
   add_subdirectory(tests)
 endif()
 
-add_subdirectory(agents)
-add_subdirectory(simulator)
+if(IGMPC_BUILD_RUNTIME)
+  add_subdirectory(agents)
+  add_subdirectory(simulator)
+endif()
 if(IGMPC_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+
+include(cmake/igmpc_install.cmake)
+if(IGMPC_BUILD_TESTS)
+  add_subdirectory(tests/install)
 endif()

@@ -35,16 +35,30 @@ add_library(igmpc_core
   igmpc/simulation/splam_simulator.cc
 )
 add_library(igmpc::core ALIAS igmpc_core)
-target_include_directories(igmpc_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(igmpc_core PUBLIC Eigen3::Eigen PRIVATE igmpc_warnings)
+# Installed targets (cmake/igmpc_install.cmake) name their include folder for the build tree
+# only, and take igmpc_warnings as a build-only dependency.
+target_include_directories(igmpc_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
+target_link_libraries(igmpc_core PUBLIC Eigen3::Eigen PRIVATE $<BUILD_INTERFACE:igmpc_warnings>)
 
-add_library(igmpc_logging logging/igmpc/logging.cc)
-add_library(igmpc::logging ALIAS igmpc_logging)
-target_include_directories(igmpc_logging PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/logging)
-target_link_libraries(igmpc_logging PUBLIC spdlog::spdlog PRIVATE igmpc_warnings)
+if(IGMPC_BUILD_LOGGING)
+  add_library(igmpc_logging logging/igmpc/logging.cc)
+  add_library(igmpc::logging ALIAS igmpc_logging)
+  target_include_directories(igmpc_logging
+                             PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/logging>)
+  target_link_libraries(igmpc_logging PUBLIC spdlog::spdlog
+                        PRIVATE $<BUILD_INTERFACE:igmpc_warnings>)
+endif()
 
 #   igmpc::report    SVG figures and the self-contained report.html of a run or experiment.
 #   igmpc::dds       the Fast DDS adapter (generated types, conversions, transports).
-foreach(layer scenario refine report dds)
-  add_subdirectory(igmpc/${layer})
-endforeach()
+# Each optional layer is built when its part is on (cmake/igmpc_parts.cmake).
+add_subdirectory(igmpc/report)
+if(IGMPC_BUILD_SCENARIO)
+  add_subdirectory(igmpc/scenario)
+endif()
+if(IGMPC_BUILD_REFINER)
+  add_subdirectory(igmpc/refine)
+endif()
+if(IGMPC_BUILD_RUNTIME)
+  add_subdirectory(igmpc/dds)
+endif()

@@ -94,7 +94,7 @@ mkdir -p "$build_dir"
 # batch, not once per file.
 cmake -S "$root" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Sanitize \
   -DCMAKE_CXX_FLAGS_SANITIZE="-O1 -gline-tables-only" -DCMAKE_UNITY_BUILD=ON \
-  -DCMAKE_CXX_COMPILER=clang++ -DIGMPC_SANITIZE=ON -DIGMPC_FUZZ=ON \
+  -DCMAKE_CXX_COMPILER=clang++ -DIGMPC_SANITIZE=ON -DIGMPC_FUZZ=ON -DIGMPC_REQUIRE_ALL_PARTS=ON \
   >"$build_dir/configure.log" 2>&1 || { cat "$build_dir/configure.log" >&2; exit 1; }
 cmake --build "$build_dir" --parallel "$jobs" "${build_targets[@]}"
 echo "sanitize: configure and build ($scope) took $(seconds_since "$start") s with $jobs jobs"

@@ -20,7 +20,7 @@ cd "$root"
 "$root/deploy/bootstrap.sh"
 jobs=$(nproc)
 start=$(date +%s)
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DIGMPC_UNIT_TESTS=OFF \
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DIGMPC_UNIT_TESTS=OFF -DIGMPC_REQUIRE_ALL_PARTS=ON \
   -DCMAKE_UNITY_BUILD=ON >build-configure.log 2>&1 || { cat build-configure.log >&2; exit 1; }
 cmake --build build --parallel "$jobs"
 echo "test: build/ took $(($(date +%s) - start)) s"

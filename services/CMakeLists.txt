@@ -1,2 +1,6 @@
-add_subdirectory(cli)
-add_subdirectory(coordinator)
+if(IGMPC_BUILD_COMMAND)
+  add_subdirectory(cli)
+endif()
+if(IGMPC_BUILD_RUNTIME)
+  add_subdirectory(coordinator)
+endif()

@@ -18,6 +18,7 @@
 #include "deadline_sweep.h"
 #include "igmpc/logging.h"
 #include "igmpc/scenario/scenario.h"
+#include "igmpc/scenario/shipped_files.h"
 #include "planning_sweep.h"
 #include "subcommand_registry.h"
 #include "workloads.h"
@@ -186,6 +187,8 @@ void addBenchCommand(CLI::App& app) {
     if (options->deadlines_only) line += " --deadlines-only";
     if (options->steps > 0) line += " --steps " + std::to_string(options->steps);
     if (options->scenarios != "scenarios") line += " --scenarios " + options->scenarios;
+    // The default "scenarios" is the shipped folder when there is none here.
+    options->scenarios = resolveShippedPath(options->scenarios);
     try {
       runBench(*options, line);
     } catch (const CommandFailure&) {

@@ -10,6 +10,7 @@
 
 #include "igmpc/scenario/scenario.h"
 #include "igmpc/scenario/scenario_overrides.h"
+#include "igmpc/scenario/shipped_files.h"
 #include "paper_tables.h"
 #include "subcommand_registry.h"
 
@@ -61,6 +62,9 @@ CLI::App* addTable(CLI::App* experiment, const std::string& name, const std::str
                                   std::to_string(options->trials) +
                                   ": the last trial's seed would exceed 2^64 - 1");
     }
+    // A relative path missing from here is looked for among the shipped files, so the default
+    // works from any folder and after install.
+    options->scenario = resolveShippedPath(options->scenario);
     try {
       run(*options);
     } catch (const ScenarioError& error) {

@@ -26,6 +26,7 @@
 #include "igmpc/scenario/run_record_io.h"
 #include "igmpc/scenario/scenario.h"
 #include "igmpc/scenario/scenario_overrides.h"
+#include "igmpc/scenario/shipped_files.h"
 #include "subcommand_registry.h"
 
 #if defined(IGMPC_HAVE_IPOPT_REFINER)
@@ -220,7 +221,8 @@ void run(const RunRequest& request) {
   setLogLevel(request.log_level);
   Scenario scenario;
   try {
-    scenario = applyOverrides(loadScenario(request.scenario_path), overridesOf(request));
+    scenario = applyOverrides(loadScenario(resolveShippedPath(request.scenario_path)),
+                              overridesOf(request));
   } catch (const ScenarioError& error) {
     throw CommandFailure(2, error.what());
   }

@@ -3,10 +3,10 @@
 find_package(nlohmann_json 3 REQUIRED)
 
 add_library(igmpc_coordinator_node geolocation_coordinator_node.cc)
-target_include_directories(igmpc_coordinator_node PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(igmpc_coordinator_node PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(igmpc_coordinator_node
   PUBLIC igmpc::dds igmpc::core
-  PRIVATE nlohmann_json::nlohmann_json igmpc_warnings)
+  PRIVATE nlohmann_json::nlohmann_json $<BUILD_INTERFACE:igmpc_warnings>)
 
 add_executable(igmpc-coordinator main.cc)
 target_link_libraries(igmpc-coordinator PRIVATE igmpc_coordinator_node igmpc::dds_cli

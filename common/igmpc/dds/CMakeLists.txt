@@ -28,7 +28,7 @@ add_library(igmpc_dds_types STATIC
   ${IGMPC_DDS_GENERATED_DIR}/igmpc.cxx
   ${IGMPC_DDS_GENERATED_DIR}/igmpcPubSubTypes.cxx)
 set_target_properties(igmpc_dds_types PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_include_directories(igmpc_dds_types PUBLIC ${IGMPC_DDS_GENERATED_DIR})
+target_include_directories(igmpc_dds_types PUBLIC $<BUILD_INTERFACE:${IGMPC_DDS_GENERATED_DIR}>)
 target_link_libraries(igmpc_dds_types PUBLIC fastrtps fastcdr)
 
 # The QoS profiles built into every binary (used when no file is named).
@@ -64,11 +64,11 @@ add_library(igmpc::dds ALIAS igmpc_dds)
 # namespace and are members of FastDdsTransport::Impl, which GCC reports (-Wsubobject-linkage)
 # once the file is included into a unity source.
 set_source_files_properties(fastdds_transport.cc PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
-target_include_directories(igmpc_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../..)
+target_include_directories(igmpc_dds PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/../..>)
 # Fast DDS and the generated types stay PRIVATE: no other target can include them.
 target_link_libraries(igmpc_dds
   PUBLIC igmpc::core igmpc::logging Threads::Threads
-  PRIVATE igmpc_dds_types igmpc_warnings)
+  PRIVATE igmpc_dds_types $<BUILD_INTERFACE:igmpc_warnings>)
 
 # The command-line flags every runtime process shares (scenario, domain, QoS, mode, overrides):
 # only the runtimes' main files use it.

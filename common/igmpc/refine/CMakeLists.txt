@@ -6,7 +6,7 @@ add_library(igmpc_refine
   observation_reach.cc
 )
 add_library(igmpc::refine ALIAS igmpc_refine)
-target_include_directories(igmpc_refine PUBLIC ${PROJECT_SOURCE_DIR}/common)
+target_include_directories(igmpc_refine PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/common>)
 target_link_libraries(igmpc_refine
   PUBLIC igmpc::core
-  PRIVATE PkgConfig::IPOPT igmpc::logging igmpc_warnings)
+  PRIVATE PkgConfig::IPOPT igmpc::logging $<BUILD_INTERFACE:igmpc_warnings>)

@@ -18,4 +18,4 @@ add_library(igmpc_report
   uncertainty_ellipse.cc
 )
 add_library(igmpc::report ALIAS igmpc_report)
-target_link_libraries(igmpc_report PUBLIC igmpc::core PRIVATE igmpc_warnings)
+target_link_libraries(igmpc_report PUBLIC igmpc::core PRIVATE $<BUILD_INTERFACE:igmpc_warnings>)

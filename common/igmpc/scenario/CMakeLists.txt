@@ -6,6 +6,7 @@ add_library(igmpc_scenario
   run_record_io.cc
   scenario.cc
   scenario_overrides.cc
+  shipped_files.cc
   run_record.proto
   scenario.proto
 )
@@ -20,8 +21,15 @@ protobuf_generate(TARGET igmpc_scenario LANGUAGE cpp
 set_source_files_properties(${IGMPC_SCENARIO_GENERATED_SOURCES} PROPERTIES COMPILE_OPTIONS "-w")
 
 target_include_directories(igmpc_scenario
-  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/../..
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/../..>
   PRIVATE ${IGMPC_SCENARIO_GENERATED_DIR})
 target_link_libraries(igmpc_scenario
   PUBLIC igmpc::core
-  PRIVATE protobuf::libprotobuf igmpc::report igmpc_warnings)
+  PRIVATE protobuf::libprotobuf igmpc::report $<BUILD_INTERFACE:igmpc_warnings>)
+
+# Where shipped_files.cc looks for the scenarios and profiles: beside an installed binary
+# (bin/../share/igmpc), and in the source tree for the binaries of a build tree.
+include(GNUInstallDirs)
+file(RELATIVE_PATH binary_to_data ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_DATADIR}/igmpc)
+set_source_files_properties(shipped_files.cc PROPERTIES COMPILE_DEFINITIONS
+  "IGMPC_BINARY_TO_DATA_DIR=\"${binary_to_data}\";IGMPC_SOURCE_DATA_DIR=\"${PROJECT_SOURCE_DIR}\"")

@@ -9,6 +9,7 @@
 #include "igmpc/report/text_escaping.h"
 #include "igmpc/scenario/input_file.h"
 #include "igmpc/scenario/scenario_overrides.h"
+#include "igmpc/scenario/shipped_files.h"
 
 namespace igmpc::dds {
 
@@ -101,7 +102,8 @@ Scenario loadRuntimeScenario(const RuntimeFlags& flags) {
   if (flags.options_flag->count() > 0) overrides.options = flags.options;
   if (flags.steps_flag->count() > 0) overrides.steps = flags.steps;
   if (flags.seed_flag->count() > 0) overrides.seed = flags.seed;
-  return applyOverrides(loadScenario(flags.scenario_path), overrides);
+  // A relative path missing from here may be a shipped scenario (shipped_files.h).
+  return applyOverrides(loadScenario(resolveShippedPath(flags.scenario_path)), overrides);
 }
 
 FastDdsOptions fastDdsOptions(const RuntimeFlags& flags, const std::string& participant_name) {

@@ -1,0 +1,28 @@
+# SPDX-License-Identifier: Apache-2.0
+# What another project sees of igmpc: the install tree and its CMake package, the examples built
+# against it, the parts a configure turns off, the Debian packages, --version, and the shipped
+# files found from any folder (README.md, "Using igmpc from another project"). Label "install".
+set(work ${CMAKE_CURRENT_BINARY_DIR})
+
+# The consumers link igmpc's libraries as they are built; under the sanitizers those need the
+# sanitizer runtime, which a consumer does not link: the Release build (build/) runs them.
+if(NOT IGMPC_SANITIZE)
+  add_test(NAME Install.ExamplesBuildAndRunAgainstTheInstalledPackage
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR}
+                   ${PROJECT_SOURCE_DIR} ${work}/install)
+  set_tests_properties(Install.ExamplesBuildAndRunAgainstTheInstalledPackage PROPERTIES
+                       TIMEOUT 900)
+endif()
+
+add_test(NAME Install.EigenAloneConfiguresTheCoreAndNamesEachMissingPart
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parts_test.sh ${PROJECT_SOURCE_DIR} ${work}/parts)
+set_tests_properties(Install.EigenAloneConfiguresTheCoreAndNamesEachMissingPart PROPERTIES
+                     TIMEOUT 300)
+
+add_test(NAME ShippedFiles.CommandsFindTheScenariosFromAnyFolder
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/shipped_files_test.sh $<TARGET_FILE:igmpc>
+                 ${PROJECT_SOURCE_DIR} ${work}/shipped)
+set_tests_properties(ShippedFiles.CommandsFindTheScenariosFromAnyFolder PROPERTIES TIMEOUT 300)
+
+get_property(install_tests DIRECTORY PROPERTY TESTS)
+set_tests_properties(${install_tests} PROPERTIES LABELS install)
