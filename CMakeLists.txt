@@ -67,6 +67,7 @@ if(IGMPC_BUILD_BENCH)
 endif()
 
 include(cmake/igmpc_install.cmake)
+include(cmake/igmpc_package.cmake)
 if(IGMPC_BUILD_TESTS)
   add_subdirectory(tests/install)
 endif()

@@ -19,6 +19,14 @@ add_test(NAME Install.EigenAloneConfiguresTheCoreAndNamesEachMissingPart
 set_tests_properties(Install.EigenAloneConfiguresTheCoreAndNamesEachMissingPart PROPERTIES
                      TIMEOUT 300)
 
+find_program(DPKG_DEB dpkg-deb)
+if(DPKG_DEB AND NOT IGMPC_SANITIZE)
+  add_test(NAME Package.DebianPackagesHoldTheirFilesAndDependencies
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deb_test.sh ${CMAKE_BINARY_DIR} ${work}/deb)
+  set_tests_properties(Package.DebianPackagesHoldTheirFilesAndDependencies PROPERTIES
+                       TIMEOUT 300)
+endif()
+
 add_test(NAME ShippedFiles.CommandsFindTheScenariosFromAnyFolder
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/shipped_files_test.sh $<TARGET_FILE:igmpc>
                  ${PROJECT_SOURCE_DIR} ${work}/shipped)
