@@ -51,6 +51,7 @@ find_package(Threads REQUIRED)
 include(cmake/igmpc_parts.cmake)
 
 add_subdirectory(common)
+include(cmake/igmpc_version.cmake)
 add_subdirectory(services)
 
 if(IGMPC_BUILD_TESTS)

@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
       "own greedy plan when no plan comes in time. SPLAM: runs its own EKF-SLAM and planner and "
       "writes DIR/run.json."};
   dds::RuntimeFlags flags;
-  dds::addRuntimeFlags(app, flags);
+  dds::addRuntimeFlags(app, flags, "igmpc-agent");
   int robot = -1;
   app.add_option("--robot", robot, "Robot id of the scenario this agent flies")->required();
   runtime::AgentNodeOptions options;

@@ -55,6 +55,8 @@ igmpc_install_component(core TARGETS igmpc_core)
 foreach(folder constraints core estimation mission models objectives planning sensors simulation)
   igmpc_install_headers(${IGMPC_SOURCE_HEADERS}/${folder} igmpc/${folder})
 endforeach()
+install(FILES ${IGMPC_GENERATED_INCLUDE_DIR}/igmpc/version.h
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/igmpc COMPONENT development)
 
 set_target_properties(igmpc_report PROPERTIES EXPORT_NAME report)
 igmpc_install_component(report TARGETS igmpc_report)

@@ -2,6 +2,9 @@
 # Installs every Debian 12 package igmpc needs to build, test and run. Idempotent: quiet when all
 # packages are already present. Must run as root (or with sudo available).
 set -euo pipefail
+if [ "${1:-}" = --version ]; then  # deploy/version.sh: version, commit, tree, build type
+  exec "$(dirname "${BASH_SOURCE[0]}")/./version.sh" "$(basename "${BASH_SOURCE[0]}")"
+fi
 
 PACKAGES=(
   build-essential cmake ninja-build pkg-config git clang-format

@@ -6,6 +6,9 @@
 # process. Prints the summary table, then writes the figures and report.html of the run.
 # Usage: deploy/demo.sh [launch-local.sh flags, for example --steps 100 --seed 3 --mode realtime]
 set -euo pipefail
+if [ "${1:-}" = --version ]; then  # deploy/version.sh: version, commit, tree, build type
+  exec "$(dirname "${BASH_SOURCE[0]}")/./version.sh" "$(basename "${BASH_SOURCE[0]}")"
+fi
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$root"
 

@@ -37,6 +37,9 @@
 # Exit status: 0 when every process finished its mission, 124 on --timeout, 130 on Ctrl-C,
 # otherwise 1.
 set -uo pipefail
+if [ "${1:-}" = --version ]; then  # deploy/version.sh: version, commit, tree, build type
+  exec "$(dirname "${BASH_SOURCE[0]}")/./version.sh" "$(basename "${BASH_SOURCE[0]}")"
+fi
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 usage() { sed -n '2,/^set -uo/p' "${BASH_SOURCE[0]}" | sed '$d' | sed 's/^# \{0,1\}//'; }

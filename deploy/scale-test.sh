@@ -14,6 +14,9 @@
 # them flying tangentially at distinct altitudes (100 m + 10 m per UAV), everything else as the
 # paper scenario (scenarios/geolocation_paper.textproto).
 set -uo pipefail
+if [ "${1:-}" = --version ]; then  # deploy/version.sh: version, commit, tree, build type
+  exec "$(dirname "${BASH_SOURCE[0]}")/./version.sh" "$(basename "${BASH_SOURCE[0]}")"
+fi
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
 uavs=""

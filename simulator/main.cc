@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
       "igmpc-simulator: owns the ground truth of a distributed mission, publishes the step clock, "
       "each robot's pose and its observations, and moves the robots with the agents' commands."};
   dds::RuntimeFlags flags;
-  dds::addRuntimeFlags(app, flags);
+  dds::addRuntimeFlags(app, flags, "igmpc-simulator");
   runtime::SimulatorNodeOptions options;
   app.add_option("--startup-timeout", options.startup_timeout_seconds,
                  "Wait at most this long for every agent (and the coordinator) before step 0 [s]")

@@ -21,6 +21,9 @@
 #
 # The keys are written unencrypted: a test PKI for one machine, not for a fleet in the field.
 set -euo pipefail
+if [ "${1:-}" = --version ]; then  # deploy/version.sh: version, commit, tree, build type
+  exec "$(dirname "${BASH_SOURCE[0]}")/../version.sh" "$(basename "${BASH_SOURCE[0]}")"
+fi
 
 usage() { sed -n '2,/^set -euo/p' "${BASH_SOURCE[0]}" | sed '$d' | sed 's/^# \{0,1\}//'; }
 

@@ -13,7 +13,7 @@ Usage: docs/studies/fixed_path_layouts.py [--bin build/bin/igmpc] [--layouts 20]
                                           [--max-doublings D] [--work /tmp/igmpc-layouts]
 About 4 minutes on 2 cores. docs/results.md quotes its output.
 """
-import argparse, json, math, os, random, re, statistics, subprocess
+import argparse, json, math, os, random, re, statistics, subprocess, sys
 from concurrent.futures import ThreadPoolExecutor
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
@@ -75,6 +75,9 @@ def valid_orbit(args, base, job):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split('\n')[0])
+    if sys.argv[1:] == ['--version']:  # deploy/version.sh: version, commit, tree, build type
+        os.execv(os.path.join(ROOT, 'deploy/version.sh'),
+                 ['version.sh', os.path.basename(__file__)])
     parser.add_argument('--bin', default=os.path.join(ROOT, 'build/bin/igmpc'))
     parser.add_argument('--scenario', default=os.path.join(ROOT, 'scenarios/geolocation_paper.textproto'))
     parser.add_argument('--layouts', type=int, default=20)

@@ -26,7 +26,7 @@ Usage: docs/studies/table1_noise_trend.py [--bin build/bin/igmpc] [--work runs/n
                                           [--trials 10] [--steps 200] [--jobs 2]
 About 21 minutes on 2 cores; rerun with the same --work to resume. docs/results.md quotes it.
 """
-import argparse, collections, csv, math, os, re, statistics, subprocess
+import argparse, collections, csv, math, os, re, statistics, subprocess, sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 SCALES = [1, 2, 4, 8]
@@ -75,6 +75,9 @@ def summary(cells, lvl, variant, column):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split('\n')[0])
+    if sys.argv[1:] == ['--version']:  # deploy/version.sh: version, commit, tree, build type
+        os.execv(os.path.join(ROOT, 'deploy/version.sh'),
+                 ['version.sh', os.path.basename(__file__)])
     parser.add_argument('--bin', default=os.path.join(ROOT, 'build/bin/igmpc'))
     parser.add_argument('--work', default='runs/noise-trend')
     parser.add_argument('--trials', type=int, default=10)

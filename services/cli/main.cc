@@ -6,6 +6,7 @@
 #include <iostream>
 #include <string>
 
+#include "igmpc/build_info/build_info.h"
 #include "igmpc/report/text_escaping.h"
 #include "subcommand_registry.h"
 
@@ -18,6 +19,8 @@ int main(int argc, char** argv) {
     const std::string raw = error.what();
     return escapeForTerminal(raw) + CLI::FailureMessage::simple(failed, error).substr(raw.size());
   });
+  app.set_version_flag("--version", igmpc::versionLine("igmpc"),
+                       "Print the version, git commit, tree state and build type, and exit");
   app.require_subcommand(1);
   igmpc::cli::SubcommandRegistry::instance().addAllTo(app);
   try {

@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
       "estimates, plans centrally (EETS, optionally refined by Ipopt) and publishes each robot's "
       "plan; writes DIR/run.json as `igmpc run` does."};
   dds::RuntimeFlags flags;
-  dds::addRuntimeFlags(app, flags);
+  dds::addRuntimeFlags(app, flags, "igmpc-coordinator");
   std::string refine;
   app.add_option("--refine", refine,
                  "Refine each EETS plan with Ipopt (Section 3.3.2); default: the scenario's")

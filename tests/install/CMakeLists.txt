@@ -32,5 +32,13 @@ add_test(NAME ShippedFiles.CommandsFindTheScenariosFromAnyFolder
                  ${PROJECT_SOURCE_DIR} ${work}/shipped)
 set_tests_properties(ShippedFiles.CommandsFindTheScenariosFromAnyFolder PROPERTIES TIMEOUT 300)
 
+add_test(NAME Version.EveryBinaryAndScriptPrintsVersionCommitTreeAndBuildType
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/version_test.sh ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_VERSION} "${CMAKE_BUILD_TYPE}" $<TARGET_FILE:igmpc>
+                 $<TARGET_FILE:igmpc-simulator> $<TARGET_FILE:igmpc-agent>
+                 $<TARGET_FILE:igmpc-coordinator>)
+set_tests_properties(Version.EveryBinaryAndScriptPrintsVersionCommitTreeAndBuildType PROPERTIES
+                     TIMEOUT 60)
+
 get_property(install_tests DIRECTORY PROPERTY TESTS)
 set_tests_properties(${install_tests} PROPERTIES LABELS install)

@@ -22,7 +22,7 @@ libdir=$(cd "$prefix" && ls -d lib*/cmake/igmpc | head -1)
 [ -n "$libdir" ] || fail "no lib*/cmake/igmpc in $prefix"
 for file in bin/igmpc bin/igmpc-simulator bin/igmpc-agent bin/igmpc-coordinator \
             "$libdir/igmpcConfig.cmake" "$libdir/igmpcConfigVersion.cmake" \
-            include/igmpc/planning/geolocation_planner.h \
+            include/igmpc/version.h include/igmpc/planning/geolocation_planner.h \
             include/igmpc/scenario/scenario.h include/igmpc/dds/transport.h \
             include/igmpc/runtime/agents/geolocation_agent_node.h \
             share/igmpc/scenarios/geolocation_paper.textproto share/igmpc/fastdds_profiles.xml \
@@ -66,7 +66,7 @@ grep -q 'geolocation mission, 10 steps' "$work/run_scenario.out" ||
   fail "run_scenario: $(cat "$work/run_scenario.out")"
 [ -s run.json ] || fail "run_scenario wrote no run.json"
 run "$work/all_components.out" "$work/all_components/all_components"
-grep -q 'every component linked' "$work/all_components.out" || fail "all_components: $(cat "$work/all_components.out")"
+grep -q 'version 0.2.0' "$work/all_components.out" || fail "all_components: $(cat "$work/all_components.out")"
 
 # The installed command finds the shipped scenarios from here.
 run "$work/experiment.log" "$prefix/bin/igmpc" experiment table2 --trials 1 --steps 3 \

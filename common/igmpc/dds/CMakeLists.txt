@@ -78,5 +78,5 @@ if(TARGET igmpc::scenario)
   add_library(igmpc::dds_cli ALIAS igmpc_dds_cli)
   target_link_libraries(igmpc_dds_cli
     PUBLIC igmpc::dds igmpc::scenario CLI11::CLI11
-    PRIVATE igmpc::report igmpc_warnings)
+    PRIVATE igmpc::report igmpc_build_info igmpc_warnings)
 endif()

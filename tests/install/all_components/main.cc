@@ -10,13 +10,14 @@
 #include "igmpc/logging.h"
 #include "igmpc/refine/ipopt_geolocation_refiner.h"
 #include "igmpc/scenario/scenario.h"
+#include "igmpc/version.h"
 #include "services/coordinator/geolocation_coordinator_node.h"
 #include "simulator/geolocation_simulator_node.h"
 
 int main(int argc, char**) {
   igmpc::IpoptGeolocationRefiner refiner;
   igmpc::dds::InProcessTransport transport;
-  igmpc::log()->info("linked with every component");
+  igmpc::log()->info("igmpc {} linked with every component", IGMPC_VERSION_STRING);
   if (argc > 99) {  // never: only so that the Fast DDS transport is linked
     igmpc::dds::FastDdsTransport fast_dds{igmpc::dds::FastDdsOptions{}};
   }
@@ -25,6 +26,6 @@ int main(int argc, char**) {
   } catch (const igmpc::ScenarioError& error) {
     std::printf("scenario refused as expected: %s\n", error.what());
   }
-  std::printf("every component linked\n");
+  std::printf("version %s (%d)\n", IGMPC_VERSION_STRING, IGMPC_VERSION);
   return 0;
 }

@@ -2,6 +2,7 @@
 
 #include <cstdlib>
 
+#include "igmpc/build_info/build_info.h"
 #include "igmpc/core/error.h"
 #include "igmpc/dds/publisher_partition.h"
 #include "igmpc/dds/stop_signal.h"
@@ -13,7 +14,9 @@
 
 namespace igmpc::dds {
 
-void addRuntimeFlags(CLI::App& app, RuntimeFlags& flags) {
+void addRuntimeFlags(CLI::App& app, RuntimeFlags& flags, const std::string& program) {
+  app.set_version_flag("--version", versionLine(program),
+                       "Print the version, git commit, tree state and build type, and exit");
   // Usage errors quote the values they refuse: escaped like every other message (runProcess).
   app.failure_message([](const CLI::App* failed, const CLI::Error& error) {
     const std::string raw = error.what();

@@ -42,8 +42,9 @@ struct RuntimeFlags {
   CLI::Option* seed_flag = nullptr;
 };
 
-/// Adds the positional SCENARIO and the common flags to `app`.
-void addRuntimeFlags(CLI::App& app, RuntimeFlags& flags);
+/// Adds the positional SCENARIO and the common flags to `app`, and `--version`, which prints
+/// versionLine(program) (igmpc/build_info/build_info.h).
+void addRuntimeFlags(CLI::App& app, RuntimeFlags& flags, const std::string& program);
 
 /// The scenario with the override flags applied. Throws ScenarioError.
 Scenario loadRuntimeScenario(const RuntimeFlags& flags);
