@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
   app.add_option("--liveliness-timeout", options.liveliness_timeout_seconds,
                  "A process silent for this long is not live [s]")
       ->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  if (const std::optional<int> code = dds::parseCommandLine(app, argc, argv)) return *code;
 
   return dds::runProcess(flags, [&] {
     const Scenario scenario = dds::loadRuntimeScenario(flags);

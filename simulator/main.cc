@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
   app.add_flag("--list-robots", list_robots,
                "Print the mission kind and its robot ids (\"geolocation 0 1\") and exit: what "
                "deploy/launch-local.sh starts agents for");
-  CLI11_PARSE(app, argc, argv);
+  if (const std::optional<int> code = dds::parseCommandLine(app, argc, argv)) return *code;
   options.expect_coordinator = !no_coordinator;
 
   return dds::runProcess(flags, [&] {

@@ -42,3 +42,10 @@ set_tests_properties(Version.EveryBinaryAndScriptPrintsVersionCommitTreeAndBuild
 
 get_property(install_tests DIRECTORY PROPERTY TESTS)
 set_tests_properties(${install_tests} PROPERTIES LABELS install)
+
+# The exit-code convention of every binary (README.md, "Exit codes").
+add_test(NAME ExitCodes.UsageErrorsExitTwoAndInterruptsExit130
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/exit_codes_test.sh ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${work}/exit_codes)
+set_tests_properties(ExitCodes.UsageErrorsExitTwoAndInterruptsExit130 PROPERTIES
+                     LABELS cli TIMEOUT 120)

@@ -7,9 +7,15 @@ namespace igmpc::dds {
 namespace {
 
 std::atomic<bool> stop_flag{false};
+std::atomic<int> first_signal{0};
 static_assert(std::atomic<bool>::is_always_lock_free);
+static_assert(std::atomic<int>::is_always_lock_free);
 
-void onStopSignal(int) { stop_flag.store(true); }
+void onStopSignal(int signal) {
+  int none = 0;
+  first_signal.compare_exchange_strong(none, signal);
+  stop_flag.store(true);
+}
 
 }  // namespace
 
@@ -24,6 +30,10 @@ void installStopSignalHandlers() {
 
 bool stopRequested() { return stop_flag.load(); }
 void requestStop() { stop_flag.store(true); }
-void resetStop() { stop_flag.store(false); }
+int stopSignal() { return first_signal.load(); }
+void resetStop() {
+  stop_flag.store(false);
+  first_signal.store(0);
+}
 
 }  // namespace igmpc::dds

@@ -9,6 +9,10 @@ void installStopSignalHandlers();
 /// True once SIGINT or SIGTERM arrived, or requestStop() was called.
 bool stopRequested();
 
+/// The first of SIGINT and SIGTERM that arrived, 0 if none did: runProcess exits 130 after a
+/// SIGINT (Ctrl-C), the exit-code convention of README.md.
+int stopSignal();
+
 /// Raises the flag from code (tests, or a runtime that decides to end).
 void requestStop();
 

@@ -1,5 +1,6 @@
 #include "igmpc/dds/cli/runtime_flags.h"
 
+#include <csignal>
 #include <cstdlib>
 
 #include "igmpc/build_info/build_info.h"
@@ -98,6 +99,17 @@ void addRuntimeFlags(CLI::App& app, RuntimeFlags& flags, const std::string& prog
                         ->transform(CLI::Validator(checkSeedFlag, "SEED"));
 }
 
+std::optional<int> parseCommandLine(CLI::App& app, int argc, char** argv) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    // CLI11's own codes (106 for a missing required flag, ...) become the convention's 2.
+    const int code = app.exit(error);
+    return code == 0 ? 0 : 2;
+  }
+  return std::nullopt;
+}
+
 Scenario loadRuntimeScenario(const RuntimeFlags& flags) {
   ScenarioOverrides overrides;
   if (flags.strategy_flag->count() > 0) overrides.strategy = parseStrategy(flags.strategy);
@@ -149,7 +161,8 @@ int runProcess(const RuntimeFlags& flags, const std::function<int()>& body) {
   try {
     setLogLevel(flags.log_level);
     installStopSignalHandlers();
-    return body();
+    const int code = body();
+    return code != 0 && stopSignal() == SIGINT ? 130 : code;
   } catch (const ScenarioError& error) {
     log()->error("{}", report::escapeForTerminal(error.what()));
     return 2;

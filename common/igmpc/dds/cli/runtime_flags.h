@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "igmpc/dds/fastdds_transport.h"
@@ -46,6 +47,11 @@ struct RuntimeFlags {
 /// versionLine(program) (igmpc/build_info/build_info.h).
 void addRuntimeFlags(CLI::App& app, RuntimeFlags& flags, const std::string& program);
 
+/// Parses the command line. Returns the exit code if the process should end now: 0 after
+/// --help or --version (printed on stdout), 2 after a usage error such as a missing --robot
+/// (printed on stderr; the exit-code convention of README.md); std::nullopt to go on.
+std::optional<int> parseCommandLine(CLI::App& app, int argc, char** argv);
+
 /// The scenario with the override flags applied. Throws ScenarioError.
 Scenario loadRuntimeScenario(const RuntimeFlags& flags);
 
@@ -61,7 +67,8 @@ StepMode stepMode(const RuntimeFlags& flags);
 
 /// Runs a process's body after setting the log level and the SIGINT/SIGTERM handlers, and turns
 /// what escapes it into an exit code with one line on stderr: 2 for a bad scenario or flag
-/// (ScenarioError, InvalidArgument), 1 for anything else.
+/// (ScenarioError, InvalidArgument), 1 for anything else. A body that ends unsuccessfully
+/// after a SIGINT (Ctrl-C) exits 130; after a SIGTERM its own code stands (3: incomplete).
 int runProcess(const RuntimeFlags& flags, const std::function<int()>& body);
 
 }  // namespace igmpc::dds

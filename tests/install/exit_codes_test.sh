@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
+# The exit-code convention (README.md, "Exit codes"): 0 done, 1 failed, 2 usage or input error,
+# 3 mission incomplete, 130 interrupted.
+#   - igmpc: an unknown subcommand exits 2 and names the closest one; --help exits 0.
+#   - igmpc-agent without --robot, igmpc-simulator without SCENARIO, an unknown flag: 2 (CLI11
+#     alone would exit 106, 105, 109), with CLI11's message.
+#   - igmpc-simulator waiting for its agents: SIGINT exits 130, SIGTERM 3 (stopped before the
+#     mission completed).
+# Usage: exit_codes_test.sh SOURCE_DIR BIN_DIR WORK_DIR
+set -uo pipefail
+source=$1 bin=$2 work=$3
+rm -rf "$work"
+mkdir -p "$work"
+fail() { echo "exit_codes_test: FAIL: $*" >&2; exit 1; }
+scenario=$source/scenarios/geolocation_paper.textproto
+
+expect() {  # expect CODE PATTERN COMMAND...: exit CODE, output matching PATTERN (grep -E)
+  local code=$1 pattern=$2
+  shift 2
+  local output
+  output=$("$@" 2>&1)
+  local got=$?
+  [ "$got" = "$code" ] || fail "$* exited $got, not $code: $output"
+  grep -qE -- "$pattern" <<<"$output" || fail "$*: '$output' does not match '$pattern'"
+}
+expect 2 "^igmpc: unknown subcommand 'runn'; did you mean 'run'\\?" "$bin/igmpc" runn x.textproto
+expect 2 "^igmpc: unknown subcommand 'experimnt'; did you mean 'experiment'\\?" \
+  "$bin/igmpc" experimnt table2
+expect 2 "^igmpc: unknown subcommand 'qqqqqqq' \\(igmpc --help lists the subcommands\\)$" \
+  "$bin/igmpc" qqqqqqq
+expect 0 "Subcommands:" "$bin/igmpc" --help
+expect 2 "--robot is required" "$bin/igmpc-agent" "$scenario"
+expect 2 "scenario is required" "$bin/igmpc-simulator"
+expect 2 "--no-such-flag" "$bin/igmpc-coordinator" "$scenario" --no-such-flag
+expect 0 "--robot" "$bin/igmpc-agent" --help
+
+# Interrupted while it waits for agents that never come: in DDS domain 231, which no other test
+# uses (tests/system/test_domain.h takes 100 to 229), over UDP only.
+interrupt() {  # interrupt SIGNAL CODE
+  local log=$work/simulator-$1.log
+  "$bin/igmpc-simulator" "$scenario" --domain 231 --network udp --startup-timeout 60 \
+    --rejoin-after 0 >"$log" 2>&1 &
+  local pid=$!
+  sleep 1.5
+  kill -"$1" "$pid"
+  local waited=0
+  while kill -0 "$pid" 2>/dev/null && [ $waited -lt 100 ]; do sleep 0.1; waited=$((waited + 1)); done
+  kill -0 "$pid" 2>/dev/null && { kill -KILL "$pid"; fail "igmpc-simulator ignored SIG$1"; }
+  wait "$pid"
+  local got=$?
+  [ "$got" = "$2" ] || { cat "$log" >&2; fail "igmpc-simulator after SIG$1 exited $got, not $2"; }
+}
+interrupt INT 130
+interrupt TERM 3
+echo "exit_codes_test: usage errors 2, unknown subcommand named with the closest, SIGINT 130, SIGTERM 3"
