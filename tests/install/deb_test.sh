@@ -56,7 +56,7 @@ for file in ./usr/bin/igmpc ./usr/bin/igmpc-simulator ./usr/bin/igmpc-agent \
 done
 for file in ./usr/lib/cmake/igmpc/igmpcConfig.cmake ./usr/lib/cmake/igmpc/igmpcConfigVersion.cmake \
             ./usr/lib/cmake/igmpc/igmpc-core-targets.cmake ./usr/lib/libigmpc_core.a \
-            ./usr/include/igmpc/planning/geolocation_planner.h; do
+            ./usr/include/igmpc/planning/geolocation_planner.h ./usr/include/igmpc/version.h; do
   grep -qxF "$file" "$work/igmpc-dev.contents" || fail "igmpc-dev lacks $file"
 done
 # Nothing in both packages (they would conflict); each holds its own kind of file.
@@ -77,4 +77,7 @@ cd "$work/elsewhere"
   >run.log 2>&1 || { cat run.log >&2; fail "the unpacked igmpc could not run a shipped scenario"; }
 grep -q '"from_the_package"' run/run.json ||
   fail "the unpacked igmpc did not use the packaged scenario"
+line=$("$work/root/usr/bin/igmpc" --version) || fail "the unpacked igmpc --version failed"
+grep -qE "^igmpc $version \(commit ([0-9a-f]{40}|unknown), " <<<"$line" ||
+  fail "the unpacked igmpc --version: $line"
 echo "deb_test: $(basename "$apps") and $(basename "$dev") hold their files and dependencies"
