@@ -40,9 +40,15 @@ expect 0 "--robot" "$bin/igmpc-agent" --help
 interrupt() {  # interrupt SIGNAL CODE
   local log=$work/simulator-$1.log
   "$bin/igmpc-simulator" "$scenario" --domain 231 --network udp --startup-timeout 60 \
-    --rejoin-after 0 >"$log" 2>&1 &
+    --rejoin-after 0 --log-level debug >"$log" 2>&1 &
   local pid=$!
-  sleep 1.5
+  # Signalled once it has joined the domain (its handlers are installed before), however slow
+  # the build (sanitizers) starts.
+  local started=0
+  while ! grep -q 'fastdds: writer of .* ready' "$log" && [ $started -lt 600 ]; do
+    sleep 0.1; started=$((started + 1))
+  done
+  [ $started -lt 600 ] || { kill -KILL "$pid"; cat "$log" >&2; fail "igmpc-simulator never joined"; }
   kill -"$1" "$pid"
   local waited=0
   while kill -0 "$pid" 2>/dev/null && [ $waited -lt 100 ]; do sleep 0.1; waited=$((waited + 1)); done
