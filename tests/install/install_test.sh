@@ -55,6 +55,52 @@ build_example all_components "$source/tests/install/all_components"
 grep -q "igmpc 0.2.0 from $prefix" "$work/all_components-configure.log" ||
   fail "all_components did not find igmpc 0.2.0 in $prefix"
 
+# What find_package(igmpc) accepts and refuses, in a throwaway project: REQUEST and COMPONENTS
+# from the command line; it prints which igmpc:: targets exist.
+probe=$work/probe
+mkdir -p "$probe"
+cat >"$probe/CMakeLists.txt" <<'PROBE'
+cmake_minimum_required(VERSION 3.25)
+project(igmpc_probe LANGUAGES CXX)
+find_package(igmpc ${REQUEST} REQUIRED COMPONENTS ${COMPONENTS})
+set(found "")
+foreach(target core report logging scenario refine dds dds_types runtime agent_node
+               simulator_node coordinator_node)
+  if(TARGET igmpc::${target})
+    list(APPEND found igmpc::${target})
+  endif()
+endforeach()
+message(STATUS "igmpc targets: ${found}")
+PROBE
+probe() {  # probe NAME REQUEST COMPONENTS [cmake args...]: configure the probe, log in NAME.log
+  local name=$1 request=$2 components=$3
+  shift 3
+  rm -rf "$probe/$name"
+  cmake -S "$probe" -B "$probe/$name" -DCMAKE_PREFIX_PATH="$prefix" -DREQUEST="$request" \
+    "-DCOMPONENTS=$components" "$@" >"$work/probe-$name.log" 2>&1
+}
+# The core alone, with every other dependency hidden: Eigen is all it needs.
+probe core 0.2 core -DCMAKE_DISABLE_FIND_PACKAGE_Protobuf=ON -DCMAKE_DISABLE_FIND_PACKAGE_PkgConfig=ON \
+  -DCMAKE_DISABLE_FIND_PACKAGE_fastrtps=ON -DCMAKE_DISABLE_FIND_PACKAGE_fastcdr=ON \
+  -DCMAKE_DISABLE_FIND_PACKAGE_spdlog=ON -DCMAKE_DISABLE_FIND_PACKAGE_nlohmann_json=ON ||
+  { cat "$work/probe-core.log" >&2; fail "find_package(igmpc 0.2 COMPONENTS core) needs more than Eigen"; }
+grep -q -- "-- igmpc targets: igmpc::core$" "$work/probe-core.log" ||
+  { cat "$work/probe-core.log" >&2; fail "COMPONENTS core loaded more than igmpc::core"; }
+# A component brings what it needs: scenario brings core and report.
+probe scenario 0.2 scenario || { cat "$work/probe-scenario.log" >&2; fail "COMPONENTS scenario"; }
+grep -q -- "-- igmpc targets: igmpc::core;igmpc::report;igmpc::scenario$" "$work/probe-scenario.log" ||
+  { cat "$work/probe-scenario.log" >&2; fail "COMPONENTS scenario did not bring exactly core and report"; }
+probe all 0.2 "" || { cat "$work/probe-all.log" >&2; fail "find_package(igmpc 0.2) with no components"; }
+grep -q -- "-- igmpc targets: igmpc::core;igmpc::report;igmpc::logging;igmpc::scenario;igmpc::refine;igmpc::dds;igmpc::dds_types;igmpc::runtime;igmpc::agent_node;igmpc::simulator_node;igmpc::coordinator_node$" \
+  "$work/probe-all.log" || { cat "$work/probe-all.log" >&2; fail "no COMPONENTS did not load every component"; }
+# Refused: another minor version, a later one, a component that does not exist.
+for request in 0.1 0.3 1.0; do
+  if probe "version-$request" "$request" core; then fail "find_package(igmpc $request) accepted 0.2.0"; fi
+done
+if probe nosuch 0.2 "core;nosuch"; then fail "find_package(igmpc COMPONENTS nosuch) succeeded"; fi
+grep -q "igmpc has no component 'nosuch'" "$work/probe-nosuch.log" ||
+  { cat "$work/probe-nosuch.log" >&2; fail "an unknown component was refused without naming it"; }
+
 # Run from a folder that is neither the repository nor the prefix.
 outside=$work/elsewhere
 mkdir -p "$outside"
