@@ -95,6 +95,11 @@ while [ $# -gt 0 ]; do
   esac
 done
 [ -n "$scenario" ] || { echo "launch-local: SCENARIO missing (see --help)" >&2; exit 2; }
+# A relative path missing from here may name a shipped scenario: scenarios/... of this checkout,
+# as the binaries look for it (README.md, "Installing igmpc ...").
+if [ ! -e "$scenario" ] && [ "${scenario#/}" = "$scenario" ] && [ -f "$root/$scenario" ]; then
+  scenario=$root/$scenario
+fi
 [ -f "$scenario" ] || { echo "launch-local: $scenario: no such file" >&2; exit 2; }
 for tool in igmpc-simulator igmpc-agent igmpc-coordinator; do
   [ -x "$bin/$tool" ] || { echo "launch-local: $bin/$tool missing: build first" >&2; exit 2; }

@@ -2,8 +2,9 @@
 # SPDX-License-Identifier: Apache-2.0
 # The commands of a build tree find the shipped scenarios from a folder outside the repository:
 # `igmpc run scenarios/...`, `igmpc experiment table2` and `igmpc bench --quick` with their
-# default scenario paths; IGMPC_DATA_DIR overrides where they are looked for; a missing file is
-# still refused with exit 2 and its name. (install_test.sh checks the same after install.)
+# default scenario paths, and `deploy/launch-local.sh scenarios/...`; IGMPC_DATA_DIR overrides
+# where they are looked for; a missing file is still refused with exit 2 and its name.
+# (install_test.sh checks the installed igmpc the same way.)
 # Usage: shipped_files_test.sh IGMPC SOURCE_DIR WORK_DIR
 set -euo pipefail
 igmpc=$1 source=$2 work=$3
@@ -22,6 +23,12 @@ fail() { echo "shipped_files_test: FAIL: $*" >&2; exit 1; }
 "$igmpc" bench --quick --out bench >bench.log 2>&1 ||
   { cat bench.log >&2; fail "igmpc bench --quick from $PWD"; }
 [ -s bench/bench.csv ] || fail "igmpc bench --quick wrote no bench.csv"
+
+# deploy/launch-local.sh too, with the same relative name (DDS domain 230: no other test's).
+"$source/deploy/launch-local.sh" scenarios/geolocation_paper.textproto --steps 2 --domain 230 \
+  --bin "$(dirname "$igmpc")" --out "$PWD/fleet" --quiet >fleet.log 2>&1 ||
+  { cat fleet.log >&2; fail "deploy/launch-local.sh scenarios/geolocation_paper.textproto from $PWD"; }
+[ -s fleet/run.json ] || fail "deploy/launch-local.sh wrote no run.json"
 
 # IGMPC_DATA_DIR comes first: a folder with its own (renamed) paper scenario.
 mkdir -p data/scenarios
