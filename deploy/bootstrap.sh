@@ -3,7 +3,7 @@
 # packages are already present. Must run as root (or with sudo available).
 set -euo pipefail
 if [ "${1:-}" = --version ]; then  # deploy/version.sh: version, commit, tree, build type
-  exec "$(dirname "${BASH_SOURCE[0]}")/./version.sh" "$(basename "${BASH_SOURCE[0]}")"
+  exec "$(dirname "${BASH_SOURCE[0]}")/version.sh" "$(basename "${BASH_SOURCE[0]}")"
 fi
 
 PACKAGES=(

@@ -5,10 +5,14 @@
 # deploy/launch-local.sh: one simulator, one coordinator and one agent per UAV, each its own
 # process. Prints the summary table, then writes the figures and report.html of the run.
 # Usage: deploy/demo.sh [launch-local.sh flags, for example --steps 100 --seed 3 --mode realtime]
+#        deploy/demo.sh --help | --version
 set -euo pipefail
 if [ "${1:-}" = --version ]; then  # deploy/version.sh: version, commit, tree, build type
-  exec "$(dirname "${BASH_SOURCE[0]}")/./version.sh" "$(basename "${BASH_SOURCE[0]}")"
+  exec "$(dirname "${BASH_SOURCE[0]}")/version.sh" "$(basename "${BASH_SOURCE[0]}")"
 fi
+case "${1:-}" in  # only this text: no bootstrap, no build
+  -h|--help) sed -n '2,/^set -euo/p' "${BASH_SOURCE[0]}" | sed '$d' | sed 's/^# \{0,1\}//'; exit 0 ;;
+esac
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$root"
 

@@ -38,7 +38,7 @@
 # otherwise 1.
 set -uo pipefail
 if [ "${1:-}" = --version ]; then  # deploy/version.sh: version, commit, tree, build type
-  exec "$(dirname "${BASH_SOURCE[0]}")/./version.sh" "$(basename "${BASH_SOURCE[0]}")"
+  exec "$(dirname "${BASH_SOURCE[0]}")/version.sh" "$(basename "${BASH_SOURCE[0]}")"
 fi
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)

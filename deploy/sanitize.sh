@@ -20,7 +20,7 @@
 # Every step runs even after an earlier one failed, so one run lists every finding.
 set -euo pipefail
 if [ "${1:-}" = --version ]; then  # deploy/version.sh: version, commit, tree, build type
-  exec "$(dirname "${BASH_SOURCE[0]}")/./version.sh" "$(basename "${BASH_SOURCE[0]}")"
+  exec "$(dirname "${BASH_SOURCE[0]}")/version.sh" "$(basename "${BASH_SOURCE[0]}")"
 fi
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 

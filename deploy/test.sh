@@ -15,7 +15,7 @@
 # Usage: deploy/test.sh [extra ctest arguments for stage 1]
 set -euo pipefail
 if [ "${1:-}" = --version ]; then  # deploy/version.sh: version, commit, tree, build type
-  exec "$(dirname "${BASH_SOURCE[0]}")/./version.sh" "$(basename "${BASH_SOURCE[0]}")"
+  exec "$(dirname "${BASH_SOURCE[0]}")/version.sh" "$(basename "${BASH_SOURCE[0]}")"
 fi
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$root"

@@ -34,6 +34,8 @@ expect 2 "--robot is required" "$bin/igmpc-agent" "$scenario"
 expect 2 "scenario is required" "$bin/igmpc-simulator"
 expect 2 "--no-such-flag" "$bin/igmpc-coordinator" "$scenario" --no-such-flag
 expect 0 "--robot" "$bin/igmpc-agent" --help
+# deploy/demo.sh --help prints its usage and does nothing else (no bootstrap, no build): at once.
+expect 0 "^Usage: deploy/demo.sh" timeout 10 "$source/deploy/demo.sh" --help
 
 # Interrupted while it waits for agents that never come: in DDS domain 231, which no other test
 # uses (tests/system/test_domain.h takes 100 to 229), over UDP only.
