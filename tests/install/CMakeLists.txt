@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: Apache-2.0
 # What another project sees of igmpc: the install tree and its CMake package, the examples built
 # against it, the parts a configure turns off, the Debian packages, --version, and the shipped
-# files found from any folder (README.md, "Using igmpc from another project"). Label "install".
+# files found from any folder (README.md, "Installing igmpc and using it from another project"). Label "install".
 set(work ${CMAKE_CURRENT_BINARY_DIR})
 
 # The consumers link igmpc's libraries as they are built; under the sanitizers those need the
@@ -42,6 +42,14 @@ set_tests_properties(Version.EveryBinaryAndScriptPrintsVersionCommitTreeAndBuild
 
 get_property(install_tests DIRECTORY PROPERTY TESTS)
 set_tests_properties(${install_tests} PROPERTIES LABELS install)
+# `cmake --install` and cpack both install this build tree (and write its install manifest):
+# one at a time.
+foreach(test Install.ExamplesBuildAndRunAgainstTheInstalledPackage
+             Package.DebianPackagesHoldTheirFilesAndDependencies)
+  if(TEST ${test})
+    set_tests_properties(${test} PROPERTIES RESOURCE_LOCK igmpc_install_of_the_build_tree)
+  endif()
+endforeach()
 
 # The exit-code convention of every binary (README.md, "Exit codes").
 add_test(NAME ExitCodes.UsageErrorsExitTwoAndInterruptsExit130
