@@ -120,6 +120,10 @@ run "$work/experiment.log" "$prefix/bin/igmpc" experiment table2 --trials 1 --st
 [ -s "$outside/table2/results.csv" ] || fail "igmpc experiment table2 wrote no results.csv"
 grep -q "$prefix/share/igmpc/scenarios/geolocation_paper.textproto" "$outside/table2/table.md" ||
   fail "igmpc experiment table2 did not use the installed scenario"
+run "$work/robots.log" "$prefix/bin/igmpc-simulator" scenarios/geolocation_paper.textproto \
+  --qos fastdds_profiles.xml --list-robots
+[ "$(cat "$work/robots.log")" = "geolocation 0 1" ] ||
+  fail "the installed igmpc-simulator with the shipped scenario and profiles: $(cat "$work/robots.log")"
 run "$work/bench.log" "$prefix/bin/igmpc" bench --quick --out "$outside/bench"
 [ -s "$outside/bench/bench.csv" ] || fail "igmpc bench --quick wrote no bench.csv"
 echo "install_test: installed into $prefix; three consumer projects built and ran; the installed" \

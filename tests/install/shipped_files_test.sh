@@ -24,6 +24,12 @@ fail() { echo "shipped_files_test: FAIL: $*" >&2; exit 1; }
   { cat bench.log >&2; fail "igmpc bench --quick from $PWD"; }
 [ -s bench/bench.csv ] || fail "igmpc bench --quick wrote no bench.csv"
 
+# The runtime binaries' SCENARIO and --qos: the shipped profiles by their file name.
+"$(dirname "$igmpc")/igmpc-simulator" scenarios/geolocation_paper.textproto \
+  --qos fastdds_profiles.xml --list-robots >robots.log 2>&1 ||
+  { cat robots.log >&2; fail "igmpc-simulator scenarios/... --qos fastdds_profiles.xml from $PWD"; }
+[ "$(cat robots.log)" = "geolocation 0 1" ] || fail "igmpc-simulator --list-robots: $(cat robots.log)"
+
 # deploy/launch-local.sh too, with the same relative name (DDS domain 230: no other test's).
 "$source/deploy/launch-local.sh" scenarios/geolocation_paper.textproto --steps 2 --domain 230 \
   --bin "$(dirname "$igmpc")" --out "$PWD/fleet" --quiet >fleet.log 2>&1 ||

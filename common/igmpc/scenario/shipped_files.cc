@@ -25,6 +25,7 @@ std::vector<std::filesystem::path> shippedDataDirectories() {
     directories.push_back(binary.parent_path() / IGMPC_BINARY_TO_DATA_DIR);
   }
   directories.emplace_back(IGMPC_SOURCE_DATA_DIR);
+  directories.push_back(std::filesystem::path(IGMPC_SOURCE_DATA_DIR) / "deploy");
   std::erase_if(directories,
                 [](const std::filesystem::path& directory) { return !existsQuietly(directory); });
   return directories;

@@ -12,7 +12,8 @@ namespace igmpc {
 ///   1. $IGMPC_DATA_DIR, if set;
 ///   2. <folder of the running binary>/../share/igmpc, where `cmake --install` and the Debian
 ///      package put them;
-///   3. the source tree the library was built from, so binaries of a build tree work too.
+///   3. the source tree the library was built from and its deploy/ folder (where
+///      fastdds_profiles.xml is), so binaries of a build tree work too.
 /// Folders that do not exist are left out.
 std::vector<std::filesystem::path> shippedDataDirectories();
 

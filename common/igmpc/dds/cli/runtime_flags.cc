@@ -32,8 +32,11 @@ void addRuntimeFlags(CLI::App& app, RuntimeFlags& flags, const std::string& prog
                  "one mission must use the same")
       ->check(CLI::Range(0, 232));
   app.add_option("--qos", flags.qos,
-                 "Fast DDS XML QoS profiles (deploy/fastdds_profiles.xml); default "
-                 "$FASTRTPS_DEFAULT_PROFILES_FILE, else the copy built into the binary")
+                 "Fast DDS XML QoS profiles (fastdds_profiles.xml: the shipped ones, from any "
+                 "folder); default $FASTRTPS_DEFAULT_PROFILES_FILE, else the copy built into the "
+                 "binary")
+      // A relative name missing from here may be the shipped file (shipped_files.h).
+      ->transform([](const std::string& path) { return resolveShippedPath(path); })
       ->check(
           [](const std::string& path) {
             // What Fast DDS would only report as "cannot load": missing, unreadable (and why),
