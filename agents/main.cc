@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
       "own greedy plan when no plan comes in time. SPLAM: runs its own EKF-SLAM and planner and "
       "writes DIR/run.json."};
   dds::RuntimeFlags flags;
-  dds::addRuntimeFlags(app, flags);
+  dds::addRuntimeFlags(app, flags, "igmpc-agent");
   int robot = -1;
   app.add_option("--robot", robot, "Robot id of the scenario this agent flies")->required();
   runtime::AgentNodeOptions options;
@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
   app.add_option("--liveliness-timeout", options.liveliness_timeout_seconds,
                  "A process silent for this long is not live [s]")
       ->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  if (const std::optional<int> code = dds::parseCommandLine(app, argc, argv)) return *code;
 
   return dds::runProcess(flags, [&] {
     const Scenario scenario = dds::loadRuntimeScenario(flags);

@@ -37,6 +37,9 @@
 # Exit status: 0 when every process finished its mission, 124 on --timeout, 130 on Ctrl-C,
 # otherwise 1.
 set -uo pipefail
+if [ "${1:-}" = --version ]; then  # deploy/version.sh: version, commit, tree, build type
+  exec "$(dirname "${BASH_SOURCE[0]}")/version.sh" "$(basename "${BASH_SOURCE[0]}")"
+fi
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 usage() { sed -n '2,/^set -uo/p' "${BASH_SOURCE[0]}" | sed '$d' | sed 's/^# \{0,1\}//'; }
@@ -92,6 +95,11 @@ while [ $# -gt 0 ]; do
   esac
 done
 [ -n "$scenario" ] || { echo "launch-local: SCENARIO missing (see --help)" >&2; exit 2; }
+# A relative path missing from here may name a shipped scenario: scenarios/... of this checkout,
+# as the binaries look for it (README.md, "Installing igmpc ...").
+if [ ! -e "$scenario" ] && [ "${scenario#/}" = "$scenario" ] && [ -f "$root/$scenario" ]; then
+  scenario=$root/$scenario
+fi
 [ -f "$scenario" ] || { echo "launch-local: $scenario: no such file" >&2; exit 2; }
 for tool in igmpc-simulator igmpc-agent igmpc-coordinator; do
   [ -x "$bin/$tool" ] || { echo "launch-local: $bin/$tool missing: build first" >&2; exit 2; }

@@ -19,6 +19,9 @@
 # kept in BUILD_DIR/fuzz/findings/<target>/; rerun it with `BUILD_DIR/bin/<target> FILE`).
 # Every step runs even after an earlier one failed, so one run lists every finding.
 set -euo pipefail
+if [ "${1:-}" = --version ]; then  # deploy/version.sh: version, commit, tree, build type
+  exec "$(dirname "${BASH_SOURCE[0]}")/version.sh" "$(basename "${BASH_SOURCE[0]}")"
+fi
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
 usage() {
@@ -94,7 +97,7 @@ mkdir -p "$build_dir"
 # batch, not once per file.
 cmake -S "$root" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Sanitize \
   -DCMAKE_CXX_FLAGS_SANITIZE="-O1 -gline-tables-only" -DCMAKE_UNITY_BUILD=ON \
-  -DCMAKE_CXX_COMPILER=clang++ -DIGMPC_SANITIZE=ON -DIGMPC_FUZZ=ON \
+  -DCMAKE_CXX_COMPILER=clang++ -DIGMPC_SANITIZE=ON -DIGMPC_FUZZ=ON -DIGMPC_REQUIRE_ALL_PARTS=ON \
   >"$build_dir/configure.log" 2>&1 || { cat "$build_dir/configure.log" >&2; exit 1; }
 cmake --build "$build_dir" --parallel "$jobs" "${build_targets[@]}"
 echo "sanitize: configure and build ($scope) took $(seconds_since "$start") s with $jobs jobs"

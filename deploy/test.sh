@@ -14,13 +14,16 @@
 # Both stages run even if the first fails; the exit status is 0 only if both pass.
 # Usage: deploy/test.sh [extra ctest arguments for stage 1]
 set -euo pipefail
+if [ "${1:-}" = --version ]; then  # deploy/version.sh: version, commit, tree, build type
+  exec "$(dirname "${BASH_SOURCE[0]}")/version.sh" "$(basename "${BASH_SOURCE[0]}")"
+fi
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$root"
 
 "$root/deploy/bootstrap.sh"
 jobs=$(nproc)
 start=$(date +%s)
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DIGMPC_UNIT_TESTS=OFF \
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DIGMPC_UNIT_TESTS=OFF -DIGMPC_REQUIRE_ALL_PARTS=ON \
   -DCMAKE_UNITY_BUILD=ON >build-configure.log 2>&1 || { cat build-configure.log >&2; exit 1; }
 cmake --build build --parallel "$jobs"
 echo "test: build/ took $(($(date +%s) - start)) s"

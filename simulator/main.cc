@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
       "igmpc-simulator: owns the ground truth of a distributed mission, publishes the step clock, "
       "each robot's pose and its observations, and moves the robots with the agents' commands."};
   dds::RuntimeFlags flags;
-  dds::addRuntimeFlags(app, flags);
+  dds::addRuntimeFlags(app, flags, "igmpc-simulator");
   runtime::SimulatorNodeOptions options;
   app.add_option("--startup-timeout", options.startup_timeout_seconds,
                  "Wait at most this long for every agent (and the coordinator) before step 0 [s]")
@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
   app.add_flag("--list-robots", list_robots,
                "Print the mission kind and its robot ids (\"geolocation 0 1\") and exit: what "
                "deploy/launch-local.sh starts agents for");
-  CLI11_PARSE(app, argc, argv);
+  if (const std::optional<int> code = dds::parseCommandLine(app, argc, argv)) return *code;
   options.expect_coordinator = !no_coordinator;
 
   return dds::runProcess(flags, [&] {

@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
       "estimates, plans centrally (EETS, optionally refined by Ipopt) and publishes each robot's "
       "plan; writes DIR/run.json as `igmpc run` does."};
   dds::RuntimeFlags flags;
-  dds::addRuntimeFlags(app, flags);
+  dds::addRuntimeFlags(app, flags, "igmpc-coordinator");
   std::string refine;
   app.add_option("--refine", refine,
                  "Refine each EETS plan with Ipopt (Section 3.3.2); default: the scenario's")
@@ -34,7 +34,7 @@ int main(int argc, char** argv) {
   app.add_option("--liveliness-timeout", options.liveliness_timeout_seconds,
                  "A process silent for this long is not live [s]")
       ->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  if (const std::optional<int> code = dds::parseCommandLine(app, argc, argv)) return *code;
 
   return dds::runProcess(flags, [&] {
     Scenario scenario = dds::loadRuntimeScenario(flags);

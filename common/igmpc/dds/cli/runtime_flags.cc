@@ -1,7 +1,9 @@
 #include "igmpc/dds/cli/runtime_flags.h"
 
+#include <csignal>
 #include <cstdlib>
 
+#include "igmpc/build_info/build_info.h"
 #include "igmpc/core/error.h"
 #include "igmpc/dds/publisher_partition.h"
 #include "igmpc/dds/stop_signal.h"
@@ -9,10 +11,13 @@
 #include "igmpc/report/text_escaping.h"
 #include "igmpc/scenario/input_file.h"
 #include "igmpc/scenario/scenario_overrides.h"
+#include "igmpc/scenario/shipped_files.h"
 
 namespace igmpc::dds {
 
-void addRuntimeFlags(CLI::App& app, RuntimeFlags& flags) {
+void addRuntimeFlags(CLI::App& app, RuntimeFlags& flags, const std::string& program) {
+  app.set_version_flag("--version", versionLine(program),
+                       "Print the version, git commit, tree state and build type, and exit");
   // Usage errors quote the values they refuse: escaped like every other message (runProcess).
   app.failure_message([](const CLI::App* failed, const CLI::Error& error) {
     const std::string raw = error.what();
@@ -27,8 +32,11 @@ void addRuntimeFlags(CLI::App& app, RuntimeFlags& flags) {
                  "one mission must use the same")
       ->check(CLI::Range(0, 232));
   app.add_option("--qos", flags.qos,
-                 "Fast DDS XML QoS profiles (deploy/fastdds_profiles.xml); default "
-                 "$FASTRTPS_DEFAULT_PROFILES_FILE, else the copy built into the binary")
+                 "Fast DDS XML QoS profiles (fastdds_profiles.xml: the shipped ones, from any "
+                 "folder); default $FASTRTPS_DEFAULT_PROFILES_FILE, else the copy built into the "
+                 "binary")
+      // A relative name missing from here may be the shipped file (shipped_files.h).
+      ->transform([](const std::string& path) { return resolveShippedPath(path); })
       ->check(
           [](const std::string& path) {
             // What Fast DDS would only report as "cannot load": missing, unreadable (and why),
@@ -94,6 +102,17 @@ void addRuntimeFlags(CLI::App& app, RuntimeFlags& flags) {
                         ->transform(CLI::Validator(checkSeedFlag, "SEED"));
 }
 
+std::optional<int> parseCommandLine(CLI::App& app, int argc, char** argv) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    // CLI11's own codes (106 for a missing required flag, ...) become the convention's 2.
+    const int code = app.exit(error);
+    return code == 0 ? 0 : 2;
+  }
+  return std::nullopt;
+}
+
 Scenario loadRuntimeScenario(const RuntimeFlags& flags) {
   ScenarioOverrides overrides;
   if (flags.strategy_flag->count() > 0) overrides.strategy = parseStrategy(flags.strategy);
@@ -101,7 +120,8 @@ Scenario loadRuntimeScenario(const RuntimeFlags& flags) {
   if (flags.options_flag->count() > 0) overrides.options = flags.options;
   if (flags.steps_flag->count() > 0) overrides.steps = flags.steps;
   if (flags.seed_flag->count() > 0) overrides.seed = flags.seed;
-  return applyOverrides(loadScenario(flags.scenario_path), overrides);
+  // A relative path missing from here may be a shipped scenario (shipped_files.h).
+  return applyOverrides(loadScenario(resolveShippedPath(flags.scenario_path)), overrides);
 }
 
 FastDdsOptions fastDdsOptions(const RuntimeFlags& flags, const std::string& participant_name) {
@@ -144,7 +164,8 @@ int runProcess(const RuntimeFlags& flags, const std::function<int()>& body) {
   try {
     setLogLevel(flags.log_level);
     installStopSignalHandlers();
-    return body();
+    const int code = body();
+    return code != 0 && stopSignal() == SIGINT ? 130 : code;
   } catch (const ScenarioError& error) {
     log()->error("{}", report::escapeForTerminal(error.what()));
     return 2;

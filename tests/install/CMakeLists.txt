@@ -1,0 +1,59 @@
+# SPDX-License-Identifier: Apache-2.0
+# What another project sees of igmpc: the install tree and its CMake package, the examples built
+# against it, the parts a configure turns off, the Debian packages, --version, and the shipped
+# files found from any folder (README.md, "Installing igmpc and using it from another project"). Label "install".
+set(work ${CMAKE_CURRENT_BINARY_DIR})
+
+# The consumers link igmpc's libraries as they are built; under the sanitizers those need the
+# sanitizer runtime, which a consumer does not link: the Release build (build/) runs them.
+if(NOT IGMPC_SANITIZE)
+  add_test(NAME Install.ExamplesBuildAndRunAgainstTheInstalledPackage
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR}
+                   ${PROJECT_SOURCE_DIR} ${work}/install)
+  set_tests_properties(Install.ExamplesBuildAndRunAgainstTheInstalledPackage PROPERTIES
+                       TIMEOUT 900)
+endif()
+
+add_test(NAME Install.EigenAloneConfiguresTheCoreAndNamesEachMissingPart
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parts_test.sh ${PROJECT_SOURCE_DIR} ${work}/parts)
+set_tests_properties(Install.EigenAloneConfiguresTheCoreAndNamesEachMissingPart PROPERTIES
+                     TIMEOUT 300)
+
+find_program(DPKG_DEB dpkg-deb)
+if(DPKG_DEB AND NOT IGMPC_SANITIZE)
+  add_test(NAME Package.DebianPackagesHoldTheirFilesAndDependencies
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deb_test.sh ${CMAKE_BINARY_DIR} ${work}/deb)
+  set_tests_properties(Package.DebianPackagesHoldTheirFilesAndDependencies PROPERTIES
+                       TIMEOUT 300)
+endif()
+
+add_test(NAME ShippedFiles.CommandsFindTheScenariosFromAnyFolder
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/shipped_files_test.sh $<TARGET_FILE:igmpc>
+                 ${PROJECT_SOURCE_DIR} ${work}/shipped)
+set_tests_properties(ShippedFiles.CommandsFindTheScenariosFromAnyFolder PROPERTIES TIMEOUT 300)
+
+add_test(NAME Version.EveryBinaryAndScriptPrintsVersionCommitTreeAndBuildType
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/version_test.sh ${PROJECT_SOURCE_DIR}
+                 ${PROJECT_VERSION} "${CMAKE_BUILD_TYPE}" $<TARGET_FILE:igmpc>
+                 $<TARGET_FILE:igmpc-simulator> $<TARGET_FILE:igmpc-agent>
+                 $<TARGET_FILE:igmpc-coordinator>)
+set_tests_properties(Version.EveryBinaryAndScriptPrintsVersionCommitTreeAndBuildType PROPERTIES
+                     TIMEOUT 60)
+
+get_property(install_tests DIRECTORY PROPERTY TESTS)
+set_tests_properties(${install_tests} PROPERTIES LABELS install)
+# `cmake --install` and cpack both install this build tree (and write its install manifest):
+# one at a time.
+foreach(test Install.ExamplesBuildAndRunAgainstTheInstalledPackage
+             Package.DebianPackagesHoldTheirFilesAndDependencies)
+  if(TEST ${test})
+    set_tests_properties(${test} PROPERTIES RESOURCE_LOCK igmpc_install_of_the_build_tree)
+  endif()
+endforeach()
+
+# The exit-code convention of every binary (README.md, "Exit codes").
+add_test(NAME ExitCodes.UsageErrorsExitTwoAndInterruptsExit130
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/exit_codes_test.sh ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${work}/exit_codes)
+set_tests_properties(ExitCodes.UsageErrorsExitTwoAndInterruptsExit130 PROPERTIES
+                     LABELS cli TIMEOUT 120)
