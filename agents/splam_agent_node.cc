@@ -161,6 +161,7 @@ AgentReport SplamAgentNode::run() {
                               Deadline::in(budget), &plan);
       record.planning_seconds.push_back(
           std::chrono::duration<double>(Clock::now() - start).count());
+      recordDeadline(budget, record.planning_seconds.back(), &record);
       record.horizon_steps.push_back(plan.horizonSteps());
       record.horizon_doublings += plan.doublings;
       record.planner_timeouts += plan.status == PlannerStatus::kTimeout ? 1 : 0;
