@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <optional>
 
@@ -107,7 +108,35 @@ std::vector<double> GeolocationPlanner::lastResort(
       if (!feasible) feasible = candidate;
     }
   }
-  return {feasible.value_or(nearest)};
+  if (feasible) return {*feasible};
+  // Nothing keeps every constraint: the roll that violates least, by how deep the step goes into
+  // a zone of the paper's region beyond the start's depth plus how far it goes out of the area
+  // beyond the start's distance [m], sampled 16 times along the arc.
+  const GeolocationPrediction& paper = *alone.back();
+  const UavModel& model = paper.uavs().front().model;
+  const double step_seconds = paper.stepSeconds();
+  auto violation = [&](const UavPose& at) {
+    const Eigen::Vector2d point(at.x, at.y);
+    double depth = 0.0;
+    for (const NoGoZone& zone : paper.safeRegion().zones()) {
+      depth = std::max(depth, zone.radius - (point - zone.centre).norm());
+    }
+    return depth + paper.safeRegion().area().distanceOutside(point);
+  };
+  const double start = violation(pose);
+  double least = std::numeric_limits<double>::infinity();
+  double chosen = nearest;
+  for (double candidate : candidates) {
+    if (!model.admissible(pose, candidate)) continue;
+    double worst = 0.0;
+    constexpr int kSamples = 16;
+    for (int s = 1; s <= kSamples; ++s) {
+      const UavPose at = model.propagate(pose, candidate, step_seconds * s / kSamples);
+      worst = std::max(worst, violation(at) - start);
+    }
+    if (worst < least) least = worst, chosen = candidate;
+  }
+  return {chosen};
 }
 
 Plan<double> GeolocationPlanner::safeFallback(const std::vector<UavPose>& poses,

@@ -95,7 +95,9 @@ class GeolocationPlanner {
   /// `alone` against the planning region and then the paper's zones: in the first of them that
   /// has one, its first option that is feasible and viable, else the first feasible and viable roll
   /// of a sweep of the rolls the bank and roll-rate limits admit this step (level first, steepest
-  /// last), else the first feasible one, else the option nearest its current roll.
+  /// last), else the first feasible one, else the admissible candidate that goes least deep into
+  /// a zone and least far out of the area beyond where it starts (the option nearest its current
+  /// roll if none is admissible).
   std::vector<double> lastResort(
       std::span<const std::unique_ptr<GeolocationPrediction>> alone) const;
 

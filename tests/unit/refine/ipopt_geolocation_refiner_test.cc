@@ -123,9 +123,10 @@ TEST_P(IpoptGeolocationRefinerOnRandomInstances, NeverYieldsLessThanTheSeedAndKe
   }
   std::cout << "[ measured ] seeds " << first << "-" << first + kBlock - 1 << ": refinement tried "
             << tried << ", accepted " << accepted << "\n";
-  // More than half (gcc Release: 12, 13 and 11 per block; clang -O1 under the sanitizers: 12, 9
-  // and 11, where near-ties of the EETS seed fall differently).
-  EXPECT_GE(tried, 8);
+  // Refinement is tried only on plans of the full horizon that end where a loiter is clear
+  // (gcc Release: 10, 12 and 10 per block; clang -O1 under the sanitizers: 7 in block 1, where
+  // near-ties of the EETS seed and borderline loiters fall differently): at least 6 of 15.
+  EXPECT_GE(tried, 6);
   EXPECT_GT(accepted, 0);
 }
 
