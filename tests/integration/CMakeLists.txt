@@ -1,6 +1,7 @@
 # Integration tests: whole missions in one process, and the experiment commands end to end.
 add_executable(igmpc_integration_tests
   mission_test.cc
+  plateau_test.cc
   recursive_feasibility_test.cc
 )
 target_compile_definitions(igmpc_integration_tests PRIVATE

@@ -30,6 +30,12 @@ std::string measureName(Measure measure) {
   return "unknown";
 }
 
+bool hasPlateaus(const Objective& objective) {
+  return objective.kind() == MatrixKind::kInformation &&
+         (objective.measure() == Measure::kMinEigenvalue ||
+          objective.measure() == Measure::kMaxEigenvalue);
+}
+
 Measure parseMeasure(const std::string& text) {
   for (Measure m : {Measure::kTrace, Measure::kTracePerRow, Measure::kMinEigenvalue,
                     Measure::kMaxEigenvalue, Measure::kLogDeterminant}) {

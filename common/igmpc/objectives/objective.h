@@ -50,6 +50,11 @@ class Objective {
   MatrixKind kind_;
 };
 
+/// True for the objectives that are flat wherever their extreme block cannot change: min and max
+/// eig of information. While several targets tie for the smallest eigenvalue (equal priors) no
+/// plan that misses one of them raises min eig, so the planners break such ties.
+bool hasPlateaus(const Objective& objective);
+
 /// Parses "trace", "trace_per_row", "min_eig", "max_eig", "log_det"; throws InvalidArgument.
 Measure parseMeasure(const std::string& text);
 std::string measureName(Measure measure);

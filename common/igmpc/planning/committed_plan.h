@@ -3,6 +3,7 @@
 #include <utility>
 #include <vector>
 
+#include "igmpc/planning/exhaustive_tree_search.h"
 #include "igmpc/planning/plan.h"
 
 namespace igmpc {
@@ -13,7 +14,8 @@ namespace igmpc {
 /// in the paper's geolocation mission the planner predicted the same gain for 30 steps in a row
 /// and observed nothing. Among equally good plans, this keeps the previous step's plan shifted
 /// by one step (its last control held once more) if it is feasible, viable and scores at least
-/// as well as `best`; the optimum is unchanged, only which of the optimal plans is flown. Applies
+/// as well as `best` (and, for a problem with a tie-break, no worse on it when the scores are
+/// equal); the optimum is unchanged, only which of the optimal plans is flown. Applies
 /// to plans of single-step decisions of the same length (no doubling in either); others are left.
 /// `Problem` is a tree-search problem with rollout(), viable() and score() (GeolocationPrediction,
 /// SplamPrediction).
@@ -32,8 +34,18 @@ void keepCommittedPlanOnTies(const Problem& problem,
   if (!node || !problem.viable(*node)) return;
   const double score = problem.score(*node);
   if (score < best->score) return;
+  double tie_break_score = best->tie_break_score;
+  if constexpr (HasTieBreak<Problem>) {
+    // With a tie-break the plans are ranked lexicographically: the committed plan must not
+    // lose on it either.
+    if (problem.hasTieBreak()) {
+      tie_break_score = problem.tieBreakScore(*node);
+      if (score == best->score && tie_break_score < best->tie_break_score) return;
+    }
+  }
   best->controls = std::move(shifted);
   best->score = score;
+  best->tie_break_score = tie_break_score;
   if (previous.options.size() == previous.controls.size()) {
     best->options.assign(previous.options.begin() + 1, previous.options.end());
     best->options.push_back(previous.options.back());

@@ -46,14 +46,6 @@ GeolocationPrediction blockProblem(const GeolocationPrediction& joint, const Blo
                                objective, joint.stepSeconds(), joint.arcSamples());
 }
 
-/// The extreme-eigenvalue objectives are flat wherever the extreme target is out of reach: no
-/// robot alone can raise min eig while another target it cannot see ties for the minimum.
-bool hasPlateaus(const Objective& objective) {
-  return objective.kind() == MatrixKind::kInformation &&
-         (objective.measure() == Measure::kMinEigenvalue ||
-          objective.measure() == Measure::kMaxEigenvalue);
-}
-
 /// Every block of `size` robots out of `robots`, in lexicographic order.
 std::vector<Block> blocksOf(int robots, int size) {
   std::vector<Block> blocks;

@@ -73,6 +73,28 @@ concept HasObservationReach = requires(const Problem& problem, int steps) {
   { problem.canObserveWithin(steps) } -> std::convertible_to<bool>;
 };
 
+/// A problem with a second objective that breaks ties of the first, lexicographically:
+/// `bool hasTieBreak()` (false: none, the search is the plain one) and
+/// `double tieBreakScore(const Node&)` (higher is better). Among full plans whose scores are
+/// equal (==, no tolerance: a tie on an objective's plateau is exact, since the blocks that set
+/// it are untouched) the higher tie-break score wins; the primary objective's optimum is never
+/// traded for it. With search tables it may also give
+/// `double SearchTables::tieBreakUpperBound(const Node&, int depth, std::span<const int>)`: at
+/// least the tie-break score of every full-depth leaf below the node (without one, no subtree
+/// is pruned on the tie-break).
+template <typename Problem>
+concept HasTieBreak = requires(const Problem& problem, const typename Problem::Node& node) {
+  { problem.hasTieBreak() } -> std::convertible_to<bool>;
+  { problem.tieBreakScore(node) } -> std::convertible_to<double>;
+};
+
+template <typename Problem>
+concept HasTieBreakBound = HasTieBreak<Problem> && HasSearchTables<Problem> &&
+    requires(const typename Problem::SearchTables& tables, const typename Problem::Node& node,
+             std::span<const int> sequences, int depth) {
+  { tables.tieBreakUpperBound(node, depth, sequences) } -> std::convertible_to<double>;
+};
+
 namespace tree_search_detail {
 
 struct NoTables {};
@@ -88,22 +110,27 @@ struct TablesOf<Problem> {
 };
 
 /// A node reached by the search: deeper beats shallower (a full plan beats a prefix), then a
-/// higher score, then the earlier path in enumeration order (robot 0's option varies slowest).
-/// This is the plain depth-first search's rule, so any visiting order finds the same best.
+/// higher score, then a higher tie-break score (0 for all without a tie-break, and for
+/// prefixes), then the earlier path in enumeration order (robot 0's option varies slowest).
+/// This is a strict total order on the leaves, so any visiting order finds the same best.
 struct Candidate {
   int depth = -1;
   double score = -std::numeric_limits<double>::infinity();
+  double tie = -std::numeric_limits<double>::infinity();  ///< Tie-break score.
   std::vector<int> path;  ///< Joint option index per decision.
 
-  bool beatenBy(int other_depth, double other_score, std::span<const int> other_path) const {
+  bool beatenBy(int other_depth, double other_score, double other_tie,
+                std::span<const int> other_path) const {
     if (other_depth != depth) return other_depth > depth;
     if (other_score != score) return other_score > score;
+    if (other_tie != tie) return other_tie > tie;
     return std::lexicographical_compare(other_path.begin(), other_path.end(), path.begin(),
                                         path.end());
   }
-  void assign(int new_depth, double new_score, std::span<const int> new_path) {
+  void assign(int new_depth, double new_score, double new_tie, std::span<const int> new_path) {
     depth = new_depth;
     score = new_score;
+    tie = new_tie;
     path.assign(new_path.begin(), new_path.end());
   }
 };
@@ -119,6 +146,12 @@ struct Candidate {
 /// `max_doublings` times (Section 3.3.1). Ties keep the first sequence in enumeration order, so
 /// results are reproducible.
 ///
+/// Tie-break (problems with HasTieBreak and hasTieBreak()): plans are ranked lexicographically,
+/// the score first, the tie-break score among plans whose scores are equal. The plan is then
+/// still optimal for the score. The doubling rule reads the pair: a leaf gains if it is above
+/// the root lexicographically (a higher score, or an equal score and a higher tie-break score),
+/// so the horizon is doubled only when no leaf gains on either objective.
+///
 /// Deadline: every phase looks at the clock (building the search tables, the greedy seed, every
 /// `deadline_check_interval` nodes and after every viability check), and no horizon doubling
 /// starts once it has passed. At the deadline the plan is the incumbent, which is always within
@@ -129,8 +162,9 @@ struct Candidate {
 ///
 /// Branch and bound (for problems with search tables, on by default) returns the same plan: an
 /// incumbent is seeded by a greedy rollout, children are visited best bound first, and a subtree
-/// is skipped only when its upper bound is below the incumbent's score, or equal to it with every
-/// leaf later in enumeration order than the incumbent. With more than one thread the subtrees
+/// is skipped only when its upper bound is below the incumbent's score, or equal to it with a
+/// tie-break bound below the incumbent's tie-break score, or equal to both with every leaf later
+/// in enumeration order than the incumbent. With more than one thread the subtrees
 /// below the first levels are shared out and the incumbent is shared; the plan is the same.
 ///
 /// `Problem` provides: `using Node; using Control;`, `int robotCount()`,
@@ -193,8 +227,8 @@ class ExhaustiveTreeSearch {
   }
 
   /// After solve(): true if some leaf of the last horizon searched, viable or not, scored above
-  /// the root. This is the doubling rule's test (no leaf gains: double), for callers that make
-  /// the doubling decision themselves.
+  /// the root (lexicographically, with the tie-break). This is the doubling rule's test (no leaf
+  /// gains: double), for callers that make the doubling decision themselves.
   bool anyLeafGained() const { return any_leaf_gained_; }
 
  private:
@@ -215,11 +249,13 @@ class ExhaustiveTreeSearch {
     const std::vector<std::vector<int>>* joint_indices = nullptr;
     std::vector<int> option_counts;
     const Deadline* deadline = nullptr;
+    bool tie_break = false;  ///< The problem breaks ties of the score (HasTieBreak).
     int decisions = 1;
     int hold = 1;
     int check_interval = 256;
     bool branch_and_bound = false;
     double root_score = 0.0;
+    double root_tie = 0.0;
     // Read at every node by every thread: kept off the cache line the incumbent's writes touch.
     alignas(64) std::atomic<bool> timed_out{false};
     alignas(64) std::atomic<std::uint64_t> incumbent_version{0};
@@ -274,6 +310,7 @@ class ExhaustiveTreeSearch {
         const bool last = depth + 1 == shared_.decisions;
         int chosen = -1;
         double chosen_score = 0.0;
+        double chosen_tie = 0.0;
         for (int j = 0; j < joints; ++j) {
           if (!tick()) return;
           if (!expandChild(*parent, depth, j, &leaf_)) continue;
@@ -281,9 +318,13 @@ class ExhaustiveTreeSearch {
           const double score = shared_.problem->score(leaf_);
           if (last) {
             considerLeaf(leaf_, score);
-          } else if (chosen < 0 || score > chosen_score) {
+            continue;
+          }
+          const double tie = tieOf(leaf_);
+          if (chosen < 0 || score > chosen_score || (score == chosen_score && tie > chosen_tie)) {
             chosen = j;
             chosen_score = score;
+            chosen_tie = tie;
           }
         }
         if (last || chosen < 0) return;
@@ -300,6 +341,7 @@ class ExhaustiveTreeSearch {
       std::vector<int> path;
       std::vector<int> sequences;
       double bound = std::numeric_limits<double>::infinity();
+      double tie_bound = std::numeric_limits<double>::infinity();
     };
     std::vector<Task> expandFrontier(const std::vector<Task>& frontier, int depth) {
       std::vector<Task> next;
@@ -318,13 +360,15 @@ class ExhaustiveTreeSearch {
             continue;
           }
           considerPrefix(depth + 1, leaf_);
-          Task child{leaf_, std::vector<int>(path_.begin(), path_.begin() + depth + 1), {}, 0.0};
+          Task child{
+              leaf_, std::vector<int>(path_.begin(), path_.begin() + depth + 1), {}, 0.0, 0.0};
           if (shared_.tables != nullptr) {
             const std::span<const int> sequences = sequenceAt(depth + 1);
             child.sequences.assign(sequences.begin(), sequences.end());
             if (shared_.branch_and_bound) {
               if constexpr (kHasTables) {
                 child.bound = shared_.tables->upperBound(leaf_, depth + 1, sequences);
+                child.tie_bound = tieBound(leaf_, depth + 1, sequences);
               }
             }
           }
@@ -334,14 +378,14 @@ class ExhaustiveTreeSearch {
       return next;
     }
 
-    /// True if nothing below a node at `depth` with path path_[0..depth) and `bound` can beat
-    /// the incumbent.
-    bool prunable(double bound, int depth) {
+    /// True if nothing below a node at `depth` with path path_[0..depth), `bound` and
+    /// `tie_bound` can beat the incumbent (lexicographically: score, tie-break, path).
+    bool prunable(double bound, double tie_bound, int depth) {
       refreshIncumbent();
       if (incumbent_.depth != shared_.decisions) return false;
-      if (bound < incumbent_.score) return true;
-      return bound == incumbent_.score &&
-             std::lexicographical_compare(incumbent_.path.begin(), incumbent_.path.begin() + depth,
+      if (bound != incumbent_.score) return bound < incumbent_.score;
+      if (tie_bound != incumbent_.tie) return tie_bound < incumbent_.tie;
+      return std::lexicographical_compare(incumbent_.path.begin(), incumbent_.path.begin() + depth,
                                           path_.begin(), path_.begin() + depth);
     }
     double incumbentScore() const { return incumbent_.score; }
@@ -350,8 +394,26 @@ class ExhaustiveTreeSearch {
    private:
     struct Entry {
       double bound;
+      double tie_bound;
       int joint;
     };
+
+    /// The tie-break score of `node`; 0 without a tie-break (every plan ties on it).
+    double tieOf(const Node& node) const {
+      if constexpr (HasTieBreak<Problem>) {
+        if (shared_.tie_break) return shared_.problem->tieBreakScore(node);
+      }
+      return 0.0;
+    }
+
+    /// At least the tie-break score of every leaf below `node`; 0 without a tie-break.
+    double tieBound(const Node& node, int depth, std::span<const int> sequences) const {
+      if (!shared_.tie_break) return 0.0;
+      if constexpr (HasTieBreakBound<Problem>) {
+        return shared_.tables->tieBreakUpperBound(node, depth, sequences);
+      }
+      return std::numeric_limits<double>::infinity();
+    }
 
     std::span<int> sequenceAt(int depth) {
       const std::size_t robots = shared_.option_counts.size();
@@ -414,15 +476,17 @@ class ExhaustiveTreeSearch {
         path_[depth] = j;
         considerPrefix(depth + 1, child);
         if constexpr (kHasTables) {
-          entries.push_back(
-              {shared_.tables->upperBound(child, depth + 1, sequenceAt(depth + 1)), j});
+          const std::span<const int> sequences = sequenceAt(depth + 1);
+          entries.push_back({shared_.tables->upperBound(child, depth + 1, sequences),
+                             tieBound(child, depth + 1, sequences), j});
         }
       }
-      std::stable_sort(entries.begin(), entries.end(),
-                       [](const Entry& a, const Entry& b) { return a.bound > b.bound; });
+      std::stable_sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
+        return a.bound > b.bound || (a.bound == b.bound && a.tie_bound > b.tie_bound);
+      });
       for (const Entry& entry : entries) {
         path_[depth] = entry.joint;
-        if (prunable(entry.bound, depth + 1)) {
+        if (prunable(entry.bound, entry.tie_bound, depth + 1)) {
           if (entry.bound < incumbent_.score) return;  // the rest are bounded lower still
           continue;
         }
@@ -447,26 +511,38 @@ class ExhaustiveTreeSearch {
       }
     }
 
-    /// Prefixes matter only while no full-depth plan exists (the infeasible case).
+    /// Prefixes matter only while no full-depth plan exists (the infeasible case); they are
+    /// ranked on the score alone (tie-break 0).
     void considerPrefix(int depth, const Node& node) {
       if (incumbent_.depth == shared_.decisions) return;
       const double score = shared_.problem->score(node);
       const std::span<const int> path(path_.data(), depth);
-      if (best_prefix_.beatenBy(depth, score, path)) best_prefix_.assign(depth, score, path);
+      if (best_prefix_.beatenBy(depth, score, 0.0, path)) {
+        best_prefix_.assign(depth, score, 0.0, path);
+      }
     }
 
     void considerLeaf(const Node& leaf, double score) {
-      if (score > shared_.root_score) any_gain_ = true;
       refreshIncumbent();
+      // The tie-break score only where it can matter: at the incumbent's score or above, or at
+      // the root's (the doubling rule).
+      const double tie =
+          shared_.tie_break && (score >= incumbent_.score || score == shared_.root_score)
+              ? tieOf(leaf)
+              : 0.0;
+      if (score > shared_.root_score ||
+          (shared_.tie_break && score == shared_.root_score && tie > shared_.root_tie)) {
+        any_gain_ = true;
+      }
       const int depth = shared_.decisions;
-      if (!incumbent_.beatenBy(depth, score, path_)) return;
+      if (!incumbent_.beatenBy(depth, score, tie, path_)) return;
       const bool viable = shared_.problem->viable(leaf);
       // A viability check costs far more than a node: look at the clock after each.
       if (shared_.deadline->passed()) shared_.timed_out.store(true, std::memory_order_relaxed);
       if (!viable) return;
       std::lock_guard<std::mutex> lock(shared_.mutex);
-      if (shared_.incumbent.beatenBy(depth, score, path_)) {
-        shared_.incumbent.assign(depth, score, path_);
+      if (shared_.incumbent.beatenBy(depth, score, tie, path_)) {
+        shared_.incumbent.assign(depth, score, tie, path_);
         shared_.incumbent_version.fetch_add(1, std::memory_order_release);
       }
       incumbent_ = shared_.incumbent;
@@ -563,6 +639,10 @@ class ExhaustiveTreeSearch {
       }
     }
     shared.root_score = problem.score(problem.root());
+    if constexpr (HasTieBreak<Problem>) {
+      shared.tie_break = problem.hasTieBreak();
+      if (shared.tie_break) shared.root_tie = problem.tieBreakScore(problem.root());
+    }
 
     std::vector<std::unique_ptr<Worker>> workers;
     workers.push_back(std::make_unique<Worker>(shared));
@@ -577,6 +657,7 @@ class ExhaustiveTreeSearch {
       std::vector<Task> tasks{{problem.root(),
                                {},
                                std::vector<int>(option_counts_.size(), 0),
+                               std::numeric_limits<double>::infinity(),
                                std::numeric_limits<double>::infinity()}};
       for (int depth = 0; depth < split && !shared.timed_out; ++depth) {
         tasks = main.expandFrontier(tasks, depth);
@@ -593,7 +674,7 @@ class ExhaustiveTreeSearch {
         const Task& task = tasks[index];
         if (shared.branch_and_bound) {
           std::copy(task.path.begin(), task.path.end(), worker.path().begin());
-          if (worker.prunable(task.bound, split)) return true;
+          if (worker.prunable(task.bound, task.tie_bound, split)) return true;
         }
         worker.searchBelow(task.node, split, task.path, task.sequences);
         return true;
@@ -652,12 +733,18 @@ class ExhaustiveTreeSearch {
       // At the deadline only a viable full-horizon incumbent is a plan: a prefix is kept only
       // when the whole tree was searched and none exists (kInfeasible).
       if (!shared.timed_out && prefix.depth >= 0 &&
-          best.beatenBy(prefix.depth, prefix.score, prefix.path)) {
+          best.beatenBy(prefix.depth, prefix.score, prefix.tie, prefix.path)) {
         best = prefix;
       }
     }
     plan.score = best.score;
-    plan.gains_information = best.depth >= 1 && best.score > shared.root_score;
+    // Prefixes carry no tie-break score (they are ranked on the score alone).
+    const bool full_tie_break = shared.tie_break && best.depth == options_.decisions;
+    if (full_tie_break) plan.tie_break_score = best.tie;
+    plan.gains_information =
+        best.depth >= 1 &&
+        (best.score > shared.root_score ||
+         (full_tie_break && best.score == shared.root_score && best.tie > shared.root_tie));
     if (shared.timed_out) {
       plan.status = PlannerStatus::kTimeout;
     } else if (best.depth == options_.decisions) {

@@ -169,8 +169,13 @@ bool GeolocationPlanner::feasibleStep(const std::vector<UavPose>& poses,
 GeolocationPlanningResult GeolocationPlanner::plan(
     const std::vector<UavPose>& poses, const GeolocationBelief& belief, const Objective& objective,
     std::mt19937_64& random, const Deadline& deadline, const Plan<double>* previous_plan) const {
-  const GeolocationPrediction problem(config_.uavs, poses, belief, planningRegion(poses, belief),
-                                      objective, config_.step_seconds, config_.arc_samples);
+  GeolocationPrediction problem(config_.uavs, poses, belief, planningRegion(poses, belief),
+                                objective, config_.step_seconds, config_.arc_samples);
+  // The exact MPC only: greedy is the paper's baseline, coordinate descent has its own.
+  if (config_.settings.tie_break && config_.settings.strategy == Strategy::kMpc &&
+      config_.settings.team_search == TeamSearch::kExact && hasPlateaus(objective)) {
+    problem.setPlateauTieBreak(true);
+  }
   GeolocationPlanningResult result;
   if (config_.settings.strategy == Strategy::kMpc &&
       config_.settings.team_search == TeamSearch::kCoordinateDescent) {

@@ -21,6 +21,9 @@ constexpr int kDecisionsPerClockCheck = 64;
 /// Relative slack added to a bound that is not exact: covers the rounding of the eigenvalues
 /// (closed form, within 1e-12 of exact) and of the accumulated sums, by a wide margin.
 constexpr double kBoundSlack = 1e-9;
+/// Relative distance from the extreme eigenvalue within which a target is on the plateau
+/// (setPlateauTieBreak): equal priors give equal eigenvalues to within rounding.
+constexpr double kPlateauTolerance = 1e-9;
 
 Eigen::Vector2d headingDirection(double heading) { return {std::cos(heading), std::sin(heading)}; }
 
@@ -109,6 +112,7 @@ GeolocationPrediction::GeolocationPrediction(std::vector<PlanningUav> uavs,
     root_.heading_directions.push_back(headingDirection(pose.heading));
   }
   for (const TargetBelief& target : belief.targets()) {
+    all_targets_.push_back(static_cast<int>(estimates_.size()));
     estimates_.push_back(target.estimate);
     root_.information.push_back(target.information);
     if (cachesEigenvalues()) root_.eigenvalues.push_back(symmetricEigenvalues3(target.information));
@@ -123,6 +127,49 @@ GeolocationBelief GeolocationPrediction::rootBelief() const {
     targets[j].information = root_.information[j];
   }
   return GeolocationBelief(std::move(targets));
+}
+
+void GeolocationPrediction::setPlateauTieBreak(bool enabled) {
+  tie_break_targets_.clear();
+  tie_break_ = false;
+  if (!enabled) return;
+  if (!hasPlateaus(objective_)) {
+    throw InvalidArgument(
+        "GeolocationPrediction::setPlateauTieBreak: min_eig or max_eig of information expected, "
+        "got " +
+        objective_.name());
+  }
+  tie_break_ = true;
+  // The plateau: the targets whose extreme eigenvalue is the objective's value at the root.
+  const double extreme = value(root_);
+  for (int j = 0; j < targetCount(); ++j) {
+    const double own = blockValue(root_, j);
+    const bool on_plateau = objective_.measure() == Measure::kMinEigenvalue
+                                ? own <= extreme + kPlateauTolerance * std::abs(extreme)
+                                : own >= extreme - kPlateauTolerance * std::abs(extreme);
+    if (on_plateau) tie_break_targets_.push_back(j);
+  }
+  // A plateau of one target is none: the objective moves with that target's block, and the
+  // tie-break would only reorder the ties the next target makes.
+  if (tie_break_targets_.size() < 2) {
+    tie_break_targets_.clear();
+    tie_break_ = false;
+  }
+}
+
+double GeolocationPrediction::blockValue(const Node& node, int target) const {
+  if (node.eigenvalues.size() == node.information.size()) {
+    return objective_.measure() == Measure::kMinEigenvalue ? node.eigenvalues[target](0)
+                                                           : node.eigenvalues[target](2);
+  }
+  return objective_.value(std::span<const Eigen::Matrix3d>(&node.information[target], 1));
+}
+
+double GeolocationPrediction::tieBreakScore(const Node& node) const {
+  if (!tie_break_) return 0.0;
+  double total = 0.0;
+  for (int j : tie_break_targets_) total += std::log(blockValue(node, j));
+  return total;
 }
 
 bool GeolocationPrediction::cachesEigenvalues() const {
@@ -597,7 +644,28 @@ bool GeolocationPrediction::SearchTables::expand(const Node& parent, int depth,
 
 double GeolocationPrediction::SearchTables::upperBound(const Node& node, int depth,
                                                        std::span<const int> sequences) const {
-  const Objective& objective = problem_->objective_;
+  return boundOf(problem_->objective_, problem_->all_targets_, node, depth, sequences);
+}
+
+double GeolocationPrediction::SearchTables::tieBreakUpperBound(
+    const Node& node, int depth, std::span<const int> sequences) const {
+  if (!problem_->tie_break_) return 0.0;
+  // log is monotone, and so is a rounded sum: the per-target bounds bound the sum of the logs.
+  double total = 0.0;
+  for (int j : problem_->tie_break_targets_) {
+    const int block[] = {j};
+    const double bound = boundOf(problem_->objective_, block, node, depth, sequences);
+    if (bound == -kInfinity) return -kInfinity;  // no full-depth leaf below
+    if (!(bound > 0.0)) return kInfinity;        // no finite bound: no pruning
+    total += std::log(bound);
+  }
+  return total;
+}
+
+double GeolocationPrediction::SearchTables::boundOf(const Objective& objective,
+                                                    std::span<const int> blocks, const Node& node,
+                                                    int depth,
+                                                    std::span<const int> sequences) const {
   if (objective.kind() != MatrixKind::kInformation) return kInfinity;  // no bound: no pruning
   const std::size_t uavs = robots_.size();
   const int targets = static_cast<int>(node.information.size());
@@ -626,9 +694,9 @@ double GeolocationPrediction::SearchTables::upperBound(const Node& node, int dep
   };
   switch (objective.measure()) {
     case Measure::kMinEigenvalue: {
-      if (targets == 0) return 0.0;
+      if (blocks.empty()) return 0.0;
       double bound = kInfinity;
-      for (int j = 0; j < targets; ++j) {
+      for (int j : blocks) {
         const Eigen::Vector3d values = eigenvaluesOf(j);
         const double largest = gainOf(j, 0);
         const double trace = gainOf(j, 1);
@@ -644,9 +712,9 @@ double GeolocationPrediction::SearchTables::upperBound(const Node& node, int dep
       return bound;
     }
     case Measure::kMaxEigenvalue: {
-      if (targets == 0) return 0.0;
+      if (blocks.empty()) return 0.0;
       double bound = -kInfinity;
-      for (int j = 0; j < targets; ++j) {
+      for (int j : blocks) {
         const Eigen::Vector3d values = eigenvaluesOf(j);
         const double largest = gainOf(j, 0);
         double term = values(2) + largest;
@@ -663,7 +731,7 @@ double GeolocationPrediction::SearchTables::upperBound(const Node& node, int dep
       double total = 0.0;
       double added = 0.0;
       double magnitude = 0.0;
-      for (int j = 0; j < targets; ++j) {
+      for (int j : blocks) {
         const double block_trace = node.information[j].trace();
         const double trace = gainOf(j, 1);
         total += block_trace + trace;
@@ -672,7 +740,7 @@ double GeolocationPrediction::SearchTables::upperBound(const Node& node, int dep
       }
       if (added != 0.0) total += kBoundSlack * magnitude;
       if (objective.measure() == Measure::kTracePerRow) {
-        return targets > 0 ? total / (3.0 * targets) : 0.0;
+        return blocks.empty() ? 0.0 : total / (3.0 * static_cast<double>(blocks.size()));
       }
       return total;
     }
@@ -680,7 +748,7 @@ double GeolocationPrediction::SearchTables::upperBound(const Node& node, int dep
       // A + D <= A + L I in the Loewner order, and log det is monotone. The objective factors
       // with LDLT, not eigenvalues, so the bound always carries slack.
       double total = 0.0;
-      for (int j = 0; j < targets; ++j) {
+      for (int j : blocks) {
         const Eigen::Vector3d values = eigenvaluesOf(j);
         const double largest = gainOf(j, 0);
         for (int k = 0; k < 3; ++k) {

@@ -60,9 +60,16 @@ class GeolocationPrediction {
     /// (Weyl's inequality, and the Ky Fan bound on the mean of the k smallest eigenvalues). The
     /// analogous bounds are used for max eig, trace and log det of the information.
     double upperBound(const Node& node, int depth, std::span<const int> sequences) const;
+    /// At least the tie-break score (setPlateauTieBreak) of every full-depth leaf below `node`:
+    /// the sum of the logs of upperBound of each plateau target's block alone; 0 without one.
+    double tieBreakUpperBound(const Node& node, int depth, std::span<const int> sequences) const;
 
    private:
     friend class GeolocationPrediction;
+
+    /// upperBound for `objective` of the information blocks of targets `blocks`.
+    double boundOf(const Objective& objective, std::span<const int> blocks, const Node& node,
+                   int depth, std::span<const int> sequences) const;
 
     /// The information one UAV adds about one target at one step of a decision.
     struct Increment {
@@ -129,6 +136,21 @@ class GeolocationPrediction {
   /// Radius of UAV `uav`'s loiter circle at its bank limit [m].
   double loiterRadius(int uav) const;
   double score(const Node& node) const { return objective_.score(value(node)); }
+
+  /// Ranks plans of equal score lexicographically by the plateau tie-break (HasTieBreak in
+  /// exhaustive_tree_search.h; docs/models.md "Breaking ties on plateaus"):
+  ///   sum over the plateau's targets j of log m(Y_j),
+  /// m the objective's measure of one block (lambda_min for min eig, lambda_max for max eig),
+  /// the plateau's targets those whose m at the root is the objective's value (to a relative
+  /// 1e-9). With fewer than two targets on the plateau there is none: no tie-break is set
+  /// (hasTieBreak() false). Only for min or max eig of information (hasPlateaus), else
+  /// InvalidArgument; false: ranks by score alone.
+  void setPlateauTieBreak(bool enabled);
+  bool hasTieBreak() const { return tie_break_; }
+  /// The plateau's targets (empty without a tie-break), ascending.
+  const std::vector<int>& tieBreakTargets() const { return tie_break_targets_; }
+  /// The tie-break score of `node`; 0 without a tie-break.
+  double tieBreakScore(const Node& node) const;
   double value(const Node& node) const;
   int observations(const Node& node) const { return node.observations; }
 
@@ -202,11 +224,16 @@ class GeolocationPrediction {
   void observe(int uav, const UavPose& pose, const Eigen::Vector2d& direction, const Arc& arc,
                Visit&& visit) const;
   bool cachesEigenvalues() const;
+  /// The objective's measure of target `target`'s block alone.
+  double blockValue(const Node& node, int target) const;
 
   std::vector<PlanningUav> uavs_;
   std::vector<Eigen::Vector3d> estimates_;
   SafeRegion safe_region_;
   Objective objective_;
+  bool tie_break_ = false;
+  std::vector<int> tie_break_targets_;  ///< The plateau's targets (setPlateauTieBreak).
+  std::vector<int> all_targets_;        ///< 0, 1, ..., targetCount() - 1.
   double step_seconds_;
   int arc_samples_;
   Node root_;

@@ -48,6 +48,9 @@ struct Plan {
   int hold_steps = 1;     ///< Steps each decision is held (doubles with horizon doubling).
   int doublings = 0;      ///< Horizon doublings performed before this plan was found.
   double score = -std::numeric_limits<double>::infinity();  ///< Predicted; higher is better.
+  /// The problem's tie-break score of the plan (HasTieBreak in exhaustive_tree_search.h), which
+  /// ranks plans of equal score; -infinity when the search had no tie-break.
+  double tie_break_score = -std::numeric_limits<double>::infinity();
   bool gains_information = false;  ///< Some observation is predicted along the plan.
   PlannerStatus status = PlannerStatus::kInfeasible;
   std::int64_t nodes_expanded = 0;

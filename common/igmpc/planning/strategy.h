@@ -42,6 +42,11 @@ struct PlannerSettings {
   /// Threads of the exact search (TreeSearchOptions::threads), in [1, 256]; the plan is the same
   /// for any count.
   int threads = 1;
+  /// Exact search (mpc, kExact) with a min- or max-eig objective: plans of equal score are ranked
+  /// by the plateau tie-break (GeolocationPrediction::setPlateauTieBreak, docs/models.md
+  /// "Breaking ties on plateaus"). The plan stays optimal for the objective. False: the objective
+  /// alone, which on a plateau doubles the horizon to the maximum and flies straight.
+  bool tie_break = true;
 
   /// Empty if valid, else the first bad field and why.
   std::string validate() const;

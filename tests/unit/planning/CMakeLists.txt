@@ -13,6 +13,7 @@ add_executable(igmpc_planning_tests
   safe_manoeuvre_test.cc
   splam_prediction_test.cc
   symmetric_eigen3_test.cc
+  tie_break_test.cc
   zone_shift_test.cc
 )
 # It replaces the global operator new and delete: in a unity source GCC would see the replaced

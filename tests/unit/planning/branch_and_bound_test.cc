@@ -114,14 +114,8 @@ TEST(BranchAndBound, DoublesTheHorizonAsTheBruteForceDoes) {
     const auto plan =
         ExhaustiveTreeSearch<GeolocationPrediction>(searchOptions(decisions, 3, true, true, 1))
             .solve(problem, Deadline::never());
-    ASSERT_EQ(plan.status == PlannerStatus::kExactSolution,
-              brute.status == PlannerStatus::kExactSolution);
-    if (brute.status != PlannerStatus::kExactSolution) continue;
-    EXPECT_EQ(plan.doublings, brute.doublings);
-    EXPECT_EQ(plan.controls, brute.controls);
-    EXPECT_EQ(plan.score, brute.score);
-    EXPECT_EQ(plan.gains_information, brute.gains_information);
-    if (brute.doublings > 0) ++doubled;
+    testing::expectSameAsBruteForce(brute, plan);
+    if (brute.status == PlannerStatus::kExactSolution && brute.doublings > 0) ++doubled;
   }
   EXPECT_GE(doubled, 10);
 }

@@ -8,6 +8,7 @@
 
 #include <Eigen/LU>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
@@ -117,7 +118,9 @@ inline TreeSearchOptions searchOptions(int decisions, int max_doublings, bool br
 }
 
 /// Every sequence rolled out on its own, with the search's doubling, viability and tie rules: an
-/// independent reference for horizon doubling (infeasible searches return an empty plan).
+/// independent reference for horizon doubling (infeasible searches return an empty plan). With a
+/// problem's tie-break (HasTieBreak), plans and the doubling rule are lexicographic on (score,
+/// tie-break score).
 template <typename Problem>
 Plan<typename Problem::Control> bruteForceWithDoubling(const Problem& problem, int decisions,
                                                        int max_doublings) {
@@ -133,6 +136,15 @@ Plan<typename Problem::Control> bruteForceWithDoubling(const Problem& problem, i
     if (i < 0) break;
   }
   const double root_score = problem.score(problem.root());
+  bool tie_break = false;
+  auto tieOf = [&](const typename Problem::Node& node) {
+    if constexpr (HasTieBreak<Problem>) {
+      if (problem.hasTieBreak()) return problem.tieBreakScore(node);
+    }
+    return 0.0;
+  };
+  if constexpr (HasTieBreak<Problem>) tie_break = problem.hasTieBreak();
+  const double root_tie = tieOf(problem.root());
   Plan<Control> plan;
   for (int doubling = 0, hold = 1; doubling <= max_doublings; ++doubling, hold *= 2) {
     plan = Plan<Control>();
@@ -148,10 +160,14 @@ Plan<typename Problem::Control> bruteForceWithDoubling(const Problem& problem, i
       const auto node = problem.rollout(controls);
       if (node) {
         const double score = problem.score(*node);
-        any_gain = any_gain || score > root_score;
-        if ((!found || score > plan.score) && problem.viable(*node)) {
+        const double tie = tieOf(*node);
+        any_gain = any_gain || score > root_score || (score == root_score && tie > root_tie);
+        const bool better =
+            !found || score > plan.score || (score == plan.score && tie > plan.tie_break_score);
+        if (better && problem.viable(*node)) {
           found = true;
           plan.score = score;
+          plan.tie_break_score = tie;
           plan.controls = controls;
         }
       }
@@ -160,10 +176,28 @@ Plan<typename Problem::Control> bruteForceWithDoubling(const Problem& problem, i
       if (d < 0) break;
     }
     plan.status = found ? PlannerStatus::kExactSolution : PlannerStatus::kInfeasible;
-    plan.gains_information = found && plan.score > root_score;
+    plan.gains_information =
+        found &&
+        (plan.score > root_score || (plan.score == root_score && plan.tie_break_score > root_tie));
+    if (!tie_break) plan.tie_break_score = -std::numeric_limits<double>::infinity();
     if (plan.gains_information || any_gain) break;
   }
   return plan;
+}
+
+/// The search's plan against bruteForceWithDoubling's (which rolls out full sequences only, so it
+/// has no prefix plan when none is feasible, nor options).
+template <typename Control>
+void expectSameAsBruteForce(const Plan<Control>& brute, const Plan<Control>& plan) {
+  ASSERT_EQ(plan.status == PlannerStatus::kExactSolution,
+            brute.status == PlannerStatus::kExactSolution);
+  if (brute.status != PlannerStatus::kExactSolution) return;
+  EXPECT_EQ(plan.doublings, brute.doublings);
+  EXPECT_EQ(plan.hold_steps, brute.hold_steps);
+  EXPECT_EQ(plan.controls, brute.controls);
+  EXPECT_EQ(plan.score, brute.score);
+  EXPECT_EQ(plan.tie_break_score, brute.tie_break_score);
+  EXPECT_EQ(plan.gains_information, brute.gains_information);
 }
 
 /// Every field of the plan but the node count, bit for bit.
@@ -179,6 +213,9 @@ void expectSamePlan(const Plan<Control>& expected, const Plan<Control>& actual) 
     EXPECT_TRUE(std::isnan(actual.score));
   } else {
     EXPECT_EQ(expected.score, actual.score);
+  }
+  if (expected.status != PlannerStatus::kInfeasible) {
+    EXPECT_EQ(expected.tie_break_score, actual.tie_break_score);
   }
 }
 
