@@ -38,14 +38,13 @@ struct DrawnTarget {
 
 /// True if the UAV, rolling from its start towards the bank limit of one side at its roll-rate
 /// limit and then circling there, stays in the area and clear of every zone of the scenario's
-/// step-0 belief by 1 m (the safe manoeuvre every start must have, so that a UAV can always keep
-/// clear). The roll-in is flown with the model and sampled at 32 points a step; the circle is
-/// judged in closed form.
-bool hasSafeLoiter(const GeolocationMissionConfig& config, std::size_t uav) {
+/// step-0 belief (`region`) by 1 m (the safe manoeuvre every start must have, so that a UAV can
+/// always keep clear). The roll-in is flown with the model and sampled at 32 points a step; the
+/// circle is judged in closed form.
+bool hasSafeLoiter(const GeolocationMissionConfig& config, const SafeRegion& region,
+                   std::size_t uav) {
   constexpr double kMargin = 1.0;
   constexpr int kSamples = 32;
-  const GeolocationPlanner planner(geolocationPlannerConfig(config));
-  const SafeRegion region = planner.safeRegion(initialGeolocationBelief(config));
   const GeolocationUavConfig& drawn = config.uavs[uav];
   const UavModel model(drawn.model);
   const double bank = drawn.model.bank_limit;
@@ -87,10 +86,15 @@ bool hasSafeLoiter(const GeolocationMissionConfig& config, std::size_t uav) {
   return false;
 }
 
-/// True if the UAV starts inside a zone of the scenario's step-0 belief.
-bool startsInsideZone(const GeolocationMissionConfig& config, std::size_t uav) {
-  const GeolocationPlanner planner(geolocationPlannerConfig(config));
-  const SafeRegion region = planner.safeRegion(initialGeolocationBelief(config));
+/// The area and the zones of the scenario's step-0 belief.
+SafeRegion initialSafeRegion(const GeolocationMissionConfig& config) {
+  return GeolocationPlanner(geolocationPlannerConfig(config))
+      .safeRegion(initialGeolocationBelief(config));
+}
+
+/// True if the UAV starts inside a zone of `region`.
+bool startsInsideZone(const GeolocationMissionConfig& config, const SafeRegion& region,
+                      std::size_t uav) {
   const Eigen::Vector2d start(config.uavs[uav].initial_pose.x, config.uavs[uav].initial_pose.y);
   return std::any_of(region.zones().begin(), region.zones().end(),
                      [&](const NoGoZone& zone) { return zone.contains(start); });
@@ -264,15 +268,16 @@ StressScenario stressScenario(std::uint64_t seed, int index, int steps, double d
     // Keep only starts from which every UAV can keep clear (but the one placed inside a zone).
     const Scenario scenario = parseScenario(result.text, "stress-" + std::to_string(index));
     const auto& config = std::get<GeolocationMissionConfig>(scenario.mission);
+    const SafeRegion region = initialSafeRegion(config);
     bool viable = true;
     for (std::size_t i = 0; i < config.uavs.size() && viable; ++i) {
       if (i == 0 && result.start_inside_zone) {
         // Placed inside a zone, unless the clamp into the area moved it out: then it is an
         // ordinary start and must have a safe loiter.
-        result.start_inside_zone = startsInsideZone(config, i);
+        result.start_inside_zone = startsInsideZone(config, region, i);
         if (result.start_inside_zone) continue;
       }
-      viable = hasSafeLoiter(config, i);
+      viable = hasSafeLoiter(config, region, i);
     }
     if (viable) return result;
     if (attempt >= kMaxAttempts) {

@@ -75,21 +75,16 @@ Totals runSeeds(bool tie_break) {
 
 TEST(MinEigPlateau, TheExactMpcObservesOnEverySeedAndDoublesFarLess) {
   // Measured over seeds 1-5 and 150 steps (at most 4 doublings a step, 3000 in all): without the
-  // tie-break (PlannerSettings::tie_break = false, the search before it; the disabled test
-  // below) 2294 doublings (443, 572, 487, 456, 336), targets observed on 5 of 5 seeds; with it
-  // 1600 (300, 323, 325, 351, 301), on 5 of 5 seeds. What doubling remains is the rule's: no
-  // sequence of the horizon can raise any target on the plateau (for example the last target
-  // not yet seen is out of reach), where a longer horizon is what reaches it.
+  // tie-break (PlannerSettings::tie_break = false, the search before it) 2294 doublings (443,
+  // 572, 487, 456, 336), targets observed on 5 of 5 seeds; with it 1600 (300, 323, 325, 351,
+  // 301), on 5 of 5 seeds. What doubling remains is the rule's: no sequence of the horizon can
+  // raise any target on the plateau (for example the last target not yet seen is out of reach),
+  // where a longer horizon is what reaches it. Both are flown here, side by side.
+  const Totals before = runSeeds(false);
   const Totals after = runSeeds(true);
   EXPECT_EQ(after.seeds_observing, 5);
-  EXPECT_LE(after.doublings, 1850);  // 1600 measured, 2294 before
-}
-
-/// The measurement of "before" in the comment above (slow: every step doubles to the maximum);
-/// run with --gtest_also_run_disabled_tests.
-TEST(MinEigPlateau, DISABLED_WithoutTheTieBreakTheExactMpcDoublesOnEveryStep) {
-  const Totals before = runSeeds(false);
   EXPECT_GT(before.doublings, 2100);  // 2294 measured
+  EXPECT_LE(after.doublings, 1850);   // 1600 measured
 }
 
 }  // namespace

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <memory>
 #include <optional>
 
 #include "igmpc/core/error.h"
@@ -47,19 +46,10 @@ SafeRegion GeolocationPlanner::planningRegion(const std::vector<UavPose>& poses,
       config_.zone_shift_sigmas, poses);
 }
 
-std::vector<double> GeolocationPlanner::firstControls(const GeolocationPlanningResult& result,
-                                                      const std::vector<UavPose>& poses) const {
-  if (!result.plan.empty()) return result.plan.controls.front();
-  std::vector<double> controls;
-  for (std::size_t i = 0; i < poses.size(); ++i) {
-    const std::vector<double>& options = config_.uavs[i].roll_options;
-    double best = options.front();
-    for (double option : options) {
-      if (std::abs(option - poses[i].roll) < std::abs(best - poses[i].roll)) best = option;
-    }
-    controls.push_back(best);
-  }
-  return controls;
+std::vector<double> GeolocationPlanner::firstControls(
+    const GeolocationPlanningResult& result) const {
+  if (result.plan.empty()) throw InvalidArgument("GeolocationPlanner::firstControls: no plan");
+  return result.plan.controls.front();
 }
 
 namespace {
@@ -77,18 +67,14 @@ std::vector<double> stepControls(const Plan<double>& plan, std::size_t uav) {
 }  // namespace
 
 std::vector<double> GeolocationPlanner::lastResort(
-    std::span<const std::unique_ptr<GeolocationPrediction>> alone) const {
+    std::span<const GeolocationPrediction> alone) const {
   // The options first; if none keeps clear (an estimate update can move a zone next to the UAV),
   // a sweep of the admissible rolls, steepest last, so a UAV turns harder than its options
   // rather than enter a zone.
-  const UavPose& pose = alone.front()->root().poses.front();
-  const std::span<const double> options = alone.front()->options(0);
-  double nearest = options.front();
-  for (double option : options) {
-    if (std::abs(option - pose.roll) < std::abs(nearest - pose.roll)) nearest = option;
-  }
+  const UavPose& pose = alone.front().root().poses.front();
+  const std::span<const double> options = alone.front().options(0);
   // The admissible rolls of this step (bank and roll-rate limits), 25 of them, level first.
-  const UavParameters& limits = alone.front()->uavs().front().model.parameters();
+  const UavParameters& limits = alone.front().uavs().front().model.parameters();
   const double low = std::max(-limits.bank_limit, pose.roll - limits.roll_rate_limit);
   const double high = std::min(limits.bank_limit, pose.roll + limits.roll_rate_limit);
   constexpr int kRollSamples = 24;
@@ -101,10 +87,10 @@ std::vector<double> GeolocationPlanner::lastResort(
   // Viable in the first region that has such a roll, else feasible in the first that has one.
   GeolocationPrediction::Node next;
   std::optional<double> feasible;
-  for (const std::unique_ptr<GeolocationPrediction>& problem : alone) {
+  for (const GeolocationPrediction& problem : alone) {
     for (double candidate : candidates) {
-      if (!problem->expand(problem->root(), std::span(&candidate, 1), 1, &next)) continue;
-      if (problem->viable(next)) return {candidate};
+      if (!problem.expand(problem.root(), std::span(&candidate, 1), 1, &next)) continue;
+      if (problem.viable(next)) return {candidate};
       if (!feasible) feasible = candidate;
     }
   }
@@ -112,7 +98,7 @@ std::vector<double> GeolocationPlanner::lastResort(
   // Nothing keeps every constraint: the roll that violates least, by how deep the step goes into
   // a zone of the paper's region beyond the start's depth plus how far it goes out of the area
   // beyond the start's distance [m], sampled 16 times along the arc.
-  const GeolocationPrediction& paper = *alone.back();
+  const GeolocationPrediction& paper = alone.back();
   const UavModel& model = paper.uavs().front().model;
   const double step_seconds = paper.stepSeconds();
   auto violation = [&](const UavPose& at) {
@@ -125,7 +111,7 @@ std::vector<double> GeolocationPlanner::lastResort(
   };
   const double start = violation(pose);
   double least = std::numeric_limits<double>::infinity();
-  double chosen = nearest;
+  double chosen = sweep.front();  // admissible: the sweep spans this step's admissible range
   for (double candidate : candidates) {
     if (!model.admissible(pose, candidate)) continue;
     double worst = 0.0;
@@ -151,11 +137,10 @@ Plan<double> GeolocationPlanner::safeFallback(const std::vector<UavPose>& poses,
   const Objective objective(Measure::kTrace, MatrixKind::kInformation);
   std::vector<std::vector<double>> per_uav;
   for (std::size_t i = 0; i < poses.size(); ++i) {
-    std::vector<std::unique_ptr<GeolocationPrediction>> alone;
+    std::vector<GeolocationPrediction> alone;
     for (const SafeRegion& region : regions) {
-      alone.push_back(std::make_unique<GeolocationPrediction>(
-          std::vector<PlanningUav>{config_.uavs[i]}, std::vector<UavPose>{poses[i]}, belief, region,
-          objective, config_.step_seconds, config_.arc_samples));
+      alone.emplace_back(std::vector<PlanningUav>{config_.uavs[i]}, std::vector<UavPose>{poses[i]},
+                         belief, region, objective, config_.step_seconds, config_.arc_samples);
     }
     std::vector<double> rolls;
     if (previous_plan != nullptr) {
@@ -163,11 +148,11 @@ Plan<double> GeolocationPlanner::safeFallback(const std::vector<UavPose>& poses,
       if (!remaining.empty()) remaining.erase(remaining.begin());
       std::vector<std::vector<double>> controls;
       for (double roll : remaining) controls.push_back({roll});
-      const auto end = controls.empty() ? std::nullopt : alone.front()->rollout(controls);
-      if (end && alone.front()->viable(*end)) rolls = std::move(remaining);
+      const auto end = controls.empty() ? std::nullopt : alone.front().rollout(controls);
+      if (end && alone.front().viable(*end)) rolls = std::move(remaining);
     }
     for (std::size_t r = 0; r < alone.size() && rolls.empty(); ++r) {
-      rolls = alone[r]->safeManoeuvre(0, steps).value_or(std::vector<double>{});
+      rolls = alone[r].safeManoeuvre(0, steps).value_or(std::vector<double>{});
     }
     if (rolls.empty()) rolls = lastResort(alone);
     per_uav.push_back(std::move(rolls));
@@ -239,8 +224,7 @@ GeolocationPlanningResult GeolocationPlanner::plan(
   }
   result.seed_score = result.plan.score;
   const bool refinable = config_.settings.refine && refiner_ != nullptr && searched &&
-                         config_.settings.strategy == Strategy::kMpc &&
-                         result.plan.status != PlannerStatus::kInfeasible;
+                         config_.settings.strategy == Strategy::kMpc;
   if (!refinable) return result;
   result.refinement_tried = true;
   RefinementOutcome outcome = refiner_->refine(problem, result.plan, deadline);

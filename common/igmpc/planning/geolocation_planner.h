@@ -1,6 +1,5 @@
 #pragma once
 
-#include <memory>
 #include <optional>
 #include <random>
 #include <span>
@@ -67,10 +66,8 @@ class GeolocationPlanner {
   bool feasibleStep(const std::vector<UavPose>& poses, const GeolocationBelief& belief,
                     const std::vector<double>& controls) const;
 
-  /// The joint control to apply now: the plan's first, or, with no plan, each UAV's option
-  /// closest to its current roll.
-  std::vector<double> firstControls(const GeolocationPlanningResult& result,
-                                    const std::vector<UavPose>& poses) const;
+  /// The joint control to apply now: the plan's first (plan() never returns an empty plan).
+  std::vector<double> firstControls(const GeolocationPlanningResult& result) const;
 
   /// The plan when the strategy found none of the full horizon (recursive feasibility, docs/
   /// models.md "Plans that can always go on"). Per UAV: what remains of its part of
@@ -96,10 +93,8 @@ class GeolocationPlanner {
   /// has one, its first option that is feasible and viable, else the first feasible and viable roll
   /// of a sweep of the rolls the bank and roll-rate limits admit this step (level first, steepest
   /// last), else the first feasible one, else the admissible candidate that goes least deep into
-  /// a zone and least far out of the area beyond where it starts (the option nearest its current
-  /// roll if none is admissible).
-  std::vector<double> lastResort(
-      std::span<const std::unique_ptr<GeolocationPrediction>> alone) const;
+  /// a zone and least far out of the area beyond where it starts.
+  std::vector<double> lastResort(std::span<const GeolocationPrediction> alone) const;
 
   GeolocationPlannerConfig config_;
   GeolocationRefiner* refiner_;

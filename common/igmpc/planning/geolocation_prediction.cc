@@ -355,17 +355,20 @@ bool GeolocationPrediction::expand(const Node& parent, std::span<const double> j
   return true;
 }
 
+double GeolocationPrediction::circleRadius(int uav, double roll) const {
+  return uavs_[uav].model.parameters().speed / std::abs(uavs_[uav].model.turnRate(roll));
+}
+
 double GeolocationPrediction::loiterRadius(int uav) const {
-  const UavParameters& parameters = uavs_[uav].model.parameters();
-  return parameters.speed / std::abs(uavs_[uav].model.turnRate(parameters.bank_limit));
+  return circleRadius(uav, uavs_[uav].model.parameters().bank_limit);
 }
 
 bool GeolocationPrediction::circleClear(int uav, const UavPose& pose,
                                         const Eigen::Vector2d& direction, double roll,
-                                        double margin) const {
+                                        double bulge) const {
   // Turning left (roll > 0) the centre lies to the left of the heading, at the circle's radius.
-  const double radius =
-      uavs_[uav].model.parameters().speed / std::abs(uavs_[uav].model.turnRate(roll));
+  const double radius = circleRadius(uav, roll);
+  const double margin = bulge + 1e-6 * (1.0 + radius);
   const Eigen::Vector2d left(-direction.y(), direction.x());
   const Eigen::Vector2d centre =
       Eigen::Vector2d(pose.x, pose.y) + (roll > 0.0 ? radius : -radius) * left;
@@ -394,13 +397,10 @@ std::optional<double> GeolocationPrediction::loiterRoll(int uav, const UavPose& 
   // The circle the UAV is on: holding its roll needs no roll-in (the fixed strategy's path).
   if (pose.roll != 0.0 && std::abs(pose.roll) <= bank + 1e-12) {
     Arc scratch;
-    const Arc& arc = arcFor(uav, pose.roll, &scratch);
-    const double radius = parameters.speed / std::abs(model.turnRate(pose.roll));
-    if (circleClear(uav, pose, direction, pose.roll, arc.bulge + 1e-6 * (1.0 + radius))) {
+    if (circleClear(uav, pose, direction, pose.roll, arcFor(uav, pose.roll, &scratch).bulge)) {
       return pose.roll;
     }
   }
-  const double margin = loiter_bulge_[uav] + 1e-6 * (1.0 + loiterRadius(uav));
   const std::vector<double>& options = uavs_[uav].roll_options;
   int option = -1;
   for (std::size_t c = 0; c < options.size() && option < 0; ++c) {
@@ -423,7 +423,7 @@ std::optional<double> GeolocationPrediction::loiterRoll(int uav, const UavPose& 
       }
     }
     if (!clear || model.rollTowards(next.roll, target) != target) continue;
-    if (circleClear(uav, next, next_direction, target, margin)) return target;
+    if (circleClear(uav, next, next_direction, target, loiter_bulge_[uav])) return target;
   }
   return std::nullopt;
 }

@@ -215,10 +215,13 @@ class GeolocationPrediction {
   /// arc that bulges `bulge` beyond them; the area only unless `returning`.
   bool pathClear(int uav, std::span<const Eigen::Vector2d> points, double bulge,
                  bool returning = false) const;
+  /// Radius [m] of the circle UAV `uav` flies holding roll `roll` (|roll| > 0).
+  double circleRadius(int uav, double roll) const;
   /// True if the circle the UAV flies from `pose` holding roll `roll` (|roll| > 0) is inside the
-  /// area and clear of every zone by `margin` [m].
+  /// area and clear of every zone by `bulge` (the sagitta its arcs are checked with) and 1e-6 of
+  /// its radius [m].
   bool circleClear(int uav, const UavPose& pose, const Eigen::Vector2d& direction, double roll,
-                   double margin) const;
+                   double bulge) const;
   /// Calls visit(target, H^T R^-1 H) for every target the UAV sees from `pose`.
   template <typename Visit>
   void observe(int uav, const UavPose& pose, const Eigen::Vector2d& direction, const Arc& arc,
