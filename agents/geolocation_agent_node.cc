@@ -196,7 +196,7 @@ double GeolocationAgentNode::fallbackRoll(int step, AgentStepRecord* record) {
           : Deadline::in(config_.planner.deadline_seconds);
   const GeolocationPlanningResult result =
       fallback_planner_.plan(poses, belief, objective, random_, deadline);
-  const double roll = fallback_planner_.firstControls(result).front();
+  const double roll = fallback_planner_.firstControls(result, poses).front();
   record->feasible = fallback_planner_.feasibleStep(poses, belief, {roll});
   record->fallback = true;
   ++report_.fallback_steps;

@@ -106,7 +106,7 @@ GeolocationPrediction GeolocationWorkload::problem() const {
 void GeolocationWorkload::advance(const Plan<double>& plan) {
   GeolocationPlanningResult result;
   result.plan = plan;
-  const std::vector<double> controls = planner_.firstControls(result);
+  const std::vector<double> controls = planner_.firstControls(result, simulator_.poses());
   simulator_.advance(controls);
   const std::vector<CameraObservation> observations = simulator_.observe();
   std::vector<InformationContribution> contributions;

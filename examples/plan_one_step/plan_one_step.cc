@@ -66,7 +66,7 @@ int main() {
   std::mt19937_64 random(1);
   const igmpc::GeolocationPlanningResult result =
       planner.plan(poses, belief, objective, random, igmpc::Deadline::never());
-  const std::vector<double> controls = planner.firstControls(result);
+  const std::vector<double> controls = planner.firstControls(result, poses);
 
   std::printf("status %s, %d steps ahead, %lld nodes, predicted %s %.6g\n",
               igmpc::plannerStatusName(result.plan.status).c_str(),

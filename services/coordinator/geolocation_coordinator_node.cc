@@ -359,7 +359,7 @@ CoordinatorReport GeolocationCoordinatorNode::run() {
         planner.plan(poses, belief, objective, random, Deadline::in(budget), &previous);
     previous = result.plan;
     const double planning_seconds = secondsSince(plan_start);
-    const std::vector<double> controls = planner.firstControls(result);
+    const std::vector<double> controls = planner.firstControls(result, poses);
     publishPlans(k, result, controls);
     const auto plans_published = Clock::now();
     report_.planning_wall_seconds.push_back(planning_seconds);

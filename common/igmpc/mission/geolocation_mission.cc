@@ -107,7 +107,7 @@ MissionRecord runGeolocationMission(const GeolocationMissionConfig& config,
                      Deadline::in(config.planner.deadline_seconds), &previous);
     previous = result.plan;
     const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
-    const std::vector<double> controls = planner.firstControls(result);
+    const std::vector<double> controls = planner.firstControls(result, simulator.poses());
     recorder.recordPlanning(result, seconds);
     recorder.recordConstraints(k, simulator.poses(), controls, planner.safeRegion(belief));
     recorder.recordDeadline(config.planner.deadline_seconds, seconds);

@@ -46,10 +46,19 @@ SafeRegion GeolocationPlanner::planningRegion(const std::vector<UavPose>& poses,
       config_.zone_shift_sigmas, poses);
 }
 
-std::vector<double> GeolocationPlanner::firstControls(
-    const GeolocationPlanningResult& result) const {
-  if (result.plan.empty()) throw InvalidArgument("GeolocationPlanner::firstControls: no plan");
-  return result.plan.controls.front();
+std::vector<double> GeolocationPlanner::firstControls(const GeolocationPlanningResult& result,
+                                                      const std::vector<UavPose>& poses) const {
+  if (!result.plan.empty()) return result.plan.controls.front();
+  std::vector<double> controls;
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    const std::vector<double>& options = config_.uavs[i].roll_options;
+    double best = options.front();
+    for (double option : options) {
+      if (std::abs(option - poses[i].roll) < std::abs(best - poses[i].roll)) best = option;
+    }
+    controls.push_back(best);
+  }
+  return controls;
 }
 
 namespace {

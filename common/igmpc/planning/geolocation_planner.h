@@ -66,8 +66,11 @@ class GeolocationPlanner {
   bool feasibleStep(const std::vector<UavPose>& poses, const GeolocationBelief& belief,
                     const std::vector<double>& controls) const;
 
-  /// The joint control to apply now: the plan's first (plan() never returns an empty plan).
-  std::vector<double> firstControls(const GeolocationPlanningResult& result) const;
+  /// The joint control to apply now: the plan's first, or, with no plan, each UAV's option
+  /// closest to its current roll (plan() always returns a plan; a plan from elsewhere, such as
+  /// the bench's baseline planners, may be empty).
+  std::vector<double> firstControls(const GeolocationPlanningResult& result,
+                                    const std::vector<UavPose>& poses) const;
 
   /// The plan when the strategy found none of the full horizon (recursive feasibility, docs/
   /// models.md "Plans that can always go on"). Per UAV: what remains of its part of

@@ -256,7 +256,7 @@ TEST(GeolocationPlanner, PassedDeadlineStillFliesAFeasibleStepAndSaysTimeout) {
   EXPECT_EQ(result.plan.status, PlannerStatus::kTimeout);
   ASSERT_FALSE(result.plan.empty());
   EXPECT_TRUE(planner.feasibleStep(problem.root().poses, belief,
-                                   planner.firstControls(result)));
+                                   planner.firstControls(result, problem.root().poses)));
 }
 
 }  // namespace
