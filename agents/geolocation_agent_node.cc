@@ -6,11 +6,12 @@
 
 #include "igmpc/core/error.h"
 #include "igmpc/dds/contribution_ledger.h"
+#include "igmpc/dds/heartbeat_sender.h"
+#include "igmpc/dds/mission_identity.h"
 #include "igmpc/dds/mission_ids.h"
 #include "igmpc/dds/peak_memory.h"
-#include "igmpc/dds/heartbeat_sender.h"
-#include "igmpc/dds/startup_rejoin.h"
 #include "igmpc/dds/report_file.h"
+#include "igmpc/dds/startup_rejoin.h"
 #include "igmpc/dds/stop_signal.h"
 #include "igmpc/logging.h"
 #include "igmpc/mission/geolocation_step.h"
@@ -66,6 +67,7 @@ GeolocationAgentNode::GeolocationAgentNode(const GeolocationMissionConfig& confi
       random_(MissionSeeds::from(config.seed).planner ^
               (0x9e3779b97f4a7c15ULL * static_cast<std::uint64_t>(options.robot.value + 1))),
       endpoint_(transport, dds::missionIds(config)),
+      peers_(options.liveliness_timeout_seconds),
       local_belief_(initialGeolocationBelief(config)) {
   if (const std::string error = options_.validate(); !error.empty()) {
     throw InvalidArgument("AgentNodeOptions: " + error);
@@ -81,7 +83,16 @@ bool GeolocationAgentNode::coordinatorLive() const {
 void GeolocationAgentNode::handle(const dds::Sample& sample) {
   const RobotId own = options_.robot;
   if (const auto* heartbeat = std::get_if<dds::HeartbeatSample>(&sample)) {
-    peers_.record(*heartbeat, Clock::now());
+    dds::reportRival(peers_.record(*heartbeat, Clock::now()), *heartbeat,
+                     "agent " + std::to_string(own.value));
+    // Another live agent for this very robot: the first to be heard holds it (run() refuses
+    // to start while one does).
+    if (heartbeat->role == dds::Role::kAgent && heartbeat->robot == own &&
+        heartbeat->instance != dds::processInstance() &&
+        heartbeat->state != dds::NodeState::kFinished &&
+        heartbeat->state != dds::NodeState::kStopping && !rival_) {
+      rival_ = *heartbeat;
+    }
   } else if (const auto* clock = std::get_if<dds::StepClockSample>(&sample)) {
     clock_step_ = std::max(clock_step_, clock->step);
   } else if (const auto* pose = std::get_if<dds::UavPoseSample>(&sample)) {
@@ -273,8 +284,15 @@ AgentReport GeolocationAgentNode::run() {
   auto connected = [&] {
     return peers_.seen(dds::Role::kSimulator) && peers_.seen(dds::Role::kCoordinator);
   };
+  // Connected only after a claim window: a heartbeat of another live agent for this robot
+  // would be heard within it (every process's heartbeats come each period).
+  const auto claim_window = durationOf(2.0 * options_.heartbeat_period_seconds) + dds::kPollPeriod;
+  std::optional<Clock::time_point> connected_at;
   auto clockStarted = [&] {
-    if (connected()) heartbeat.markConnected();
+    if (connected()) {
+      if (!connected_at) connected_at = Clock::now();
+      if (Clock::now() - *connected_at >= claim_window) heartbeat.markConnected();
+    }
     return clock_step_ >= 0;
   };
   dds::StartupRejoin rejoin(endpoint_.transport(), options_.rejoin_after_seconds);
@@ -282,6 +300,21 @@ AgentReport GeolocationAgentNode::run() {
   while (!clockStarted() && !dds::stopRequested() && !simulatorGone()) {
     waitFor(clockStarted, Clock::now() + std::chrono::seconds(1));
     if (clock_step_ < 0) rejoin.check(connected(), name);
+  }
+  // Nothing is published before the claim window has passed without a rival: two agents for one
+  // robot would send two cameras' contributions under one robot's sequence numbers.
+  waitFor(
+      [&] {
+        clockStarted();
+        return rival_.has_value() || (connected_at && Clock::now() - *connected_at >= claim_window);
+      },
+      Clock::now() + durationOf(options_.startup_grace_seconds) + claim_window);
+  if (rival_) {
+    throw InvalidArgument("robot " + std::to_string(options_.robot.value) +
+                          " is already flown by another live agent (heard at step " +
+                          std::to_string(rival_->step) +
+                          "): refusing to start a second agent for one robot. Stop that one "
+                          "first, or give this one the --robot it should fly");
   }
   joined_ = Clock::now();
   report_.joined_at_step = std::max(0, clock_step_);

@@ -125,8 +125,11 @@ class GeolocationAgentNode {
   /// its own contributions of the step.
   GeolocationBelief local_belief_;
   int clock_step_ = -1;  // the simulator's latest step (-1: not heard yet)
+  /// The first heartbeat of another live agent for this robot (a second process started for it).
+  std::optional<dds::HeartbeatSample> rival_;
   bool catching_up_ = false;
-  int latest_plan_step_ = -1;  // the newest step a plan of the coordinator arrived for  // joined late or found behind: the next step must not wait long
+  int latest_plan_step_ = -1;  // the newest step a plan of the coordinator arrived for  // joined
+                               // late or found behind: the next step must not wait long
   AgentReport report_;
 };
 

@@ -5,8 +5,8 @@
 #include <random>
 
 #include "igmpc/core/error.h"
-#include "igmpc/dds/mission_ids.h"
 #include "igmpc/dds/heartbeat_sender.h"
+#include "igmpc/dds/mission_ids.h"
 #include "igmpc/dds/stop_signal.h"
 #include "igmpc/logging.h"
 #include "igmpc/planning/splam_prediction.h"
@@ -14,7 +14,10 @@
 namespace igmpc::runtime {
 SplamAgentNode::SplamAgentNode(const SplamMissionConfig& config, dds::Transport& transport,
                                AgentNodeOptions options)
-    : config_(config), options_(options), endpoint_(transport, dds::missionIds(config)) {
+    : config_(config),
+      options_(options),
+      endpoint_(transport, dds::missionIds(config)),
+      peers_(options.liveliness_timeout_seconds) {
   if (const std::string error = options_.validate(); !error.empty()) {
     throw InvalidArgument("AgentNodeOptions: " + error);
   }
@@ -28,7 +31,7 @@ SplamAgentNode::SplamAgentNode(const SplamMissionConfig& config, dds::Transport&
 
 void SplamAgentNode::handle(const dds::Sample& sample) {
   if (const auto* heartbeat = std::get_if<dds::HeartbeatSample>(&sample)) {
-    peers_.record(*heartbeat, Clock::now());
+    dds::reportRival(peers_.record(*heartbeat, Clock::now()), *heartbeat, "agent");
   } else if (const auto* truth = std::get_if<dds::PlanarPoseTruthSample>(&sample)) {
     if (truth->robot == config_.robot) truths_[truth->step] = truth->pose;
   } else if (const auto* ranges = std::get_if<dds::RangeBearingObservationsSample>(&sample)) {

@@ -9,8 +9,10 @@
 # Usage: deploy/launch-local.sh SCENARIO [flags]
 #   --out DIR            run directory (default runs/distributed-<scenario>-<date>-<pid>)
 #   --mode MODE          lockstep (default; deterministic) or realtime
-#   --domain N           DDS domain id (default: derived from this script's PID, so parallel
-#                        launches do not cross-talk)
+#   --domain N           DDS domain id (default: one in 20-219 no other launch on this host holds:
+#                        each launch locks its domain, /tmp/igmpc-domains/N.lock, while it runs)
+#   --run-id ID          names the launch (default: date, time and this script's PID); processes
+#                        drop samples of any other launch's mission on their domain
 #   --network NET        shm (default) or udp (UDPv4 only)
 #   --no-coordinator     geolocation without the coordinator: agents fly on their fallback
 #   --refine R           ipopt or none (coordinator)
@@ -48,6 +50,7 @@ scenario=""
 out=""
 mode="lockstep"
 domain=""
+run_id=""
 network="shm"
 coordinator=1
 bin="$root/build/bin"
@@ -71,6 +74,7 @@ while [ $# -gt 0 ]; do
     --out) out="$2"; shift 2 ;;
     --mode) mode="$2"; shift 2 ;;
     --domain) domain="$2"; shift 2 ;;
+    --run-id) run_id="$2"; shift 2 ;;
     --network) network="$2"; shift 2 ;;
     --no-coordinator) coordinator=0; shift ;;
     --refine) coordinator_args+=(--refine "$2"); shift 2 ;;
@@ -105,7 +109,29 @@ for tool in igmpc-simulator igmpc-agent igmpc-coordinator; do
   [ -x "$bin/$tool" ] || { echo "launch-local: $bin/$tool missing: build first" >&2; exit 2; }
 done
 case "$mode" in lockstep|realtime) ;; *) echo "launch-local: --mode lockstep|realtime" >&2; exit 2 ;; esac
-[ -n "$domain" ] || domain=$(( ($$ % 200) + 20 ))
+# The domain: a lock on /tmp/igmpc-domains/N.lock for as long as this launch (and the processes
+# it starts, which inherit the descriptor) runs. A default one is one no other launch holds; a
+# chosen one that another launch holds is used anyway, with a warning: the two missions still
+# do not mix (every sample carries its mission's tag), but they share the domain's traffic.
+domain_locks=${TMPDIR:-/tmp}/igmpc-domains
+mkdir -p "$domain_locks" 2>/dev/null && chmod 1777 "$domain_locks" 2>/dev/null
+lock_domain() {
+  # (The group keeps the redirection of stderr from outliving the exec.)
+  { exec {domain_fd}>>"$domain_locks/$1.lock"; } 2>/dev/null || return 1
+  flock -n "$domain_fd" && return 0
+  exec {domain_fd}>&-
+  return 1
+}
+if [ -z "$domain" ]; then
+  for i in $(seq 0 199); do
+    candidate=$(( ($$ + i) % 200 + 20 ))
+    if lock_domain "$candidate"; then domain=$candidate; break; fi
+  done
+  [ -n "$domain" ] || { echo "launch-local: every DDS domain 20-219 is held by another launch ($domain_locks)" >&2; exit 1; }
+elif ! lock_domain "$domain"; then
+  echo "launch-local: warning: DDS domain $domain is in use by another launch on this host; the missions are kept apart by their run ids but share its traffic" >&2
+fi
+[ -n "$run_id" ] || run_id="$(date -u +%Y%m%dT%H%M%SZ)-$$"
 
 # The mission kind and its robots, with the overrides applied.
 if ! robots_line=$("$bin/igmpc-simulator" "$scenario" "${overrides[@]}" --list-robots \
@@ -119,8 +145,8 @@ name=$(basename "$scenario"); name=${name%%.*}
 mkdir -p "$out" || { echo "launch-local: cannot create $out" >&2; exit 1; }
 out=$(cd "$out" && pwd)
 
-common=("$scenario" --domain "$domain" --network "$network" --mode "$mode" --qos "$qos"
-        --out "$out" --log-level "$log_level" "${overrides[@]}")
+common=("$scenario" --domain "$domain" --run-id "$run_id" --network "$network" --mode "$mode"
+        --qos "$qos" --out "$out" --log-level "$log_level" "${overrides[@]}")
 if [ -n "$secure" ]; then
   if [ ! -d "$secure" ] || [ -z "$(ls -A "$secure" 2>/dev/null)" ]; then
     # Identities for the scenario's robots only (not 0 .. the highest id: one huge id would ask
@@ -197,6 +223,7 @@ done
   echo "robots $robots"
   echo "mode $mode"
   echo "domain $domain"
+  echo "run_id $run_id"
   echo "network $network"
   echo "secure ${secure:-no}"
   echo "overrides ${overrides[*]}"

@@ -5,11 +5,11 @@
 #include <nlohmann/json.hpp>
 
 #include "igmpc/core/error.h"
+#include "igmpc/dds/heartbeat_sender.h"
 #include "igmpc/dds/mission_ids.h"
 #include "igmpc/dds/peak_memory.h"
-#include "igmpc/dds/heartbeat_sender.h"
-#include "igmpc/dds/startup_rejoin.h"
 #include "igmpc/dds/report_file.h"
+#include "igmpc/dds/startup_rejoin.h"
 #include "igmpc/dds/stop_signal.h"
 #include "igmpc/logging.h"
 
@@ -40,7 +40,8 @@ GeolocationSimulatorNode::GeolocationSimulatorNode(const GeolocationMissionConfi
     : config_(config),
       options_(options),
       simulator_(geolocationSimulator(config)),
-      endpoint_(transport, dds::missionIds(config)) {
+      endpoint_(transport, dds::missionIds(config)),
+      peers_(options.liveliness_timeout_seconds) {
   if (const std::string error = options_.validate(); !error.empty()) {
     throw InvalidArgument("SimulatorNodeOptions: " + error);
   }
@@ -52,7 +53,7 @@ bool GeolocationSimulatorNode::agentLive(RobotId robot) const {
 
 void GeolocationSimulatorNode::handle(const dds::Sample& sample, int current_step) {
   if (const auto* heartbeat = std::get_if<dds::HeartbeatSample>(&sample)) {
-    peers_.record(*heartbeat, Clock::now());
+    dds::reportRival(peers_.record(*heartbeat, Clock::now()), *heartbeat, "simulator");
   } else if (const auto* command = std::get_if<dds::CommandSample>(&sample)) {
     if (command->step < current_step) {
       ++report_.late_commands;
@@ -119,7 +120,8 @@ SimulatorReport GeolocationSimulatorNode::run() {
   const Clock::time_point startup_deadline =
       Clock::now() + durationOf(options_.startup_timeout_seconds);
   auto ready = [&](dds::Role role, RobotId robot) {
-    return peers_.seen(role, robot) && (!options_.expect_coordinator || peers_.connected(role, robot));
+    return peers_.seen(role, robot) &&
+           (!options_.expect_coordinator || peers_.connected(role, robot));
   };
   // Every agent and (if expected) the coordinator passes `test`.
   auto everyone = [&](const auto& test) {
@@ -228,6 +230,7 @@ SimulatorReport GeolocationSimulatorNode::run() {
   }
   endpoint_.transport().flush(report_.completed ? std::chrono::milliseconds(2000)
                                                 : std::chrono::milliseconds(500));
+  report_.rival_processes = peers_.rivals();
   report_.counts = endpoint_.counts();
   report_.drops = endpoint_.drops();
   log()->info("simulator: {} of {} steps, {} missing commands, {} fallback commands",
@@ -243,6 +246,7 @@ void writeSimulatorReport(const SimulatorReport& report, const std::string& path
   json["stopped"] = report.stopped;
   json["peak_rss_kib"] = dds::peakResidentSetKib();
   json["missing_commands"] = report.missing_commands;
+  json["rival_processes"] = report.rival_processes;
   json["late_commands"] = report.late_commands;
   json["fallback_commands"] = report.fallback_commands;
   json["late_steps"] = report.late_steps;

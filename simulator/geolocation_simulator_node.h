@@ -48,6 +48,8 @@ struct SimulatorReport {
   int fallback_commands = 0;  ///< Commands the agents chose with their own fallback planner.
   /// Real time: steps at whose tick some live agent's command had not arrived.
   int late_steps = 0;
+  /// Processes ignored because another live one held their role and robot (a second agent).
+  int rival_processes = 0;
   std::vector<double> step_wall_seconds;  ///< From publishing step k to publishing step k + 1.
   /// True poses per step 0..T and UAV (scenario order): x, y, altitude, heading, roll.
   std::vector<std::vector<std::vector<double>>> poses;

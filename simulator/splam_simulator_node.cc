@@ -4,8 +4,8 @@
 #include <chrono>
 
 #include "igmpc/core/error.h"
-#include "igmpc/dds/mission_ids.h"
 #include "igmpc/dds/heartbeat_sender.h"
+#include "igmpc/dds/mission_ids.h"
 #include "igmpc/dds/stop_signal.h"
 #include "igmpc/logging.h"
 
@@ -18,7 +18,8 @@ SplamSimulatorNode::SplamSimulatorNode(const SplamMissionConfig& config, dds::Tr
       sensor_(config.sensor),
       simulator_(motion_, sensor_, config.initial_pose, config.features, config.step_seconds,
                  MissionSeeds::from(config.seed).simulator),
-      endpoint_(transport, dds::missionIds(config)) {
+      endpoint_(transport, dds::missionIds(config)),
+      peers_(options.liveliness_timeout_seconds) {
   if (const std::string error = options_.validate(); !error.empty()) {
     throw InvalidArgument("SimulatorNodeOptions: " + error);
   }
@@ -31,7 +32,7 @@ bool SplamSimulatorNode::agentLive() const {
 
 void SplamSimulatorNode::handle(const dds::Sample& sample, int current_step) {
   if (const auto* heartbeat = std::get_if<dds::HeartbeatSample>(&sample)) {
-    peers_.record(*heartbeat, Clock::now());
+    dds::reportRival(peers_.record(*heartbeat, Clock::now()), *heartbeat, "simulator");
   } else if (const auto* command = std::get_if<dds::UnicycleCommandSample>(&sample)) {
     if (command->robot != config_.robot) return;
     if (command->step < current_step) {

@@ -5,11 +5,11 @@
 #include <nlohmann/json.hpp>
 
 #include "igmpc/core/error.h"
+#include "igmpc/dds/heartbeat_sender.h"
 #include "igmpc/dds/mission_ids.h"
 #include "igmpc/dds/peak_memory.h"
-#include "igmpc/dds/heartbeat_sender.h"
-#include "igmpc/dds/startup_rejoin.h"
 #include "igmpc/dds/report_file.h"
+#include "igmpc/dds/startup_rejoin.h"
 #include "igmpc/dds/stop_signal.h"
 #include "igmpc/logging.h"
 #include "igmpc/mission/geolocation_recorder.h"
@@ -49,7 +49,8 @@ GeolocationCoordinatorNode::GeolocationCoordinatorNode(const GeolocationMissionC
     : config_(config),
       options_(options),
       refiner_(refiner),
-      endpoint_(transport, dds::missionIds(config)) {
+      endpoint_(transport, dds::missionIds(config)),
+      peers_(options.liveliness_timeout_seconds) {
   if (const std::string error = options_.validate(); !error.empty()) {
     throw InvalidArgument("CoordinatorNodeOptions: " + error);
   }
@@ -57,7 +58,7 @@ GeolocationCoordinatorNode::GeolocationCoordinatorNode(const GeolocationMissionC
 
 void GeolocationCoordinatorNode::handle(const dds::Sample& sample) {
   if (const auto* heartbeat = std::get_if<dds::HeartbeatSample>(&sample)) {
-    peers_.record(*heartbeat, Clock::now());
+    dds::reportRival(peers_.record(*heartbeat, Clock::now()), *heartbeat, "coordinator");
   } else if (const auto* clock = std::get_if<dds::StepClockSample>(&sample)) {
     if (clock_step_ < 0) joined_ = Clock::now();
     clock_step_ = std::max(clock_step_, clock->step);
@@ -112,10 +113,10 @@ void GeolocationCoordinatorNode::notePeerChanges(int step) {
     if (absent) {
       event.kind = peers_.seen(dds::Role::kAgent, uav.id) ? "lost" : "never_seen";
       ++report_.agent_losses;
-      log()->warn("coordinator: robot {} {} at step {} ({:.2f} s without a heartbeat); planning "
-                  "on without its contributions",
-                  uav.id.value, event.kind == "lost" ? "lost" : "not seen", step,
-                  event.silent_seconds);
+      log()->warn(
+          "coordinator: robot {} {} at step {} ({:.2f} s without a heartbeat); planning "
+          "on without its contributions",
+          uav.id.value, event.kind == "lost" ? "lost" : "not seen", step, event.silent_seconds);
     } else {
       event.kind = "rejoined";
       ++report_.agent_rejoins;
@@ -181,9 +182,8 @@ bool GeolocationCoordinatorNode::contributionsComplete(int step) const {
   return true;
 }
 
-GeolocationBelief GeolocationCoordinatorNode::fuseReceived(const GeolocationBelief& belief,
-                                                           int step,
-                                                           const GeolocationPlannerConfig& planner) {
+GeolocationBelief GeolocationCoordinatorNode::fuseReceived(
+    const GeolocationBelief& belief, int step, const GeolocationPlannerConfig& planner) {
   std::vector<CameraObservation> detections;
   std::map<int, RobotView> views;  // a detection carries its UAV's pose: all fuseStep needs
   for (const dds::DetectionSample& detection : detections_[step]) {
@@ -246,10 +246,11 @@ GeolocationBelief GeolocationCoordinatorNode::rebuild(int step,
   report_.rebuilt_at_step = step;
   report_.steps_fused = step;
   report_.rebuild_seconds = secondsSince(start);
-  log()->warn("coordinator: started at step {}: rebuilt the fused estimate from {} durable "
-              "contributions and {} detections in {:.2f} s{}",
-              step, report_.contributions_fused, report_.detections_fused,
-              report_.rebuild_seconds, settled ? "" : " (some agents' history incomplete)");
+  log()->warn(
+      "coordinator: started at step {}: rebuilt the fused estimate from {} durable "
+      "contributions and {} detections in {:.2f} s{}",
+      step, report_.contributions_fused, report_.detections_fused, report_.rebuild_seconds,
+      settled ? "" : " (some agents' history incomplete)");
   return belief;
 }
 
@@ -336,6 +337,7 @@ CoordinatorReport GeolocationCoordinatorNode::run() {
   if (!started) {
     report_.stopped = dds::stopRequested();
     log()->error("coordinator: no poses of step {} (simulator gone or stopped)", first_step);
+    report_.rival_processes = peers_.rivals();
     report_.counts = endpoint_.counts();
     report_.drops = endpoint_.drops();
     return report_;
@@ -415,6 +417,7 @@ CoordinatorReport GeolocationCoordinatorNode::run() {
                                                 : std::chrono::milliseconds(500));
   report_.duplicates = ledger_.duplicates();
   report_.gaps = ledger_.gaps();
+  report_.rival_processes = peers_.rivals();
   report_.counts = endpoint_.counts();
   report_.drops = endpoint_.drops();
   report_.drops.add(duplicates_);
@@ -443,6 +446,7 @@ void writeCoordinatorReport(const CoordinatorReport& report, const std::string& 
   json["rebuild_seconds"] = report.rebuild_seconds;
   json["agent_losses"] = report.agent_losses;
   json["agent_rejoins"] = report.agent_rejoins;
+  json["rival_processes"] = report.rival_processes;
   nlohmann::json events = nlohmann::json::array();
   for (const PeerEvent& event : report.peer_events) {
     events.push_back({{"robot", event.robot.value},

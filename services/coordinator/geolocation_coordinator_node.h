@@ -77,6 +77,8 @@ struct CoordinatorReport {
   double rebuild_seconds = 0.0;
   int agent_losses = 0;
   int agent_rejoins = 0;
+  /// Processes ignored because another live one held their role and robot (a second agent).
+  int rival_processes = 0;
   std::vector<PeerEvent> peer_events;
   std::vector<double> planning_wall_seconds;  ///< Per step: planning only.
   /// Per step k >= 1: from the plan of step k - 1 published to the fused estimate of step k

@@ -27,7 +27,7 @@ gtest_discover_tests(igmpc_runtime_tests DISCOVERY_TIMEOUT 60
 
 # Test tool: publishes malformed contributions on the real topic (links only the adapter).
 add_executable(igmpc-fault-injector fault_injector_main.cc)
-target_link_libraries(igmpc-fault-injector PRIVATE igmpc::dds CLI11::CLI11 igmpc_warnings)
+target_link_libraries(igmpc-fault-injector PRIVATE igmpc::dds igmpc::scenario CLI11::CLI11 igmpc_warnings)
 
 # One test executable per process-level area. Its tests start 4 to 10 real processes each, and
 # the binaries are built with it. ctest runs them side by side with other tests: each test process

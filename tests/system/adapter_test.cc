@@ -14,6 +14,7 @@
 #include "igmpc/dds/fastdds_transport.h"
 #include "igmpc/dds/fault_injector.h"
 #include "igmpc/dds/in_process_transport.h"
+#include "igmpc/dds/mission_identity.h"
 #include "igmpc/dds/peer_table.h"
 #include "igmpc/dds/publisher_partition.h"
 #include "igmpc/dds/sample_validator.h"
@@ -204,6 +205,43 @@ TEST(PeerTable, ConnectedIsWhatThePeersLastHeartbeatSaid) {
   EXPECT_FALSE(peers.connected(Role::kAgent, RobotId(0)));
 }
 
+TEST(PeerTable, ASecondLiveInstanceOfOneRobotIsARivalUntilTheFirstFallsSilent) {
+  PeerTable peers(1.0);
+  const Clock::time_point now = Clock::now();
+  HeartbeatSample first{Role::kAgent, RobotId(1), 3, NodeState::kRunning, "x"};
+  first.instance = 11;
+  HeartbeatSample second = first;
+  second.instance = 22;
+  second.step = 9;
+  EXPECT_EQ(peers.record(first, now), HeartbeatClaim::kAccepted);
+  EXPECT_EQ(peers.record(second, now), HeartbeatClaim::kNewRival);
+  EXPECT_EQ(peers.record(second, now + std::chrono::milliseconds(500)), HeartbeatClaim::kRival);
+  EXPECT_EQ(peers.rivals(), 1);
+  // The rival's heartbeats changed nothing: still the first one's step.
+  EXPECT_TRUE(peers.live(Role::kAgent, RobotId(1), now, 1.0));
+  // A restart: the first instance went silent past the timeout, so a new one takes its place.
+  const Clock::time_point later = now + std::chrono::seconds(2);
+  EXPECT_FALSE(peers.live(Role::kAgent, RobotId(1), later, 1.0));
+  EXPECT_EQ(peers.record(second, later), HeartbeatClaim::kAccepted);
+  EXPECT_TRUE(peers.live(Role::kAgent, RobotId(1), later, 1.0));
+  // A stopping process no longer holds its robot either.
+  HeartbeatSample stopping = second;
+  stopping.state = NodeState::kStopping;
+  EXPECT_EQ(peers.record(stopping, later), HeartbeatClaim::kAccepted);
+  EXPECT_EQ(peers.record(first, later), HeartbeatClaim::kAccepted);
+}
+
+TEST(MissionTag, DependsOnTheScenarioTheOverridesAndTheRunId) {
+  const std::uint64_t tag = missionTag("name: \"a\"", "seed=7\n", "run-1");
+  EXPECT_EQ(tag, missionTag("name: \"a\"", "seed=7\n", "run-1"));
+  EXPECT_NE(tag, missionTag("name: \"b\"", "seed=7\n", "run-1"));
+  EXPECT_NE(tag, missionTag("name: \"a\"", "seed=8\n", "run-1"));
+  EXPECT_NE(tag, missionTag("name: \"a\"", "seed=7\n", "run-2"));
+  // Where one part ends and the next begins is part of the digest.
+  EXPECT_NE(missionTag("ab", "c", ""), missionTag("a", "bc", ""));
+  EXPECT_EQ(processInstance(), processInstance());
+}
+
 /// Counts rejoin() calls; everything else is an in-process transport's.
 class RejoinCounter final : public Transport {
  public:
@@ -381,6 +419,33 @@ TEST(FastDdsTransport, WrongSizedContributionIsDroppedAndCountedNotDelivered) {
   EXPECT_EQ(transport.drops().count(Topic::kContribution, DropReason::kWrongSize), 1);
 }
 
+TEST(FastDdsTransport, SamplesOfAnotherMissionOnTheDomainAreCountedNotDelivered) {
+  FastDdsOptions options = loopbackOptions();
+  options.mission = 0x1111;
+  FastDdsTransport transport(options);
+  Collector delivered;
+  transport.subscribe(Topic::kContribution, delivered.handler());
+  FastDdsOptions foreign = options;
+  foreign.mission = 0x2222;
+  FaultInjector other_mission(foreign);
+  FaultInjector same_mission(options);
+  ASSERT_TRUE(other_mission.waitForReaders(1, std::chrono::seconds(10)));
+  ASSERT_TRUE(same_mission.waitForReaders(1, std::chrono::seconds(10)));
+  other_mission.publishContribution(goodContribution());
+  other_mission.publishContribution(goodContribution());
+  same_mission.publishContribution(goodContribution());
+  ASSERT_TRUE(delivered.waitFor(1));
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (transport.drops().count(Topic::kContribution, DropReason::kForeignMission) < 2 &&
+         std::chrono::steady_clock::now() < until) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  EXPECT_EQ(transport.drops().count(Topic::kContribution, DropReason::kForeignMission), 2);
+  EXPECT_EQ(delivered.samples().size(), 1u);
+  // Someone else's samples, not bad ones.
+  EXPECT_EQ(transport.drops().totalInvalid(), 0);
+}
+
 TEST(FastDdsTransport, LateSubscriberReceivesTransientLocalHistory) {
   const FastDdsOptions options = loopbackOptions();
   FaultInjector writer(options);
@@ -452,8 +517,7 @@ TEST(FastDdsTransport, RejoinedParticipantKeepsItsWritersAndSubscriptions) {
   sender.rejoin();
   sender.publish(PlanSample{RobotId(0), 2, {0.2}});
   EXPECT_TRUE(arrives(plans, planStep, 2));
-  receiver.publish(
-      StepReportSample{RobotId(1), 2, firstSequenceNumber(2), firstSequenceNumber(2)});
+  receiver.publish(StepReportSample{RobotId(1), 2, firstSequenceNumber(2), firstSequenceNumber(2)});
   EXPECT_TRUE(arrives(reports, reportStep, 2));
 }
 

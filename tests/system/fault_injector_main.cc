@@ -5,6 +5,7 @@
 // topic is transient local) and exits once a reader has matched, acknowledged and gone away.
 // With --secure DIR it joins as identity --identity of that folder (possibly one made by another
 // CA, or an agent's claiming another robot), writing in --partition (default: the identity's).
+// --scenario, --run-id and --steps name the attacked mission (its tag: mission_identity.h).
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cmath>
@@ -12,8 +13,11 @@
 
 #include "igmpc/dds/contribution_ledger.h"
 #include "igmpc/dds/fault_injector.h"
+#include "igmpc/dds/mission_identity.h"
 #include "igmpc/dds/publisher_partition.h"
 #include "igmpc/logging.h"
+#include "igmpc/scenario/input_file.h"
+#include "igmpc/scenario/shipped_files.h"
 
 int main(int argc, char** argv) {
   using namespace igmpc;
@@ -37,9 +41,23 @@ int main(int argc, char** argv) {
   CLI::Option* partition_flag =
       app.add_option("--partition", options.partition,
                      "With --secure: the partition to write in (default the identity's)");
+  std::string scenario_path;
+  std::string run_id;
+  app.add_option("--scenario", scenario_path,
+                 "The attacked mission's scenario file (with --run-id: its mission tag, so the "
+                 "samples reach its validation instead of being dropped as another mission's)");
+  app.add_option("--run-id", run_id, "The attacked mission's --run-id");
+  int steps = 0;
+  app.add_option("--steps", steps, "The attacked mission's --steps override, if it has one");
   CLI11_PARSE(app, argc, argv);
   options.participant_name = "igmpc-fault-injector";
   try {
+    if (!scenario_path.empty()) {
+      options.mission = dds::missionTag(
+          readInputFile(resolveShippedPath(scenario_path), kMaxScenarioBytes, "a scenario"),
+          // As the runtimes spell the overrides (runtime_flags.cc).
+          steps > 0 ? "steps=" + std::to_string(steps) + "\n" : "", run_id);
+    }
     if (!options.security_dir.empty() && partition_flag->count() == 0) {
       options.partition = dds::identityPartition(options.security_identity);
     }

@@ -135,7 +135,8 @@ class Mission {
   std::string command(const std::string& process) const {
     const std::string path = dir + "/" + process + ".command";
     EXPECT_TRUE(waitUntil([&] { return !readText(path).empty(); }, std::chrono::seconds(30)))
-        << "no " << path << "\n" << launchLog(dir);
+        << "no " << path << "\n"
+        << launchLog(dir);
     std::string line = readText(path);
     while (!line.empty() && (line.back() == '\n' || line.back() == ' ')) line.pop_back();
     return line;
@@ -163,7 +164,8 @@ TEST(Faults, AgentKilledAndRestartedCatchesUpAndNothingIsFusedTwice) {
   // reset by the dead one's zombie port (Fast DDS 2.9.1; docs/reliability.md, known problems).
   Mission mission("fault-agent-restart", "agent-" + kVictimName, kSteps, kLease, "--network udp");
   const std::string command = mission.command("agent-" + kVictimName);
-  auto first = std::make_unique<ChildProcess>(command, mission.dir + "/agent-" + kVictimName + "-first.log");
+  auto first =
+      std::make_unique<ChildProcess>(command, mission.dir + "/agent-" + kVictimName + "-first.log");
   ASSERT_TRUE(waitUntil([&] { return lastFusedStep(mission.dir + "/coordinator.log") >= 10; },
                         std::chrono::seconds(60)))
       << launchLog(mission.dir);
@@ -176,12 +178,13 @@ TEST(Faults, AgentKilledAndRestartedCatchesUpAndNothingIsFusedTwice) {
     died_after = lastPublishedStep(mission.dir + "/agent-" + kVictimName + "-first.log");
   });
   // The others fly on without it for a while, then it comes back.
-  ASSERT_TRUE(waitUntil(
-      [&] { return lastFusedStep(mission.dir + "/coordinator.log") >= died_after + 6; },
-      std::chrono::seconds(60)));
+  ASSERT_TRUE(
+      waitUntil([&] { return lastFusedStep(mission.dir + "/coordinator.log") >= died_after + 6; },
+                std::chrono::seconds(60)));
   ChildProcess second(command, mission.dir + "/agent-" + kVictimName + "-second.log");
   ASSERT_EQ(mission.launch.wait(std::chrono::seconds(150)), 0) << launchLog(mission.dir);
-  ASSERT_EQ(second.wait(std::chrono::seconds(30)), 0) << readText(mission.dir + "/agent-" + kVictimName + "-second.log");
+  ASSERT_EQ(second.wait(std::chrono::seconds(30)), 0)
+      << readText(mission.dir + "/agent-" + kVictimName + "-second.log");
 
   const nlohmann::json coordinator = mission.json("coordinator.json");
   const nlohmann::json agent = mission.json("agent-" + kVictimName + ".json");
@@ -192,11 +195,12 @@ TEST(Faults, AgentKilledAndRestartedCatchesUpAndNothingIsFusedTwice) {
   // Nothing fused twice, nothing lost: what both lives published is exactly what was fused.
   EXPECT_EQ(coordinator.at("duplicates").get<int>(), 0);
   EXPECT_EQ(coordinator.at("gaps").get<int>(), 0);
-  const long published =
-      publishedInLog(mission.dir + "/agent-" + kVictimName + "-first.log") + publishedInReport(agent);
+  const long published = publishedInLog(mission.dir + "/agent-" + kVictimName + "-first.log") +
+                         publishedInReport(agent);
   EXPECT_GT(publishedInLog(mission.dir + "/agent-" + kVictimName + "-first.log"), 0);
   EXPECT_EQ(fusedOf(coordinator, kVictim), published);
-  EXPECT_EQ(fusedOf(coordinator, kOther), publishedInReport(mission.json("agent-" + kOtherName + ".json")));
+  EXPECT_EQ(fusedOf(coordinator, kOther),
+            publishedInReport(mission.json("agent-" + kOtherName + ".json")));
   // Noticed within the lease (plus a poll), then back.
   double lost_at = 0.0, back_at = 0.0;
   for (const nlohmann::json& event : coordinator.at("peer_events")) {
@@ -212,10 +216,92 @@ TEST(Faults, AgentKilledAndRestartedCatchesUpAndNothingIsFusedTwice) {
   EXPECT_GT(mission.json("simulator.json").at("missing_commands").get<int>(), 0);
   EXPECT_EQ(mission.json("agent-" + kOtherName + ".json").at("fallback_steps").get<int>(), 0);
   RecordProperty("loss_noticed_after_seconds", std::to_string(lost_at - killed_at));
-  std::cout << "[ measured ] agent " << kVictim << " killed after step " << died_after << ", noticed after "
-            << lost_at - killed_at << " s, rejoined at step " << agent.at("joined_at_step")
-            << "; " << published << " contributions and detections published, "
-            << fusedOf(coordinator, kVictim) << " fused\n";
+  std::cout << "[ measured ] agent " << kVictim << " killed after step " << died_after
+            << ", noticed after " << lost_at - killed_at << " s, rejoined at step "
+            << agent.at("joined_at_step") << "; " << published
+            << " contributions and detections published, " << fusedOf(coordinator, kVictim)
+            << " fused\n";
+}
+
+TEST(Faults, StoppedSimulatorIsWaitedOutAndTheRunIsTheFaultFreeOne) {
+  // Issue 23: the simulator stopped (SIGSTOP) in lockstep used to find every agent silent on
+  // resuming (it had heard nothing while stopped), and flew the rest of the mission without
+  // their commands; a stop just past the DDS lease deadlocked. Three stops, at three steps, on a
+  // loaded machine (two busy processes on two cores): past the liveliness timeout, past the DDS
+  // participant lease (its peers drop it and it rejoins), and long enough for every peer to
+  // declare it lost. Lockstep must wait each out and go on as if nothing happened.
+  const std::string in_process = freshRunDir("fault-simulator-stop-in-process");
+  ASSERT_EQ(runInProcess(scenario("geolocation_paper"), in_process,
+                         "--refine ipopt --steps " + std::to_string(kSteps)),
+            0);
+  Mission mission("fault-simulator-stop", "");
+  const std::string simulator_log = mission.dir + "/simulator.log";
+  const std::string busy = "sh -c 'while :; do :; done'";
+  ChildProcess load_one(busy, mission.dir + "/load-1.log");
+  ChildProcess load_two(busy, mission.dir + "/load-2.log");
+  std::string stops;
+  for (const auto& [step, seconds] : {std::pair{8, 3.0}, std::pair{16, 12.0}, std::pair{24, 5.0}}) {
+    ASSERT_TRUE(waitUntil([&, step = step] { return lastSimulatedStep(simulator_log) >= step; },
+                          std::chrono::seconds(120)))
+        << launchLog(mission.dir);
+    const int simulator = processRunning("igmpc-simulator", {mission.dir});
+    ASSERT_GT(simulator, 0);
+    const int stopped_at = lastSimulatedStep(simulator_log);
+    ::kill(simulator, SIGSTOP);
+    std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+    ::kill(simulator, SIGCONT);
+    stops += " " + std::to_string(seconds) + " s after step " + std::to_string(stopped_at) + ";";
+  }
+  load_one.signal(SIGKILL);
+  load_two.signal(SIGKILL);
+  ASSERT_EQ(mission.launch.wait(std::chrono::seconds(300)), 0) << launchLog(mission.dir);
+  const nlohmann::json simulator = mission.json("simulator.json");
+  EXPECT_EQ(simulator.at("missing_commands").get<int>(), 0);
+  EXPECT_EQ(simulator.at("fallback_commands").get<int>(), 0);
+  expectSameRun(in_process, mission.dir);
+  std::cout << "[ measured ] simulator stopped" << stops << " stall rejoins "
+            << simulator.at("messages").at("stall_rejoins") << ", missing commands "
+            << simulator.at("missing_commands") << "\n";
+}
+
+TEST(Faults, SecondAgentForOneRobotRefusesToStartAndChangesNothing) {
+  // Issue 23: a second `igmpc-agent --robot 1` started mid-mission (without --secure, which
+  // refuses it by its permissions) used to join and send its own camera's contributions under
+  // robot 1's sequence numbers (889 numbers of run.json changed). It must refuse to start, and
+  // the mission must be the in-process one.
+  const std::string in_process = freshRunDir("fault-rival-in-process");
+  ASSERT_EQ(runInProcess(scenario("geolocation_paper"), in_process,
+                         "--refine ipopt --steps " + std::to_string(kSteps)),
+            0);
+  Mission mission("fault-rival", "agent-" + kVictimName);
+  const std::string command = mission.command("agent-" + kVictimName);
+  ChildProcess first(command, mission.dir + "/agent-" + kVictimName + ".log");
+  ASSERT_TRUE(waitUntil([&] { return lastFusedStep(mission.dir + "/coordinator.log") >= 5; },
+                        std::chrono::seconds(60)))
+      << launchLog(mission.dir);
+  // The same command line (another camera would be another seed: it must not matter), writing
+  // its files elsewhere.
+  const std::string rival_dir = freshRunDir("fault-rival-second");
+  std::string rival_command = command;
+  const std::string out_flag = "--out " + mission.dir;
+  const std::size_t at = rival_command.find(out_flag);
+  ASSERT_NE(at, std::string::npos) << rival_command;
+  rival_command.replace(at, out_flag.size(), "--out " + rival_dir);
+  ChildProcess rival(rival_command, rival_dir + "/agent.log");
+  EXPECT_EQ(rival.wait(std::chrono::seconds(60)), 2) << readText(rival_dir + "/agent.log");
+  EXPECT_NE(readText(rival_dir + "/agent.log").find("already flown by another live agent"),
+            std::string::npos)
+      << readText(rival_dir + "/agent.log");
+  ASSERT_EQ(mission.launch.wait(std::chrono::seconds(150)), 0) << launchLog(mission.dir);
+  ASSERT_EQ(first.wait(std::chrono::seconds(30)), 0);
+  expectSameRun(in_process, mission.dir);
+  const nlohmann::json coordinator = mission.json("coordinator.json");
+  EXPECT_EQ(coordinator.at("duplicates").get<int>(), 0);
+  std::cout << "[ measured ] the second agent refused; rival heartbeats ignored by the "
+               "coordinator: "
+            << coordinator.at("rival_processes")
+            << ", by the simulator: " << mission.json("simulator.json").at("rival_processes")
+            << "\n";
 }
 
 /// The DDS participant lease of deploy/fastdds_profiles.xml [s]: a participant silent for this
@@ -368,9 +454,8 @@ TEST(Faults, RestartedCoordinatorRebuildsTheBeliefAndResumesPlanning) {
   Mission mission("fault-coordinator-restart", "coordinator", kSteps, kLease, "--network udp");
   const std::string command = mission.command("coordinator");
   auto first = std::make_unique<ChildProcess>(command, mission.dir + "/coordinator-first.log");
-  ASSERT_TRUE(
-      waitUntil([&] { return lastFusedStep(mission.dir + "/coordinator-first.log") >= 10; },
-                std::chrono::seconds(60)))
+  ASSERT_TRUE(waitUntil([&] { return lastFusedStep(mission.dir + "/coordinator-first.log") >= 10; },
+                        std::chrono::seconds(60)))
       << launchLog(mission.dir);
   int died_after = 0;
   mission.whileQuiet([&] {
@@ -379,9 +464,9 @@ TEST(Faults, RestartedCoordinatorRebuildsTheBeliefAndResumesPlanning) {
     died_after = lastFusedStep(mission.dir + "/coordinator-first.log");
   });
   // The agents fly their fallback for a few steps, then it comes back.
-  ASSERT_TRUE(waitUntil(
-      [&] { return lastPublishedStep(mission.dir + "/agent-1.log") >= died_after + 5; },
-      std::chrono::seconds(60)));
+  ASSERT_TRUE(
+      waitUntil([&] { return lastPublishedStep(mission.dir + "/agent-1.log") >= died_after + 5; },
+                std::chrono::seconds(60)));
   ChildProcess second(command, mission.dir + "/coordinator-second.log");
   ASSERT_EQ(mission.launch.wait(std::chrono::seconds(150)), 0) << launchLog(mission.dir);
   ASSERT_EQ(second.wait(std::chrono::seconds(30)), 0)
@@ -409,9 +494,8 @@ TEST(Faults, RestartedCoordinatorRebuildsTheBeliefAndResumesPlanning) {
     }
   }
   EXPECT_GT(fallback_steps, 0);  // the agents flew their fallback meanwhile
-  std::cout << "[ measured ] coordinator killed after step " << died_after
-            << ", restarted at step " << rebuilt_at << ", rebuilt in "
-            << coordinator.at("rebuild_seconds") << " s from "
+  std::cout << "[ measured ] coordinator killed after step " << died_after << ", restarted at step "
+            << rebuilt_at << ", rebuilt in " << coordinator.at("rebuild_seconds") << " s from "
             << coordinator.at("contributions_fused") << " contributions; " << fallback_steps
             << " fallback steps\n";
 }
@@ -464,11 +548,11 @@ TEST(Faults, PartitionedAgentFliesItsFallbackAndItsContributionsAreFusedAfterHea
   EXPECT_LE(lost_at - cut_at, kLease + planSlack(coordinator));
   EXPECT_GT(back_at - cut_at, 10.0);  // not before the heal
   EXPECT_GT(back_at, lost_at);
-  std::cout << "[ measured ] partition of 10 s: noticed after " << lost_at - cut_at
-            << " s, back " << back_at - cut_at << " s after the cut; "
-            << agent.at("fallback_steps") << " fallback steps; " << fusedOf(coordinator, kVictim)
-            << " samples fused (" << coordinator.at("late_samples") << " late, "
-            << coordinator.at("duplicates") << " duplicates refused)\n";
+  std::cout << "[ measured ] partition of 10 s: noticed after " << lost_at - cut_at << " s, back "
+            << back_at - cut_at << " s after the cut; " << agent.at("fallback_steps")
+            << " fallback steps; " << fusedOf(coordinator, kVictim) << " samples fused ("
+            << coordinator.at("late_samples") << " late, " << coordinator.at("duplicates")
+            << " duplicates refused)\n";
 }
 
 /// Resident memory of process `pid` [KiB], or -1.
@@ -527,7 +611,8 @@ TEST(Faults, AgentRestartSoakLeavesSharedMemoryAndMemoryFlat) {
     // was once not discovered for 30 s (docs/reliability.md).
     ASSERT_TRUE(waitUntil([&] { return lastPublishedStep(log) >= (restart == 0 ? 3 : 0); },
                           std::chrono::seconds(30)))
-        << "restart " << restart << ":\n" << readText(log);
+        << "restart " << restart << ":\n"
+        << readText(log);
     if (restart == 0) ::kill(other, SIGSTOP);
     agent.signal(SIGTERM);
     // A stopped agent exits 3: its mission did not complete.
@@ -553,9 +638,8 @@ TEST(Faults, AgentRestartSoakLeavesSharedMemoryAndMemoryFlat) {
   EXPECT_EQ(coordinator_report.at("gaps").get<int>(), 0);
   EXPECT_LE(shm_after, shm_baseline) << "Fast DDS shared-memory files grew";
   std::cout << "[ measured ] " << kRestarts << " restarts in " << seconds << " s ("
-            << seconds / kRestarts << " s each); /dev/shm files "
-            << shm_baseline << " -> " << shm_after << "; duplicates refused "
-            << coordinator_report.at("duplicates");
+            << seconds / kRestarts << " s each); /dev/shm files " << shm_baseline << " -> "
+            << shm_after << "; duplicates refused " << coordinator_report.at("duplicates");
   for (int i = 0; i < 3; ++i) {
     std::cout << "; " << names[i] << " " << baseline[i] << " -> " << after[i] << " KiB";
     // Flat: less than 16 KiB per restart after the baseline (allocator noise aside). Not under

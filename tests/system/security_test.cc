@@ -209,12 +209,15 @@ TEST(SecureFaultInjection, AgentCannotPublishAsAnotherRobot) {
   EXPECT_NE(readText(refused_log).find("no writer"), std::string::npos) << readText(refused_log);
   // In its own partition it may write, but samples naming robot 0 are dropped by the readers.
   int status_impostor = -2;
-  std::thread impostor =
-      startInjector(injectorFlags(domain) + " --robot 0 --secure " + pki + " --identity agent-1",
-                    distributed + "/injector-impostor.log", &status_impostor);
-  const int status =
-      launchLocal(scenario("geolocation_paper"), distributed, domain,
-                  kSecureMission + pki + " --simulator-arg --start-delay --simulator-arg 3");
+  // Of this very mission (its tag), so that only the partition check can refuse the samples.
+  std::thread impostor = startInjector(
+      injectorFlags(domain) + " --robot 0 --secure " + pki + " --identity agent-1 --scenario " +
+          scenario("geolocation_paper") + " --run-id impostor --steps 20",
+      distributed + "/injector-impostor.log", &status_impostor);
+  const int status = launchLocal(scenario("geolocation_paper"), distributed, domain,
+                                 kSecureMission + pki +
+                                     " --run-id impostor --simulator-arg --start-delay "
+                                     "--simulator-arg 3");
   impostor.join();
   ASSERT_EQ(status, 0) << launchLog(distributed);
   EXPECT_EQ(status_impostor, 0) << readText(distributed + "/injector-impostor.log");

@@ -84,8 +84,9 @@ TEST(FaultInjection, BadContributionsAreCountedAndNotFused) {
   // depend on when it arrives.
   std::thread injector([&] {
     EXPECT_EQ(run(binDir() + "/igmpc-fault-injector --domain " + std::to_string(domain) +
-                  " --qos " + sourceDir() + "/deploy/fastdds_profiles.xml --step 50 >" +
-                  distributed + "/injector.log 2>&1"),
+                  " --qos " + sourceDir() + "/deploy/fastdds_profiles.xml --step 50 --scenario " +
+                  scenario("geolocation_paper") + " --run-id bad-contributions >" + distributed +
+                  "/injector.log 2>&1"),
               0);
   });
   const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(30);
@@ -95,8 +96,9 @@ TEST(FaultInjection, BadContributionsAreCountedAndNotFused) {
   }
   // The mission lasts well under a second; the simulator's start delay gives the coordinator
   // time to discover the injector first.
-  const int status = launchLocal(scenario("geolocation_paper"), distributed, domain,
-                                 "--simulator-arg --start-delay --simulator-arg 3");
+  const int status =
+      launchLocal(scenario("geolocation_paper"), distributed, domain,
+                  "--run-id bad-contributions --simulator-arg --start-delay --simulator-arg 3");
   injector.join();
   ASSERT_EQ(status, 0) << launchLog(distributed);
   const json drops = readJson(distributed + "/coordinator.json")["drops"];
@@ -108,6 +110,53 @@ TEST(FaultInjection, BadContributionsAreCountedAndNotFused) {
   // Not fused: the run is the in-process run.
   expectSameRun(in_process, distributed);
   EXPECT_NE(readText(distributed + "/coordinator.log").find("dropped a contribution"),
+            std::string::npos);
+}
+
+/// Samples counted as another mission's, over every topic, in a process report's "drops".
+long foreignSamples(const json& drops) {
+  long total = 0;
+  for (const auto& [topic, reasons] : drops.items()) total += reasons.value("foreign_mission", 0);
+  return total;
+}
+
+TEST(MissionsOnOneDomain, TwoLaunchesStartedTogetherDoNotMix) {
+  // Issue 23: two launches on one domain (UDP, where they mixed before every sample carried
+  // its mission's tag), the second with another seed. Each must be its own in-process run, and
+  // each coordinator must have seen (and dropped) the other mission's samples: they overlapped.
+  const std::string scenario_file = scenario("geolocation_paper");
+  const std::string first_in_process = freshRunDir("two-missions-first-in-process");
+  const std::string second_in_process = freshRunDir("two-missions-second-in-process");
+  const std::string first = freshRunDir("two-missions-first");
+  const std::string second = freshRunDir("two-missions-second");
+  ASSERT_EQ(runInProcess(scenario_file, first_in_process, "--steps 30"), 0);
+  ASSERT_EQ(runInProcess(scenario_file, second_in_process, "--steps 30 --seed 7"), 0);
+  const int domain = testDomain();
+  // Both wait 2 s before step 0, so their missions run side by side.
+  const std::string flags =
+      "--network udp --steps 30 --simulator-arg --start-delay "
+      "--simulator-arg 2";
+  int second_status = -1;
+  std::thread other(
+      [&] { second_status = launchLocal(scenario_file, second, domain, flags + " --seed 7"); });
+  const int first_status = launchLocal(scenario_file, first, domain, flags);
+  other.join();
+  ASSERT_EQ(first_status, 0) << launchLog(first);
+  ASSERT_EQ(second_status, 0) << launchLog(second);
+  expectSameRun(first_in_process, first);
+  expectSameRun(second_in_process, second);
+  for (const std::string& dir : {first, second}) {
+    const json coordinator = readJson(dir + "/coordinator.json");
+    EXPECT_GT(foreignSamples(coordinator.at("drops")), 0) << dir << coordinator.at("drops").dump();
+    EXPECT_EQ(coordinator.at("invalid_samples").get<int>(), 0) << dir;
+    EXPECT_EQ(coordinator.at("duplicates").get<int>(), 0) << dir;
+    EXPECT_NE(readText(dir + "/coordinator.log").find("another mission shares this DDS domain"),
+              std::string::npos)
+        << dir;
+  }
+  // launch-local.sh said the domain was taken, by whichever launch came second.
+  EXPECT_NE((readText(first + "/launch.log") + readText(second + "/launch.log"))
+                .find("is in use by another launch"),
             std::string::npos);
 }
 

@@ -39,6 +39,7 @@ add_library(igmpc_dds
   contribution_ledger.cc
   datagram_fault_transport.cc
   drop_counters.cc
+  mission_identity.cc
   mission_ids.cc
   peak_memory.cc
   fastdds_factory.cc
@@ -50,6 +51,7 @@ add_library(igmpc_dds
   msg_conversions.cc
   node_endpoint.cc
   peer_table.cc
+  process_stall.cc
   publisher_partition.cc
   report_file.cc
   sample_validator.cc

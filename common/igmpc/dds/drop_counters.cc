@@ -20,6 +20,8 @@ std::string_view dropReasonName(DropReason reason) {
       return "handler_error";
     case DropReason::kWrongPublisher:
       return "wrong_publisher";
+    case DropReason::kForeignMission:
+      return "foreign_mission";
   }
   return "unknown";
 }
@@ -61,7 +63,8 @@ std::int64_t DropCounters::total(DropReason reason) const {
 std::int64_t DropCounters::totalInvalid() const {
   std::int64_t sum = 0;
   for (int reason = 0; reason < kDropReasonCount; ++reason) {
-    if (static_cast<DropReason>(reason) != DropReason::kDuplicate) {
+    if (static_cast<DropReason>(reason) != DropReason::kDuplicate &&
+        static_cast<DropReason>(reason) != DropReason::kForeignMission) {
       sum += total(static_cast<DropReason>(reason));
     }
   }

@@ -22,8 +22,11 @@ enum class DropReason {
   /// Secured missions: the sample came from a partition whose publisher may not send it (agent 1
   /// writing robot 0's contribution; publisher_partition.h).
   kWrongPublisher,
+  /// The sample belongs to another mission on the same DDS domain (its mission tag differs:
+  /// mission_identity.h). Not counted as invalid: it is someone else's, not a bad one.
+  kForeignMission,
 };
-inline constexpr int kDropReasonCount = 8;
+inline constexpr int kDropReasonCount = 9;
 std::string_view dropReasonName(DropReason reason);
 
 /// Thread-safe counts of dropped samples per topic and reason.
@@ -37,7 +40,7 @@ class DropCounters {
   void record(Topic topic, DropReason reason);
   std::int64_t count(Topic topic, DropReason reason) const;
   std::int64_t total(DropReason reason) const;
-  /// Every drop except duplicates: the samples that were bad.
+  /// Every drop except duplicates and other missions' samples: the samples that were bad.
   std::int64_t totalInvalid() const;
   /// Adds another set of counts (for the report of a process with several sources).
   void add(const DropCounters& other);

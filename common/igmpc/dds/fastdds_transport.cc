@@ -22,6 +22,7 @@
 #include <cstdlib>
 #include <map>
 #include <mutex>
+#include <set>
 #include <shared_mutex>
 #include <stdexcept>
 #include <thread>
@@ -35,9 +36,9 @@
 #include "igmpc/dds/invalid_sample.h"
 #include "igmpc/dds/msg_conversions.h"
 #include "igmpc/dds/publisher_partition.h"
+#include "igmpc/dds/wire_types.h"
 #include "igmpc/logging.h"
 #include "igmpcPubSubTypes.h"
-#include "igmpc/dds/wire_types.h"
 
 namespace igmpc::dds {
 namespace {
@@ -48,10 +49,22 @@ using eprosima::fastrtps::types::ReturnCode_t;
 // How often the stall watch wakes: any longer gap is a stall of the whole process.
 constexpr auto kStallPoll = std::chrono::milliseconds(250);
 
-// Writes `value` (a sample of `topic`) with `writer`; throws if the middleware refuses it.
+// `text` with every byte outside printable ASCII shown as '?': a foreign mission's name is not
+// ours to trust on a terminal.
+std::string printable(std::string text) {
+  for (char& c : text) {
+    if (c < 0x20 || c > 0x7e) c = '?';
+  }
+  return text;
+}
+
+// Writes `value` (a sample of `topic`) with `writer`, stamped with the tag of its mission;
+// throws if the middleware refuses it.
 template <typename SampleType>
-void writeSample(fdds::DataWriter* writer, Topic topic, const SampleType& value) {
+void writeSample(fdds::DataWriter* writer, Topic topic, const SampleType& value,
+                 std::uint64_t mission) {
   typename Wire<SampleType>::Message message = toMsg(value);
+  message.mission(mission);
   if (!writer->write(&message)) {
     throw std::runtime_error("FastDdsTransport: write refused on " + std::string(topicName(topic)));
   }
@@ -86,12 +99,14 @@ template <typename Message, typename SampleType>
 class ReaderListener final : public SubscriptionListener {
  public:
   /// `partition`: the partition this reader subscribes to; empty: the default one, unchecked.
+  /// `mission`: the tag of this process's mission; samples of any other are dropped.
   ReaderListener(Topic topic, SampleHandler handler, DropCounters* drops, std::string partition,
-                 std::shared_ptr<std::mutex> handler_mutex)
+                 std::shared_ptr<std::mutex> handler_mutex, std::uint64_t mission)
       : SubscriptionListener(std::move(handler_mutex), std::move(partition)),
         topic_(topic),
         handler_(std::move(handler)),
-        drops_(drops) {}
+        drops_(drops),
+        mission_(mission) {}
 
   void on_data_available(fdds::DataReader* reader) override {
     try {
@@ -122,6 +137,10 @@ class ReaderListener final : public SubscriptionListener {
   void deliver(const Message& message) {
     const std::lock_guard lock(*handler_mutex_);
     if (!enabled_) return;
+    if (message.mission() != mission_) {
+      dropForeign(message);
+      return;
+    }
     SampleType sample;
     try {
       sample = fromMsg(message);
@@ -151,9 +170,28 @@ class ReaderListener final : public SubscriptionListener {
     }
   }
 
+  // Another mission shares the domain: its samples are counted, never delivered. Each foreign
+  // mission is named once (by its heartbeats, which carry its scenario's name).
+  void dropForeign(const Message& message) {
+    drops_->record(topic_, DropReason::kForeignMission);
+    if (!foreign_missions_.insert(message.mission()).second) return;
+    if constexpr (std::is_same_v<Message, msg::Heartbeat>) {
+      log()->warn(
+          "another mission shares this DDS domain (scenario '{}', mission tag {:016x}; this "
+          "mission's is {:016x}): its samples are dropped and counted as foreign_mission. Give "
+          "each mission its own --domain",
+          printable(message.scenario().to_string()), message.mission(), mission_);
+    } else {
+      log()->debug("dropped a {} sample of another mission (tag {:016x})", topicShortName(topic_),
+                   message.mission());
+    }
+  }
+
   Topic topic_;
   SampleHandler handler_;
   DropCounters* drops_;
+  std::uint64_t mission_;
+  std::set<std::uint64_t> foreign_missions_;  // named in the log already
 };
 
 class WriterListener final : public fdds::DataWriterListener {
@@ -174,8 +212,9 @@ class WriterListener final : public fdds::DataWriterListener {
 // be discovered again if it comes back. One that left (deleted its participant) is only logged.
 class ParticipantDiscoveryListener final : public fdds::DomainParticipantListener {
  public:
-  void on_participant_discovery(fdds::DomainParticipant*,
-                                eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
+  void on_participant_discovery(
+      fdds::DomainParticipant*,
+      eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override {
     using Status = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo;
     const std::string name = info.info.m_participantName.to_string();
     switch (info.status) {
@@ -275,6 +314,7 @@ struct FastDdsTransport::Impl {
   // reads everything ever written, so a rejoin writes it again. Guarded by `mutex`.
   std::array<bool, kTopicCount> keeps_history{};
   std::vector<Sample> durable_history;
+  std::uint64_t mission = 0;  // FastDdsOptions::mission
   std::int64_t republished = 0;
   std::atomic<std::int64_t> stall_rejoins{0};
   // Wakes every kStallPoll; a longer gap means the whole process was stalled.
@@ -470,6 +510,7 @@ FastDdsTransport::FastDdsTransport(const FastDdsOptions& options)
   impl_->security_identity = options.security_identity;
   impl_->partition = options.partition;
   impl_->robots = options.robots;
+  impl_->mission = options.mission;
   {
     const std::lock_guard lock(impl_->mutex);
     impl_->join();
@@ -523,7 +564,7 @@ void FastDdsTransport::publish(const Sample& sample) {
           const std::lock_guard lock(impl_->mutex);
           writer = impl_->writer<SampleType>(topic);
         }
-        writeSample(writer, topic, value);
+        writeSample(writer, topic, value, impl_->mission);
         const std::lock_guard lock(impl_->mutex);
         if (impl_->keeps_history[static_cast<int>(topic)]) impl_->durable_history.push_back(sample);
       },
@@ -546,7 +587,7 @@ SubscriptionId FastDdsTransport::subscribe(Topic topic, SampleHandler handler) {
     const auto handler_mutex = std::make_shared<std::mutex>();
     for (const std::string& partition : partitions) {
       auto listener = std::make_unique<ReaderListener<Message, SampleType>>(
-          topic, handler, &impl_->drops, partition, handler_mutex);
+          topic, handler, &impl_->drops, partition, handler_mutex, impl_->mission);
       impl_->createReader<SampleType>(topic, listener.get());
       listeners.push_back(listener.get());
       entry.reader_listeners.push_back(std::move(listener));
@@ -631,7 +672,8 @@ void FastDdsTransport::rejoin() {
     std::visit(
         [&](const auto& value) {
           using SampleType = std::decay_t<decltype(value)>;
-          writeSample(impl_->writer<SampleType>(topicOf(sample)), topicOf(sample), value);
+          writeSample(impl_->writer<SampleType>(topicOf(sample)), topicOf(sample), value,
+                      impl_->mission);
         },
         sample);
   }

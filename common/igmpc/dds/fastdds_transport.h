@@ -67,6 +67,11 @@ struct FastDdsOptions {
   /// The mission's robots, whose partitions the readers subscribe to when `partition` is set.
   std::vector<RobotId> robots;
 
+  /// The tag of this process's mission (mission_identity.h): stamped on every sample written;
+  /// received samples with another tag (a second mission on the domain) are dropped and counted
+  /// (DropReason::kForeignMission).
+  std::uint64_t mission = 0;
+
   /// Datagram faults (fault tests only). Need participant_profile "igmpc_participant_udp":
   /// shared memory would carry the traffic past them.
   DatagramFaults datagram_faults;

@@ -26,8 +26,10 @@ struct FaultInjector::Impl {
   fdds::Publisher* publisher = nullptr;
   fdds::Topic* topic = nullptr;
   fdds::DataWriter* writer = nullptr;
+  std::uint64_t mission = 0;  // FastDdsOptions::mission
 
   void write(msg::InformationContribution& message) {
+    message.mission(mission);
     if (!writer->write(&message)) {
       throw std::runtime_error("FaultInjector: write refused");
     }
@@ -39,6 +41,7 @@ FaultInjector::FaultInjector(const FastDdsOptions& options) : impl_(std::make_un
     throw InvalidArgument("FastDdsOptions: " + error);
   }
   prepareFastDdsFactory(options.profiles_file);
+  impl_->mission = options.mission;
   fdds::DomainParticipantFactory* factory = fdds::DomainParticipantFactory::get_instance();
   fdds::DomainParticipantQos qos;
   if (factory->get_participant_qos_from_profile(options.participant_profile, qos) !=

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <exception>
 
+#include "igmpc/dds/mission_identity.h"
 #include "igmpc/logging.h"
 
 namespace igmpc::dds {
@@ -10,6 +11,7 @@ namespace igmpc::dds {
 HeartbeatSender::HeartbeatSender(Transport& transport, HeartbeatSample heartbeat,
                                  double period_seconds)
     : transport_(transport), period_seconds_(period_seconds), heartbeat_(std::move(heartbeat)) {
+  heartbeat_.instance = processInstance();
   transport_.advertise(Topic::kHeartbeat);
   thread_ = std::thread([this] {
     std::unique_lock lock(mutex_);

@@ -265,6 +265,7 @@ msg::Heartbeat toMsg(const HeartbeatSample& sample) {
   message.state(static_cast<msg::NodeState>(sample.state));
   message.scenario(sample.scenario);
   message.connected(sample.connected);
+  message.instance(sample.instance);
   return message;
 }
 
@@ -279,6 +280,7 @@ HeartbeatSample fromMsg(const msg::Heartbeat& message) {
   sample.state = static_cast<NodeState>(message.state());
   sample.scenario = message.scenario().to_string();
   sample.connected = message.connected();
+  sample.instance = message.instance();
   return sample;
 }
 

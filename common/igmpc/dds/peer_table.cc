@@ -1,11 +1,35 @@
 #include "igmpc/dds/peer_table.h"
 
+#include <algorithm>
 #include <chrono>
+
+#include "igmpc/dds/process_stall.h"
+#include "igmpc/logging.h"
 
 namespace igmpc::dds {
 
-void PeerTable::record(const HeartbeatSample& heartbeat, Clock::time_point now) {
-  peers_[{static_cast<int>(heartbeat.role), heartbeat.robot.value}] = {now, heartbeat};
+PeerTable::PeerTable(double liveliness_timeout_seconds)
+    : liveliness_timeout_seconds_(liveliness_timeout_seconds) {
+  watchProcessStalls();
+}
+
+double PeerTable::silentFor(const Peer& peer, Clock::time_point now) {
+  // While this process was stalled it heard nobody: that is not the peer's silence.
+  const Clock::time_point since = std::max(peer.last_seen, lastStallEnd());
+  return std::chrono::duration<double>(now - since).count();
+}
+
+HeartbeatClaim PeerTable::record(const HeartbeatSample& heartbeat, Clock::time_point now) {
+  const auto [peer, first] = peers_.try_emplace(
+      {static_cast<int>(heartbeat.role), heartbeat.robot.value}, Peer{now, heartbeat});
+  if (first) return HeartbeatClaim::kAccepted;
+  if (peer->second.heartbeat.instance != heartbeat.instance &&
+      live(heartbeat.role, heartbeat.robot, now, liveliness_timeout_seconds_)) {
+    return rivals_.insert(heartbeat.instance).second ? HeartbeatClaim::kNewRival
+                                                     : HeartbeatClaim::kRival;
+  }
+  peer->second = {now, heartbeat};
+  return HeartbeatClaim::kAccepted;
 }
 
 bool PeerTable::seen(Role role, RobotId robot) const {
@@ -16,7 +40,7 @@ bool PeerTable::heardWithin(Role role, RobotId robot, Clock::time_point now,
                             double timeout_seconds) const {
   const auto peer = peers_.find({static_cast<int>(role), robot.value});
   if (peer == peers_.end()) return false;
-  return std::chrono::duration<double>(now - peer->second.last_seen).count() <= timeout_seconds;
+  return silentFor(peer->second, now) <= timeout_seconds;
 }
 
 bool PeerTable::live(Role role, RobotId robot, Clock::time_point now,
@@ -25,7 +49,7 @@ bool PeerTable::live(Role role, RobotId robot, Clock::time_point now,
   if (peer == peers_.end()) return false;
   const NodeState state = peer->second.heartbeat.state;
   if (state == NodeState::kFinished || state == NodeState::kStopping) return false;
-  return std::chrono::duration<double>(now - peer->second.last_seen).count() <= timeout_seconds;
+  return silentFor(peer->second, now) <= timeout_seconds;
 }
 
 std::optional<NodeState> PeerTable::state(Role role, RobotId robot) const {
@@ -43,6 +67,17 @@ std::optional<Clock::time_point> PeerTable::lastHeard(Role role, RobotId robot) 
   const auto peer = peers_.find({static_cast<int>(role), robot.value});
   if (peer == peers_.end()) return std::nullopt;
   return peer->second.last_seen;
+}
+
+void reportRival(HeartbeatClaim claim, const HeartbeatSample& heartbeat,
+                 std::string_view receiver) {
+  if (claim != HeartbeatClaim::kNewRival) return;
+  log()->error(
+      "{}: a second live {}{} (instance {:016x}) while another process holds it: its heartbeats "
+      "are ignored. Two processes for one {} corrupt a mission: stop the one started last",
+      receiver, roleName(heartbeat.role),
+      heartbeat.robot.value >= 0 ? " for robot " + std::to_string(heartbeat.robot.value) : "",
+      heartbeat.instance, heartbeat.robot.value >= 0 ? "robot" : "role");
 }
 
 }  // namespace igmpc::dds

@@ -1,7 +1,10 @@
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <optional>
+#include <set>
+#include <string_view>
 #include <utility>
 
 #include "igmpc/dds/samples.h"
@@ -9,11 +12,30 @@
 
 namespace igmpc::dds {
 
+/// What PeerTable::record made of a heartbeat.
+enum class HeartbeatClaim {
+  kAccepted,  ///< Recorded: its process is the one this table knows for its role and robot.
+  /// Ignored: another live process (another instance) holds the role and robot, for example a
+  /// second agent started for one robot. kNewRival the first time that instance is heard.
+  kNewRival,
+  kRival,
+};
+
 /// The other processes of a mission as their heartbeats describe them: who was seen, when last,
 /// and in which state. Used from the runtime's own thread.
 class PeerTable {
  public:
-  void record(const HeartbeatSample& heartbeat, Clock::time_point now);
+  /// `liveliness_timeout_seconds`: a process not heard of for this long no longer holds its
+  /// role and robot, so a restarted one (a new instance) takes its place.
+  /// Silence is counted from the later of a peer's last heartbeat and the end of this
+  /// process's last stall (process_stall.h).
+  explicit PeerTable(double liveliness_timeout_seconds = 10.0);
+
+  /// Records `heartbeat` unless a live process of another instance holds its role and robot
+  /// (heard within the liveliness timeout, neither finished nor stopping).
+  HeartbeatClaim record(const HeartbeatSample& heartbeat, Clock::time_point now);
+  /// Instances ignored so far because another live process held their role and robot.
+  int rivals() const { return static_cast<int>(rivals_.size()); }
 
   bool seen(Role role, RobotId robot = RobotId(-1)) const;
   /// Heard from within `timeout_seconds` before `now`, whatever its state.
@@ -30,7 +52,15 @@ class PeerTable {
     Clock::time_point last_seen;
     HeartbeatSample heartbeat;
   };
+  // Seconds `peer` has been silent at `now`, not counting time this process was stalled.
+  static double silentFor(const Peer& peer, Clock::time_point now);
+  double liveliness_timeout_seconds_;
   std::map<std::pair<int, int>, Peer> peers_;
+  std::set<std::uint64_t> rivals_;
 };
+
+/// Logs, as an error, a heartbeat `record` refused as a new rival (once per instance): two live
+/// processes claim one role and robot. `receiver` names the process that heard it.
+void reportRival(HeartbeatClaim claim, const HeartbeatSample& heartbeat, std::string_view receiver);
 
 }  // namespace igmpc::dds

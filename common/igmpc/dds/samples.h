@@ -128,6 +128,9 @@ struct HeartbeatSample {
   /// True once the process hears every peer it needs (an agent: the simulator and the
   /// coordinator; the coordinator: the simulator and every agent). The simulator waits for it.
   bool connected = false;
+  /// Drawn at random when the process starts (processInstance()): two processes claiming one
+  /// role and robot (a second agent for a robot) have different instances.
+  std::uint64_t instance = 0;
 };
 
 /// True pose of the SPLAM robot (for the run record only).

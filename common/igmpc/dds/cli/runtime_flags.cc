@@ -5,6 +5,7 @@
 
 #include "igmpc/build_info/build_info.h"
 #include "igmpc/core/error.h"
+#include "igmpc/dds/mission_identity.h"
 #include "igmpc/dds/publisher_partition.h"
 #include "igmpc/dds/stop_signal.h"
 #include "igmpc/logging.h"
@@ -90,6 +91,10 @@ void addRuntimeFlags(CLI::App& app, RuntimeFlags& flags, const std::string& prog
                  "0: never) [s]")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  app.add_option("--run-id", flags.run_id,
+                 "Names this launch: processes ignore (and count) samples of a mission with "
+                 "another scenario, overrides or run id on their domain. Every process of a "
+                 "mission needs the same; deploy/launch-local.sh gives each launch its own");
   flags.strategy_flag =
       app.add_option("--strategy", flags.strategy, "Override the control strategy (Section 4)")
           ->check(CLI::IsMember({"mpc", "greedy", "fixed", "random"}));
@@ -124,8 +129,25 @@ Scenario loadRuntimeScenario(const RuntimeFlags& flags) {
   return applyOverrides(loadScenario(resolveShippedPath(flags.scenario_path)), overrides);
 }
 
+std::uint64_t missionTag(const RuntimeFlags& flags) {
+  const std::string text =
+      readInputFile(resolveShippedPath(flags.scenario_path), kMaxScenarioBytes, "a scenario");
+  // The overrides given, in a fixed order: the same flags give the same mission.
+  std::string overrides;
+  auto add = [&](const CLI::Option* option, const std::string& name, const std::string& value) {
+    if (option->count() > 0) overrides.append(name).append("=").append(value).append("\n");
+  };
+  add(flags.strategy_flag, "strategy", flags.strategy);
+  add(flags.horizon_flag, "horizon", std::to_string(flags.horizon));
+  add(flags.options_flag, "options", std::to_string(flags.options));
+  add(flags.steps_flag, "steps", std::to_string(flags.steps));
+  add(flags.seed_flag, "seed", std::to_string(flags.seed));
+  return dds::missionTag(text, overrides, flags.run_id);
+}
+
 FastDdsOptions fastDdsOptions(const RuntimeFlags& flags, const std::string& participant_name) {
   FastDdsOptions options;
+  options.mission = missionTag(flags);
   options.domain_id = flags.domain;
   if (options.domain_id < 0) {
     const char* domain = std::getenv("IGMPC_DDS_DOMAIN");

@@ -30,6 +30,9 @@ struct RuntimeFlags {
   /// --rejoin-after: before the mission starts, rejoin the domain as a new participant when a
   /// needed peer is still not heard after this long [s] (dds::StartupRejoin); 0: never.
   double rejoin_after_seconds = 15.0;
+  /// --run-id: names this launch, so two launches of one scenario and seed on one domain are
+  /// two missions (mission_identity.h). Every process of a mission must be given the same.
+  std::string run_id;
 
   std::string strategy;
   int horizon = 0;
@@ -62,6 +65,10 @@ Scenario loadRuntimeScenario(const RuntimeFlags& flags);
 /// Throws ScenarioError if --secure is given and the scenario does not load, InvalidArgument if
 /// an --inject-* fault is given without --network udp.
 FastDdsOptions fastDdsOptions(const RuntimeFlags& flags, const std::string& participant_name);
+
+/// The tag of the mission these flags name (mission_identity.h): the scenario file's text, the
+/// override flags given and the run id. Throws InputFileError if the file cannot be read.
+std::uint64_t missionTag(const RuntimeFlags& flags);
 
 StepMode stepMode(const RuntimeFlags& flags);
 
