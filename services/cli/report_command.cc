@@ -2,9 +2,12 @@
 // written by the distributed coordinator.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "igmpc/report/objective_figure.h"
 #include "igmpc/report/path_figure.h"
@@ -20,7 +23,22 @@ namespace {
 struct ReportRequest {
   std::string run_json;
   std::string out;
+  bool allow_gaps = false;
 };
+
+// "3, 4 and 7-9": steps for a message.
+std::string stepList(std::vector<int> steps) {
+  std::sort(steps.begin(), steps.end());
+  std::string text;
+  for (std::size_t i = 0; i < steps.size();) {
+    std::size_t j = i;
+    while (j + 1 < steps.size() && steps[j + 1] == steps[j] + 1) ++j;
+    if (!text.empty()) text += ", ";
+    text += std::to_string(steps[i]) + (j > i ? "-" + std::to_string(steps[j]) : "");
+    i = j + 1;
+  }
+  return text;
+}
 
 void addReportCommand(CLI::App& app) {
   auto request = std::make_shared<ReportRequest>();
@@ -30,12 +48,26 @@ void addReportCommand(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingFile);
   command->add_option("--out", request->out, "Output directory (default: beside RUN_JSON)");
+  command->add_flag("--allow-gaps", request->allow_gaps,
+                    "Report a record with missing steps too (a distributed run whose restarted "
+                    "coordinator could not recover every step; docs/run-record.md, \"Gaps\")");
   command->callback([request]() {
     MissionRecord record;
     try {
       record = readRunRecord(request->run_json);
     } catch (const std::exception& error) {
       throw CommandFailure(2, error.what());
+    }
+    std::string gaps;
+    if (!record.missing_steps.empty()) {
+      gaps = "steps " + stepList(record.missing_steps) +
+             " of this record are missing: their poses repeat the last known step and their "
+             "observations are left out (a restarted coordinator could not recover them)";
+      if (!request->allow_gaps) {
+        throw CommandFailure(2, request->run_json + ": " + gaps +
+                                    "; refusing to report it as a whole mission (--allow-gaps "
+                                    "reports it with that warning)");
+      }
     }
     const std::filesystem::path out = request->out.empty()
                                           ? std::filesystem::path(request->run_json).parent_path()
@@ -44,7 +76,10 @@ void addReportCommand(CLI::App& app) {
       writeTextFile((out / "paths.svg").string(), pathFigureSvg(record));
       writeTextFile((out / "objective.svg").string(), objectiveFigureSvg(record));
       writeTextFile((out / "report.html").string(),
-                    runReportHtml(record, {{{"run record", request->run_json}}, {}, {}, ""}));
+                    runReportHtml(record, {{{"run record", request->run_json}},
+                                           {},
+                                           {},
+                                           gaps.empty() ? "" : "Warning: " + gaps + "."}));
     } catch (const std::exception& error) {
       throw CommandFailure(1, error.what());
     }

@@ -2,7 +2,7 @@
 # logic is in igmpc_coordinator_node (tests run it over the in-process transport).
 find_package(nlohmann_json 3 REQUIRED)
 
-add_library(igmpc_coordinator_node geolocation_coordinator_node.cc)
+add_library(igmpc_coordinator_node coordinator_journal.cc geolocation_coordinator_node.cc)
 target_include_directories(igmpc_coordinator_node PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(igmpc_coordinator_node
   PUBLIC igmpc::dds igmpc::core

@@ -226,8 +226,51 @@ GeolocationBelief GeolocationCoordinatorNode::fuseReceived(
   return fused;
 }
 
-GeolocationBelief GeolocationCoordinatorNode::rebuild(int step,
-                                                      const GeolocationPlannerConfig& planner) {
+std::optional<std::vector<UavPose>> GeolocationCoordinatorNode::receivedPoses(int step) const {
+  const auto received = poses_.find(step);
+  if (received == poses_.end()) return std::nullopt;
+  std::vector<UavPose> poses;
+  for (const GeolocationUavConfig& uav : config_.uavs) {
+    const auto pose = received->second.find(uav.id.value);
+    if (pose == received->second.end()) return std::nullopt;
+    poses.push_back(pose->second);
+  }
+  return poses;
+}
+
+std::optional<std::vector<CameraObservation>> GeolocationCoordinatorNode::receivedObservations(
+    int step) const {
+  const auto received = observations_.find(step);
+  if (received == observations_.end()) return std::nullopt;
+  std::vector<CameraObservation> observations;
+  for (const GeolocationUavConfig& uav : config_.uavs) {
+    const auto own = received->second.find(uav.id.value);
+    if (own == received->second.end()) return std::nullopt;
+    observations.insert(observations.end(), own->second.begin(), own->second.end());
+  }
+  return observations;
+}
+
+void GeolocationCoordinatorNode::recordStep(GeolocationRecorder& recorder, const SafeRegion& region,
+                                            const JournalStep& step, bool planned,
+                                            const GeolocationBelief& next_belief) {
+  std::vector<double> applied;
+  for (const UavPose& pose : step.next_poses) applied.push_back(pose.roll);
+  if (planned) {
+    recorder.recordPlanning(step.planning);
+  } else {
+    recorder.recordUnplanned(step.step);
+  }
+  recorder.recordConstraints(step.step, step.poses, applied, region);
+  recorder.recordDeadline(step.budget_seconds, step.planning.seconds);
+  recorder.recordControls(applied);
+  recorder.recordObservations(step.observations);
+  recorder.recordState(step.step + 1, step.next_poses, next_belief);
+  if (journal_ && planned) journal_->append(step);
+}
+
+GeolocationBelief GeolocationCoordinatorNode::rebuild(int step, const GeolocationPlanner& planner,
+                                                      GeolocationRecorder& recorder) {
   // Every live agent's history reaches `step` once its report of `step` arrived (reports of one
   // writer arrive in order) and every report it sent is complete.
   const auto start = Clock::now();
@@ -241,16 +284,67 @@ GeolocationBelief GeolocationCoordinatorNode::rebuild(int step,
         return true;
       },
       Clock::now() + durationOf(options_.contribution_timeout_seconds));
+  // The record of steps 0..step: what the first life journaled, else what the durable topics
+  // hold (the steps no coordinator planned, or a journal lost); a step neither has is missing,
+  // its poses repeating the last known ones.
+  const std::map<int, JournalStep> journaled =
+      journal_ ? journal_->steps() : std::map<int, JournalStep>{};
+  auto posesAt = [&](int k) -> std::optional<std::vector<UavPose>> {
+    if (const auto entry = journaled.find(k); entry != journaled.end()) return entry->second.poses;
+    if (const auto entry = journaled.find(k - 1); entry != journaled.end()) {
+      return entry->second.next_poses;
+    }
+    return receivedPoses(k);
+  };
   GeolocationBelief belief = initialGeolocationBelief(config_);
-  for (int s = 1; s <= step; ++s) belief = fuseReceived(belief, s, planner);
+  std::optional<std::vector<UavPose>> known = posesAt(0);
+  std::vector<UavPose> last_known =
+      known ? *known : std::vector<UavPose>(config_.uavs.size(), UavPose{});
+  if (!known) recorder.recordMissing(0);
+  recorder.recordState(0, last_known, belief);
+  recorder.recordInitialZones(planner.safeRegion(belief));
+  int unplanned = 0, missing = known ? 0 : 1;
+  for (int k = 0; k < step; ++k) {
+    const SafeRegion region = planner.safeRegion(belief);
+    belief = fuseReceived(belief, k + 1, planner.config());
+    if (const auto entry = journaled.find(k); entry != journaled.end()) {
+      recordStep(recorder, region, entry->second, true, belief);
+      last_known = entry->second.next_poses;
+      continue;
+    }
+    JournalStep recovered;
+    recovered.step = k;
+    recovered.budget_seconds = 0.0;  // not planned here: no deadline
+    const std::optional<std::vector<UavPose>> poses = posesAt(k);
+    const std::optional<std::vector<UavPose>> next = posesAt(k + 1);
+    const std::optional<std::vector<CameraObservation>> observations = receivedObservations(k + 1);
+    recovered.poses = poses ? *poses : last_known;
+    recovered.next_poses = next ? *next : recovered.poses;
+    if (observations) recovered.observations = *observations;
+    if (!next || !observations) {
+      recorder.recordMissing(k + 1);
+      ++missing;
+    }
+    ++unplanned;
+    recordStep(recorder, region, recovered, false, belief);
+    last_known = recovered.next_poses;
+  }
   report_.rebuilt_at_step = step;
   report_.steps_fused = step;
   report_.rebuild_seconds = secondsSince(start);
   log()->warn(
       "coordinator: started at step {}: rebuilt the fused estimate from {} durable "
-      "contributions and {} detections in {:.2f} s{}",
+      "contributions and {} detections in {:.2f} s{}; the record of steps 0-{}: {} from "
+      "the journal, {} not planned centrally, {} missing",
       step, report_.contributions_fused, report_.detections_fused, report_.rebuild_seconds,
-      settled ? "" : " (some agents' history incomplete)");
+      settled ? "" : " (some agents' history incomplete)", step, journaled.size(), unplanned,
+      missing);
+  if (missing > 0) {
+    log()->error(
+        "coordinator: {} steps of the record could not be recovered (neither journaled "
+        "nor still on the durable topics): run.json lists them as missing_steps",
+        missing);
+  }
   return belief;
 }
 
@@ -329,8 +423,11 @@ CoordinatorReport GeolocationCoordinatorNode::run() {
   }
   if (started) {
     first_step = clock_step_;
-    if (first_step > 0) belief = rebuild(first_step, planner.config());
+    if (!options_.journal_path.empty()) {
+      journal_.emplace(options_.journal_path, options_.mission_tag, first_step > 0);
+    }
     started = waitFor([&] { return stepObserved(first_step); }, Clock::time_point::max());
+    if (started && first_step > 0) belief = rebuild(first_step, planner, recorder);
     poses_.erase(poses_.begin(), poses_.lower_bound(first_step));
     observations_.erase(observations_.begin(), observations_.lower_bound(first_step));
   }
@@ -343,8 +440,10 @@ CoordinatorReport GeolocationCoordinatorNode::run() {
     return report_;
   }
   std::vector<UavPose> poses = posesOf(first_step);
-  recorder.recordState(first_step, poses, belief);
-  recorder.recordInitialZones(planner.safeRegion(belief));
+  if (first_step == 0) {  // after a restart, rebuild() recorded steps 0..first_step
+    recorder.recordState(first_step, poses, belief);
+    recorder.recordInitialZones(planner.safeRegion(belief));
+  }
   endpoint_.publish(dds::FusedEstimateSample{first_step, belief});
 
   Plan<double> previous;  // the last step's plan (empty before the first), as in igmpc run
@@ -382,20 +481,15 @@ CoordinatorReport GeolocationCoordinatorNode::run() {
     report_.incomplete_fusions += complete ? 0 : 1;
 
     const std::vector<UavPose> next_poses = posesOf(next);
-    std::vector<double> applied;
-    for (const UavPose& pose : next_poses) applied.push_back(pose.roll);
-    recorder.recordPlanning(result, planning_seconds);
-    recorder.recordConstraints(k, poses, applied, planner.safeRegion(belief));
-    recorder.recordDeadline(budget, planning_seconds);
-    recorder.recordControls(applied);
-    std::vector<CameraObservation> observations;
-    for (const GeolocationUavConfig& uav : config_.uavs) {
-      const std::vector<CameraObservation>& own = observations_.at(next).at(uav.id.value);
-      observations.insert(observations.end(), own.begin(), own.end());
-    }
-    recorder.recordObservations(observations);
+    const JournalStep step{k,
+                           poses,
+                           next_poses,
+                           *receivedObservations(next),
+                           planningSummary(result, planning_seconds),
+                           budget};
+    const SafeRegion region = planner.safeRegion(belief);
     belief = fuseReceived(belief, next, planner.config());
-    recorder.recordState(next, next_poses, belief);
+    recordStep(recorder, region, step, true, belief);
     endpoint_.publish(dds::FusedEstimateSample{next, belief});
     report_.loop_wall_seconds.push_back(secondsSince(plans_published));
     report_.steps_fused = next;

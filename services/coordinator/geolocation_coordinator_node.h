@@ -1,6 +1,8 @@
 #pragma once
 
+#include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -10,8 +12,11 @@
 #include "igmpc/dds/step_mode.h"
 #include "igmpc/dds/transport.h"
 #include "igmpc/mission/geolocation_mission.h"
+#include "igmpc/mission/geolocation_recorder.h"
 #include "igmpc/mission/mission_record.h"
+#include "igmpc/planning/geolocation_planner.h"
 #include "igmpc/planning/plan_refiner.h"
+#include "services/coordinator/coordinator_journal.h"
 
 namespace igmpc::runtime {
 
@@ -35,6 +40,11 @@ struct CoordinatorNodeOptions {
   /// Before the mission starts, rejoin the domain when a needed peer is not heard after this
   /// long [s] (dds::StartupRejoin); 0: never.
   double rejoin_after_seconds = 15.0;
+  /// Where the record is persisted step by step (CoordinatorJournal); empty: nowhere, and a
+  /// restarted coordinator recovers only what the durable topics still hold.
+  std::string journal_path;
+  /// The mission's tag (dds::missionTag), which names the journal's mission.
+  std::uint64_t mission_tag = 0;
 
   std::string validate() const;
 };
@@ -123,8 +133,18 @@ class GeolocationCoordinatorNode {
   GeolocationBelief fuseReceived(const GeolocationBelief& belief, int step,
                                  const GeolocationPlannerConfig& planner);
   /// After a restart at `step`: waits for the agents' durable history and fuses steps 1..step
-  /// in order, as the coordinator before did.
-  GeolocationBelief rebuild(int step, const GeolocationPlannerConfig& planner);
+  /// in order, as the coordinator before did, recording steps 0..step as it goes (from the
+  /// journal, else from the poses and observations the durable topics still hold).
+  GeolocationBelief rebuild(int step, const GeolocationPlanner& planner,
+                            GeolocationRecorder& recorder);
+  /// The poses of `step` received (durable history included), if every UAV's arrived.
+  std::optional<std::vector<UavPose>> receivedPoses(int step) const;
+  /// The camera observations of `step` received, if every UAV's arrived.
+  std::optional<std::vector<CameraObservation>> receivedObservations(int step) const;
+  /// Records step k -> k + 1 (`planning` null: not planned centrally) in the recorder's order
+  /// of igmpc run, and journals it.
+  void recordStep(GeolocationRecorder& recorder, const SafeRegion& region, const JournalStep& step,
+                  bool planned, const GeolocationBelief& next_belief);
   void publishPlans(int step, const GeolocationPlanningResult& result,
                     const std::vector<double>& first_controls);
 
@@ -146,6 +166,7 @@ class GeolocationCoordinatorNode {
   int clock_step_ = -1;         // the simulator's latest step (-1: not heard yet)
   MissionRecord record_;
   CoordinatorReport report_;
+  std::optional<CoordinatorJournal> journal_;
 };
 
 void writeCoordinatorReport(const CoordinatorReport& report, const std::string& path);

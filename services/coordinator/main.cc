@@ -55,7 +55,15 @@ int main(int argc, char** argv) {
     }
     options.mode = dds::stepMode(flags);
     options.rejoin_after_seconds = flags.rejoin_after_seconds;
-    dds::FastDdsTransport transport(dds::fastDdsOptions(flags, "igmpc-coordinator"));
+    const dds::FastDdsOptions transport_options = dds::fastDdsOptions(flags, "igmpc-coordinator");
+    options.mission_tag = transport_options.mission;
+    if (!flags.out.empty()) {
+      // The record, step by step: a coordinator restarted with the same --out reads it back.
+      std::filesystem::create_directories(flags.out);
+      options.journal_path =
+          (std::filesystem::path(flags.out) / "coordinator-journal.jsonl").string();
+    }
+    dds::FastDdsTransport transport(transport_options);
     runtime::GeolocationCoordinatorNode node(*mission, transport, options, refiner.get());
     const runtime::CoordinatorReport report = node.run();
     if (!flags.out.empty()) {

@@ -71,6 +71,7 @@ igmpc_process_tests(igmpc_fault_tests fault SOURCES fault_test.cc datagram_fault
          Faults.HungAgentIsNoticedAndRejoinsWithWhatItSaw
          Faults.AgentHungPastTheDdsLeaseIsDiscoveredAgainAndRejoins
          Faults.RestartedCoordinatorRebuildsTheBeliefAndResumesPlanning
+         Faults.StoppedSimulatorIsWaitedOutAndTheRunIsTheFaultFreeOne
          Faults.PartitionedAgentFliesItsFallbackAndItsContributionsAreFusedAfterHealing
          Faults.AgentRestartSoakLeavesSharedMemoryAndMemoryFlat)
 igmpc_process_tests(igmpc_security_tests security SOURCES security_test.cc)

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <iostream>
@@ -494,10 +495,88 @@ TEST(Faults, RestartedCoordinatorRebuildsTheBeliefAndResumesPlanning) {
     }
   }
   EXPECT_GT(fallback_steps, 0);  // the agents flew their fallback meanwhile
+
+  // The record holds every step (issue 23: it used to start at the restart, pose k being step
+  // k + 11): the first life's steps read back from its journal, the steps nobody planned from
+  // the durable poses and observations, each pose the simulator's truth of its step.
+  const nlohmann::json record = mission.json("run.json");
+  const nlohmann::json truth = mission.json("simulator.json").at("poses");
+  ASSERT_EQ(truth.size(), static_cast<std::size_t>(kSteps + 1));
+  EXPECT_EQ(record.at("objective_values").size(), static_cast<std::size_t>(kSteps + 1));
+  EXPECT_EQ(record.value("missing_steps", nlohmann::json::array()).size(), 0u);
+  for (std::size_t r = 0; r < record.at("robots").size(); ++r) {
+    const nlohmann::json& poses = record.at("robots").at(r).at("poses");
+    ASSERT_EQ(poses.size(), static_cast<std::size_t>(5 * (kSteps + 1))) << "robot " << r;
+    for (int k = 0; k <= kSteps; ++k) {
+      for (int c = 0; c < 5; ++c) {
+        EXPECT_NEAR(poses.at(5 * k + c).get<double>(), truth.at(k).at(r).at(c).get<double>(), 1e-9)
+            << "robot " << r << " step " << k << " component " << c;
+      }
+    }
+  }
+  // Not planned centrally: the steps between the kill and the restart, and only those.
+  const nlohmann::json unplanned = record.value("unplanned_steps", nlohmann::json::array());
+  EXPECT_GT(unplanned.size(), 0u);
+  for (const nlohmann::json& step : unplanned) {
+    EXPECT_GT(step.get<int>(), died_after - 1);
+    EXPECT_LT(step.get<int>(), rebuilt_at);
+  }
+  EXPECT_EQ(record.at("planning_seconds").size(), static_cast<std::size_t>(kSteps));
+  EXPECT_EQ(run(binDir() + "/igmpc report " + mission.dir + "/run.json --out " + mission.dir +
+                " >" + mission.dir + "/report.log 2>&1"),
+            0)
+      << readText(mission.dir + "/report.log");
+  std::cout << "[ measured ] record: " << record.at("objective_values").size()
+            << " objective values, unplanned steps " << unplanned.dump() << "\n";
   std::cout << "[ measured ] coordinator killed after step " << died_after << ", restarted at step "
             << rebuilt_at << ", rebuilt in " << coordinator.at("rebuild_seconds") << " s from "
             << coordinator.at("contributions_fused") << " contributions; " << fallback_steps
             << " fallback steps\n";
+}
+
+TEST(Faults, CoordinatorRestartedWithoutItsJournalMarksTheStepsItCannotRecover) {
+  // A coordinator restarted elsewhere (its journal gone) long after it died: the durable topics
+  // keep the last 64 poses and observations per UAV, so the first steps cannot be recovered.
+  // The record must say so, and `igmpc report` refuse it unless asked.
+  constexpr int kLongSteps = 80;
+  Mission mission("fault-coordinator-no-journal", "coordinator", kLongSteps, kLease,
+                  "--network udp");
+  const std::string command = mission.command("coordinator");
+  auto first = std::make_unique<ChildProcess>(command, mission.dir + "/coordinator-first.log");
+  ASSERT_TRUE(waitUntil([&] { return lastFusedStep(mission.dir + "/coordinator-first.log") >= 4; },
+                        std::chrono::seconds(60)))
+      << launchLog(mission.dir);
+  mission.whileQuiet([&] {
+    first->signal(SIGKILL);
+    EXPECT_EQ(first->wait(std::chrono::seconds(10)), 128 + SIGKILL);
+  });
+  ASSERT_TRUE(waitUntil([&] { return lastPublishedStep(mission.dir + "/agent-1.log") >= 72; },
+                        std::chrono::seconds(120)));
+  std::filesystem::remove(mission.dir + "/coordinator-journal.jsonl");
+  ChildProcess second(command, mission.dir + "/coordinator-second.log");
+  ASSERT_EQ(mission.launch.wait(std::chrono::seconds(150)), 0) << launchLog(mission.dir);
+  ASSERT_EQ(second.wait(std::chrono::seconds(30)), 0)
+      << readText(mission.dir + "/coordinator-second.log");
+  const int rebuilt_at = mission.json("coordinator.json").at("rebuilt_at_step").get<int>();
+  const nlohmann::json record = mission.json("run.json");
+  EXPECT_EQ(record.at("objective_values").size(), static_cast<std::size_t>(kLongSteps + 1));
+  const nlohmann::json missing = record.value("missing_steps", nlohmann::json::array());
+  ASSERT_GT(missing.size(), 0u) << "restarted at step " << rebuilt_at;
+  EXPECT_EQ(missing.front().get<int>(), 0);
+  // Only what the history no longer held: at most the steps 64 or more before the restart.
+  EXPECT_LE(missing.back().get<int>(), rebuilt_at - 63);
+  const std::string report = binDir() + "/igmpc report " + mission.dir + "/run.json --out " +
+                             mission.dir + " >" + mission.dir + "/report.log 2>&1";
+  EXPECT_EQ(run(report), 2) << readText(mission.dir + "/report.log");
+  EXPECT_NE(readText(mission.dir + "/report.log").find("are missing"), std::string::npos)
+      << readText(mission.dir + "/report.log");
+  EXPECT_EQ(run(binDir() + "/igmpc report --allow-gaps " + mission.dir + "/run.json --out " +
+                mission.dir + " >" + mission.dir + "/report.log 2>&1"),
+            0)
+      << readText(mission.dir + "/report.log");
+  std::cout << "[ measured ] coordinator restarted at step " << rebuilt_at
+            << " without its journal: missing steps " << missing.front() << "-" << missing.back()
+            << " (" << missing.size() << ")\n";
 }
 
 TEST(Faults, PartitionedAgentFliesItsFallbackAndItsContributionsAreFusedAfterHealing) {

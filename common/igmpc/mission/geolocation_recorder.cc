@@ -70,15 +70,36 @@ void GeolocationRecorder::recordState(int step, const std::vector<UavPose>& pose
   record_.objective_values.push_back(objective.value(std::span<const Eigen::Matrix3d>(blocks)));
 }
 
-void GeolocationRecorder::recordPlanning(const GeolocationPlanningResult& result, double seconds) {
-  record_.planning_seconds.push_back(seconds);
-  record_.horizon_steps.push_back(result.plan.horizonSteps());
-  record_.horizon_doublings += result.plan.doublings;
-  record_.planner_timeouts += result.plan.status == PlannerStatus::kTimeout ? 1 : 0;
-  record_.infeasible_steps += result.plan.status == PlannerStatus::kInfeasible ? 1 : 0;
-  record_.refinements_tried += result.refinement_tried ? 1 : 0;
-  record_.refinements_accepted += result.refinement_accepted ? 1 : 0;
+PlanningSummary planningSummary(const GeolocationPlanningResult& result, double seconds) {
+  return {seconds,
+          result.plan.horizonSteps(),
+          result.plan.doublings,
+          result.plan.status == PlannerStatus::kTimeout,
+          result.plan.status == PlannerStatus::kInfeasible,
+          result.refinement_tried,
+          result.refinement_accepted};
 }
+
+void GeolocationRecorder::recordPlanning(const GeolocationPlanningResult& result, double seconds) {
+  recordPlanning(planningSummary(result, seconds));
+}
+
+void GeolocationRecorder::recordPlanning(const PlanningSummary& planning) {
+  record_.planning_seconds.push_back(planning.seconds);
+  record_.horizon_steps.push_back(planning.horizon_steps);
+  record_.horizon_doublings += planning.doublings;
+  record_.planner_timeouts += planning.timeout ? 1 : 0;
+  record_.infeasible_steps += planning.infeasible ? 1 : 0;
+  record_.refinements_tried += planning.refinement_tried ? 1 : 0;
+  record_.refinements_accepted += planning.refinement_accepted ? 1 : 0;
+}
+
+void GeolocationRecorder::recordUnplanned(int step) {
+  recordPlanning(PlanningSummary{});
+  record_.unplanned_steps.push_back(step);
+}
+
+void GeolocationRecorder::recordMissing(int step) { record_.missing_steps.push_back(step); }
 
 void GeolocationRecorder::recordConstraints(int step, const std::vector<UavPose>& poses,
                                             const std::vector<double>& controls,

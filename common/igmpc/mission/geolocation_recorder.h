@@ -14,6 +14,20 @@ namespace igmpc {
 
 struct GeolocationMissionConfig;
 
+/// What a step's planning contributes to the record (GeolocationRecorder::recordPlanning), apart
+/// from the plan itself: what a restarted coordinator reads back from its journal.
+struct PlanningSummary {
+  double seconds = 0.0;  ///< Wall time of planning [s].
+  int horizon_steps = 0;
+  int doublings = 0;
+  bool timeout = false;
+  bool infeasible = false;
+  bool refinement_tried = false;
+  bool refinement_accepted = false;
+};
+
+PlanningSummary planningSummary(const GeolocationPlanningResult& result, double seconds);
+
 /// Builds the MissionRecord of a geolocation mission step by step, so the in-process loop and the
 /// distributed coordinator write the same run.json.
 class GeolocationRecorder {
@@ -23,6 +37,12 @@ class GeolocationRecorder {
   /// Poses, estimates and objective after the update of `step` (0 = the initial state).
   void recordState(int step, const std::vector<UavPose>& poses, const GeolocationBelief& belief);
   void recordPlanning(const GeolocationPlanningResult& result, double seconds);
+  void recordPlanning(const PlanningSummary& planning);
+  /// Step `step` was not planned centrally, or its planning is not known (a restarted
+  /// coordinator): recorded as a zero PlanningSummary and listed in `unplanned_steps`.
+  void recordUnplanned(int step);
+  /// The poses or observations of step `step` could not be recovered (`missing_steps`).
+  void recordMissing(int step);
   /// Audits the step each UAV flew from `poses` (step `step`) under `controls` against the
   /// constraints it was planned with (`region`: the area and the paper's zones of the belief at
   /// that step), and counts what broke them by cause (ConstraintAudit).

@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "igmpc/constraints/no_go_zone.h"
-#include "igmpc/mission/constraint_audit.h"
 #include "igmpc/core/ids.h"
+#include "igmpc/mission/constraint_audit.h"
 
 namespace igmpc {
 
@@ -82,6 +82,15 @@ struct MissionRecord {
   /// max(0, planning_seconds[k] - deadline_seconds[k]) [s] (timing).
   std::vector<double> deadline_overrun_seconds;
   int deadlines_missed = 0;  ///< Steps whose deadline was not met (timing).
+
+  // Distributed runs after a coordinator restart (docs/run-record.md, "Gaps").
+  /// Steps 0..T-1 no coordinator planned (the agents flew their own fallback) or whose planning
+  /// this record does not know: planning_seconds 0, horizon_steps 0, no deadline there.
+  std::vector<int> unplanned_steps;
+  /// Steps 0..T whose poses or observations could not be recovered: their poses repeat the last
+  /// known step and their observations are left out. `igmpc report` refuses such a record unless
+  /// asked (--allow-gaps).
+  std::vector<int> missing_steps;
 
   double area_min_x = 0.0, area_min_y = 0.0, area_max_x = 0.0, area_max_y = 0.0;
   std::vector<RobotTrack> robots;

@@ -22,9 +22,9 @@ namespace {
 
 namespace pb = igmpc::proto;
 
-/// The run.json format this code writes (RunRecord.version); it reads this one and version 1
-/// (which has no violation causes: they read as zero).
-constexpr int kRunRecordVersion = 2;
+/// The run.json format this code writes (RunRecord.version); it reads this one and versions 1
+/// (no violation causes: they read as zero) and 2 (no gaps).
+constexpr int kRunRecordVersion = 3;
 constexpr int kOldestReadableVersion = 1;
 
 /// Width shared by every row of `rows`, which must be non-empty and equal; 0 if there are none.
@@ -56,8 +56,8 @@ pb::Zone zoneMessage(const ZoneRecord& zone) {
 }
 
 ViolationCause causeNamed(const std::string& name, const std::string& source) {
-  for (ViolationCause cause : {ViolationCause::kAvoidable, ViolationCause::kStartInside,
-                               ViolationCause::kEstimateJump}) {
+  for (ViolationCause cause :
+       {ViolationCause::kAvoidable, ViolationCause::kStartInside, ViolationCause::kEstimateJump}) {
     if (name == violationCauseName(cause)) return cause;
   }
   throw std::runtime_error(source + ": violation_events: unknown cause '" + name + "'");
@@ -235,6 +235,9 @@ pb::RunRecord toMessage(const MissionRecord& record, bool include_timing) {
                                                     record.deadline_overrun_seconds.end());
     message.set_deadlines_missed(record.deadlines_missed);
   }
+  message.mutable_unplanned_steps()->Add(record.unplanned_steps.begin(),
+                                         record.unplanned_steps.end());
+  message.mutable_missing_steps()->Add(record.missing_steps.begin(), record.missing_steps.end());
   message.set_area_min_x(record.area_min_x);
   message.set_area_min_y(record.area_min_y);
   message.set_area_max_x(record.area_max_x);
@@ -322,11 +325,10 @@ std::vector<std::vector<double>> rows(const Repeated& flat, int width, const std
 
 MissionRecord fromMessage(const pb::RunRecord& message, const std::string& source) {
   if (message.version() < kOldestReadableVersion || message.version() > kRunRecordVersion) {
-    throw std::runtime_error(source + ": version: must be " +
-                             std::to_string(kOldestReadableVersion) + " to " +
-                             std::to_string(kRunRecordVersion) +
-                             " (the run.json formats this igmpc reads), got " +
-                             std::to_string(message.version()));
+    throw std::runtime_error(
+        source + ": version: must be " + std::to_string(kOldestReadableVersion) + " to " +
+        std::to_string(kRunRecordVersion) + " (the run.json formats this igmpc reads), got " +
+        std::to_string(message.version()));
   }
   MissionRecord record;
   record.scenario = message.scenario();
@@ -366,6 +368,8 @@ MissionRecord fromMessage(const pb::RunRecord& message, const std::string& sourc
   record.deadline_overrun_seconds.assign(message.deadline_overrun_seconds().begin(),
                                          message.deadline_overrun_seconds().end());
   record.deadlines_missed = message.deadlines_missed();
+  record.unplanned_steps.assign(message.unplanned_steps().begin(), message.unplanned_steps().end());
+  record.missing_steps.assign(message.missing_steps().begin(), message.missing_steps().end());
   record.area_min_x = message.area_min_x();
   record.area_min_y = message.area_min_y();
   record.area_max_x = message.area_max_x();

@@ -44,13 +44,15 @@ MissionRecord awkwardRecord() {
   record.refinements_tried = 5;
   record.refinements_accepted = 6;
   record.violations = {7, 8, 9, 10};
-  record.violation_events.push_back({1, RobotId(3), TargetId(0), ViolationCause::kEstimateJump,
-                                     1.0 / 3.0});
+  record.violation_events.push_back(
+      {1, RobotId(3), TargetId(0), ViolationCause::kEstimateJump, 1.0 / 3.0});
   record.violation_events.push_back({0, RobotId(8), std::nullopt, ViolationCause::kAvoidable, 2.5});
   record.deadline_seconds = {0.0, 0.1 + 0.2};
   record.deadline_met = {true, false};
   record.deadline_overrun_seconds = {0.0, 1.0 / 3.0};
   record.deadlines_missed = 1;
+  record.unplanned_steps = {0, 1};
+  record.missing_steps = {1};
   record.area_min_x = -1e18;
   record.area_min_y = -kPi;
   record.area_max_x = 1e18;
@@ -115,6 +117,8 @@ void expectSameRecord(const MissionRecord& actual, const MissionRecord& expected
   EXPECT_EQ(actual.deadline_met, expected.deadline_met);
   EXPECT_EQ(actual.deadline_overrun_seconds, expected.deadline_overrun_seconds);
   EXPECT_EQ(actual.deadlines_missed, expected.deadlines_missed);
+  EXPECT_EQ(actual.unplanned_steps, expected.unplanned_steps);
+  EXPECT_EQ(actual.missing_steps, expected.missing_steps);
   EXPECT_EQ(actual.area_min_x, expected.area_min_x);
   EXPECT_EQ(actual.area_min_y, expected.area_min_y);
   EXPECT_EQ(actual.area_max_x, expected.area_max_x);
@@ -254,12 +258,12 @@ TEST(RunRecordJson, BadJsonNamesTheSource) {
         << error.what();
   }
   try {
-    runRecordFromJson("{\"version\":3}", "runs/x/run.json");
+    runRecordFromJson("{\"version\":4}", "runs/x/run.json");
     FAIL() << "another version was accepted";
   } catch (const std::runtime_error& error) {
     EXPECT_STREQ(error.what(),
-                 "runs/x/run.json: version: must be 1 to 2 (the run.json formats this igmpc "
-                 "reads), got 3");
+                 "runs/x/run.json: version: must be 1 to 3 (the run.json formats this igmpc "
+                 "reads), got 4");
   }
   // Version 1 (no violation causes) is still read.
   EXPECT_EQ(runRecordFromJson("{\"version\":1}", "old").violations.avoidable, 0);
