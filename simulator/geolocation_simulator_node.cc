@@ -54,6 +54,9 @@ bool GeolocationSimulatorNode::agentLive(RobotId robot) const {
 void GeolocationSimulatorNode::handle(const dds::Sample& sample, int current_step) {
   if (const auto* heartbeat = std::get_if<dds::HeartbeatSample>(&sample)) {
     dds::reportRival(peers_.record(*heartbeat, Clock::now()), *heartbeat, "simulator");
+    if (heartbeat->role != dds::Role::kSimulator && heartbeat->state == dds::NodeState::kRunning) {
+      peer_step_ = std::max(peer_step_, heartbeat->step);
+    }
   } else if (const auto* command = std::get_if<dds::CommandSample>(&sample)) {
     if (command->step < current_step) {
       ++report_.late_commands;
@@ -101,6 +104,41 @@ void GeolocationSimulatorNode::publishStep(const std::vector<CameraObservation>&
   std::vector<std::vector<double>> poses;
   for (const UavPose& pose : simulator_.poses()) poses.push_back(poseNumbers(pose));
   report_.poses.push_back(poses);
+}
+
+int GeolocationSimulatorNode::replayJournal(std::vector<CameraObservation>* observations) {
+  // The world is a function of the seed and the rolls applied: flying the journaled rolls again
+  // from step 0 gives the same poses, the same draws and so the same observations.
+  const std::map<int, std::string>& steps = journal_->steps();
+  std::vector<std::vector<double>> poses;
+  for (const UavPose& pose : simulator_.poses()) poses.push_back(poseNumbers(pose));
+  report_.poses.push_back(poses);
+  int step = 0;
+  for (auto entry = steps.begin(); entry != steps.end() && entry->first == step; ++entry) {
+    const nlohmann::json line = nlohmann::json::parse(entry->second);
+    const std::vector<double> rolls = line.at("rolls").get<std::vector<double>>();
+    if (rolls.size() != config_.uavs.size()) {
+      throw std::runtime_error(journal_->path() + ": step " + std::to_string(step) + " has " +
+                               std::to_string(rolls.size()) + " rolls, expected " +
+                               std::to_string(config_.uavs.size()));
+    }
+    simulator_.advance(rolls);
+    *observations = simulator_.observe();
+    report_.missing_commands = line.at("missing_commands").get<int>();
+    report_.fallback_commands = line.at("fallback_commands").get<int>();
+    report_.late_commands = line.at("late_commands").get<int>();
+    report_.late_steps = line.at("late_steps").get<int>();
+    ++step;
+    poses.clear();
+    for (const UavPose& pose : simulator_.poses()) poses.push_back(poseNumbers(pose));
+    report_.poses.push_back(poses);
+  }
+  // publishStep records the poses of the step it publishes: the last replayed one.
+  report_.poses.pop_back();
+  if (step < static_cast<int>(steps.size())) {
+    log()->warn("simulator: its journal has a gap after step {}: replayed that far", step);
+  }
+  return step;
 }
 
 SimulatorReport GeolocationSimulatorNode::run() {
@@ -160,14 +198,40 @@ SimulatorReport GeolocationSimulatorNode::run() {
   log()->info("simulator: {} in {} mode, {} UAVs, {} targets, {} steps", config_.name,
               dds::stepModeName(options_.mode), config_.uavs.size(), config_.targets.size(),
               config_.steps);
-  heartbeat.update(0, dds::NodeState::kRunning);
+  // A mission under way (its peers are past step 0): this simulator was restarted. It goes on
+  // from its journal, or refuses: starting the world again at step 0 would mix two worlds.
+  int first_step = 0;
+  std::vector<CameraObservation> observations;
+  if (!options_.journal_path.empty()) {
+    journal_.emplace(options_.journal_path, "simulator", options_.mission_tag, peer_step_ > 0);
+    if (peer_step_ > 0) first_step = replayJournal(&observations);
+  }
+  if (peer_step_ > 0 && first_step == 0) {
+    throw InvalidArgument(
+        "the mission is already at step " + std::to_string(peer_step_) +
+        " (its agents and coordinator say so) and this simulator has no journal of it to go on "
+        "from" +
+        (options_.journal_path.empty() ? std::string(" (no --out)")
+                                       : " (" + options_.journal_path + ")") +
+        ": starting the world again at step 0 would mix two worlds. Restart it with the --out "
+        "of the simulator that stopped, or start a new mission");
+  }
+  if (first_step > 0) {
+    log()->warn(
+        "simulator: restarted into a mission under way: replayed steps 0-{} from its "
+        "journal, going on from step {}",
+        first_step - 1, first_step);
+  }
+  heartbeat.update(first_step, dds::NodeState::kRunning);
   const Clock::time_point start = Clock::now();
   auto step_start = start;
-  publishStep({}, config_.steps == 0);
-  for (int k = 0; k < config_.steps && !dds::stopRequested(); ++k) {
-    const Clock::time_point tick = options_.mode == dds::StepMode::kLockstep
-                                       ? Clock::now() + durationOf(options_.command_timeout_seconds)
-                                       : start + durationOf((k + 1) * config_.step_seconds);
+  publishStep(observations, first_step == config_.steps);
+  report_.steps_done = first_step;
+  for (int k = first_step; k < config_.steps && !dds::stopRequested(); ++k) {
+    const Clock::time_point tick =
+        options_.mode == dds::StepMode::kLockstep
+            ? Clock::now() + durationOf(options_.command_timeout_seconds)
+            : start + durationOf((k + 1 - first_step) * config_.step_seconds);
     while (!dds::stopRequested() && Clock::now() < tick) {
       if (options_.mode == dds::StepMode::kLockstep && commandsComplete(k)) break;
       pollOnce(tick, k);
@@ -193,9 +257,17 @@ SimulatorReport GeolocationSimulatorNode::run() {
     }
     report_.late_steps += late && options_.mode == dds::StepMode::kRealTime ? 1 : 0;
     commands_.erase(k);
+    if (journal_) {
+      journal_->append(k, nlohmann::json{{"rolls", rolls},
+                                         {"missing_commands", report_.missing_commands},
+                                         {"fallback_commands", report_.fallback_commands},
+                                         {"late_commands", report_.late_commands},
+                                         {"late_steps", report_.late_steps}}
+                              .dump());
+    }
 
     simulator_.advance(rolls);
-    const std::vector<CameraObservation> observations = simulator_.observe();
+    observations = simulator_.observe();
     publishStep(observations, k + 1 == config_.steps);
     const Clock::time_point now = Clock::now();
     report_.step_wall_seconds.push_back(std::chrono::duration<double>(now - step_start).count());

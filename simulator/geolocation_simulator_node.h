@@ -1,11 +1,14 @@
 #pragma once
 
+#include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "igmpc/dds/node_endpoint.h"
 #include "igmpc/dds/peer_table.h"
+#include "igmpc/dds/step_journal.h"
 #include "igmpc/dds/step_mode.h"
 #include "igmpc/dds/transport.h"
 #include "igmpc/mission/geolocation_mission.h"
@@ -32,6 +35,12 @@ struct SimulatorNodeOptions {
   double rejoin_after_seconds = 15.0;
   /// After the last step, keep the samples available until the peers finished, at most [s].
   double finish_timeout_seconds = 30.0;
+  /// Where the simulator persists the rolls it applied, step by step (dds::StepJournal), so that
+  /// a simulator restarted with the same output folder replays the world to where it was and
+  /// goes on (docs/reliability.md). Empty: nowhere, and a restart mid-mission is refused.
+  std::string journal_path;
+  /// The mission's tag (dds::missionTag), which names the journal's mission.
+  std::uint64_t mission_tag = 0;
 
   /// Empty if valid, else the first bad field and why.
   std::string validate() const;
@@ -77,6 +86,9 @@ class GeolocationSimulatorNode {
   bool commandsComplete(int step) const;
   bool agentLive(RobotId robot) const;
   void publishStep(const std::vector<CameraObservation>& observations, bool finished);
+  /// Replays the steps of the journal (the rolls applied, in order from step 0) and returns the
+  /// step reached, with its observations; 0 and none if there is nothing to replay.
+  int replayJournal(std::vector<CameraObservation>* observations);
 
   const GeolocationMissionConfig& config_;
   SimulatorNodeOptions options_;
@@ -84,6 +96,10 @@ class GeolocationSimulatorNode {
   dds::NodeEndpoint endpoint_;
   dds::PeerTable peers_;
   std::map<int, std::map<int, dds::CommandSample>> commands_;  // step -> robot -> command
+  /// The latest step a running agent or coordinator says it works on: > 0 when this simulator
+  /// starts into a mission under way (it was restarted).
+  int peer_step_ = 0;
+  std::optional<dds::StepJournal> journal_;
   SimulatorReport report_;
 };
 

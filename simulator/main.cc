@@ -57,7 +57,15 @@ int main(int argc, char** argv) {
     }
     options.mode = dds::stepMode(flags);
     options.rejoin_after_seconds = flags.rejoin_after_seconds;
-    dds::FastDdsTransport transport(dds::fastDdsOptions(flags, "igmpc-simulator"));
+    const dds::FastDdsOptions transport_options = dds::fastDdsOptions(flags, "igmpc-simulator");
+    options.mission_tag = transport_options.mission;
+    if (!flags.out.empty()) {
+      // The rolls applied, step by step: a simulator restarted with the same --out goes on.
+      std::filesystem::create_directories(flags.out);
+      options.journal_path =
+          (std::filesystem::path(flags.out) / "simulator-journal.jsonl").string();
+    }
+    dds::FastDdsTransport transport(transport_options);
     const std::filesystem::path out(flags.out);
     bool completed = false;
     if (const auto* geolocation = std::get_if<GeolocationMissionConfig>(&scenario.mission)) {

@@ -1,8 +1,6 @@
 #include "services/coordinator/coordinator_journal.h"
 
-#include <cstdio>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "igmpc/logging.h"
 
@@ -28,15 +26,8 @@ std::vector<UavPose> posesFrom(const json& in) {
   return poses;
 }
 
-std::string header(std::uint64_t mission_tag) {
-  char tag[17];
-  std::snprintf(tag, sizeof tag, "%016llx", static_cast<unsigned long long>(mission_tag));
-  return json{{"igmpc_coordinator_journal", 1}, {"mission", tag}}.dump();
-}
-
 JournalStep stepFrom(const json& line) {
   JournalStep step;
-  step.step = line.at("step").get<int>();
   step.poses = posesFrom(line.at("poses"));
   step.next_poses = posesFrom(line.at("next_poses"));
   for (const json& observation : line.at("observations")) {
@@ -59,41 +50,16 @@ JournalStep stepFrom(const json& line) {
 }  // namespace
 
 CoordinatorJournal::CoordinatorJournal(std::string path, std::uint64_t mission_tag, bool resume)
-    : path_(std::move(path)) {
-  const std::string expected = header(mission_tag);
-  bool keep = false;
-  if (resume) {
-    std::ifstream in(path_);
-    std::string line;
-    if (std::getline(in, line) && line == expected) {
-      keep = true;
-      int number = 1;
-      while (std::getline(in, line)) {
-        ++number;
-        try {
-          const JournalStep step = stepFrom(json::parse(line));
-          steps_[step.step] = step;
-        } catch (const std::exception& error) {
-          // The last line of a killed coordinator may be cut: that step is recovered from the
-          // durable topics instead, if they still hold it.
-          log()->warn("coordinator: {}:{}: unreadable journal line ignored ({})", path_, number,
-                      error.what());
-        }
-      }
-      log()->info("coordinator: {} steps of the record read back from {}", steps_.size(), path_);
-    } else if (in) {
-      log()->warn("coordinator: {} is another mission's journal (or none): starting it anew",
-                  path_);
+    : journal_(std::move(path), "coordinator", mission_tag, resume) {
+  for (const auto& [number, payload] : journal_.steps()) {
+    try {
+      JournalStep step = stepFrom(json::parse(payload));
+      step.step = number;
+      steps_[number] = std::move(step);
+    } catch (const std::exception& error) {
+      log()->warn("coordinator: {}: step {} of the journal unreadable ({}); ignored",
+                  journal_.path(), number, error.what());
     }
-  }
-  out_.open(path_, keep ? std::ios::app : std::ios::trunc);
-  if (!keep) out_ << expected << '\n' << std::flush;
-  if (!out_) {
-    ++failed_writes_;
-    log()->error(
-        "coordinator: cannot write the journal {}: the record would not survive a "
-        "restart of the coordinator",
-        path_);
   }
 }
 
@@ -105,7 +71,6 @@ void CoordinatorJournal::append(const JournalStep& step) {
   }
   const PlanningSummary& planning = step.planning;
   const json line = {
-      {"step", step.step},
       {"poses", posesJson(step.poses)},
       {"next_poses", posesJson(step.next_poses)},
       {"observations", observations},
@@ -113,16 +78,7 @@ void CoordinatorJournal::append(const JournalStep& step) {
        {planning.seconds, planning.horizon_steps, planning.doublings, planning.timeout,
         planning.infeasible, planning.refinement_tried, planning.refinement_accepted}},
       {"budget_seconds", step.budget_seconds}};
-  out_ << line.dump() << '\n' << std::flush;
-  if (!out_) {
-    if (failed_writes_++ == 0) {
-      log()->error(
-          "coordinator: writing the journal {} failed at step {}: the record of this "
-          "and later steps would not survive a restart of the coordinator",
-          path_, step.step);
-    }
-    out_.clear();
-  }
+  journal_.append(step.step, line.dump());
 }
 
 }  // namespace igmpc::runtime

@@ -265,6 +265,49 @@ TEST(Faults, StoppedSimulatorIsWaitedOutAndTheRunIsTheFaultFreeOne) {
             << simulator.at("missing_commands") << "\n";
 }
 
+TEST(Faults, RestartedSimulatorGoesOnFromItsJournalAndTheRunIsTheFaultFreeOne) {
+  // Issue 23: a simulator killed and restarted used to start the world again at step 0 (a new
+  // truth; the others dropped its samples, one step per 120 s timeout, no run.json). Restarted
+  // without its journal it must refuse; with it, replay the world to where it was and go on, so
+  // that the run is the fault-free one.
+  const std::string in_process = freshRunDir("fault-simulator-restart-in-process");
+  ASSERT_EQ(runInProcess(scenario("geolocation_paper"), in_process,
+                         "--refine ipopt --steps " + std::to_string(kSteps)),
+            0);
+  // Over UDP, as the other restarts (shared-memory zombie ports after a SIGKILL).
+  Mission mission("fault-simulator-restart", "simulator", kSteps, kLease, "--network udp");
+  const std::string command = mission.command("simulator");
+  auto first = std::make_unique<ChildProcess>(command, mission.dir + "/simulator-first.log");
+  ASSERT_TRUE(
+      waitUntil([&] { return lastSimulatedStep(mission.dir + "/simulator-first.log") >= 10; },
+                std::chrono::seconds(60)))
+      << launchLog(mission.dir);
+  first->signal(SIGKILL);
+  ASSERT_EQ(first->wait(std::chrono::seconds(10)), 128 + SIGKILL);
+  const int died_after = lastSimulatedStep(mission.dir + "/simulator-first.log");
+  const std::string journal = mission.dir + "/simulator-journal.jsonl";
+  std::filesystem::rename(journal, journal + ".away");
+  ChildProcess refused(command, mission.dir + "/simulator-refused.log");
+  EXPECT_EQ(refused.wait(std::chrono::seconds(90)), 2)
+      << readText(mission.dir + "/simulator-refused.log");
+  EXPECT_NE(readText(mission.dir + "/simulator-refused.log").find("would mix two worlds"),
+            std::string::npos)
+      << readText(mission.dir + "/simulator-refused.log");
+  std::filesystem::rename(journal + ".away", journal);
+  ChildProcess second(command, mission.dir + "/simulator-second.log");
+  ASSERT_EQ(mission.launch.wait(std::chrono::seconds(200)), 0) << launchLog(mission.dir);
+  ASSERT_EQ(second.wait(std::chrono::seconds(60)), 0)
+      << readText(mission.dir + "/simulator-second.log");
+  const nlohmann::json simulator = mission.json("simulator.json");
+  EXPECT_TRUE(simulator.at("completed").get<bool>());
+  EXPECT_EQ(simulator.at("missing_commands").get<int>(), 0);
+  EXPECT_EQ(simulator.at("poses").size(), static_cast<std::size_t>(kSteps + 1));
+  expectSameRun(in_process, mission.dir);
+  std::cout << "[ measured ] simulator killed after step " << died_after
+            << "; without its journal the restart refused; with it the run is the fault-free "
+               "one\n";
+}
+
 TEST(Faults, SecondAgentForOneRobotRefusesToStartAndChangesNothing) {
   // Issue 23: a second `igmpc-agent --robot 1` started mid-mission (without --secure, which
   // refuses it by its permissions) used to join and send its own camera's contributions under

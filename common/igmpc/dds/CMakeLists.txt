@@ -56,6 +56,7 @@ add_library(igmpc_dds
   report_file.cc
   sample_validator.cc
   startup_rejoin.cc
+  step_journal.cc
   samples.cc
   step_mode.cc
   stop_signal.cc
