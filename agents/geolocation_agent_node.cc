@@ -205,8 +205,8 @@ double GeolocationAgentNode::fallbackRoll(int step, AgentStepRecord* record) {
           ? Deadline::in(std::max(
                 0.01, (1.0 - options_.real_time_plan_fraction) * config_.step_seconds * 0.5))
           : Deadline::in(config_.planner.deadline_seconds);
-  const GeolocationPlanningResult result =
-      fallback_planner_.plan(poses, belief, objective, random_, deadline);
+  const GeolocationPlanningResult result = fallback_planner_.plan(
+      poses, belief, objective, random_, deadline.cancelledBy(dds::stopFlag()));
   const double roll = fallback_planner_.firstControls(result, poses).front();
   record->feasible = fallback_planner_.feasibleStep(poses, belief, {roll});
   record->fallback = true;

@@ -457,7 +457,8 @@ CoordinatorReport GeolocationCoordinatorNode::run() {
     }
     const auto plan_start = Clock::now();
     const GeolocationPlanningResult result =
-        planner.plan(poses, belief, objective, random, Deadline::in(budget), &previous);
+        planner.plan(poses, belief, objective, random,
+                     Deadline::in(budget).cancelledBy(dds::stopFlag()), &previous);
     previous = result.plan;
     const double planning_seconds = secondsSince(plan_start);
     const std::vector<double> controls = planner.firstControls(result, poses);

@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <iostream>
 #include <thread>
 
 #include "igmpc/scenario/scenario.h"
@@ -290,6 +291,29 @@ TEST(ScaleTest, EightUavsAndTwentyTargetsInLockstep) {
     EXPECT_TRUE(agent["completed"].get<bool>()) << robot;
     EXPECT_EQ(agent["fallback_steps"].get<int>(), 0) << robot;
   }
+}
+
+TEST(ScaleTest, SixteenUavsAndAHundredTargetsPlanEveryStepWithTheDefaultOptions) {
+  // Issue 23: with the default options this team never planned (the exact joint search of
+  // greedy has 3^16 = 43 million children per node: 18-83 s and 11 GiB a step, every agent
+  // waiting out its plan timeout). The default team search ("auto") plans it by coordinate
+  // descent: every step has the coordinator's plan, in a small fraction of that memory.
+  const std::string dir = freshRunDir("scale-16x100");
+  const std::string command = sourceDir() + "/deploy/scale-test.sh --uavs 16 --targets 100 " +
+                              "--steps 3 --out " + dir + " --timeout 200 --bin " + binDir() +
+                              " --domain " + std::to_string(testDomain());
+  const std::string report = output(command + " 2>" + dir + "/scale.log");
+  EXPECT_NE(report.find("uavs 16 targets 100 steps 3 status 0"), std::string::npos)
+      << report << readText(dir + "/scale.log");
+  const json coordinator = readJson(dir + "/coordinator.json");
+  EXPECT_EQ(coordinator["steps_fused"].get<int>(), 3);
+  EXPECT_LT(coordinator["peak_rss_kib"].get<long>(), 1024L * 1024L) << "under 1 GiB resident";
+  for (int robot = 0; robot < 16; ++robot) {
+    const json agent = readJson(dir + "/agent-" + std::to_string(robot) + ".json");
+    EXPECT_TRUE(agent["completed"].get<bool>()) << robot;
+    EXPECT_EQ(agent["fallback_steps"].get<int>(), 0) << robot;
+  }
+  std::cout << "[ measured ] " << report;
 }
 
 }  // namespace

@@ -29,6 +29,7 @@ void installStopSignalHandlers() {
 }
 
 bool stopRequested() { return stop_flag.load(); }
+const std::atomic<bool>* stopFlag() { return &stop_flag; }
 void requestStop() { stop_flag.store(true); }
 int stopSignal() { return first_signal.load(); }
 void resetStop() {

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <atomic>
+
 namespace igmpc::dds {
 
 /// Installs SIGINT and SIGTERM handlers that only raise a flag, so every runtime loop can end
@@ -8,6 +10,9 @@ void installStopSignalHandlers();
 
 /// True once SIGINT or SIGTERM arrived, or requestStop() was called.
 bool stopRequested();
+
+/// The flag stopRequested() reads, for Deadline::cancelledBy: planning ends at a stop request.
+const std::atomic<bool>* stopFlag();
 
 /// The first of SIGINT and SIGTERM that arrived, 0 if none did: runProcess exits 130 after a
 /// SIGINT (Ctrl-C), the exit-code convention of README.md.

@@ -189,21 +189,32 @@ bool GeolocationPlanner::feasibleStep(const std::vector<UavPose>& poses,
   return problem.expand(problem.root(), controls, 1, &next);
 }
 
+TeamSearch GeolocationPlanner::teamSearch() const {
+  if (config_.settings.team_search != TeamSearch::kAuto) return config_.settings.team_search;
+  double joint_options = 1.0;
+  for (const PlanningUav& uav : config_.uavs) {
+    joint_options *= static_cast<double>(uav.roll_options.size());
+  }
+  return joint_options <= kExactJointOptions ? TeamSearch::kExact : TeamSearch::kCoordinateDescent;
+}
+
 GeolocationPlanningResult GeolocationPlanner::plan(
     const std::vector<UavPose>& poses, const GeolocationBelief& belief, const Objective& objective,
     std::mt19937_64& random, const Deadline& deadline, const Plan<double>* previous_plan) const {
   GeolocationPrediction problem(config_.uavs, poses, belief, planningRegion(poses, belief),
                                 objective, config_.step_seconds, config_.arc_samples);
+  const Strategy strategy = config_.settings.strategy;
+  const TeamSearch search = teamSearch();
   // The exact MPC only: greedy is the paper's baseline, coordinate descent has its own.
-  if (config_.settings.tie_break && config_.settings.strategy == Strategy::kMpc &&
-      config_.settings.team_search == TeamSearch::kExact && hasPlateaus(objective)) {
+  if (config_.settings.tie_break && strategy == Strategy::kMpc && search == TeamSearch::kExact &&
+      hasPlateaus(objective)) {
     problem.setPlateauTieBreak(true);
   }
   GeolocationPlanningResult result;
-  if (config_.settings.strategy == Strategy::kMpc &&
-      config_.settings.team_search == TeamSearch::kCoordinateDescent) {
+  if ((strategy == Strategy::kMpc || strategy == Strategy::kGreedy) &&
+      search == TeamSearch::kCoordinateDescent) {
     CoordinateDescentOptions options;
-    options.decisions = config_.settings.horizon;
+    options.decisions = strategy == Strategy::kGreedy ? 1 : config_.settings.horizon;
     options.max_doublings = config_.settings.max_doublings;
     CoordinateDescentResult team =
         CoordinateDescentPlanner(options).solve(problem, deadline, previous_plan);

@@ -81,6 +81,9 @@ class GeolocationPlanner {
   Plan<double> safeFallback(const std::vector<UavPose>& poses, const GeolocationBelief& belief,
                             const Plan<double>* previous_plan = nullptr) const;
 
+  /// The team search plan() uses: settings.team_search, with kAuto resolved for this team.
+  TeamSearch teamSearch() const;
+
   /// `previous_plan` (may be null) is the plan of the previous step: coordinate descent
   /// (settings.team_search) seeds from it shifted by one step, and MPC flies it on (shifted by
   /// one step) when it scores as well as the new optimum, so that an observation predicted at

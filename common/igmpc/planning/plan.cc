@@ -6,10 +6,14 @@ namespace igmpc {
 
 std::string plannerStatusName(PlannerStatus status) {
   switch (status) {
-    case PlannerStatus::kExactSolution: return "exact";
-    case PlannerStatus::kApproximateSolution: return "approximate";
-    case PlannerStatus::kTimeout: return "timeout";
-    case PlannerStatus::kInfeasible: return "infeasible";
+    case PlannerStatus::kExactSolution:
+      return "exact";
+    case PlannerStatus::kApproximateSolution:
+      return "approximate";
+    case PlannerStatus::kTimeout:
+      return "timeout";
+    case PlannerStatus::kInfeasible:
+      return "infeasible";
   }
   return "unknown";
 }
@@ -33,7 +37,7 @@ double Deadline::secondsLeft() const {
 
 Deadline Deadline::earlier(double seconds) const {
   if (at == Clock::time_point::max()) return *this;
-  Deadline moved;
+  Deadline moved = *this;
   moved.at = at - durationOf(seconds);
   return moved;
 }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <limits>
@@ -29,13 +30,25 @@ Clock::duration durationOf(double seconds);
 /// When a planner must answer by.
 struct Deadline {
   Clock::time_point at = Clock::time_point::max();
+  /// When set and true, the deadline has passed whatever the time: a process asked to stop
+  /// (SIGTERM) ends its planning at once with the best plan so far (null: no such flag).
+  const std::atomic<bool>* cancel = nullptr;
 
   static Deadline never() { return {}; }
   static Deadline in(double seconds);
-  bool passed() const { return at != Clock::time_point::max() && Clock::now() >= at; }
+  bool passed() const {
+    return (cancel != nullptr && cancel->load(std::memory_order_relaxed)) ||
+           (at != Clock::time_point::max() && Clock::now() >= at);
+  }
   double secondsLeft() const;
-  /// This deadline moved `seconds` earlier (never stays never).
+  /// This deadline moved `seconds` earlier (never stays never), with the same cancel flag.
   Deadline earlier(double seconds) const;
+  /// This deadline, also passed once `*flag` is true.
+  Deadline cancelledBy(const std::atomic<bool>* flag) const {
+    Deadline cancelled = *this;
+    cancelled.cancel = flag;
+    return cancelled;
+  }
 };
 
 /// An N-step plan for n robots (eq. 21). `controls[t][i]` is robot i's control at step k + t.
@@ -45,8 +58,8 @@ struct Plan {
   /// Option chosen per decision and robot (a decision covers `hold_steps` steps); empty for
   /// planners that do not choose among options.
   std::vector<std::vector<int>> options;
-  int hold_steps = 1;     ///< Steps each decision is held (doubles with horizon doubling).
-  int doublings = 0;      ///< Horizon doublings performed before this plan was found.
+  int hold_steps = 1;  ///< Steps each decision is held (doubles with horizon doubling).
+  int doublings = 0;   ///< Horizon doublings performed before this plan was found.
   double score = -std::numeric_limits<double>::infinity();  ///< Predicted; higher is better.
   /// The problem's tie-break score of the plan (HasTieBreak in exhaustive_tree_search.h), which
   /// ranks plans of equal score; -infinity when the search had no tie-break.

@@ -4,10 +4,14 @@ namespace igmpc {
 
 std::string strategyName(Strategy strategy) {
   switch (strategy) {
-    case Strategy::kMpc: return "mpc";
-    case Strategy::kGreedy: return "greedy";
-    case Strategy::kFixed: return "fixed";
-    case Strategy::kRandom: return "random";
+    case Strategy::kMpc:
+      return "mpc";
+    case Strategy::kGreedy:
+      return "greedy";
+    case Strategy::kFixed:
+      return "fixed";
+    case Strategy::kRandom:
+      return "random";
   }
   return "unknown";
 }
@@ -21,22 +25,27 @@ Strategy parseStrategy(const std::string& text) {
 
 std::string teamSearchName(TeamSearch team_search) {
   switch (team_search) {
-    case TeamSearch::kExact: return "exact";
-    case TeamSearch::kCoordinateDescent: return "coordinate_descent";
+    case TeamSearch::kExact:
+      return "exact";
+    case TeamSearch::kCoordinateDescent:
+      return "coordinate_descent";
+    case TeamSearch::kAuto:
+      return "auto";
   }
   return "unknown";
 }
 
 TeamSearch parseTeamSearch(const std::string& text) {
-  for (TeamSearch t : {TeamSearch::kExact, TeamSearch::kCoordinateDescent}) {
+  for (TeamSearch t : {TeamSearch::kExact, TeamSearch::kCoordinateDescent, TeamSearch::kAuto}) {
     if (teamSearchName(t) == text) return t;
   }
   throw InvalidArgument("unknown team search '" + text +
-                        "': expected exact or coordinate_descent");
+                        "': expected exact, coordinate_descent or auto");
 }
 
 std::string PlannerSettings::validate() const {
-  if (horizon < 1 || horizon > 12) return "horizon: must be in [1, 12], got " + std::to_string(horizon);
+  if (horizon < 1 || horizon > 12)
+    return "horizon: must be in [1, 12], got " + std::to_string(horizon);
   if (max_doublings < 0 || max_doublings > 8) {
     return "max_doublings: must be in [0, 8], got " + std::to_string(max_doublings);
   }

@@ -20,15 +20,24 @@ std::string strategyName(Strategy strategy);
 /// Parses "mpc", "greedy", "fixed" or "random"; throws InvalidArgument otherwise.
 Strategy parseStrategy(const std::string& text);
 
-/// How the mpc strategy searches a team's joint options (geolocation; SPLAM has one robot).
+/// How the mpc and greedy strategies search a team's joint options (geolocation; SPLAM has one
+/// robot).
 enum class TeamSearch {
   kExact,              ///< EETS over the joint tree, Nw^(N n) sequences (branch and bound).
   kCoordinateDescent,  ///< Anytime: each robot's own EETS in turn, the others held fixed
                        ///< (CoordinateDescentPlanner), until converged or the deadline.
+  /// kExact while one step's joint options (the product of the robots' option counts) are at
+  /// most kExactJointOptions, kCoordinateDescent beyond: the joint tree's every node has that
+  /// many children (16 UAVs with 3 options: 43 million, 11 GiB and 18-83 s a greedy step).
+  kAuto,
 };
 
+/// The largest joint option count per step that TeamSearch::kAuto searches exactly (3^10: ten
+/// UAVs with three options each).
+inline constexpr double kExactJointOptions = 59049;
+
 std::string teamSearchName(TeamSearch team_search);
-/// Parses "exact" or "coordinate_descent"; throws InvalidArgument otherwise.
+/// Parses "exact", "coordinate_descent" or "auto"; throws InvalidArgument otherwise.
 TeamSearch parseTeamSearch(const std::string& text);
 
 /// Planner settings shared by both missions.
@@ -38,7 +47,7 @@ struct PlannerSettings {
   int max_doublings = 3;           ///< Horizon doublings allowed when nothing is gained.
   bool refine = false;             ///< Continuous refinement of the EETS plan (mpc only).
   double deadline_seconds = 1e30;  ///< Planning budget per step; the best-so-far is used after.
-  TeamSearch team_search = TeamSearch::kExact;  ///< mpc only.
+  TeamSearch team_search = TeamSearch::kAuto;  ///< mpc and greedy.
   /// Threads of the exact search (TreeSearchOptions::threads), in [1, 256]; the plan is the same
   /// for any count.
   int threads = 1;

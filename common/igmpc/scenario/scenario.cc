@@ -358,11 +358,11 @@ class ScenarioReader {
       try {
         settings.team_search = parseTeamSearch(file.team_search());
       } catch (const InvalidArgument&) {
-        fail(path + ".team_search", "must be exact or coordinate_descent",
+        fail(path + ".team_search", "must be exact, coordinate_descent or auto",
              quoted(file.team_search()));
       }
       // Only geolocation (the refinable mission) has a team; SPLAM plans one robot.
-      if (settings.team_search != TeamSearch::kExact && !refinable) {
+      if (settings.team_search == TeamSearch::kCoordinateDescent && !refinable) {
         fail(path + ".team_search", "must be exact (SPLAM plans one robot)",
              quoted(file.team_search()));
       }

@@ -3,6 +3,7 @@
 // until the deadline has passed, so the assertions are on statuses and plans, never on times.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
 #include <limits>
 #include <optional>
@@ -35,6 +36,18 @@ TEST(Deadline, InAndEarlierMoveByTheGivenSecondsAndNeverStaysNever) {
   EXPECT_EQ(soon.at - soon.earlier(0.5).at, std::chrono::milliseconds(500));
   EXPECT_EQ(Deadline::in(1e9).at, Deadline::never().at);
   EXPECT_EQ(Deadline::never().earlier(5.0).at, Deadline::never().at);
+}
+
+TEST(Deadline, ACancelFlagPassesItWhateverTheTimeAndSurvivesEarlier) {
+  std::atomic<bool> stop{false};
+  const Deadline cancellable = Deadline::never().cancelledBy(&stop);
+  EXPECT_FALSE(cancellable.passed());
+  const Deadline timed = Deadline::in(100.0).cancelledBy(&stop).earlier(1.0);
+  EXPECT_FALSE(timed.passed());
+  stop = true;
+  EXPECT_TRUE(cancellable.passed());
+  EXPECT_TRUE(timed.passed());
+  EXPECT_FALSE(Deadline::never().passed());
 }
 
 /// Where StalledPrediction waits for the deadline.
@@ -257,6 +270,35 @@ TEST(GeolocationPlanner, PassedDeadlineStillFliesAFeasibleStepAndSaysTimeout) {
   ASSERT_FALSE(result.plan.empty());
   EXPECT_TRUE(planner.feasibleStep(problem.root().poses, belief,
                                    planner.firstControls(result, problem.root().poses)));
+}
+
+TEST(GeolocationPlanner, AStopRequestEndsPlanningAsADeadlineDoes) {
+  // A process asked to stop (SIGTERM) plans no further: with the flag raised the planner
+  // answers at once with a feasible step and says timeout, with no deadline of time at all.
+  std::mt19937_64 random(9);
+  const GeolocationPrediction problem = testing::randomGeolocationInstance(random, 2, 3);
+  GeolocationPlannerConfig config;
+  config.uavs = problem.uavs();
+  config.fixed_rolls.assign(config.uavs.size(), 0.0);
+  config.area = problem.safeRegion().area();
+  config.safety_distance = 5.0;
+  config.step_seconds = problem.stepSeconds();
+  config.arc_samples = problem.arcSamples();
+  config.settings.horizon = 4;
+  const GeolocationPlanner planner(config);
+  const GeolocationBelief belief = problem.rootBelief();
+  const Objective objective(Measure::kMinEigenvalue, MatrixKind::kInformation);
+  std::atomic<bool> stop{false};
+  const GeolocationPlanningResult searched = planner.plan(
+      problem.root().poses, belief, objective, random, Deadline::never().cancelledBy(&stop));
+  EXPECT_NE(searched.plan.status, PlannerStatus::kTimeout);
+  stop = true;
+  const GeolocationPlanningResult stopped = planner.plan(
+      problem.root().poses, belief, objective, random, Deadline::never().cancelledBy(&stop));
+  EXPECT_EQ(stopped.plan.status, PlannerStatus::kTimeout);
+  ASSERT_FALSE(stopped.plan.empty());
+  EXPECT_TRUE(planner.feasibleStep(problem.root().poses, belief,
+                                   planner.firstControls(stopped, problem.root().poses)));
 }
 
 }  // namespace

@@ -49,6 +49,23 @@ std::vector<double> rollSweep(const GeolocationPlannerConfig& config, int count)
   return rolls;
 }
 
+TEST(TeamSearch, AutoSearchesExactlyUpToTenUavsWithThreeOptionsAndByCoordinateDescentBeyond) {
+  GeolocationPlannerConfig config = oneUavConfig();
+  for (int i = 1; i < 10; ++i) {
+    config.uavs.push_back(config.uavs.front());
+    config.fixed_rolls.push_back(0.0);
+  }
+  ASSERT_EQ(config.settings.team_search, TeamSearch::kAuto);               // the default
+  EXPECT_EQ(GeolocationPlanner(config).teamSearch(), TeamSearch::kExact);  // 3^10 joint options
+  config.uavs.push_back(config.uavs.front());
+  config.fixed_rolls.push_back(0.0);
+  EXPECT_EQ(GeolocationPlanner(config).teamSearch(), TeamSearch::kCoordinateDescent);  // 3^11
+  config.settings.team_search = TeamSearch::kExact;  // asked for: kept
+  EXPECT_EQ(GeolocationPlanner(config).teamSearch(), TeamSearch::kExact);
+  EXPECT_EQ(parseTeamSearch("auto"), TeamSearch::kAuto);
+  EXPECT_EQ(teamSearchName(TeamSearch::kAuto), "auto");
+}
+
 TEST(SafeFallback, BanksHarderThanItsOptionsRatherThanEnterAZone) {
   const GeolocationPlannerConfig config = oneUavConfig();
   const GeolocationPlanner planner(config);
