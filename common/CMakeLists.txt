@@ -25,6 +25,7 @@ add_library(igmpc_core
   igmpc/planning/geolocation_planner.cc
   igmpc/planning/geolocation_prediction.cc
   igmpc/planning/geolocation_safe_manoeuvre.cc
+  igmpc/planning/geolocation_escape_manoeuvre.cc
   igmpc/planning/plan.cc
   igmpc/planning/plan_refiner.cc
   igmpc/planning/splam_prediction.cc

@@ -75,8 +75,8 @@ std::vector<double> stepControls(const Plan<double>& plan, std::size_t uav) {
 
 }  // namespace
 
-std::vector<double> GeolocationPlanner::lastResort(
-    std::span<const GeolocationPrediction> alone) const {
+std::vector<double> GeolocationPlanner::lastResort(std::span<const GeolocationPrediction> alone,
+                                                   int steps, const Deadline& deadline) const {
   // The options first; if none keeps clear (an estimate update can move a zone next to the UAV),
   // a sweep of the admissible rolls, steepest last, so a UAV turns harder than its options
   // rather than enter a zone.
@@ -93,20 +93,37 @@ std::vector<double> GeolocationPlanner::lastResort(
                    [](double a, double b) { return std::abs(a) < std::abs(b); });
   std::vector<double> candidates(options.begin(), options.end());
   candidates.insert(candidates.end(), sweep.begin(), sweep.end());
-  // Viable in the first region that has such a roll, else feasible in the first that has one.
+  // Viable in the first region that has such a roll; the feasible ones of each region, in order.
   GeolocationPrediction::Node next;
-  std::optional<double> feasible;
-  for (const GeolocationPrediction& problem : alone) {
+  std::array<std::vector<double>, 2> feasible;
+  for (std::size_t r = 0; r < alone.size(); ++r) {
     for (double candidate : candidates) {
-      if (!problem.expand(problem.root(), std::span(&candidate, 1), 1, &next)) continue;
-      if (problem.viable(next)) return {candidate};
-      if (!feasible) feasible = candidate;
+      if (!alone[r].expand(alone[r].root(), std::span(&candidate, 1), 1, &next)) continue;
+      if (alone[r].viable(next)) return {candidate};
+      feasible[r].push_back(candidate);
     }
   }
-  if (feasible) return {*feasible};
-  // Nothing keeps every constraint: the roll that violates least, by how deep the step goes into
-  // a zone of the paper's region beyond the start's depth plus how far it goes out of the area
-  // beyond the start's distance [m], sampled 16 times along the arc.
+  // None ends where a loiter is: the escape (escapeManoeuvre: a few steps that leave every zone
+  // the UAV is in without leaving the area, to a clear loiter), else the first feasible roll from
+  // where one leads, else the first feasible. The searches of this step share one budget, which
+  // ends at the deadline.
+  GeolocationPrediction::EscapeBudget budget;
+  budget.deadline = deadline;
+  for (const GeolocationPrediction& problem : alone) {
+    if (auto escape = problem.escapeManoeuvre(0, steps, &budget)) return *escape;
+  }
+  for (std::size_t r = 0; r < alone.size(); ++r) {
+    for (double candidate : feasible[r]) {
+      if (auto escape = alone[r].escapeAfter(0, candidate, steps, &budget)) return *escape;
+    }
+  }
+  for (const std::vector<double>& rolls : feasible) {
+    if (!rolls.empty()) return {rolls.front()};
+  }
+  // Nothing keeps every constraint: the rolls ranked by how deep the step goes into a zone of the
+  // paper's region beyond the start's depth plus how far it goes out of the area beyond the
+  // start's distance [m], sampled 16 times along the arc; the first that leaves a way out, else
+  // the least violating.
   const GeolocationPrediction& paper = alone.back();
   const UavModel& model = paper.uavs().front().model;
   const double step_seconds = paper.stepSeconds();
@@ -119,8 +136,7 @@ std::vector<double> GeolocationPlanner::lastResort(
     return depth + paper.safeRegion().area().distanceOutside(point);
   };
   const double start = violation(pose);
-  double least = std::numeric_limits<double>::infinity();
-  double chosen = sweep.front();  // admissible: the sweep spans this step's admissible range
+  std::vector<std::pair<double, double>> ranked;  // (violation, roll)
   for (double candidate : candidates) {
     if (!model.admissible(pose, candidate)) continue;
     double worst = 0.0;
@@ -129,14 +145,22 @@ std::vector<double> GeolocationPlanner::lastResort(
       const UavPose at = model.propagate(pose, candidate, step_seconds * s / kSamples);
       worst = std::max(worst, violation(at) - start);
     }
-    if (worst < least) least = worst, chosen = candidate;
+    ranked.emplace_back(worst, candidate);
   }
-  return {chosen};
+  // Stable: among equal violations the candidates' order (options, then level first).
+  std::stable_sort(ranked.begin(), ranked.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [worst, candidate] : ranked) {
+    if (auto escape = paper.escapeAfter(0, candidate, steps, &budget)) return *escape;
+  }
+  // admissible: the sweep spans this step's admissible range
+  return {ranked.empty() ? sweep.front() : ranked.front().second};
 }
 
 Plan<double> GeolocationPlanner::safeFallback(const std::vector<UavPose>& poses,
                                               const GeolocationBelief& belief,
-                                              const Plan<double>* previous_plan) const {
+                                              const Plan<double>* previous_plan,
+                                              const Deadline& deadline) const {
   // Constraints bind each UAV alone, so each UAV takes the first of: what remains of its part of
   // the previous plan, if it is still clear and ends where a loiter is (the plan that made this
   // state safe); the shortest safe manoeuvre (GeolocationPrediction::safeManoeuvre) against the
@@ -163,7 +187,7 @@ Plan<double> GeolocationPlanner::safeFallback(const std::vector<UavPose>& poses,
     for (std::size_t r = 0; r < alone.size() && rolls.empty(); ++r) {
       rolls = alone[r].safeManoeuvre(0, steps).value_or(std::vector<double>{});
     }
-    if (rolls.empty()) rolls = lastResort(alone);
+    if (rolls.empty()) rolls = lastResort(alone, steps, deadline);
     per_uav.push_back(std::move(rolls));
   }
   std::size_t length = 0;
@@ -226,7 +250,7 @@ GeolocationPlanningResult GeolocationPlanner::plan(
   // fallback, never the prefix of an infeasible plan (it may lead where no continuation is safe).
   const bool searched = !result.plan.empty() && result.plan.status != PlannerStatus::kInfeasible;
   if (!searched) {
-    Plan<double> fallback = safeFallback(poses, belief, previous_plan);
+    Plan<double> fallback = safeFallback(poses, belief, previous_plan, deadline);
     result.plan.controls = std::move(fallback.controls);
     result.plan.options.clear();
     result.plan.hold_steps = 1;

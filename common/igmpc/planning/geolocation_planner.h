@@ -77,9 +77,11 @@ class GeolocationPlanner {
   /// `previous_plan` (may be null) if that is still clear and ends where a loiter is; else the
   /// shortest safe manoeuvre from its pose (turn, level, loiter; back into the area first if it
   /// is outside) against the planning region, then against the paper's zones; else the last
-  /// resort (lastResort). Never empty; its length is the horizon or the committed remainder's.
+  /// resort (lastResort), whose escape searches stop at `deadline`. Never empty; its length is
+  /// the horizon, the committed remainder's or the escape's.
   Plan<double> safeFallback(const std::vector<UavPose>& poses, const GeolocationBelief& belief,
-                            const Plan<double>* previous_plan = nullptr) const;
+                            const Plan<double>* previous_plan = nullptr,
+                            const Deadline& deadline = Deadline::never()) const;
 
   /// `previous_plan` (may be null) is the plan of the previous step: coordinate descent
   /// (settings.team_search) seeds from it shifted by one step, and MPC flies it on (shifted by
@@ -91,13 +93,18 @@ class GeolocationPlanner {
                                  const Plan<double>* previous_plan = nullptr) const;
 
  private:
-  /// One UAV's roll when no safe manoeuvre exists (a zone moved onto it), from its problems
-  /// `alone` against the planning region and then the paper's zones: in the first of them that
-  /// has one, its first option that is feasible and viable, else the first feasible and viable roll
-  /// of a sweep of the rolls the bank and roll-rate limits admit this step (level first, steepest
-  /// last), else the first feasible one, else the admissible candidate that goes least deep into
-  /// a zone and least far out of the area beyond where it starts.
-  std::vector<double> lastResort(std::span<const GeolocationPrediction> alone) const;
+  /// One UAV's rolls (`steps` of them, or one) when no safe manoeuvre exists (a zone moved onto
+  /// it or next to it), from its problems `alone` against the planning region and then the
+  /// paper's zones. Candidates: its options, then a sweep of the rolls the bank and roll-rate
+  /// limits admit this step (level first, steepest last). In order: the first candidate that is
+  /// feasible and viable in the first region that has one; the escape of the UAV
+  /// (GeolocationPrediction::escapeManoeuvre), in the planning region, then the paper's; the first
+  /// feasible candidate from where an escape leads (escapeAfter), then the first feasible; if no
+  /// candidate is feasible, the candidates ranked by how deep they go into a zone and how far out
+  /// of the area beyond where they start: the first from where an escape leads, else the least
+  /// violating. The escape searches share one EscapeBudget that ends at `deadline`.
+  std::vector<double> lastResort(std::span<const GeolocationPrediction> alone, int steps,
+                                 const Deadline& deadline) const;
 
   GeolocationPlannerConfig config_;
   GeolocationRefiner* refiner_;

@@ -234,7 +234,7 @@ const GeolocationPrediction::Arc& GeolocationPrediction::arcFor(int uav, double 
 }
 
 bool GeolocationPrediction::pathClear(int uav, std::span<const Eigen::Vector2d> points,
-                                      double bulge, bool returning) const {
+                                      double bulge, bool returning, InsideZoneRule inside) const {
   // WorkingArea::contains, inlined: the box is convex, so the vertices of the chords suffice, and
   // the arc stays within `bulge` of its chords: the sub-samples must be that far inside.
   const Eigen::Vector2d low = safe_region_.area().min_corner.array() + bulge;
@@ -254,6 +254,13 @@ bool GeolocationPrediction::pathClear(int uav, std::span<const Eigen::Vector2d> 
   for (const NoGoZone& zone : safe_region_.zones()) {
     const double far = zone.radius + bulge + reach + 1e-6 * (1.0 + zone.radius + reach);
     if ((start - zone.centre).squaredNorm() > far * far) continue;  // out of reach this step
+    if (inside == InsideZoneRule::kNoDeeperAtEnd && zone.contains(start)) {
+      // It may turn inside (a steady way out may lead out of the area), ending no deeper.
+      if ((points.back() - zone.centre).squaredNorm() < (start - zone.centre).squaredNorm()) {
+        return false;
+      }
+      continue;
+    }
     const NoGoZone widened{zone.feature, zone.centre, zone.radius + bulge};
     if (widened.contains(start)) {
       // The zone grew over the UAV, or the UAV is within the arc's bulge of its edge: the path
@@ -274,7 +281,8 @@ bool GeolocationPrediction::pathClear(int uav, std::span<const Eigen::Vector2d> 
 }
 
 bool GeolocationPrediction::flyStep(int uav, const Arc& arc, UavPose* pose,
-                                    Eigen::Vector2d* direction, bool returning) const {
+                                    Eigen::Vector2d* direction, bool returning,
+                                    InsideZoneRule inside) const {
   if (!uavs_[uav].model.admissible(*pose, arc.roll)) return false;
   std::array<Eigen::Vector2d, kMaxArcSamples + 1> points;
   const Eigen::Vector2d start(pose->x, pose->y);
@@ -285,7 +293,7 @@ bool GeolocationPrediction::flyStep(int uav, const Arc& arc, UavPose* pose,
     points[s + 1] =
         start + Eigen::Vector2d(ch * body.x() - sh * body.y(), sh * body.x() + ch * body.y());
   }
-  if (!pathClear(uav, std::span(points.data(), arc_samples_ + 1), arc.bulge, returning)) {
+  if (!pathClear(uav, std::span(points.data(), arc_samples_ + 1), arc.bulge, returning, inside)) {
     return false;
   }
   pose->x = points[arc_samples_].x();

@@ -133,6 +133,29 @@ class GeolocationPrediction {
   /// the zones are kept clear throughout. nullopt if no such manoeuvre of at most a full turn
   /// and a crossing of the area exists.
   std::optional<std::vector<double>> safeManoeuvre(int uav, int steps) const;
+  /// What escape searches may spend: steps to fly (under 1 us each) and a time to stop at. One
+  /// budget can be shared by several searches.
+  struct EscapeBudget {
+    int steps = 20000;
+    Deadline deadline = Deadline::never();
+  };
+  /// The rolls of the first `steps` steps (more if the escape itself is longer) of the shortest
+  /// escape of UAV `uav` from a zone that moved or appeared over it or next to it, where no
+  /// safeManoeuvre exists: a depth-first search, deepened a step at a time up to kEscapeDepth
+  /// steps, over the rolls towards level, half and full bank either side at the roll-rate limit,
+  /// for a sequence that stays in the working area, enters no zone, ends each step inside a zone
+  /// no nearer its centre than it began (it may turn there, where a plan must fly steadily out,
+  /// which can lead out of the area), and ends where a loiter is clear (loiterRoll), which it
+  /// then flies. nullopt if the UAV is outside the area, or no such sequence was found before
+  /// `budget` (null: a budget of its own) ran out.
+  std::optional<std::vector<double>> escapeManoeuvre(int uav, int steps,
+                                                     EscapeBudget* budget = nullptr) const;
+  /// escapeManoeuvre from where one step of `roll` leads, whatever that step enters (for a step
+  /// no roll can keep clear: which roll leaves a way out); `roll` first.
+  std::optional<std::vector<double>> escapeAfter(int uav, double roll, int steps,
+                                                 EscapeBudget* budget = nullptr) const;
+  /// Deepest escapeManoeuvre searched [steps].
+  static constexpr int kEscapeDepth = 8;
   /// Radius of UAV `uav`'s loiter circle at its bank limit [m].
   double loiterRadius(int uav) const;
   double score(const Node& node) const { return objective_.score(value(node)); }
@@ -203,18 +226,33 @@ class GeolocationPrediction {
     double bulge = 0.0;
   };
 
+  /// How a step may move in a zone whose disc already contains its start (the zone moved or
+  /// appeared over the UAV).
+  enum class InsideZoneRule {
+    kSteadilyOut,    ///< Every sub-point farther from the centre than the one before (plans).
+    kNoDeeperAtEnd,  ///< The step ends no nearer the centre than it starts (escapeManoeuvre).
+  };
+
   Arc makeArc(const UavModel& model, double roll) const;
+  /// escapeManoeuvre from `pose` (heading (cos, sin) `direction`), `rolls` flown before it.
+  std::optional<std::vector<double>> escapeFrom(int uav, const UavPose& pose,
+                                                const Eigen::Vector2d& direction,
+                                                std::vector<double> rolls, int steps,
+                                                EscapeBudget* budget) const;
   /// The UAV's precomputed arc for `roll` if it is one of its options, else `scratch` filled.
   const Arc& arcFor(int uav, double roll, Arc* scratch) const;
   /// Moves `pose` one step along `arc`; false if the roll is inadmissible or the arc leaves the
   /// safe region. `direction` is (cos, sin) of the heading, updated with it. With `returning`
   /// the working area is not enforced (a UAV outside it, flying back); the zones are.
   bool flyStep(int uav, const Arc& arc, UavPose* pose, Eigen::Vector2d* direction,
-               bool returning = false) const;
+               bool returning = false, InsideZoneRule inside = InsideZoneRule::kSteadilyOut) const;
   /// SafeRegion::containsPath with zones out of reach of the step skipped, for the chords of an
-  /// arc that bulges `bulge` beyond them; the area only unless `returning`.
+  /// arc that bulges `bulge` beyond them; the area only unless `returning`. In a zone whose disc
+  /// contains the start, `inside` says how the step may move (within the bulge of its edge, it
+  /// must fly steadily out).
   bool pathClear(int uav, std::span<const Eigen::Vector2d> points, double bulge,
-                 bool returning = false) const;
+                 bool returning = false,
+                 InsideZoneRule inside = InsideZoneRule::kSteadilyOut) const;
   /// Radius [m] of the circle UAV `uav` flies holding roll `roll` (|roll| > 0).
   double circleRadius(int uav, double roll) const;
   /// True if the circle the UAV flies from `pose` holding roll `roll` (|roll| > 0) is inside the

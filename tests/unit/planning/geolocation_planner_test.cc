@@ -2,6 +2,7 @@
 // update has moved a no-go zone next to a UAV), and the tie-break that keeps the last plan.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "igmpc/core/angles.h"
@@ -96,6 +97,135 @@ TEST(SafeFallback, IsFeasibleWheneverAnyAdmissibleRollIs) {
   EXPECT_GT(some_roll_feasible, 200);
   EXPECT_GT(no_option_feasible, 10);
 }
+
+/// A UAV of the stress run near the working area's edge, at the step a zone had just moved or
+/// appeared over it or across its path (the zone held where it was then).
+struct JumpedZoneCase {
+  const char* run;
+  double speed, bank_limit_deg, roll_rate_limit_deg, step_seconds;
+  std::vector<double> options_deg;
+  Eigen::Vector2d area_half;
+  UavPose pose;
+  Eigen::Vector2d zone_centre;
+  double zone_radius;
+};
+
+std::vector<JumpedZoneCase> jumpedZoneCases() {
+  const double deg = kPi / 180.0;
+  return {
+      // Inside by 28.5 m, heading towards the zone's centre with the east edge 89 m ahead: the
+      // steady way out (turn left) leads out of the area 2 steps later.
+      {.run = "Run23Step56",
+       .speed = 38.87011271,
+       .bank_limit_deg = 26.10398409,
+       .roll_rate_limit_deg = 34.56970873,
+       .step_seconds = 1.593634515,
+       .options_deg = {0.0, -22.13242982, 22.13242982},
+       .area_half = {1460.393935, 1018.8087},
+       .pose = {1371.2645, 568.0304, 300.0, -51.0029 * deg, -22.132430 * deg},
+       .zone_centre = {1382.8, 538.8},
+       .zone_radius = 60.0},
+      // Inside by 0.1 m, 30 m from the west edge: only the hard left turn leads steadily out.
+      {.run = "Run535Step51",
+       .speed = 35.14970962,
+       .bank_limit_deg = 25.90893023,
+       .roll_rate_limit_deg = 43.97760018,
+       .step_seconds = 1.74611314,
+       .options_deg = {0.0, -22.574503, 22.574503, -11.2872515, 11.2872515},
+       .area_half = {807.4817262, 832.8223495},
+       .pose = {-777.8263, 305.6680, 300.0, 99.0354 * deg, 25.908930 * deg},
+       .zone_centre = {-738.6, 321.7},
+       .zone_radius = 42.5},
+      // A new target's zone 9 m ahead that every admissible roll enters, 134 m from the south edge
+      // with a roll rate of 9 degrees a step: which entry leaves a way back out matters.
+      {.run = "Run1488Step18",
+       .speed = 25.35477685,
+       .bank_limit_deg = 21.09709138,
+       .roll_rate_limit_deg = 9.18583716,
+       .step_seconds = 1.857586759,
+       .options_deg = {0.0, -10.90394032, 10.90394032, -5.451970161, 5.451970161},
+       .area_half = {1306.283364, 715.8765121},
+       .pose = {-28.8362, -581.2767, 300.0, -62.0146 * deg, 0.0},
+       .zone_centre = {-2.1, -606.5},
+       .zone_radius = 27.3},
+  };
+}
+
+class JumpedZone : public ::testing::TestWithParam<JumpedZoneCase> {};
+
+TEST_P(JumpedZone, TheUavLeavesItWithoutLeavingTheArea) {
+  constexpr int kSteps = 40;
+  constexpr int kSamples = 64;  // per step, against the planner's 4
+  const JumpedZoneCase& c = GetParam();
+  UavParameters parameters;
+  parameters.speed = c.speed;
+  parameters.bank_limit = degreesToRadians(c.bank_limit_deg);
+  parameters.roll_rate_limit = degreesToRadians(c.roll_rate_limit_deg);
+  GeolocationPlannerConfig config;
+  std::vector<double> options;
+  for (double option : c.options_deg) options.push_back(degreesToRadians(option));
+  config.uavs.push_back(
+      {UavModel(parameters), BearingElevationCamera(CameraParameters()), options});
+  config.fixed_rolls = {0.0};
+  config.area.min_corner = -c.area_half;
+  config.area.max_corner = c.area_half;
+  config.safety_distance = c.zone_radius;  // a target known to 1 mm: the zone is this radius
+  config.zone_shift_sigmas = 0.0;
+  config.step_seconds = c.step_seconds;
+  config.settings.horizon = 3;
+  const GeolocationPlanner planner(config);
+  const GeolocationBelief belief = targetAt(c.zone_centre);
+  const NoGoZone zone = planner.safeRegion(belief).zones().front();
+  const UavModel& model = config.uavs[0].model;
+  auto distance = [&](const UavPose& at) {
+    return (Eigen::Vector2d(at.x, at.y) - zone.centre).norm();
+  };
+  UavPose pose = c.pose;
+  // Whether a step of `roll` from `from` stays clear of the zone (sampled finely).
+  auto clearOf = [&](const UavPose& from, double roll) {
+    for (int s = 1; s <= kSamples; ++s) {
+      const UavPose at = model.propagate(from, roll, c.step_seconds * s / kSamples);
+      if (zone.contains({at.x, at.y})) return false;
+    }
+    return true;
+  };
+  Plan<double> previous;
+  std::mt19937_64 unused(0);
+  for (int step = 0; step < kSteps; ++step) {
+    const GeolocationPlanningResult result =
+        planner.plan({pose}, belief, Objective(Measure::kMinEigenvalue, MatrixKind::kInformation),
+                     unused, Deadline::never(), &previous);
+    previous = result.plan;
+    const double roll = planner.firstControls(result, {pose}).front();
+    ASSERT_TRUE(model.admissible(pose, roll)) << "step " << step;
+    const bool was_inside = distance(pose) < zone.radius;
+    // Entering is forced only when no admissible roll keeps clear.
+    bool forced = !was_inside;
+    for (int k = 0; k <= 48 && forced; ++k) {
+      const double other = std::clamp(
+          pose.roll - parameters.roll_rate_limit + 2.0 * parameters.roll_rate_limit * k / 48,
+          -parameters.bank_limit, parameters.bank_limit);
+      forced = !clearOf(pose, other);
+    }
+    for (int s = 1; s <= kSamples; ++s) {
+      const UavPose at = model.propagate(pose, roll, c.step_seconds * s / kSamples);
+      ASSERT_TRUE(config.area.contains({at.x, at.y})) << "step " << step << " leaves the area";
+    }
+    const UavPose next = model.propagate(pose, roll, c.step_seconds);
+    if (was_inside) {
+      EXPECT_GE(distance(next), distance(pose)) << "step " << step << " goes deeper";
+    } else if (!forced) {
+      EXPECT_TRUE(clearOf(pose, roll)) << "step " << step << " enters the zone";
+    }
+    pose = next;
+  }
+  EXPECT_GE(distance(pose), zone.radius) << "still inside after " << kSteps << " steps";
+}
+
+INSTANTIATE_TEST_SUITE_P(StressRuns, JumpedZone, ::testing::ValuesIn(jumpedZoneCases()),
+                         [](const ::testing::TestParamInfo<JumpedZoneCase>& info) {
+                           return std::string(info.param.run);
+                         });
 
 Plan<double> planOf(const GeolocationPlanner& planner, const UavPose& pose,
                     const GeolocationBelief& belief, const Plan<double>* previous) {
