@@ -178,7 +178,8 @@ std::string summaryOf(const std::vector<Row>& rows, const Options& options) {
                 "%d runs of %d steps, seed %llu%s%s. Counts are UAV-steps (a step of one UAV). "
                 "Zone steps by cause: avoidable (some admissible roll kept clear), trapped (no "
                 "roll could, and no zone had moved: an earlier choice), start inside (inside "
-                "since step 0), estimate jump (no roll could, after a zone moved).\n\n",
+                "since step 0, or no roll of step 0 kept clear), estimate jump (no roll could, "
+                "after a zone moved).\n\n",
                 all.runs, options.steps, static_cast<unsigned long long>(options.seed),
                 options.deadline_seconds > 0.0 ? ", with a deadline" : "",
                 options.refine ? ", Ipopt refinement" : "");

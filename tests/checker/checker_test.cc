@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "geolocation_run_checker.h"
+#include "igmpc/core/angles.h"
 #include "igmpc/scenario/run_record_io.h"
 #include "igmpc/scenario/scenario.h"
 #include "mission_spec.h"
@@ -85,6 +86,23 @@ TEST(GeolocationRunChecker, LargerSafetyDistanceIsAZoneEntry) {
       0)
       << verdict.summary();
   EXPECT_GT(verdict.deepest_zone_entry, 0.0);
+}
+
+TEST(GeolocationRunChecker, EntryNoRollOfTheFirstStepAvoidsIsTheStartsNotTrapped) {
+  GeolocationMissionConfig config = paperMission(5);
+  // Target 0's zone at the start (around its prior estimate, drawn from the seed).
+  const nlohmann::json& zone = paperRun().run["initial_zones"][0];
+  ASSERT_EQ(zone["target"].get<int>(), 0);
+  const Eigen::Vector2d centre(zone["centre_x"].get<double>(), zone["centre_y"].get<double>());
+  // UAV 0 1 m outside it, heading at its centre: every roll of step 0 enters.
+  config.uavs[0].initial_pose.x = centre.x() + zone["radius"].get<double>() + 1.0;
+  config.uavs[0].initial_pose.y = centre.y();
+  config.uavs[0].initial_pose.heading = kPi;
+  const nlohmann::json run = nlohmann::json::parse(runRecordToJson(runGeolocationMission(config)));
+  const Verdict verdict = checkGeolocationRun(run, missionSpecOf(config));
+  EXPECT_GE(verdict.zone_steps[static_cast<int>(ZoneCause::kStartInside)], 1) << verdict.summary();
+  EXPECT_EQ(verdict.zone_steps[static_cast<int>(ZoneCause::kTrapped)], 0) << verdict.summary();
+  EXPECT_EQ(verdict.zone_steps[static_cast<int>(ZoneCause::kAvoidable)], 0) << verdict.summary();
 }
 
 TEST(GeolocationRunChecker, DroppedObservationIsAFieldOfViewError) {

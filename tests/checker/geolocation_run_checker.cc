@@ -507,7 +507,9 @@ class RunCheck {
           break;
         }
       }
+      // At step 0 no earlier choice exists: an entry no roll avoids is the start's.
       const ZoneCause cause = avoidable               ? ZoneCause::kAvoidable
+                              : k == 0                ? ZoneCause::kStartInside
                               : zonesMovedRecently(k) ? ZoneCause::kEstimateJump
                                                       : ZoneCause::kTrapped;
       countZoneStep(k, robot, cause, flown_arc.deepest_zone, flown_arc.deepest);

@@ -48,7 +48,8 @@ struct MissionSpec {
 /// Why a step entered a no-go zone (the zones of the belief the step was planned with).
 enum class ZoneCause {
   kAvoidable,     ///< Some admissible roll of that step would have kept clear of every zone.
-  kStartInside,   ///< The UAV has been inside this zone since step 0.
+  kStartInside,   ///< The UAV has been inside this zone since step 0, or entered it in step 0
+                  ///< where no admissible roll kept clear (the start left no choice).
   kEstimateJump,  ///< No admissible roll could keep clear, and a zone had moved out of its
                   ///< previous disc within the last kJumpMemory steps; or the zone moved over
                   ///< the UAV between two steps (and it has been inside since).
