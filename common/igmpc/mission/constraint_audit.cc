@@ -142,9 +142,11 @@ std::vector<ViolationEvent> ConstraintAudit::audit(int step, const std::vector<U
           break;
         }
       }
-      const ViolationCause cause = !avoidable && zonesMovedRecently(step)
-                                       ? ViolationCause::kEstimateJump
-                                       : ViolationCause::kAvoidable;
+      // At step 0 no earlier choice exists: an entry no roll avoids is the start's.
+      const ViolationCause cause = avoidable                  ? ViolationCause::kAvoidable
+                                   : step == 0                ? ViolationCause::kStartInside
+                                   : zonesMovedRecently(step) ? ViolationCause::kEstimateJump
+                                                              : ViolationCause::kAvoidable;
       found.push_back({step, robots_[i], deepest_zone, cause, deepest});
       // A step that ends inside a zone leaves the UAV there for this cause.
       for (const NoGoZone& zone : region.zones()) {

@@ -14,7 +14,8 @@ namespace igmpc {
 /// Why a UAV's step broke a hard constraint in force when it was planned.
 enum class ViolationCause {
   kAvoidable,     ///< Some admissible roll of that step would have kept clear (a choice).
-  kStartInside,   ///< The UAV has been inside this zone since step 0 (it started there).
+  kStartInside,   ///< The UAV has been inside this zone since step 0 (it started there), or
+                  ///< entered it in step 0 where no admissible roll kept clear.
   kEstimateJump,  ///< No admissible roll could keep clear, after an update moved a zone
                   ///< out of its previous disc within the last few steps.
 };

@@ -102,6 +102,17 @@ TEST(ConstraintAudit, AZoneNoRollEscapesWithoutAJumpIsAvoidable) {
   EXPECT_EQ(checker.counts().estimate_jump, 0);
 }
 
+TEST(ConstraintAudit, AnEntryNoRollOfTheFirstStepAvoidsIsTheStarts) {
+  ConstraintAudit checker = audit();
+  // The wall of the test above 40 m ahead of the start: no earlier choice put the UAV there.
+  const SafeRegion wall = regionWith({{TargetId(0), {40.0 + 400.0, 0.0}, 400.0}});
+  const auto events = checker.audit(0, {kStart}, {0.0}, wall);
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].cause, ViolationCause::kStartInside);
+  EXPECT_EQ(checker.counts().start_inside, 1);
+  EXPECT_EQ(checker.counts().avoidable, 0);
+}
+
 TEST(ConstraintAudit, LeavingTheAreaIsCounted) {
   ConstraintAudit checker = audit();
   const UavPose edge{990.0, 0.0, 400.0, 0.0, 0.0};
