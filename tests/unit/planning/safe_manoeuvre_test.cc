@@ -223,5 +223,83 @@ TEST(SafeManoeuvre, InsideIsTheLoiterWhenOneIsClearAndKeepsClearOtherwise) {
   EXPECT_GT(longer, 10);
 }
 
+TEST(EscapeManoeuvre, LeavesAZoneOverTheUavNoDeeperInsideTheAreaToAClearLoiter) {
+  // A zone over the UAV (an estimate jumped), often near the edge, and two more elsewhere. What
+  // the escape flies, sampled 16 times finer than the planner samples it: inside the area; in a
+  // zone it starts a step in, no nearer the centre at the step's end; into no other zone; and
+  // then the loiter it ends on, for a full turn, clear of everything.
+  const WorkingArea area = square(700.0);
+  const UavModel model(gentleUav());
+  const double full_turn_steps =
+      std::ceil(2.0 * kPi / (std::abs(model.turnRate(gentleUav().bank_limit)) * kStep)) + 1;
+  std::mt19937_64 random(1818);
+  std::uniform_real_distribution<double> near_edge(500.0, 690.0);
+  std::uniform_real_distribution<double> angle(-kPi, kPi);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::uniform_real_distribution<double> radius(20.0, 120.0);
+  std::uniform_int_distribution<int> option(0, 2);
+  const double options[] = {0.0, degreesToRadians(-15.0), degreesToRadians(15.0)};
+  int escapes = 0, none = 0;
+  for (int instance = 0; instance < 400; ++instance) {
+    const double along = angle(random);
+    const UavPose pose{near_edge(random) * std::cos(along) /
+                           std::max(std::abs(std::cos(along)), std::abs(std::sin(along))),
+                       near_edge(random) * std::sin(along) /
+                           std::max(std::abs(std::cos(along)), std::abs(std::sin(along))),
+                       400.0, angle(random), options[option(random)]};
+    if (!area.contains({pose.x, pose.y})) continue;
+    std::vector<NoGoZone> zones;
+    const double over = radius(random);
+    const double offset = over * unit(random);
+    const double bearing = angle(random);
+    zones.push_back({TargetId(0),
+                     Eigen::Vector2d(pose.x, pose.y) +
+                         offset * Eigen::Vector2d(std::cos(bearing), std::sin(bearing)),
+                     over});
+    std::uniform_real_distribution<double> inside(-700.0, 700.0);
+    for (int z = 1; z < 3; ++z) {
+      NoGoZone zone{TargetId(z), Eigen::Vector2d(inside(random), inside(random)), radius(random)};
+      if (!zone.contains({pose.x, pose.y})) zones.push_back(zone);
+    }
+    const GeolocationPrediction problem = problemAt(pose, zones, area);
+    const std::optional<std::vector<double>> rolls = problem.escapeManoeuvre(0, 12);
+    if (!rolls) {
+      ++none;
+      continue;
+    }
+    ++escapes;
+    UavPose at = pose;
+    for (std::size_t step = 0; step < rolls->size(); ++step) {
+      const double roll = (*rolls)[step];
+      ASSERT_TRUE(model.admissible(at, roll)) << "instance " << instance << " step " << step;
+      const Eigen::Vector2d start(at.x, at.y);
+      for (int s = 1; s <= kFlightSamples; ++s) {
+        const UavPose sample = model.propagate(at, roll, kStep * s / kFlightSamples);
+        const Eigen::Vector2d point(sample.x, sample.y);
+        EXPECT_TRUE(area.contains(point)) << "instance " << instance << " step " << step;
+        for (const NoGoZone& zone : zones) {
+          if (zone.contains(start)) continue;
+          EXPECT_FALSE(zone.contains(point)) << "instance " << instance << " step " << step;
+        }
+      }
+      const UavPose end = model.propagate(at, roll, kStep);
+      for (const NoGoZone& zone : zones) {
+        if (!zone.contains(start)) continue;
+        EXPECT_GE((Eigen::Vector2d(end.x, end.y) - zone.centre).norm(),
+                  (start - zone.centre).norm())
+            << "instance " << instance << " step " << step << " goes deeper";
+      }
+      at = end;
+    }
+    const std::vector<double> loiter{rolls->back()};
+    EXPECT_NE(loiter.front(), 0.0) << "instance " << instance << ": ends rolled in";
+    EXPECT_GE(clearance(model, at, loiter, static_cast<int>(full_turn_steps), zones, area), 0.0)
+        << "instance " << instance;
+  }
+  // Both outcomes occur: an escape exists, and none does (a zone too big to leave in 8 steps).
+  EXPECT_GT(escapes, 100);
+  EXPECT_GT(none, 10);
+}
+
 }  // namespace
 }  // namespace igmpc
