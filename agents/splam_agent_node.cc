@@ -9,6 +9,7 @@
 #include "igmpc/dds/mission_ids.h"
 #include "igmpc/dds/stop_signal.h"
 #include "igmpc/logging.h"
+#include "igmpc/mission/splam_robot_step.h"
 #include "igmpc/planning/splam_prediction.h"
 
 namespace igmpc::runtime {
@@ -71,130 +72,46 @@ AgentReport SplamAgentNode::run() {
       {dds::Role::kAgent, options_.robot, 0, dds::NodeState::kRunning, config_.name},
       options_.heartbeat_period_seconds);
 
-  // As runSplamMission (common/igmpc/mission/splam_mission.cc), step for step.
-  const UnicycleModel motion(config_.control_noise);
-  const RangeBearingSensor sensor(config_.sensor);
-  const EkfSlam filter(motion, sensor);
-  std::mt19937_64 random(MissionSeeds::from(config_.seed).planner);
-  std::vector<UnicycleControl> options;
-  for (double turn_rate : config_.turn_rate_options)
-    options.push_back({config_.velocity, turn_rate});
-  const UnicycleControl fixed{config_.velocity, config_.fixed_turn_rate};
-  SlamBelief belief;
-  belief.mean = config_.initial_pose;
-  belief.covariance = config_.initial_covariance;
-
-  MissionRecord& record = record_;
-  record.scenario = config_.name;
-  record.mission = "splam";
-  record.strategy = strategyName(config_.planner.strategy);
-  record.horizon = config_.planner.strategy == Strategy::kGreedy ? 1 : config_.planner.horizon;
-  record.options = static_cast<int>(options.size());
-  record.seed = config_.seed;
-  record.steps = config_.steps;
-  record.step_seconds = config_.step_seconds;
-  record.matrix_kind = "covariance";
-  record.area_min_x = config_.area.min_corner.x();
-  record.area_min_y = config_.area.min_corner.y();
-  record.area_max_x = config_.area.max_corner.x();
-  record.area_max_y = config_.area.max_corner.y();
-  record.robots.push_back({config_.robot, {}, {}, {}});
-  for (const SimulatedFeature& feature : config_.features) {
-    record.targets.push_back({feature.id, {feature.position.x(), feature.position.y()}, {}, {}});
-  }
-  const Objective reported(Measure::kTracePerRow, MatrixKind::kCovariance);
-  record.final_objective_name = reported.name();
-
-  auto observeAndUpdate = [&](int step) {
+  // The same step object as runSplamMission (igmpc run), fed from the simulator's topics.
+  SplamRobotStep robot(config_);
+  // Waits for the observations and the true pose of `step`; false if they never came.
+  auto awaitStep = [&](int step) {
     endpoint_.validator().setOldestStep(dds::Topic::kRangeBearingObservations, step);
     endpoint_.validator().setOldestStep(dds::Topic::kPlanarPoseTruth, step);
+    auto arrived = [&] { return observations_.contains(step) && truths_.contains(step); };
     while (!dds::stopRequested() && !simulatorGone()) {
-      if (waitFor([&] { return observations_.contains(step) && truths_.contains(step); },
-                  Clock::now() + std::chrono::seconds(1))) {
-        break;
-      }
+      if (waitFor(arrived, Clock::now() + std::chrono::seconds(1))) break;
     }
-    if (!observations_.contains(step) || !truths_.contains(step)) return false;
-    const std::vector<RangeBearingObservation>& observations = observations_.at(step);
-    for (const RangeBearingObservation& observation : observations) {
-      record.observations.push_back({step,
-                                     config_.robot,
-                                     observation.feature,
-                                     {observation.measurement(0), observation.measurement(1)}});
-    }
-    belief = filter.update(belief, observations);
-    return true;
+    return arrived();
   };
-  auto recordState = [&](int step) {
-    const PlanarPose& truth = truths_.at(step);
-    record.robots[0].poses.push_back({truth(0), truth(1), truth(2)});
-    record.robots[0].estimated_poses.push_back({belief.mean(0), belief.mean(1), belief.mean(2)});
-    for (TargetTrack& track : record.targets) {
-      const int index = belief.featureIndex(track.id);
-      track.estimates.push_back(
-          index < 0 ? std::vector<double>{}
-                    : std::vector<double>{belief.feature(index).x(), belief.feature(index).y()});
-    }
-    const Objective objective =
-        objectiveAt(config_.objective_schedule, MatrixKind::kCovariance, step);
-    record.objective_names.push_back(objective.name());
-    record.objective_values.push_back(objective.value(belief.covariance));
+  auto forget = [&](int step) {
     observations_.erase(step);
     truths_.erase(step);
   };
 
   log()->info("agent {} (splam): {} in {} mode", options_.robot.value, config_.name,
               dds::stepModeName(options_.mode));
-  if (observeAndUpdate(0)) {
-    recordState(0);
-    record.initial_zones = zoneRecords(splamSafeRegion(belief, config_));
-    Plan<UnicycleControl> plan;  // the last step's plan (empty before the first), as igmpc run
+  if (awaitStep(0)) {
+    robot.start(observations_.at(0), truths_.at(0));
+    forget(0);
     for (int k = 0; k < config_.steps; ++k) {
       heartbeat.update(k, dds::NodeState::kRunning);
-      const Objective objective =
-          objectiveAt(config_.objective_schedule, MatrixKind::kCovariance, k);
-      const SplamPrediction problem(filter, belief, options, splamSafeRegion(belief, config_),
-                                    objective, config_.step_seconds);
       double budget = config_.planner.deadline_seconds;
       if (options_.mode == dds::StepMode::kRealTime) {
         budget = std::min(budget, options_.real_time_plan_fraction * config_.step_seconds);
       }
-      const auto start = Clock::now();
-      plan = planWithStrategy(problem, config_.planner, std::span(&fixed, 1), random,
-                              Deadline::in(budget), &plan);
-      record.planning_seconds.push_back(
-          std::chrono::duration<double>(Clock::now() - start).count());
-      recordDeadline(budget, record.planning_seconds.back(), &record);
-      record.horizon_steps.push_back(plan.horizonSteps());
-      record.horizon_doublings += plan.doublings;
-      record.planner_timeouts += plan.status == PlannerStatus::kTimeout ? 1 : 0;
-      record.infeasible_steps += plan.status == PlannerStatus::kInfeasible ? 1 : 0;
-      const UnicycleControl control =
-          plan.empty() ? options.front() : plan.controls.front().front();
-      SplamPrediction::Node next;
-      const bool feasible = problem.expand(problem.root(), std::span(&control, 1), 1, &next);
-      if (!feasible) ++record.constraint_violations;
-      record.robots[0].controls.push_back({control.velocity, control.turn_rate});
+      const UnicycleControl control = robot.plan(budget);
       endpoint_.publish(dds::UnicycleCommandSample{config_.robot, k, control});
-      report_.steps.push_back({k, control.turn_rate, false, feasible, true, 0, 0});
-
-      belief = filter.predict(belief, control, config_.step_seconds);
-      if (!observeAndUpdate(k + 1)) break;
-      recordState(k + 1);
+      report_.steps.push_back(
+          {k, control.turn_rate, false, robot.lastControlFeasible(), true, 0, 0});
+      if (!awaitStep(k + 1)) break;
+      robot.advance(control, observations_.at(k + 1), truths_.at(k + 1));
+      forget(k + 1);
       report_.steps_done = k + 1;
     }
   }
   report_.completed = report_.steps_done == config_.steps && !dds::stopRequested();
-  if (report_.completed) {
-    for (TargetTrack& track : record.targets) {
-      const int index = belief.featureIndex(track.id);
-      if (index < 0) continue;
-      const Eigen::Matrix2d block = belief.covariance.block<2, 2>(3 + 2 * index, 3 + 2 * index);
-      track.final_matrix = {block(0, 0), block(0, 1), block(1, 0), block(1, 1)};
-    }
-    record.final_objective_value = reported.value(belief.covariance);
-    record.final_zones = zoneRecords(splamSafeRegion(belief, config_));
-  }
+  if (report_.completed) record_ = robot.finish();
   report_.stopped = dds::stopRequested();
   heartbeat.update(report_.steps_done,
                    report_.completed ? dds::NodeState::kFinished : dds::NodeState::kStopping);

@@ -17,6 +17,7 @@ add_library(igmpc_core
   igmpc/mission/mission_record.cc
   igmpc/mission/objective_schedule.cc
   igmpc/mission/splam_mission.cc
+  igmpc/mission/splam_robot_step.cc
   igmpc/mission/truth_linearised_covariance.cc
   igmpc/models/uav_model.cc
   igmpc/models/unicycle_model.cc

@@ -14,7 +14,8 @@ SplamSimulatorNode::SplamSimulatorNode(const SplamMissionConfig& config, dds::Tr
                                        SimulatorNodeOptions options)
     : config_(config),
       options_(options),
-      motion_(config.control_noise),
+      // The simulated robot's noise, as runSplamMission's: the filter's Sigma times the scale.
+      motion_(config.simulated_noise_scale * config.control_noise),
       sensor_(config.sensor),
       simulator_(motion_, sensor_, config.initial_pose, config.features, config.step_seconds,
                  MissionSeeds::from(config.seed).simulator),
@@ -33,6 +34,9 @@ bool SplamSimulatorNode::agentLive() const {
 void SplamSimulatorNode::handle(const dds::Sample& sample, int current_step) {
   if (const auto* heartbeat = std::get_if<dds::HeartbeatSample>(&sample)) {
     dds::reportRival(peers_.record(*heartbeat, Clock::now()), *heartbeat, "simulator");
+    if (heartbeat->role == dds::Role::kAgent && heartbeat->state == dds::NodeState::kRunning) {
+      agent_step_ = std::max(agent_step_, heartbeat->step);
+    }
   } else if (const auto* command = std::get_if<dds::UnicycleCommandSample>(&sample)) {
     if (command->robot != config_.robot) return;
     if (command->step < current_step) {
@@ -79,6 +83,14 @@ SimulatorReport SplamSimulatorNode::run() {
   }
   if (!peers_.seen(dds::Role::kAgent, config_.robot)) {
     log()->warn("simulator: the SPLAM agent did not appear; the robot repeats its control");
+  }
+  // The SPLAM simulator keeps no journal: restarted into a mission under way it would start the
+  // world again at step 0 under an agent that is past it.
+  if (agent_step_ > 0) {
+    throw InvalidArgument("the SPLAM mission is already at step " + std::to_string(agent_step_) +
+                          " (its agent says so): a restarted SPLAM simulator cannot go on from "
+                          "there, and starting the world again at step 0 would mix two worlds. "
+                          "Start a new mission");
   }
   log()->info("simulator: {} (splam) in {} mode, {} features, {} steps", config_.name,
               dds::stepModeName(options_.mode), config_.features.size(), config_.steps);

@@ -1,5 +1,7 @@
 #include "paper_tables.h"
 
+#include "igmpc/build_info/build_info.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -122,12 +124,16 @@ Eigen::Matrix3d oneStepProcessCovariance(const SplamMissionConfig& config) {
 }
 
 /// What an experiment's trials depend on besides their labels, for TrialRunner's settings.txt:
-/// the mission length, the options that change a trial (`own_settings`: the experiment's own,
-/// one "name: value" line each) and the scenario file's text.
+/// the build (a row of another commit may be another planner's), the mission length, the
+/// options that change a trial (`own_settings`: the experiment's own, one "name: value" line
+/// each) and the scenario file's text.
 std::string trialSettings(const ExperimentOptions& options, const std::string& experiment,
                           int steps, const std::string& own_settings = "") {
   const std::string text = readInputFile(options.scenario, kMaxScenarioBytes, "a scenario");
-  return "experiment: " + experiment + "\nsteps: " + std::to_string(steps) + "\nmax_doublings: " +
+  const BuildInfo& build = buildInfo();
+  return "igmpc: " + std::string(build.version) + ", commit " + std::string(build.commit) + ", " +
+         std::string(build.tree) + " tree\nexperiment: " + experiment +
+         "\nsteps: " + std::to_string(steps) + "\nmax_doublings: " +
          (options.max_doublings ? std::to_string(*options.max_doublings)
                                 : std::string("the scenario's")) +
          "\n" + own_settings + "scenario text:\n" + text;
@@ -188,10 +194,10 @@ void runTable2(const ExperimentOptions& options) {
 
   std::vector<std::string> metrics;
   for (int checkpoint : checkpoints) metrics.push_back("info_at_" + std::to_string(checkpoint));
-  for (const char* name : {"constraint_violations", "horizon_doublings", "targets_observed",
-                           "mean_planning_ms", "max_planning_ms", "violations_avoidable",
-                           "violations_start_inside", "violations_estimate_jump",
-                           "area_violation_steps"}) {
+  for (const char* name :
+       {"constraint_violations", "horizon_doublings", "targets_observed", "mean_planning_ms",
+        "max_planning_ms", "violations_avoidable", "violations_start_inside",
+        "violations_estimate_jump", "area_violation_steps"}) {
     metrics.push_back(name);
   }
   TrialRunner runner(options.out + "/results.csv", {"strategy", "horizon", "trial", "seed"},
@@ -268,9 +274,9 @@ void runTable2(const ExperimentOptions& options) {
     std::string text = format("%.0f", steps) + " in " + std::to_string(trials_with_any) + " of " +
                        std::to_string(metrics.size()) + " trials";
     if (steps > 0.0) {
-      text += " (UAV-steps: " + format("%.0f", avoidable) + " avoidable, " +
-              format("%.0f", jumps) + " estimate jump, " + format("%.0f", start_inside) +
-              " start inside, " + format("%.0f", area) + " area)";
+      text += " (UAV-steps: " + format("%.0f", avoidable) + " avoidable, " + format("%.0f", jumps) +
+              " estimate jump, " + format("%.0f", start_inside) + " start inside, " +
+              format("%.0f", area) + " area)";
     }
     return text;
   };
@@ -278,9 +284,15 @@ void runTable2(const ExperimentOptions& options) {
   ReportTable table;
   table.caption = "Table 2: Info = min eig(I(T0)) averaged over " + std::to_string(options.trials) +
                   " trials; Ratio = Info / Info(greedy)";
-  table.header = {"N",          "Loop",        "Nw",
-                  "Info",       "Ratio",       "paper Info",
-                  "paper Ratio", "steps violating a constraint", "mean plan [ms]"};
+  table.header = {"N",
+                  "Loop",
+                  "Nw",
+                  "Info",
+                  "Ratio",
+                  "paper Info",
+                  "paper Ratio",
+                  "steps violating a constraint",
+                  "mean plan [ms]"};
   std::vector<LineSeries> series;
   for (std::size_t c = 0; c < checkpoints.size(); ++c) {
     LineSeries line{"Loop " + std::to_string(checkpoints[c]), {}, true};
@@ -300,8 +312,7 @@ void runTable2(const ExperimentOptions& options) {
       }
       table.rows.push_back({variant.label(), std::to_string(checkpoints[c]),
                             variant.strategy == Strategy::kFixed ? "NA" : "3", format("%.4f", info),
-                            format("%.2f", ratio), paper_info, paper_ratio,
-                            violationText(variant),
+                            format("%.2f", ratio), paper_info, paper_ratio, violationText(variant),
                             format("%.1f", metricMean(variant, checkpoints.size() + 3))});
       line.points.emplace_back(variant.horizon, ratio);
     }
@@ -310,10 +321,11 @@ void runTable2(const ExperimentOptions& options) {
   // Section 4.2.1's check of the fixed path.
   const TableRow fixed{Strategy::kFixed, 0};
   const double fixed_observed = metricMean(fixed, checkpoints.size() + 2);
-  std::string check = "Fixed path check (Section 4.2.1): steps violating a no-go zone or the "
-                      "boundary " + violationText(fixed) + ", mean targets observed " +
-                      format("%.1f", fixed_observed) + " of " +
-                      std::to_string(base->targets.size()) + ".";
+  std::string check =
+      "Fixed path check (Section 4.2.1): steps violating a no-go zone or the "
+      "boundary " +
+      violationText(fixed) + ", mean targets observed " + format("%.1f", fixed_observed) + " of " +
+      std::to_string(base->targets.size()) + ".";
 
   LineChart chart;
   chart.title = "Table 2: Ratio against N";

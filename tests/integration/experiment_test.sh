@@ -51,9 +51,18 @@ cp "$out/t1levels/results.csv" "$out/t1levels.csv"
 status=0
 "$igmpc" experiment table1 --trials 2 --steps 12 --horizons 3 --jobs 2 --noise-levels 0.03/3,0.12/12 \
   --initial-covariance scenario --simulated-noise-scale 0 --out "$out/t1levels" >"$out/t1mixed.log" 2>&1 || status=$?
-[ "$status" -eq 1 ] && grep -q "settings.txt:5: these trials were run with other settings" "$out/t1mixed.log" \
+[ "$status" -eq 1 ] && grep -q "settings.txt:6: these trials were run with other settings" "$out/t1mixed.log" \
   && cmp -s "$out/t1levels/results.csv" "$out/t1levels.csv" \
   || { cat "$out/t1mixed.log"; fail "a resume with another --simulated-noise-scale was not refused"; }
+# So is a directory of another build (its rows may be another planner's): the same command, with
+# the settings of a build at another commit.
+sed -i '1s/commit [0-9a-z]*/commit 0123456789abcdef/' "$out/t1levels/settings.txt"
+status=0
+"$igmpc" experiment table1 --trials 2 --steps 12 --horizons 3 --jobs 2 --noise-levels 0.03/3,0.12/12 \
+  --initial-covariance scenario --out "$out/t1levels" >"$out/t1build.log" 2>&1 || status=$?
+[ "$status" -eq 1 ] && grep -q "settings.txt:1: these trials were run with other settings" "$out/t1build.log" \
+  && cmp -s "$out/t1levels/results.csv" "$out/t1levels.csv" \
+  || { cat "$out/t1build.log"; fail "a resume of another build's trials was not refused"; }
 status=0
 "$igmpc" experiment table1 --noise-levels 0.03 --out "$out/bad" >"$out/bad.log" 2>&1 || status=$?
 [ "$status" -eq 2 ] && grep -q "noise level '0.03': expected VELOCITY_VARIANCE/TURN_RATE_VARIANCE" "$out/bad.log" \

@@ -63,6 +63,7 @@ constexpr Range kHeadingStddev{0.0, 180.0, false, "at most half a turn"};
 constexpr Range kStepSeconds{0.0, 1e4, true, "seconds a control is held"};
 /// Speeds [m/s]: with the longest step a step stays inside the frame.
 constexpr Range kSpeed{0.0, 1e3, true, "metres per second"};
+constexpr Range kNoiseScale{0.0, 100.0, false, "a factor on the modelled control noise"};
 /// The regulariser of a first ray's information [1/m^2]: at most a prior of 1 mm.
 constexpr Range kRegulariser{0.0, 1e6, false, "the information of a 1 mm prior at most"};
 /// A target prior's largest standard deviation over its smallest: the prior's condition number
@@ -370,6 +371,7 @@ class ScenarioReader {
     if (file.has_threads()) {
       settings.threads = integerInRange(path + ".threads", file.threads(), 1, 256);
     }
+    if (file.has_tie_break()) settings.tie_break = file.tie_break();
     // The core's own validator stays the authority on what it accepts.
     if (const std::string problem = settings.validate(); !problem.empty()) {
       throw ScenarioError(source_ + ": " + path + "." + problem);
@@ -711,6 +713,10 @@ class ScenarioReader {
     }
     if (file.has_safety_distance()) {
       config.safety_distance = within(path + ".safety_distance", file.safety_distance(), kDistance);
+    }
+    if (file.has_simulated_noise_scale()) {
+      config.simulated_noise_scale =
+          within(path + ".simulated_noise_scale", file.simulated_noise_scale(), kNoiseScale);
     }
     config.planner = planner(path + ".planner", file.planner(), /*refinable=*/false);
     config.objective_schedule =

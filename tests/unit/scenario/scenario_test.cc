@@ -175,6 +175,24 @@ TEST(Scenario, UnsetFieldsKeepTheCoreDefaults) {
   EXPECT_EQ(mission.seed, 7u);
 }
 
+TEST(Scenario, TeamSearchAndTieBreakDefaultToAutoAndOnAndCanBeSet) {
+  const auto planner = [](const std::string& text) {
+    return std::get<GeolocationMissionConfig>(parseScenario(text, "test.textproto").mission)
+        .planner;
+  };
+  const PlannerSettings defaults = planner(kGeolocation);
+  EXPECT_EQ(defaults.team_search, TeamSearch::kAuto);
+  EXPECT_TRUE(defaults.tie_break);
+  const PlannerSettings set = planner(replaced(
+      kGeolocation, "  area {", "  planner { team_search: \"exact\" tie_break: false }\n  area {"));
+  EXPECT_EQ(set.team_search, TeamSearch::kExact);
+  EXPECT_FALSE(set.tie_break);
+  EXPECT_EQ(errorOf(replaced(kGeolocation, "  area {",
+                             "  planner { team_search: \"clever\" }\n  area {")),
+            "test.textproto: geolocation.planner.team_search: must be exact, coordinate_descent "
+            "or auto, got \"clever\"");
+}
+
 TEST(Scenario, ObjectiveScheduleKeepsItsPhasesInOrder) {
   const Scenario scenario = parseScenario(
       replaced(kGeolocation, "  area {",
