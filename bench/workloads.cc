@@ -33,21 +33,19 @@ GeolocationMissionConfig geolocationTeam(const std::string& scenario_directory, 
   };
   // After the paper's two UAVs: the third of largerGeolocation, then five more at their own
   // altitudes, near the edges of the working area and heading into it.
-  static const std::vector<Start> kMoreUavs = {{-150.0, 300.0, -60.0, 160.0, 15.0},
-                                               {-500.0, -300.0, 45.0, 200.0, -20.0},
-                                               {600.0, -300.0, 135.0, 250.0, 20.0},
-                                               {600.0, 700.0, -135.0, 300.0, -20.0},
-                                               {-500.0, 700.0, -45.0, 350.0, 20.0},
-                                               {150.0, -450.0, 90.0, 500.0, -20.0}};
+  static const std::vector<Start> kMoreUavs = {
+      {-150.0, 300.0, -60.0, 160.0, 15.0}, {-500.0, -300.0, 45.0, 200.0, -20.0},
+      {600.0, -300.0, 135.0, 250.0, 20.0}, {600.0, 700.0, -135.0, 300.0, -20.0},
+      {-500.0, 700.0, -45.0, 350.0, 20.0}, {150.0, -450.0, 90.0, 500.0, -20.0}};
   // After the paper's three targets: the seven of largerGeolocation, then 30 more.
   static const std::vector<Eigen::Vector2d> kMoreTargets = {
-      {200.0, -150.0},  {-250.0, 0.0},    {60.0, -220.0},   {250.0, 200.0},   {-150.0, -250.0},
-      {0.0, 260.0},     {180.0, 0.0},     {-623.0, -463.0}, {-325.0, -87.0},  {-165.0, 136.0},
-      {75.0, 559.0},    {359.0, 716.0},   {525.0, -410.0},  {-622.0, 231.0},  {-327.0, 559.0},
-      {-212.0, 755.0},  {59.0, -366.0},   {324.0, -195.0},  {599.0, 148.0},   {-569.0, 836.0},
-      {-385.0, -373.0}, {-78.0, -150.0},  {78.0, 145.0},    {404.0, 401.0},   {509.0, 806.0},
-      {-565.0, -162.0}, {-439.0, 94.0},   {-210.0, 519.0},  {36.0, 803.0},    {381.0, -435.0},
-      {624.0, -162.0},  {-638.0, 478.0},  {-381.0, 774.0},  {-163.0, -371.0}, {95.0, -83.0},
+      {200.0, -150.0},  {-250.0, 0.0},   {60.0, -220.0},   {250.0, 200.0},   {-150.0, -250.0},
+      {0.0, 260.0},     {180.0, 0.0},    {-623.0, -463.0}, {-325.0, -87.0},  {-165.0, 136.0},
+      {75.0, 559.0},    {359.0, 716.0},  {525.0, -410.0},  {-622.0, 231.0},  {-327.0, 559.0},
+      {-212.0, 755.0},  {59.0, -366.0},  {324.0, -195.0},  {599.0, 148.0},   {-569.0, 836.0},
+      {-385.0, -373.0}, {-78.0, -150.0}, {78.0, 145.0},    {404.0, 401.0},   {509.0, 806.0},
+      {-565.0, -162.0}, {-439.0, 94.0},  {-210.0, 519.0},  {36.0, 803.0},    {381.0, -435.0},
+      {624.0, -162.0},  {-638.0, 478.0}, {-381.0, 774.0},  {-163.0, -371.0}, {95.0, -83.0},
       {416.0, 158.0},   {525.0, 561.0}};
   GeolocationMissionConfig config = paperGeolocation(scenario_directory);
   const int paper_uavs = static_cast<int>(config.uavs.size());
@@ -90,43 +88,28 @@ SplamMissionConfig paperSplam(const std::string& scenario_directory) {
 }
 
 GeolocationWorkload::GeolocationWorkload(const GeolocationMissionConfig& config)
-    : config_(config),
-      planner_(geolocationPlannerConfig(config)),
-      simulator_(geolocationSimulator(config)),
-      belief_(initialGeolocationBelief(config)) {}
+    : config_(config), centre_(config_), simulator_(geolocationSimulator(config_)) {
+  centre_.start(simulator_.poses());
+}
 
 GeolocationPrediction GeolocationWorkload::problem() const {
   const Objective objective =
-      objectiveAt(config_.objective_schedule, MatrixKind::kInformation, step_);
-  return GeolocationPrediction(planner_.config().uavs, simulator_.poses(), belief_,
-                               planner_.planningRegion(simulator_.poses(), belief_), objective,
+      objectiveAt(config_.objective_schedule, MatrixKind::kInformation, step());
+  const GeolocationPlanner& planner = centre_.planner();
+  return GeolocationPrediction(planner.config().uavs, simulator_.poses(), belief(),
+                               planner.planningRegion(simulator_.poses(), belief()), objective,
                                config_.step_seconds, config_.arc_samples);
 }
 
 void GeolocationWorkload::advance(const Plan<double>& plan) {
   GeolocationPlanningResult result;
   result.plan = plan;
-  const std::vector<double> controls = planner_.firstControls(result, simulator_.poses());
-  simulator_.advance(controls);
-  const std::vector<CameraObservation> observations = simulator_.observe();
-  std::vector<InformationContribution> contributions;
-  std::vector<CameraObservation> detections;
-  std::map<int, RobotView> views;
-  for (std::size_t i = 0; i < config_.uavs.size(); ++i) {
-    const RobotId id = config_.uavs[i].id;
-    const BearingElevationCamera& camera = planner_.config().uavs[i].camera;
-    views[id.value] = {&camera, simulator_.poses()[i]};
-    std::vector<CameraObservation> own;
-    for (const CameraObservation& observation : observations) {
-      if (observation.robot == id) own.push_back(observation);
-    }
-    RobotStepOutput output = robotStepOutput(camera, simulator_.poses()[i], belief_, own);
-    contributions.insert(contributions.end(), output.contributions.begin(),
-                         output.contributions.end());
-    detections.insert(detections.end(), output.detections.begin(), output.detections.end());
-  }
-  belief_ = fuseStep(belief_, contributions, detections, views, config_.initialisation);
-  ++step_;
+  const std::vector<UavPose> poses = simulator_.poses();
+  simulator_.advance(centre_.planner().firstControls(result, poses));
+  // The bench plans outside the centre: the step is recorded as not planned by it.
+  const GeolocationStepRecord record{
+      step(), poses, simulator_.poses(), simulator_.observe(), false, PlanningSummary{}, 0.0};
+  centre_.advance(record, centre_.teamOutput(record.next_poses, record.observations));
 }
 
 SplamWorkload::SplamWorkload(const SplamMissionConfig& config)

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "igmpc/estimation/ekf_slam.h"
+#include "igmpc/mission/geolocation_fusion_centre.h"
 #include "igmpc/mission/geolocation_mission.h"
 #include "igmpc/mission/splam_mission.h"
 #include "igmpc/planning/geolocation_prediction.h"
@@ -38,23 +39,25 @@ SplamMissionConfig paperSplam(const std::string& scenario_directory);
 class GeolocationWorkload {
  public:
   explicit GeolocationWorkload(const GeolocationMissionConfig& config);
+  // The fusion centre holds a reference to config_: not copied, not moved.
+  GeolocationWorkload(const GeolocationWorkload&) = delete;
+  GeolocationWorkload& operator=(const GeolocationWorkload&) = delete;
 
   /// The planning problem of the current step (as GeolocationPlanner::plan builds it).
   GeolocationPrediction problem() const;
-  /// Applies the plan's first control, observes and fuses.
+  /// Applies the plan's first control, observes and fuses (GeolocationFusionCentre::advance,
+  /// as igmpc run does).
   void advance(const Plan<double>& plan);
-  int step() const { return step_; }
+  int step() const { return centre_.step(); }
   /// The true poses and the fused belief of the current step (what GeolocationPlanner::plan
   /// takes).
   const std::vector<UavPose>& poses() const { return simulator_.poses(); }
-  const GeolocationBelief& belief() const { return belief_; }
+  const GeolocationBelief& belief() const { return centre_.belief(); }
 
  private:
   GeolocationMissionConfig config_;
-  GeolocationPlanner planner_;
+  GeolocationFusionCentre centre_;
   GeolocationSimulator simulator_;
-  GeolocationBelief belief_;
-  int step_ = 0;
 };
 
 /// A SPLAM mission stepped by whatever plan the caller chooses.

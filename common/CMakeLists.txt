@@ -11,6 +11,7 @@ add_library(igmpc_core
   igmpc/estimation/geolocation_belief.cc
   igmpc/estimation/information_filter.cc
   igmpc/mission/constraint_audit.cc
+  igmpc/mission/geolocation_fusion_centre.cc
   igmpc/mission/geolocation_mission.cc
   igmpc/mission/geolocation_recorder.cc
   igmpc/mission/geolocation_step.cc

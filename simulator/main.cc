@@ -59,12 +59,8 @@ int main(int argc, char** argv) {
     options.rejoin_after_seconds = flags.rejoin_after_seconds;
     const dds::FastDdsOptions transport_options = dds::fastDdsOptions(flags, "igmpc-simulator");
     options.mission_tag = transport_options.mission;
-    if (!flags.out.empty()) {
-      // The rolls applied, step by step: a simulator restarted with the same --out goes on.
-      std::filesystem::create_directories(flags.out);
-      options.journal_path =
-          (std::filesystem::path(flags.out) / "simulator-journal.jsonl").string();
-    }
+    // Step by step, so that the process restarted with the same --out goes on from it.
+    options.journal_path = dds::journalPath(flags, "simulator");
     dds::FastDdsTransport transport(transport_options);
     const std::filesystem::path out(flags.out);
     bool completed = false;

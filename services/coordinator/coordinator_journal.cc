@@ -26,8 +26,8 @@ std::vector<UavPose> posesFrom(const json& in) {
   return poses;
 }
 
-JournalStep stepFrom(const json& line) {
-  JournalStep step;
+GeolocationStepRecord stepFrom(const json& line) {
+  GeolocationStepRecord step;
   step.poses = posesFrom(line.at("poses"));
   step.next_poses = posesFrom(line.at("next_poses"));
   for (const json& observation : line.at("observations")) {
@@ -53,7 +53,7 @@ CoordinatorJournal::CoordinatorJournal(std::string path, std::uint64_t mission_t
     : journal_(std::move(path), "coordinator", mission_tag, resume) {
   for (const auto& [number, payload] : journal_.steps()) {
     try {
-      JournalStep step = stepFrom(json::parse(payload));
+      GeolocationStepRecord step = stepFrom(json::parse(payload));
       step.step = number;
       steps_[number] = std::move(step);
     } catch (const std::exception& error) {
@@ -63,7 +63,7 @@ CoordinatorJournal::CoordinatorJournal(std::string path, std::uint64_t mission_t
   }
 }
 
-void CoordinatorJournal::append(const JournalStep& step) {
+void CoordinatorJournal::append(const GeolocationStepRecord& step) {
   json observations = json::array();
   for (const CameraObservation& value : step.observations) {
     observations.push_back({value.step, value.robot.value, value.target.value,

@@ -12,7 +12,7 @@
 #include "igmpc/dds/startup_rejoin.h"
 #include "igmpc/dds/stop_signal.h"
 #include "igmpc/logging.h"
-#include "igmpc/mission/geolocation_recorder.h"
+#include "igmpc/mission/geolocation_fusion_centre.h"
 #include "igmpc/mission/geolocation_step.h"
 #include "igmpc/planning/geolocation_planner.h"
 
@@ -182,19 +182,21 @@ bool GeolocationCoordinatorNode::contributionsComplete(int step) const {
   return true;
 }
 
-GeolocationBelief GeolocationCoordinatorNode::fuseReceived(
-    const GeolocationBelief& belief, int step, const GeolocationPlannerConfig& planner) {
-  std::vector<CameraObservation> detections;
-  std::map<int, RobotView> views;  // a detection carries its UAV's pose: all fuseStep needs
+TeamStepOutput GeolocationCoordinatorNode::received(int step,
+                                                    const GeolocationPlannerConfig& planner) {
+  TeamStepOutput team;
+  // A detection carries its UAV's pose: all the fusion needs to initialise its target.
   for (const dds::DetectionSample& detection : detections_[step]) {
-    detections.push_back(detection.observation);
+    team.detections.push_back(detection.observation);
     for (std::size_t i = 0; i < config_.uavs.size(); ++i) {
       if (config_.uavs[i].id == detection.observation.robot) {
-        views[detection.observation.robot.value] = {&planner.uavs[i].camera, detection.pose};
+        team.views[detection.observation.robot.value] = {&planner.uavs[i].camera, detection.pose};
       }
     }
   }
-  const std::vector<InformationContribution>& contributions = contributions_[step];
+  team.contributions = std::move(contributions_[step]);
+  const std::vector<InformationContribution>& contributions = team.contributions;
+  const std::vector<CameraObservation>& detections = team.detections;
   std::int64_t missing = 0;
   for (const GeolocationUavConfig& uav : config_.uavs) {
     if (ledger_.complete(uav.id, step)) continue;
@@ -209,8 +211,6 @@ GeolocationBelief GeolocationCoordinatorNode::fuseReceived(
                 numbers.size(), uav.id.value);
   }
   ledger_.noteGaps(missing);
-  const GeolocationBelief fused =
-      fuseStep(belief, contributions, detections, views, config_.initialisation);
   report_.contributions_fused += static_cast<std::int64_t>(contributions.size());
   report_.detections_fused += static_cast<std::int64_t>(detections.size());
   for (const InformationContribution& contribution : contributions) {
@@ -223,7 +223,7 @@ GeolocationBelief GeolocationCoordinatorNode::fuseReceived(
                contributions.size(), detections.size());
   contributions_.erase(step);
   detections_.erase(step);
-  return fused;
+  return team;
 }
 
 std::optional<std::vector<UavPose>> GeolocationCoordinatorNode::receivedPoses(int step) const {
@@ -251,26 +251,14 @@ std::optional<std::vector<CameraObservation>> GeolocationCoordinatorNode::receiv
   return observations;
 }
 
-void GeolocationCoordinatorNode::recordStep(GeolocationRecorder& recorder, const SafeRegion& region,
-                                            const JournalStep& step, bool planned,
-                                            const GeolocationBelief& next_belief) {
-  std::vector<double> applied;
-  for (const UavPose& pose : step.next_poses) applied.push_back(pose.roll);
-  if (planned) {
-    recorder.recordPlanning(step.planning);
-  } else {
-    recorder.recordUnplanned(step.step);
-  }
-  recorder.recordConstraints(step.step, step.poses, applied, region);
-  recorder.recordDeadline(step.budget_seconds, step.planning.seconds);
-  recorder.recordControls(applied);
-  recorder.recordObservations(step.observations);
-  recorder.recordState(step.step + 1, step.next_poses, next_belief);
-  if (journal_ && planned) journal_->append(step);
+void GeolocationCoordinatorNode::advance(GeolocationFusionCentre& centre,
+                                         const GeolocationStepRecord& record,
+                                         const TeamStepOutput& team) {
+  centre.advance(record, team);
+  if (journal_ && record.planned) journal_->append(record);
 }
 
-GeolocationBelief GeolocationCoordinatorNode::rebuild(int step, const GeolocationPlanner& planner,
-                                                      GeolocationRecorder& recorder) {
+void GeolocationCoordinatorNode::rebuild(int step, GeolocationFusionCentre& centre) {
   // Every live agent's history reaches `step` once its report of `step` arrived (reports of one
   // writer arrive in order) and every report it sent is complete.
   const auto start = Clock::now();
@@ -287,8 +275,8 @@ GeolocationBelief GeolocationCoordinatorNode::rebuild(int step, const Geolocatio
   // The record of steps 0..step: what the first life journaled, else what the durable topics
   // hold (the steps no coordinator planned, or a journal lost); a step neither has is missing,
   // its poses repeating the last known ones.
-  const std::map<int, JournalStep> journaled =
-      journal_ ? journal_->steps() : std::map<int, JournalStep>{};
+  const std::map<int, GeolocationStepRecord> journaled =
+      journal_ ? journal_->steps() : std::map<int, GeolocationStepRecord>{};
   auto posesAt = [&](int k) -> std::optional<std::vector<UavPose>> {
     if (const auto entry = journaled.find(k); entry != journaled.end()) return entry->second.poses;
     if (const auto entry = journaled.find(k - 1); entry != journaled.end()) {
@@ -296,24 +284,23 @@ GeolocationBelief GeolocationCoordinatorNode::rebuild(int step, const Geolocatio
     }
     return receivedPoses(k);
   };
-  GeolocationBelief belief = initialGeolocationBelief(config_);
+  const GeolocationPlannerConfig& planner = centre.planner().config();
   std::optional<std::vector<UavPose>> known = posesAt(0);
   std::vector<UavPose> last_known =
       known ? *known : std::vector<UavPose>(config_.uavs.size(), UavPose{});
-  if (!known) recorder.recordMissing(0);
-  recorder.recordState(0, last_known, belief);
-  recorder.recordInitialZones(planner.safeRegion(belief));
+  if (!known) centre.recorder().recordMissing(0);
+  centre.start(last_known);
   int unplanned = 0, missing = known ? 0 : 1;
   for (int k = 0; k < step; ++k) {
-    const SafeRegion region = planner.safeRegion(belief);
-    belief = fuseReceived(belief, k + 1, planner.config());
+    const TeamStepOutput team = received(k + 1, planner);
     if (const auto entry = journaled.find(k); entry != journaled.end()) {
-      recordStep(recorder, region, entry->second, true, belief);
+      advance(centre, entry->second, team);
       last_known = entry->second.next_poses;
       continue;
     }
-    JournalStep recovered;
+    GeolocationStepRecord recovered;
     recovered.step = k;
+    recovered.planned = false;
     recovered.budget_seconds = 0.0;  // not planned here: no deadline
     const std::optional<std::vector<UavPose>> poses = posesAt(k);
     const std::optional<std::vector<UavPose>> next = posesAt(k + 1);
@@ -322,11 +309,11 @@ GeolocationBelief GeolocationCoordinatorNode::rebuild(int step, const Geolocatio
     recovered.next_poses = next ? *next : recovered.poses;
     if (observations) recovered.observations = *observations;
     if (!next || !observations) {
-      recorder.recordMissing(k + 1);
+      centre.recorder().recordMissing(k + 1);
       ++missing;
     }
     ++unplanned;
-    recordStep(recorder, region, recovered, false, belief);
+    advance(centre, recovered, team);
     last_known = recovered.next_poses;
   }
   report_.rebuilt_at_step = step;
@@ -345,7 +332,6 @@ GeolocationBelief GeolocationCoordinatorNode::rebuild(int step, const Geolocatio
         "nor still on the durable topics): run.json lists them as missing_steps",
         missing);
   }
-  return belief;
 }
 
 void GeolocationCoordinatorNode::publishPlans(int step, const GeolocationPlanningResult& result,
@@ -380,10 +366,7 @@ CoordinatorReport GeolocationCoordinatorNode::run() {
       {dds::Role::kCoordinator, RobotId(-1), 0, dds::NodeState::kRunning, config_.name},
       options_.heartbeat_period_seconds);
 
-  const GeolocationPlanner planner(geolocationPlannerConfig(config_), refiner_);
-  GeolocationBelief belief = initialGeolocationBelief(config_);
-  std::mt19937_64 random(MissionSeeds::from(config_.seed).planner);
-  GeolocationRecorder recorder(config_);
+  GeolocationFusionCentre centre(config_, refiner_);
   log()->info("coordinator: {} in {} mode, strategy {}{}", config_.name,
               dds::stepModeName(options_.mode), strategyName(config_.planner.strategy),
               refiner_ != nullptr ? " with refinement" : "");
@@ -427,7 +410,7 @@ CoordinatorReport GeolocationCoordinatorNode::run() {
       journal_.emplace(options_.journal_path, options_.mission_tag, first_step > 0);
     }
     started = waitFor([&] { return stepObserved(first_step); }, Clock::time_point::max());
-    if (started && first_step > 0) belief = rebuild(first_step, planner, recorder);
+    if (started && first_step > 0) rebuild(first_step, centre);
     poses_.erase(poses_.begin(), poses_.lower_bound(first_step));
     observations_.erase(observations_.begin(), observations_.lower_bound(first_step));
   }
@@ -440,32 +423,21 @@ CoordinatorReport GeolocationCoordinatorNode::run() {
     return report_;
   }
   std::vector<UavPose> poses = posesOf(first_step);
-  if (first_step == 0) {  // after a restart, rebuild() recorded steps 0..first_step
-    recorder.recordState(first_step, poses, belief);
-    recorder.recordInitialZones(planner.safeRegion(belief));
-  }
-  endpoint_.publish(dds::FusedEstimateSample{first_step, belief});
+  if (first_step == 0) centre.start(poses);  // after a restart, rebuild() recorded 0..first_step
+  endpoint_.publish(dds::FusedEstimateSample{first_step, centre.belief()});
 
-  Plan<double> previous;  // the last step's plan (empty before the first), as in igmpc run
   for (int k = first_step; k < config_.steps; ++k) {
     heartbeat.update(k, dds::NodeState::kRunning);
-    const Objective objective =
-        objectiveAt(config_.objective_schedule, MatrixKind::kInformation, k);
     double budget = config_.planner.deadline_seconds;
     if (options_.mode == dds::StepMode::kRealTime) {
       budget = std::min(budget, options_.real_time_plan_fraction * config_.step_seconds);
     }
-    const auto plan_start = Clock::now();
-    const GeolocationPlanningResult result =
-        planner.plan(poses, belief, objective, random,
-                     Deadline::in(budget).cancelledBy(dds::stopFlag()), &previous);
-    previous = result.plan;
-    const double planning_seconds = secondsSince(plan_start);
-    const std::vector<double> controls = planner.firstControls(result, poses);
-    publishPlans(k, result, controls);
+    const GeolocationFusionCentre::PlannedStep planned =
+        centre.plan(poses, budget, dds::stopFlag());
+    publishPlans(k, planned.result, planned.controls);
     const auto plans_published = Clock::now();
-    report_.planning_wall_seconds.push_back(planning_seconds);
-    if (options_.mode == dds::StepMode::kRealTime && planning_seconds > budget) {
+    report_.planning_wall_seconds.push_back(planned.seconds);
+    if (options_.mode == dds::StepMode::kRealTime && planned.seconds > budget) {
       ++report_.late_plans;
     }
 
@@ -482,16 +454,12 @@ CoordinatorReport GeolocationCoordinatorNode::run() {
     report_.incomplete_fusions += complete ? 0 : 1;
 
     const std::vector<UavPose> next_poses = posesOf(next);
-    const JournalStep step{k,
-                           poses,
-                           next_poses,
-                           *receivedObservations(next),
-                           planningSummary(result, planning_seconds),
-                           budget};
-    const SafeRegion region = planner.safeRegion(belief);
-    belief = fuseReceived(belief, next, planner.config());
-    recordStep(recorder, region, step, true, belief);
-    endpoint_.publish(dds::FusedEstimateSample{next, belief});
+    const GeolocationStepRecord record{k,          poses,
+                                       next_poses, *receivedObservations(next),
+                                       true,       planningSummary(planned.result, planned.seconds),
+                                       budget};
+    advance(centre, record, received(next, centre.planner().config()));
+    endpoint_.publish(dds::FusedEstimateSample{next, centre.belief()});
     report_.loop_wall_seconds.push_back(secondsSince(plans_published));
     report_.steps_fused = next;
 
@@ -505,7 +473,7 @@ CoordinatorReport GeolocationCoordinatorNode::run() {
   }
   report_.completed = report_.steps_fused == config_.steps;
   report_.stopped = dds::stopRequested();
-  if (report_.completed) record_ = recorder.finish(belief, planner.safeRegion(belief));
+  if (report_.completed) record_ = centre.finish();
   heartbeat.update(report_.steps_fused,
                    report_.completed ? dds::NodeState::kFinished : dds::NodeState::kStopping);
   endpoint_.transport().flush(report_.completed ? std::chrono::milliseconds(5000)

@@ -11,8 +11,8 @@
 #include "igmpc/dds/peer_table.h"
 #include "igmpc/dds/step_mode.h"
 #include "igmpc/dds/transport.h"
+#include "igmpc/mission/geolocation_fusion_centre.h"
 #include "igmpc/mission/geolocation_mission.h"
-#include "igmpc/mission/geolocation_recorder.h"
 #include "igmpc/mission/mission_record.h"
 #include "igmpc/planning/geolocation_planner.h"
 #include "igmpc/planning/plan_refiner.h"
@@ -128,23 +128,20 @@ class GeolocationCoordinatorNode {
   int pendingStep(int step);
   /// Logs and records every agent that went absent or came back since the last call.
   void notePeerChanges(int step);
-  /// `belief` updated with what arrived for `step` (contributions and detections); counts what
-  /// is missing, and forgets the step's samples.
-  GeolocationBelief fuseReceived(const GeolocationBelief& belief, int step,
-                                 const GeolocationPlannerConfig& planner);
+  /// What arrived for `step` (contributions and detections), for the fusion; counts what is
+  /// missing, and forgets the step's samples.
+  TeamStepOutput received(int step, const GeolocationPlannerConfig& planner);
   /// After a restart at `step`: waits for the agents' durable history and fuses steps 1..step
   /// in order, as the coordinator before did, recording steps 0..step as it goes (from the
   /// journal, else from the poses and observations the durable topics still hold).
-  GeolocationBelief rebuild(int step, const GeolocationPlanner& planner,
-                            GeolocationRecorder& recorder);
+  void rebuild(int step, GeolocationFusionCentre& centre);
   /// The poses of `step` received (durable history included), if every UAV's arrived.
   std::optional<std::vector<UavPose>> receivedPoses(int step) const;
   /// The camera observations of `step` received, if every UAV's arrived.
   std::optional<std::vector<CameraObservation>> receivedObservations(int step) const;
-  /// Records step k -> k + 1 (`planning` null: not planned centrally) in the recorder's order
-  /// of igmpc run, and journals it.
-  void recordStep(GeolocationRecorder& recorder, const SafeRegion& region, const JournalStep& step,
-                  bool planned, const GeolocationBelief& next_belief);
+  /// Advances `centre` by the step `record` with `team`, and journals a planned step.
+  void advance(GeolocationFusionCentre& centre, const GeolocationStepRecord& record,
+               const TeamStepOutput& team);
   void publishPlans(int step, const GeolocationPlanningResult& result,
                     const std::vector<double>& first_controls);
 

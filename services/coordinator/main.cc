@@ -57,12 +57,8 @@ int main(int argc, char** argv) {
     options.rejoin_after_seconds = flags.rejoin_after_seconds;
     const dds::FastDdsOptions transport_options = dds::fastDdsOptions(flags, "igmpc-coordinator");
     options.mission_tag = transport_options.mission;
-    if (!flags.out.empty()) {
-      // The record, step by step: a coordinator restarted with the same --out reads it back.
-      std::filesystem::create_directories(flags.out);
-      options.journal_path =
-          (std::filesystem::path(flags.out) / "coordinator-journal.jsonl").string();
-    }
+    // Step by step, so that the process restarted with the same --out goes on from it.
+    options.journal_path = dds::journalPath(flags, "coordinator");
     dds::FastDdsTransport transport(transport_options);
     runtime::GeolocationCoordinatorNode node(*mission, transport, options, refiner.get());
     const runtime::CoordinatorReport report = node.run();

@@ -6,6 +6,7 @@
 #include <map>
 
 #include "igmpc/core/error.h"
+#include "igmpc/mission/geolocation_fusion_centre.h"
 #include "igmpc/mission/geolocation_recorder.h"
 #include "igmpc/mission/geolocation_step.h"
 
@@ -90,53 +91,26 @@ std::vector<std::string> startInsideZoneWarnings(const GeolocationMissionConfig&
 
 MissionRecord runGeolocationMission(const GeolocationMissionConfig& config,
                                     GeolocationRefiner* refiner, const ProgressCallback& progress) {
-  const GeolocationPlanner planner(geolocationPlannerConfig(config), refiner);
+  GeolocationFusionCentre centre(config, refiner);
   GeolocationSimulator simulator = geolocationSimulator(config);
-  GeolocationBelief belief = initialGeolocationBelief(config);
-  std::mt19937_64 random(MissionSeeds::from(config.seed).planner);
-  GeolocationRecorder recorder(config);
-  recorder.recordState(0, simulator.poses(), belief);
-  recorder.recordInitialZones(planner.safeRegion(belief));
-
-  Plan<double> previous;  // the last step's plan (empty before the first)
+  centre.start(simulator.poses());
   for (int k = 0; k < config.steps; ++k) {
-    const Objective objective = objectiveAt(config.objective_schedule, MatrixKind::kInformation, k);
-    const auto start = Clock::now();
-    const GeolocationPlanningResult result =
-        planner.plan(simulator.poses(), belief, objective, random,
-                     Deadline::in(config.planner.deadline_seconds), &previous);
-    previous = result.plan;
-    const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
-    const std::vector<double> controls = planner.firstControls(result, simulator.poses());
-    recorder.recordPlanning(result, seconds);
-    recorder.recordConstraints(k, simulator.poses(), controls, planner.safeRegion(belief));
-    recorder.recordDeadline(config.planner.deadline_seconds, seconds);
-    recorder.recordControls(controls);
-
-    simulator.advance(controls);
-    const std::vector<CameraObservation> observations = simulator.observe();
-    recorder.recordObservations(observations);
-    std::vector<InformationContribution> contributions;
-    std::vector<CameraObservation> detections;
-    std::map<int, RobotView> views;
-    for (std::size_t i = 0; i < config.uavs.size(); ++i) {
-      const RobotId id = config.uavs[i].id;
-      const BearingElevationCamera& camera = planner.config().uavs[i].camera;
-      views[id.value] = {&camera, simulator.poses()[i]};
-      std::vector<CameraObservation> own;
-      for (const CameraObservation& observation : observations) {
-        if (observation.robot == id) own.push_back(observation);
-      }
-      RobotStepOutput output = robotStepOutput(camera, simulator.poses()[i], belief, own);
-      contributions.insert(contributions.end(), output.contributions.begin(),
-                           output.contributions.end());
-      detections.insert(detections.end(), output.detections.begin(), output.detections.end());
-    }
-    belief = fuseStep(belief, contributions, detections, views, config.initialisation);
-    recorder.recordState(k + 1, simulator.poses(), belief);
+    const std::vector<UavPose> poses = simulator.poses();
+    GeolocationFusionCentre::PlannedStep planned =
+        centre.plan(poses, config.planner.deadline_seconds);
+    simulator.advance(planned.controls);
+    GeolocationStepRecord record{k,
+                                 poses,
+                                 simulator.poses(),
+                                 simulator.observe(),
+                                 true,
+                                 planningSummary(planned.result, planned.seconds),
+                                 planned.budget_seconds};
+    const TeamStepOutput team = centre.teamOutput(record.next_poses, record.observations);
+    centre.advance(record, team);
     if (progress) progress(k + 1, config.steps);
   }
-  return recorder.finish(belief, planner.safeRegion(belief));
+  return centre.finish();
 }
 
 }  // namespace igmpc

@@ -248,9 +248,8 @@ TEST(ExhaustiveTreeSearch, NoDoublingStartsOnceTheDeadlineHasPassed) {
   EXPECT_EQ(plan.controls, first.controls);  // the first horizon's full plan
 }
 
-TEST(GeolocationPlanner, PassedDeadlineStillFliesAFeasibleStepAndSaysTimeout) {
-  std::mt19937_64 random(9);
-  const GeolocationPrediction problem = testing::randomGeolocationInstance(random, 2, 3);
+/// A planner with the UAVs, area and timing of `problem`, horizon 4.
+GeolocationPlannerConfig plannerConfigOf(const GeolocationPrediction& problem) {
   GeolocationPlannerConfig config;
   config.uavs = problem.uavs();
   config.fixed_rolls.assign(config.uavs.size(), 0.0);
@@ -259,7 +258,13 @@ TEST(GeolocationPlanner, PassedDeadlineStillFliesAFeasibleStepAndSaysTimeout) {
   config.step_seconds = problem.stepSeconds();
   config.arc_samples = problem.arcSamples();
   config.settings.horizon = 4;
-  const GeolocationPlanner planner(config);
+  return config;
+}
+
+TEST(GeolocationPlanner, PassedDeadlineStillFliesAFeasibleStepAndSaysTimeout) {
+  std::mt19937_64 random(9);
+  const GeolocationPrediction problem = testing::randomGeolocationInstance(random, 2, 3);
+  const GeolocationPlanner planner(plannerConfigOf(problem));
   const GeolocationBelief belief = problem.rootBelief();
   Deadline passed;
   passed.at = Clock::now() - std::chrono::seconds(1);
@@ -277,15 +282,7 @@ TEST(GeolocationPlanner, AStopRequestEndsPlanningAsADeadlineDoes) {
   // answers at once with a feasible step and says timeout, with no deadline of time at all.
   std::mt19937_64 random(9);
   const GeolocationPrediction problem = testing::randomGeolocationInstance(random, 2, 3);
-  GeolocationPlannerConfig config;
-  config.uavs = problem.uavs();
-  config.fixed_rolls.assign(config.uavs.size(), 0.0);
-  config.area = problem.safeRegion().area();
-  config.safety_distance = 5.0;
-  config.step_seconds = problem.stepSeconds();
-  config.arc_samples = problem.arcSamples();
-  config.settings.horizon = 4;
-  const GeolocationPlanner planner(config);
+  const GeolocationPlanner planner(plannerConfigOf(problem));
   const GeolocationBelief belief = problem.rootBelief();
   const Objective objective(Measure::kMinEigenvalue, MatrixKind::kInformation);
   std::atomic<bool> stop{false};

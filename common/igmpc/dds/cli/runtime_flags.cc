@@ -2,6 +2,7 @@
 
 #include <csignal>
 #include <cstdlib>
+#include <filesystem>
 
 #include "igmpc/build_info/build_info.h"
 #include "igmpc/core/error.h"
@@ -178,6 +179,12 @@ FastDdsOptions fastDdsOptions(const RuntimeFlags& flags, const std::string& part
     }
   }
   return options;
+}
+
+std::string journalPath(const RuntimeFlags& flags, const std::string& name) {
+  if (flags.out.empty()) return {};
+  std::filesystem::create_directories(flags.out);
+  return (std::filesystem::path(flags.out) / (name + "-journal.jsonl")).string();
 }
 
 StepMode stepMode(const RuntimeFlags& flags) { return parseStepMode(flags.mode); }

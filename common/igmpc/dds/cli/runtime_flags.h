@@ -70,6 +70,10 @@ FastDdsOptions fastDdsOptions(const RuntimeFlags& flags, const std::string& part
 /// override flags given and the run id. Throws InputFileError if the file cannot be read.
 std::uint64_t missionTag(const RuntimeFlags& flags);
 
+/// Where the process `name` ("coordinator", "simulator") keeps its journal (dds::StepJournal):
+/// <name>-journal.jsonl in --out, which it creates; empty without --out (no journal).
+std::string journalPath(const RuntimeFlags& flags, const std::string& name);
+
 StepMode stepMode(const RuntimeFlags& flags);
 
 /// Runs a process's body after setting the log level and the SIGINT/SIGTERM handlers, and turns
