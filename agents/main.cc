@@ -28,7 +28,8 @@ int main(int argc, char** argv) {
                  "Without a live coordinator, fall back this long after the pose arrived [s]")
       ->capture_default_str();
   app.add_option("--startup-grace", options.startup_grace_seconds,
-                 "The coordinator counts as absent only after the agent has been in the mission this long [s]")
+                 "The coordinator counts as absent only after the agent has been in the mission "
+                 "this long [s]")
       ->capture_default_str();
   app.add_option("--liveliness-timeout", options.liveliness_timeout_seconds,
                  "A process silent for this long is not live [s]")
@@ -52,10 +53,15 @@ int main(int argc, char** argv) {
     }
     runtime::SplamAgentNode node(std::get<SplamMissionConfig>(scenario.mission), transport,
                                  options);
+    const RecordProvenance provenance = dds::runtimeProvenance(flags);
     const runtime::AgentReport report = node.run();
     if (!flags.out.empty()) {
       runtime::writeAgentReport(report, out / report_file);
-      if (report.completed) writeRunRecord(node.record(), out / "run.json");
+      if (report.completed) {
+        MissionRecord record = node.record();
+        record.provenance = provenance;
+        writeRunRecord(record, out / "run.json");
+      }
     }
     return report.completed ? 0 : 3;
   });

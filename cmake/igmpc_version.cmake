@@ -19,6 +19,7 @@ add_custom_target(igmpc_build_info_source
   VERBATIM)
 add_library(igmpc_build_info STATIC
             ${PROJECT_SOURCE_DIR}/common/igmpc/build_info/version_line.cc
+            ${PROJECT_SOURCE_DIR}/common/igmpc/build_info/record_provenance.cc
             ${IGMPC_BUILD_INFO_SOURCE})
 add_dependencies(igmpc_build_info igmpc_build_info_source)
 target_include_directories(igmpc_build_info PUBLIC ${PROJECT_SOURCE_DIR}/common)

@@ -14,6 +14,7 @@
 #include <string>
 #include <system_error>
 
+#include "igmpc/build_info/record_provenance.h"
 #include "igmpc/core/angles.h"
 #include "igmpc/logging.h"
 #include "igmpc/mission/geolocation_mission.h"
@@ -23,6 +24,7 @@
 #include "igmpc/report/run_report.h"
 #include "igmpc/report/text_escaping.h"
 #include "igmpc/report/text_file.h"
+#include "igmpc/scenario/input_file.h"
 #include "igmpc/scenario/run_record_io.h"
 #include "igmpc/scenario/scenario.h"
 #include "igmpc/scenario/scenario_overrides.h"
@@ -146,48 +148,6 @@ std::uint64_t seedOf(const Scenario& scenario) {
   return std::visit([](const auto& mission) { return mission.seed; }, scenario.mission);
 }
 
-/// The scenario's key parameters for the report's "Parameters" table.
-ReportParameters scenarioParameters(const Scenario& scenario) {
-  ReportParameters parameters{{"scenario file", scenario.source}};
-  const PlannerSettings& settings = plannerSettings(scenario);
-  parameters.emplace_back(
-      "planner", strategyName(settings.strategy) + ", N = " + std::to_string(settings.horizon) +
-                     ", max doublings " + std::to_string(settings.max_doublings) +
-                     (settings.team_search == TeamSearch::kExact
-                          ? ""
-                          : ", team search " + teamSearchName(settings.team_search)) +
-                     (settings.threads > 1 ? ", " + std::to_string(settings.threads) + " threads"
-                                           : "") +
-                     (settings.refine ? ", Ipopt refinement" : ""));
-  if (const auto* geolocation = std::get_if<GeolocationMissionConfig>(&scenario.mission)) {
-    parameters.emplace_back("step", std::to_string(geolocation->step_seconds) + " s, " +
-                                        std::to_string(geolocation->steps) + " steps");
-    for (const GeolocationUavConfig& uav : geolocation->uavs) {
-      char text[256];
-      std::snprintf(text, sizeof(text),
-                    "start (%.0f, %.0f) m, altitude %.0f m, heading %.0f deg, speed %.0f m/s, "
-                    "bank limit %.0f deg, half FOV %.1f deg, noise %.2f/%.2f deg",
-                    uav.initial_pose.x, uav.initial_pose.y, uav.initial_pose.altitude,
-                    radiansToDegrees(uav.initial_pose.heading), uav.model.speed,
-                    radiansToDegrees(uav.model.bank_limit),
-                    radiansToDegrees(uav.camera.half_field_of_view),
-                    radiansToDegrees(uav.camera.bearing_stddev),
-                    radiansToDegrees(uav.camera.elevation_stddev));
-      parameters.emplace_back("UAV " + std::to_string(uav.id.value), text);
-    }
-    parameters.emplace_back("safety distance", std::to_string(geolocation->safety_distance) + " m");
-  } else {
-    const auto& splam = std::get<SplamMissionConfig>(scenario.mission);
-    parameters.emplace_back("step", std::to_string(splam.step_seconds) + " s, " +
-                                        std::to_string(splam.steps) + " steps");
-    parameters.emplace_back("features", std::to_string(splam.features.size()));
-    parameters.emplace_back(
-        "sensor", "range " + std::to_string(splam.sensor.max_range) + " m, half FOV " +
-                      std::to_string(radiansToDegrees(splam.sensor.half_field_of_view)) + " deg");
-  }
-  return parameters;
-}
-
 void printSummary(const MissionRecord& record, const std::string& run_json, double wall_seconds) {
   const std::vector<double>& planning = record.planning_seconds;
   const double total = std::accumulate(planning.begin(), planning.end(), 0.0);
@@ -199,13 +159,15 @@ void printSummary(const MissionRecord& record, const std::string& run_json, doub
   std::printf("steps        %d of %g s\n", record.steps, record.step_seconds);
   std::printf("final        %s = %.6g\n", record.final_objective_name.c_str(),
               record.final_objective_value);
-  std::printf("violations   %d steps broke a constraint, %d infeasible steps, %d planner timeouts\n",
-              record.constraint_violations, record.infeasible_steps, record.planner_timeouts);
+  std::printf(
+      "violations   %d steps broke a constraint, %d infeasible steps, %d planner timeouts\n",
+      record.constraint_violations, record.infeasible_steps, record.planner_timeouts);
   if (record.mission == "geolocation") {
-    std::printf("             UAV-steps: %d avoidable, %d start inside a zone, %d estimate jump, "
-                "%d outside the area\n",
-                record.violations.avoidable, record.violations.start_inside,
-                record.violations.estimate_jump, record.violations.area);
+    std::printf(
+        "             UAV-steps: %d avoidable, %d start inside a zone, %d estimate jump, "
+        "%d outside the area\n",
+        record.violations.avoidable, record.violations.start_inside,
+        record.violations.estimate_jump, record.violations.area);
   }
   std::printf("doublings    %d\n", record.horizon_doublings);
   if (record.refinements_tried > 0) {
@@ -220,10 +182,15 @@ void printSummary(const MissionRecord& record, const std::string& run_json, doub
 void run(const RunRequest& request) {
   setLogLevel(request.log_level);
   Scenario scenario;
+  RecordProvenance provenance;
   try {
-    scenario = applyOverrides(loadScenario(resolveShippedPath(request.scenario_path)),
-                              overridesOf(request));
+    const std::string path = resolveShippedPath(request.scenario_path);
+    scenario = applyOverrides(loadScenario(path), overridesOf(request));
+    provenance = recordProvenance(path, readInputFile(path, kMaxScenarioBytes, "a scenario"),
+                                  overridesText(overridesOf(request)));
   } catch (const ScenarioError& error) {
+    throw CommandFailure(2, error.what());
+  } catch (const InputFileError& error) {
     throw CommandFailure(2, error.what());
   }
   const std::unique_ptr<GeolocationRefiner> refiner = makeRefiner(scenario);
@@ -256,6 +223,7 @@ void run(const RunRequest& request) {
     record = runSplamMission(std::get<SplamMissionConfig>(scenario.mission), std::ref(progress));
   }
   const double wall = Seconds(std::chrono::steady_clock::now() - start).count();
+  record.provenance = provenance;
   try {
     writeRunRecord(record, run_json);
     // Figures a person would rather look at than read (Figures 1 and 3 of the paper).
@@ -272,6 +240,47 @@ void run(const RunRequest& request) {
 }
 
 }  // namespace
+
+ReportParameters scenarioParameters(const Scenario& scenario) {
+  ReportParameters parameters{{"scenario file", scenario.source}};
+  const PlannerSettings& settings = plannerSettings(scenario);
+  parameters.emplace_back(
+      "planner",
+      strategyName(settings.strategy) + ", N = " + std::to_string(settings.horizon) +
+          ", max doublings " + std::to_string(settings.max_doublings) +
+          (settings.team_search == TeamSearch::kAuto
+               ? ""
+               : ", team search " + teamSearchName(settings.team_search)) +
+          (settings.threads > 1 ? ", " + std::to_string(settings.threads) + " threads" : "") +
+          (settings.refine ? ", Ipopt refinement" : ""));
+  if (const auto* geolocation = std::get_if<GeolocationMissionConfig>(&scenario.mission)) {
+    parameters.emplace_back("step", std::to_string(geolocation->step_seconds) + " s, " +
+                                        std::to_string(geolocation->steps) + " steps");
+    for (const GeolocationUavConfig& uav : geolocation->uavs) {
+      char text[256];
+      std::snprintf(text, sizeof(text),
+                    "start (%.0f, %.0f) m, altitude %.0f m, heading %.0f deg, speed %.0f m/s, "
+                    "bank limit %.0f deg, half FOV %.1f deg, noise %.2f/%.2f deg",
+                    uav.initial_pose.x, uav.initial_pose.y, uav.initial_pose.altitude,
+                    radiansToDegrees(uav.initial_pose.heading), uav.model.speed,
+                    radiansToDegrees(uav.model.bank_limit),
+                    radiansToDegrees(uav.camera.half_field_of_view),
+                    radiansToDegrees(uav.camera.bearing_stddev),
+                    radiansToDegrees(uav.camera.elevation_stddev));
+      parameters.emplace_back("UAV " + std::to_string(uav.id.value), text);
+    }
+    parameters.emplace_back("safety distance", std::to_string(geolocation->safety_distance) + " m");
+  } else {
+    const auto& splam = std::get<SplamMissionConfig>(scenario.mission);
+    parameters.emplace_back("step", std::to_string(splam.step_seconds) + " s, " +
+                                        std::to_string(splam.steps) + " steps");
+    parameters.emplace_back("features", std::to_string(splam.features.size()));
+    parameters.emplace_back(
+        "sensor", "range " + std::to_string(splam.sensor.max_range) + " m, half FOV " +
+                      std::to_string(radiansToDegrees(splam.sensor.half_field_of_view)) + " deg");
+  }
+  return parameters;
+}
 
 void addRunCommand(CLI::App& app) {
   auto request = std::make_shared<RunRequest>();

@@ -2,6 +2,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include "igmpc/report/report_content.h"
+#include "igmpc/scenario/scenario.h"
+
 namespace igmpc::cli {
 
 /// Adds `igmpc run SCENARIO [flags]`: loads a scenario file, applies the flags over it, runs the
@@ -9,5 +12,9 @@ namespace igmpc::cli {
 /// summary on stdout. A bad scenario or flag ends with its one-line error on stderr and exit
 /// code 2.
 void addRunCommand(CLI::App& app);
+
+/// The scenario's key parameters for a report's "Parameters" table (`igmpc run`, and `igmpc
+/// report` from a record's provenance).
+ReportParameters scenarioParameters(const Scenario& scenario);
 
 }  // namespace igmpc::cli

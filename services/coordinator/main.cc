@@ -61,12 +61,15 @@ int main(int argc, char** argv) {
     options.journal_path = dds::journalPath(flags, "coordinator");
     dds::FastDdsTransport transport(transport_options);
     runtime::GeolocationCoordinatorNode node(*mission, transport, options, refiner.get());
+    const RecordProvenance provenance = dds::runtimeProvenance(flags);
     const runtime::CoordinatorReport report = node.run();
     if (!flags.out.empty()) {
       const std::filesystem::path out(flags.out);
       runtime::writeCoordinatorReport(report, out / "coordinator.json");
       if (report.completed) {
-        writeRunRecord(node.record(), out / "run.json");
+        MissionRecord record = node.record();
+        record.provenance = provenance;
+        writeRunRecord(record, out / "run.json");
         log()->info("coordinator: wrote {}", (out / "run.json").string());
       }
     }

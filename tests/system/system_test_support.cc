@@ -36,7 +36,9 @@ void compare(const nlohmann::json& expected, const nlohmann::json& actual, const
   }
   if (expected.is_object()) {
     for (auto it = expected.begin(); it != expected.end(); ++it) {
-      if (it.key() == "planning_seconds") continue;
+      // Timing, and where the record came from (command line, start time): not numbers of
+      // the run.
+      if (it.key() == "planning_seconds" || it.key() == "provenance") continue;
       if (!actual.contains(it.key())) {
         differences->push_back(path + "." + it.key() + ": missing");
         continue;
@@ -44,7 +46,8 @@ void compare(const nlohmann::json& expected, const nlohmann::json& actual, const
       compare(it.value(), actual.at(it.key()), path + "." + it.key(), tolerance, differences);
     }
     for (auto it = actual.begin(); it != actual.end(); ++it) {
-      if (!expected.contains(it.key()) && it.key() != "planning_seconds") {
+      if (!expected.contains(it.key()) && it.key() != "planning_seconds" &&
+          it.key() != "provenance") {
         differences->push_back(path + "." + it.key() + ": unexpected");
       }
     }
@@ -211,8 +214,7 @@ bool waitUntil(const std::function<bool()>& done, std::chrono::seconds timeout) 
 }
 
 double unixSeconds() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
 }
 
 int processRunning(const std::string& binary, const std::vector<std::string>& texts) {
@@ -286,8 +288,8 @@ NamespacePair::~NamespacePair() {
 }
 
 long NamespacePair::agentLinkBytes(const std::string& direction) const {
-  const std::string text = output("ip netns exec " + agents + " cat /sys/class/net/" +
-                                  agent_link + "/statistics/" + direction + "_bytes");
+  const std::string text = output("ip netns exec " + agents + " cat /sys/class/net/" + agent_link +
+                                  "/statistics/" + direction + "_bytes");
   return text.empty() ? -1 : std::stol(text);
 }
 
@@ -299,7 +301,9 @@ std::string NamespacePair::dropOutgoing(const std::string& ns, int percent) {
                               "table inet igmpc_loss {\n"
                               "  chain output {\n"
                               "    type filter hook output priority 0; policy accept;\n"
-                              "    meta random < " + std::to_string(threshold) + " counter drop\n"
+                              "    meta random < " +
+                              std::to_string(threshold) +
+                              " counter drop\n"
                               "  }\n"
                               "}\n"
                               "EOF";
@@ -331,8 +335,7 @@ SwitchedNamespaces::SwitchedNamespaces(int count) {
     const std::string in_switch = "ip -n " + switch_name_ + " ";
     names.push_back(ns);
     steps.push_back("ip netns add " + ns);
-    steps.push_back(in_ns + "link add eth0 type veth peer name " + port + " netns " +
-                    switch_name_);
+    steps.push_back(in_ns + "link add eth0 type veth peer name " + port + " netns " + switch_name_);
     steps.push_back(in_switch + "link set " + port + " master br0");
     steps.push_back(in_switch + "link set " + port + " up");
     steps.push_back(in_ns + "addr add " + address(i) + "/24 dev eth0");
@@ -361,11 +364,15 @@ std::string SwitchedNamespaces::cut(int from, int to) const {
                                     "table inet igmpc_cut {\n"
                                     "  chain input {\n"
                                     "    type filter hook input priority 0; policy accept;\n"
-                                    "    ip saddr " + peer + " counter drop\n"
+                                    "    ip saddr " +
+                                    peer +
+                                    " counter drop\n"
                                     "  }\n"
                                     "  chain output {\n"
                                     "    type filter hook output priority 0; policy accept;\n"
-                                    "    ip daddr " + peer + " counter drop\n"
+                                    "    ip daddr " +
+                                    peer +
+                                    " counter drop\n"
                                     "  }\n"
                                     "}\n"
                                     "EOF");

@@ -8,6 +8,7 @@
 #include "igmpc/constraints/no_go_zone.h"
 #include "igmpc/core/ids.h"
 #include "igmpc/mission/constraint_audit.h"
+#include "igmpc/mission/record_provenance.h"
 
 namespace igmpc {
 
@@ -98,6 +99,8 @@ struct MissionRecord {
   std::vector<ObservationRecord> observations;
   std::vector<ZoneRecord> initial_zones;
   std::vector<ZoneRecord> final_zones;
+  /// Set by the program that writes the record; empty from the library alone.
+  RecordProvenance provenance;
 };
 
 /// The zones of `region` as they are recorded (initial_zones, final_zones).

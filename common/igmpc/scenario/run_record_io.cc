@@ -238,6 +238,19 @@ pb::RunRecord toMessage(const MissionRecord& record, bool include_timing) {
   message.mutable_unplanned_steps()->Add(record.unplanned_steps.begin(),
                                          record.unplanned_steps.end());
   message.mutable_missing_steps()->Add(record.missing_steps.begin(), record.missing_steps.end());
+  if (!record.provenance.empty()) {
+    const RecordProvenance& from = record.provenance;
+    pb::Provenance* to = message.mutable_provenance();
+    to->set_igmpc_version(from.igmpc_version);
+    to->set_commit(from.commit);
+    to->set_tree(from.tree);
+    to->set_build_type(from.build_type);
+    to->set_command_line(from.command_line);
+    to->set_started_at_utc(from.started_at_utc);
+    to->set_scenario_path(from.scenario_path);
+    to->set_scenario_text(from.scenario_text);
+    to->set_overrides(from.overrides);
+  }
   message.set_area_min_x(record.area_min_x);
   message.set_area_min_y(record.area_min_y);
   message.set_area_max_x(record.area_max_x);
@@ -370,6 +383,12 @@ MissionRecord fromMessage(const pb::RunRecord& message, const std::string& sourc
   record.deadlines_missed = message.deadlines_missed();
   record.unplanned_steps.assign(message.unplanned_steps().begin(), message.unplanned_steps().end());
   record.missing_steps.assign(message.missing_steps().begin(), message.missing_steps().end());
+  if (message.has_provenance()) {
+    const pb::Provenance& from = message.provenance();
+    record.provenance = {from.igmpc_version(), from.commit(),        from.tree(),
+                         from.build_type(),    from.command_line(),  from.started_at_utc(),
+                         from.scenario_path(), from.scenario_text(), from.overrides()};
+  }
   record.area_min_x = message.area_min_x();
   record.area_min_y = message.area_min_y();
   record.area_max_x = message.area_max_x();

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "igmpc/core/error.h"
+
 namespace igmpc {
 namespace {
 
@@ -47,6 +49,73 @@ void applyPlanner(PlannerSettings* settings, const ScenarioOverrides& overrides,
 }
 
 }  // namespace
+
+std::string overridesText(const ScenarioOverrides& overrides) {
+  std::string text;
+  auto add = [&](const char* name, const std::string& value) {
+    text.append(name).append("=").append(value).append("\n");
+  };
+  if (overrides.strategy) add("strategy", strategyName(*overrides.strategy));
+  if (overrides.horizon) add("horizon", std::to_string(*overrides.horizon));
+  if (overrides.max_doublings) add("max_doublings", std::to_string(*overrides.max_doublings));
+  if (overrides.options) add("options", std::to_string(*overrides.options));
+  if (overrides.refine) add("refine", *overrides.refine ? "ipopt" : "none");
+  if (overrides.steps) add("steps", std::to_string(*overrides.steps));
+  if (overrides.seed) add("seed", std::to_string(*overrides.seed));
+  return text;
+}
+
+ScenarioOverrides parseOverridesText(const std::string& text) {
+  ScenarioOverrides overrides;
+  std::size_t begin = 0;
+  for (int line = 1; begin < text.size(); ++line) {
+    std::size_t end = text.find('\n', begin);
+    if (end == std::string::npos) end = text.size();
+    const std::string entry = text.substr(begin, end - begin);
+    begin = end + 1;
+    const std::size_t equals = entry.find('=');
+    const std::string name = entry.substr(0, equals);
+    const std::string value = equals == std::string::npos ? "" : entry.substr(equals + 1);
+    auto number = [&]() -> std::int64_t {
+      std::int64_t parsed = 0;
+      const auto [rest, error] = std::from_chars(value.data(), value.data() + value.size(), parsed);
+      if (error != std::errc() || rest != value.data() + value.size() || value.empty()) {
+        throw ScenarioError("overrides:" + std::to_string(line) + ": " + name +
+                            ": expected a whole number, got '" + value + "'");
+      }
+      return parsed;
+    };
+    try {
+      if (name == "strategy") {
+        overrides.strategy = parseStrategy(value);
+      } else if (name == "horizon") {
+        overrides.horizon = static_cast<int>(number());
+      } else if (name == "max_doublings") {
+        overrides.max_doublings = static_cast<int>(number());
+      } else if (name == "options") {
+        overrides.options = static_cast<int>(number());
+      } else if (name == "refine" && (value == "ipopt" || value == "none")) {
+        overrides.refine = value == "ipopt";
+      } else if (name == "steps") {
+        overrides.steps = static_cast<int>(number());
+      } else if (name == "seed") {
+        std::uint64_t seed = 0;
+        const auto [rest, error] = std::from_chars(value.data(), value.data() + value.size(), seed);
+        if (error != std::errc() || rest != value.data() + value.size() || value.empty()) {
+          throw ScenarioError("overrides:" + std::to_string(line) +
+                              ": seed: expected a seed, got '" + value + "'");
+        }
+        overrides.seed = seed;
+      } else {
+        throw ScenarioError("overrides:" + std::to_string(line) + ": unknown override '" + entry +
+                            "'");
+      }
+    } catch (const InvalidArgument& error) {
+      throw ScenarioError("overrides:" + std::to_string(line) + ": " + error.what());
+    }
+  }
+  return overrides;
+}
 
 Scenario applyOverrides(const Scenario& scenario, const ScenarioOverrides& overrides) {
   Scenario result = scenario;

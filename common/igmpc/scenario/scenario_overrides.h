@@ -28,6 +28,13 @@ struct ScenarioOverrides {
 /// geolocation.robots[0]), got 5"; the input is left unchanged.
 Scenario applyOverrides(const Scenario& scenario, const ScenarioOverrides& overrides);
 
+/// `overrides` as "name=value" lines in a fixed order, only those set ("steps=40\nseed=7\n"):
+/// what a run record's provenance keeps, and what a mission's tag digests.
+std::string overridesText(const ScenarioOverrides& overrides);
+/// The overrides of overridesText's `text`. Throws ScenarioError naming the line for anything
+/// else.
+ScenarioOverrides parseOverridesText(const std::string& text);
+
 /// Checks `text` as the value of a seed flag (--seed) and returns what is wrong with it, or ""
 /// if nothing. A seed is decimal digits only, at most 2^64 - 1. The flag parser alone read "-1",
 /// 2^64 and any longer number as 2^64 - 1 (and "010" as octal 8), so such seeds ran with a seed

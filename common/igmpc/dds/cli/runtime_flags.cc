@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "igmpc/build_info/build_info.h"
+#include "igmpc/build_info/record_provenance.h"
 #include "igmpc/core/error.h"
 #include "igmpc/dds/mission_identity.h"
 #include "igmpc/dds/publisher_partition.h"
@@ -119,31 +120,32 @@ std::optional<int> parseCommandLine(CLI::App& app, int argc, char** argv) {
   return std::nullopt;
 }
 
-Scenario loadRuntimeScenario(const RuntimeFlags& flags) {
+ScenarioOverrides runtimeOverrides(const RuntimeFlags& flags) {
   ScenarioOverrides overrides;
   if (flags.strategy_flag->count() > 0) overrides.strategy = parseStrategy(flags.strategy);
   if (flags.horizon_flag->count() > 0) overrides.horizon = flags.horizon;
   if (flags.options_flag->count() > 0) overrides.options = flags.options;
   if (flags.steps_flag->count() > 0) overrides.steps = flags.steps;
   if (flags.seed_flag->count() > 0) overrides.seed = flags.seed;
+  return overrides;
+}
+
+Scenario loadRuntimeScenario(const RuntimeFlags& flags) {
   // A relative path missing from here may be a shipped scenario (shipped_files.h).
-  return applyOverrides(loadScenario(resolveShippedPath(flags.scenario_path)), overrides);
+  return applyOverrides(loadScenario(resolveShippedPath(flags.scenario_path)),
+                        runtimeOverrides(flags));
+}
+
+RecordProvenance runtimeProvenance(const RuntimeFlags& flags) {
+  const std::string path = resolveShippedPath(flags.scenario_path);
+  return recordProvenance(path, readInputFile(path, kMaxScenarioBytes, "a scenario"),
+                          overridesText(runtimeOverrides(flags)));
 }
 
 std::uint64_t missionTag(const RuntimeFlags& flags) {
   const std::string text =
       readInputFile(resolveShippedPath(flags.scenario_path), kMaxScenarioBytes, "a scenario");
-  // The overrides given, in a fixed order: the same flags give the same mission.
-  std::string overrides;
-  auto add = [&](const CLI::Option* option, const std::string& name, const std::string& value) {
-    if (option->count() > 0) overrides.append(name).append("=").append(value).append("\n");
-  };
-  add(flags.strategy_flag, "strategy", flags.strategy);
-  add(flags.horizon_flag, "horizon", std::to_string(flags.horizon));
-  add(flags.options_flag, "options", std::to_string(flags.options));
-  add(flags.steps_flag, "steps", std::to_string(flags.steps));
-  add(flags.seed_flag, "seed", std::to_string(flags.seed));
-  return dds::missionTag(text, overrides, flags.run_id);
+  return dds::missionTag(text, overridesText(runtimeOverrides(flags)), flags.run_id);
 }
 
 FastDdsOptions fastDdsOptions(const RuntimeFlags& flags, const std::string& participant_name) {

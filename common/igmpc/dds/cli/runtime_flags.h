@@ -8,7 +8,9 @@
 
 #include "igmpc/dds/fastdds_transport.h"
 #include "igmpc/dds/step_mode.h"
+#include "igmpc/mission/record_provenance.h"
 #include "igmpc/scenario/scenario.h"
+#include "igmpc/scenario/scenario_overrides.h"
 
 namespace igmpc::dds {
 
@@ -55,8 +57,15 @@ void addRuntimeFlags(CLI::App& app, RuntimeFlags& flags, const std::string& prog
 /// (printed on stderr; the exit-code convention of README.md); std::nullopt to go on.
 std::optional<int> parseCommandLine(CLI::App& app, int argc, char** argv);
 
+/// The override flags given, as ScenarioOverrides.
+ScenarioOverrides runtimeOverrides(const RuntimeFlags& flags);
+
 /// The scenario with the override flags applied. Throws ScenarioError.
 Scenario loadRuntimeScenario(const RuntimeFlags& flags);
+
+/// The provenance of the run record this process writes (recordProvenance): the scenario file
+/// and the overrides of these flags. Throws InputFileError if the file cannot be read.
+RecordProvenance runtimeProvenance(const RuntimeFlags& flags);
 
 /// How to join the domain, named `participant_name` in discovery tools ("igmpc-simulator",
 /// "igmpc-coordinator", "igmpc-agent-<id>"). With --secure the name without "igmpc-" is the
