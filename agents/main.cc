@@ -57,7 +57,7 @@ int main(int argc, char** argv) {
     const runtime::AgentReport report = node.run();
     if (!flags.out.empty()) {
       runtime::writeAgentReport(report, out / report_file);
-      if (report.completed) {
+      if (report.completed || report.stopped) {  // stopped: marked interrupted
         MissionRecord record = node.record();
         record.provenance = provenance;
         writeRunRecord(record, out / "run.json");

@@ -111,7 +111,8 @@ AgentReport SplamAgentNode::run() {
     }
   }
   report_.completed = report_.steps_done == config_.steps && !dds::stopRequested();
-  if (report_.completed) record_ = robot.finish();
+  // Stopped (SIGINT/SIGTERM): the steps done so far, marked interrupted.
+  if (report_.completed || dds::stopRequested()) record_ = robot.finish();
   report_.stopped = dds::stopRequested();
   heartbeat.update(report_.steps_done,
                    report_.completed ? dds::NodeState::kFinished : dds::NodeState::kStopping);

@@ -1,8 +1,10 @@
 #include "run_command.h"
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
@@ -144,6 +146,40 @@ std::unique_ptr<GeolocationRefiner> makeRefiner(const Scenario& scenario) {
 #endif
 }
 
+std::atomic<bool> stop_requested{false};
+std::atomic<int> stop_signal{0};
+
+void onStopSignal(int signal) {
+  int none = 0;
+  stop_signal.compare_exchange_strong(none, signal);
+  stop_requested.store(true);
+}
+
+/// SIGINT and SIGTERM raise a flag for as long as it lives (the mission stops after the step
+/// under way), then the handlers before are restored.
+class StopSignals {
+ public:
+  StopSignals() {
+    struct sigaction action {};
+    action.sa_handler = onStopSignal;
+    sigemptyset(&action.sa_mask);
+    sigaction(SIGINT, &action, &previous_interrupt_);
+    sigaction(SIGTERM, &action, &previous_terminate_);
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+  ~StopSignals() {
+    sigaction(SIGINT, &previous_interrupt_, nullptr);
+    sigaction(SIGTERM, &previous_terminate_, nullptr);
+  }
+  const std::atomic<bool>* flag() const { return &stop_requested; }
+  int signal() const { return stop_signal.load(); }
+
+ private:
+  struct sigaction previous_interrupt_ {};
+  struct sigaction previous_terminate_ {};
+};
+
 std::uint64_t seedOf(const Scenario& scenario) {
   return std::visit([](const auto& mission) { return mission.seed; }, scenario.mission);
 }
@@ -216,11 +252,15 @@ void run(const RunRequest& request) {
   }
   ProgressReporter progress(scenarioName(scenario) + " " + strategyName(settings.strategy));
   const auto start = std::chrono::steady_clock::now();
+  // Ctrl-C (or SIGTERM) ends the mission after the step under way: the steps done are written,
+  // marked interrupted, and igmpc exits 130 (3 after a SIGTERM).
+  const StopSignals stop;
   MissionRecord record;
   if (const auto* geolocation = std::get_if<GeolocationMissionConfig>(&scenario.mission)) {
-    record = runGeolocationMission(*geolocation, refiner.get(), std::ref(progress));
+    record = runGeolocationMission(*geolocation, refiner.get(), std::ref(progress), stop.flag());
   } else {
-    record = runSplamMission(std::get<SplamMissionConfig>(scenario.mission), std::ref(progress));
+    record = runSplamMission(std::get<SplamMissionConfig>(scenario.mission), std::ref(progress),
+                             stop.flag());
   }
   const double wall = Seconds(std::chrono::steady_clock::now() - start).count();
   record.provenance = provenance;
@@ -237,6 +277,12 @@ void run(const RunRequest& request) {
   printSummary(record, run_json, wall);
   std::printf("report       %s\n",
               report::escapeForTerminal((out / "report.html").string()).c_str());
+  if (record.interrupted) {
+    throw CommandFailure(stop.signal() == SIGTERM ? 3 : 130,
+                         "igmpc run: interrupted after " + std::to_string(record.steps) + " of " +
+                             std::to_string(record.planned_steps) + " steps; " + run_json +
+                             " holds them, marked interrupted");
+  }
 }
 
 }  // namespace

@@ -473,7 +473,8 @@ CoordinatorReport GeolocationCoordinatorNode::run() {
   }
   report_.completed = report_.steps_fused == config_.steps;
   report_.stopped = dds::stopRequested();
-  if (report_.completed) record_ = centre.finish();
+  // Stopped (SIGINT/SIGTERM): the steps fused so far, marked interrupted.
+  if (report_.completed || report_.stopped) record_ = centre.finish();
   heartbeat.update(report_.steps_fused,
                    report_.completed ? dds::NodeState::kFinished : dds::NodeState::kStopping);
   endpoint_.transport().flush(report_.completed ? std::chrono::milliseconds(5000)

@@ -111,7 +111,7 @@ class GeolocationCoordinatorNode {
   /// Runs the mission to its end or until dds::stopRequested().
   CoordinatorReport run();
 
-  /// The run record; complete only if run() reported `completed`.
+  /// The run record: complete if run() reported `completed`, marked interrupted if `stopped`.
   const MissionRecord& record() const { return record_; }
 
  private:

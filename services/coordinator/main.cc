@@ -66,7 +66,7 @@ int main(int argc, char** argv) {
     if (!flags.out.empty()) {
       const std::filesystem::path out(flags.out);
       runtime::writeCoordinatorReport(report, out / "coordinator.json");
-      if (report.completed) {
+      if (report.completed || report.stopped) {  // stopped: marked interrupted
         MissionRecord record = node.record();
         record.provenance = provenance;
         writeRunRecord(record, out / "run.json");

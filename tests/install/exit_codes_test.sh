@@ -5,6 +5,7 @@
 #   - igmpc: an unknown subcommand exits 2 and names the closest one; --help exits 0.
 #   - igmpc-agent without --robot, igmpc-simulator without SCENARIO, an unknown flag: 2 (CLI11
 #     alone would exit 106, 105, 109), with CLI11's message.
+#   - igmpc run interrupted: 130, and its run.json holds the steps done, marked interrupted.
 #   - igmpc-simulator waiting for its agents: SIGINT exits 130, SIGTERM 3 (stopped before the
 #     mission completed).
 # Usage: exit_codes_test.sh SOURCE_DIR BIN_DIR WORK_DIR
@@ -61,4 +62,25 @@ interrupt() {  # interrupt SIGNAL CODE
 }
 interrupt INT 130
 interrupt TERM 3
-echo "exit_codes_test: usage errors 2, unknown subcommand named with the closest, SIGINT 130, SIGTERM 3"
+
+# `igmpc run` interrupted mid-mission still writes its record: the steps done, marked interrupted.
+run_out=$work/interrupted-run
+"$bin/igmpc" run "$scenario" --steps 1000000 --out "$run_out" --log-level warn \
+  >"$work/interrupted-run.log" 2>&1 &
+run_pid=$!
+sleep 2
+kill -INT "$run_pid"
+wait "$run_pid"
+got=$?
+[ "$got" = 130 ] || { cat "$work/interrupted-run.log" >&2; fail "igmpc run after SIGINT exited $got, not 130"; }
+grep -q '"interrupted":true' "$run_out/run.json" \
+  || fail "igmpc run after SIGINT: run.json is not marked interrupted"
+grep -q '"planned_steps":1000000' "$run_out/run.json" \
+  || fail "igmpc run after SIGINT: run.json does not say how many steps were asked for"
+grep -qE '"steps":[1-9][0-9]*,' "$run_out/run.json" \
+  || fail "igmpc run after SIGINT: run.json holds no step"
+grep -q "interrupted after" "$work/interrupted-run.log" \
+  || { cat "$work/interrupted-run.log" >&2; fail "igmpc run after SIGINT: no line saying so"; }
+"$bin/igmpc" report "$run_out" >"$work/interrupted-report.log" 2>&1 \
+  || { cat "$work/interrupted-report.log" >&2; fail "igmpc report of an interrupted record"; }
+echo "exit_codes_test: usage errors 2, unknown subcommand named with the closest, SIGINT 130, SIGTERM 3, an interrupted igmpc run writes its steps"

@@ -73,7 +73,9 @@ void GeolocationFusionCentre::advance(const GeolocationStepRecord& record,
 }
 
 MissionRecord GeolocationFusionCentre::finish() {
-  return recorder_.finish(belief_, planner_.safeRegion(belief_));
+  MissionRecord record = recorder_.finish(belief_, planner_.safeRegion(belief_));
+  if (step_ < config_.steps) markInterrupted(step_, &record);
+  return record;
 }
 
 }  // namespace igmpc

@@ -76,7 +76,8 @@ class GeolocationFusionCentre {
   /// against the zones of the belief of step k) and the state of step k + 1.
   void advance(const GeolocationStepRecord& record, const TeamStepOutput& team);
 
-  /// The final matrices, objective and zones; the record is complete if step() == T.
+  /// The final matrices, objective and zones; before step T (a stopped mission) the record is
+  /// marked interrupted with the steps done (markInterrupted).
   MissionRecord finish();
 
  private:

@@ -90,11 +90,13 @@ std::vector<std::string> startInsideZoneWarnings(const GeolocationMissionConfig&
 }
 
 MissionRecord runGeolocationMission(const GeolocationMissionConfig& config,
-                                    GeolocationRefiner* refiner, const ProgressCallback& progress) {
+                                    GeolocationRefiner* refiner, const ProgressCallback& progress,
+                                    const std::atomic<bool>* stop) {
   GeolocationFusionCentre centre(config, refiner);
   GeolocationSimulator simulator = geolocationSimulator(config);
   centre.start(simulator.poses());
   for (int k = 0; k < config.steps; ++k) {
+    if (stop != nullptr && stop->load()) break;  // finish() marks the record interrupted
     const std::vector<UavPose> poses = simulator.poses();
     GeolocationFusionCentre::PlannedStep planned =
         centre.plan(poses, config.planner.deadline_seconds);

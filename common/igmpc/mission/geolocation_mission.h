@@ -1,5 +1,7 @@
 #pragma once
 
+#include <atomic>
+
 #include <Eigen/Core>
 #include <cstdint>
 #include <functional>
@@ -73,9 +75,11 @@ std::vector<std::string> startInsideZoneWarnings(const GeolocationMissionConfig&
 using ProgressCallback = std::function<void(int, int)>;
 
 /// Runs the receding-horizon loop in one process (Section 3.1): plan N steps, apply the first
-/// control, observe, fuse, replan.
+/// control, observe, fuse, replan. Once `*stop` is true (a SIGINT) no further step starts, and
+/// the record of the steps done is returned marked interrupted.
 MissionRecord runGeolocationMission(const GeolocationMissionConfig& config,
                                     GeolocationRefiner* refiner = nullptr,
-                                    const ProgressCallback& progress = {});
+                                    const ProgressCallback& progress = {},
+                                    const std::atomic<bool>* stop = nullptr);
 
 }  // namespace igmpc

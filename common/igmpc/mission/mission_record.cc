@@ -5,6 +5,12 @@
 
 namespace igmpc {
 
+void markInterrupted(int steps_done, MissionRecord* record) {
+  record->planned_steps = record->steps;
+  record->steps = steps_done;
+  record->interrupted = true;
+}
+
 std::vector<ZoneRecord> zoneRecords(const SafeRegion& region) {
   std::vector<ZoneRecord> zones;
   for (const NoGoZone& zone : region.zones()) {

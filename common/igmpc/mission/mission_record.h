@@ -101,7 +101,15 @@ struct MissionRecord {
   std::vector<ZoneRecord> final_zones;
   /// Set by the program that writes the record; empty from the library alone.
   RecordProvenance provenance;
+  /// The mission was stopped (SIGINT/SIGTERM) before its end: the record holds the `steps` done
+  /// of the `planned_steps` the scenario asked for.
+  bool interrupted = false;
+  int planned_steps = 0;  ///< Set when interrupted.
 };
+
+/// Marks `record` as a mission stopped after `steps_done` of its steps: `steps` becomes the
+/// steps done (the per-step lists hold those), `planned_steps` what was asked for.
+void markInterrupted(int steps_done, MissionRecord* record);
 
 /// The zones of `region` as they are recorded (initial_zones, final_zones).
 std::vector<ZoneRecord> zoneRecords(const SafeRegion& region);

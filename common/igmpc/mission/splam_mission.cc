@@ -15,7 +15,8 @@ SafeRegion splamSafeRegion(const SlamBelief& belief, const SplamMissionConfig& c
   return SafeRegion(config.area, std::move(zones));
 }
 
-MissionRecord runSplamMission(const SplamMissionConfig& config, const ProgressCallback& progress) {
+MissionRecord runSplamMission(const SplamMissionConfig& config, const ProgressCallback& progress,
+                              const std::atomic<bool>* stop) {
   const RangeBearingSensor sensor(config.sensor);
   SplamSimulator simulator(UnicycleModel(config.simulated_noise_scale * config.control_noise),
                            sensor, config.initial_pose, config.features, config.step_seconds,
@@ -23,6 +24,7 @@ MissionRecord runSplamMission(const SplamMissionConfig& config, const ProgressCa
   SplamRobotStep robot(config);
   robot.start(simulator.observe(), simulator.pose());
   for (int k = 0; k < config.steps; ++k) {
+    if (stop != nullptr && stop->load()) break;  // finish() marks the record interrupted
     const UnicycleControl control = robot.plan(config.planner.deadline_seconds);
     simulator.advance(control);
     const std::vector<RangeBearingObservation> observations = simulator.observe();

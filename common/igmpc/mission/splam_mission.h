@@ -45,7 +45,9 @@ struct SplamMissionConfig {
 SafeRegion splamSafeRegion(const SlamBelief& belief, const SplamMissionConfig& config);
 
 /// Runs SPLAM in one process: EKF-SLAM estimation and receding-horizon planning (Section 4.1).
+/// Once `*stop` is true no further step starts: the record of the steps done, marked interrupted.
 MissionRecord runSplamMission(const SplamMissionConfig& config,
-                              const ProgressCallback& progress = {});
+                              const ProgressCallback& progress = {},
+                              const std::atomic<bool>* stop = nullptr);
 
 }  // namespace igmpc

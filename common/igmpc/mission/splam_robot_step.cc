@@ -131,7 +131,9 @@ MissionRecord SplamRobotStep::finish() {
   }
   record_.final_objective_value = kReported.value(belief_.covariance);
   record_.final_zones = zoneRecords(splamSafeRegion(belief_, config_));
-  return record_;
+  MissionRecord record = record_;
+  if (step_ < config_.steps) markInterrupted(step_, &record);
+  return record;
 }
 
 }  // namespace igmpc

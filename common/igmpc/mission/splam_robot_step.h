@@ -33,7 +33,8 @@ class SplamRobotStep {
                const std::vector<RangeBearingObservation>& observations, const PlanarPose& truth);
   /// Steps advanced so far.
   int step() const { return step_; }
-  /// The final matrices, objective and zones; the record is complete if step() == T.
+  /// The final matrices, objective and zones; before step T (a stopped mission) the record is
+  /// marked interrupted with the steps done (markInterrupted).
   MissionRecord finish();
 
  private:

@@ -238,6 +238,8 @@ pb::RunRecord toMessage(const MissionRecord& record, bool include_timing) {
   message.mutable_unplanned_steps()->Add(record.unplanned_steps.begin(),
                                          record.unplanned_steps.end());
   message.mutable_missing_steps()->Add(record.missing_steps.begin(), record.missing_steps.end());
+  message.set_interrupted(record.interrupted);
+  message.set_planned_steps(record.planned_steps);
   if (!record.provenance.empty()) {
     const RecordProvenance& from = record.provenance;
     pb::Provenance* to = message.mutable_provenance();
@@ -383,6 +385,8 @@ MissionRecord fromMessage(const pb::RunRecord& message, const std::string& sourc
   record.deadlines_missed = message.deadlines_missed();
   record.unplanned_steps.assign(message.unplanned_steps().begin(), message.unplanned_steps().end());
   record.missing_steps.assign(message.missing_steps().begin(), message.missing_steps().end());
+  record.interrupted = message.interrupted();
+  record.planned_steps = message.planned_steps();
   if (message.has_provenance()) {
     const pb::Provenance& from = message.provenance();
     record.provenance = {from.igmpc_version(), from.commit(),        from.tree(),
