@@ -54,9 +54,6 @@ bool GeolocationSimulatorNode::agentLive(RobotId robot) const {
 void GeolocationSimulatorNode::handle(const dds::Sample& sample, int current_step) {
   if (const auto* heartbeat = std::get_if<dds::HeartbeatSample>(&sample)) {
     dds::reportRival(peers_.record(*heartbeat, Clock::now()), *heartbeat, "simulator");
-    if (heartbeat->role != dds::Role::kSimulator && heartbeat->state == dds::NodeState::kRunning) {
-      peer_step_ = std::max(peer_step_, heartbeat->step);
-    }
   } else if (const auto* command = std::get_if<dds::CommandSample>(&sample)) {
     if (command->step < current_step) {
       ++report_.late_commands;
@@ -200,15 +197,16 @@ SimulatorReport GeolocationSimulatorNode::run() {
               config_.steps);
   // A mission under way (its peers are past step 0): this simulator was restarted. It goes on
   // from its journal, or refuses: starting the world again at step 0 would mix two worlds.
+  const int peer_step = peers_.furthestRunningStep(dds::Role::kSimulator);
   int first_step = 0;
   std::vector<CameraObservation> observations;
   if (!options_.journal_path.empty()) {
-    journal_.emplace(options_.journal_path, "simulator", options_.mission_tag, peer_step_ > 0);
-    if (peer_step_ > 0) first_step = replayJournal(&observations);
+    journal_.emplace(options_.journal_path, "simulator", options_.mission_tag, peer_step > 0);
+    if (peer_step > 0) first_step = replayJournal(&observations);
   }
-  if (peer_step_ > 0 && first_step == 0) {
+  if (peer_step > 0 && first_step == 0) {
     throw InvalidArgument(
-        "the mission is already at step " + std::to_string(peer_step_) +
+        "the mission is already at step " + std::to_string(peer_step) +
         " (its agents and coordinator say so) and this simulator has no journal of it to go on "
         "from" +
         (options_.journal_path.empty() ? std::string(" (no --out)")

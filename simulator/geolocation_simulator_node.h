@@ -96,9 +96,6 @@ class GeolocationSimulatorNode {
   dds::NodeEndpoint endpoint_;
   dds::PeerTable peers_;
   std::map<int, std::map<int, dds::CommandSample>> commands_;  // step -> robot -> command
-  /// The latest step a running agent or coordinator says it works on: > 0 when this simulator
-  /// starts into a mission under way (it was restarted).
-  int peer_step_ = 0;
   std::optional<dds::StepJournal> journal_;
   SimulatorReport report_;
 };

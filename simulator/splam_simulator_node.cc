@@ -34,9 +34,6 @@ bool SplamSimulatorNode::agentLive() const {
 void SplamSimulatorNode::handle(const dds::Sample& sample, int current_step) {
   if (const auto* heartbeat = std::get_if<dds::HeartbeatSample>(&sample)) {
     dds::reportRival(peers_.record(*heartbeat, Clock::now()), *heartbeat, "simulator");
-    if (heartbeat->role == dds::Role::kAgent && heartbeat->state == dds::NodeState::kRunning) {
-      agent_step_ = std::max(agent_step_, heartbeat->step);
-    }
   } else if (const auto* command = std::get_if<dds::UnicycleCommandSample>(&sample)) {
     if (command->robot != config_.robot) return;
     if (command->step < current_step) {
@@ -86,8 +83,9 @@ SimulatorReport SplamSimulatorNode::run() {
   }
   // The SPLAM simulator keeps no journal: restarted into a mission under way it would start the
   // world again at step 0 under an agent that is past it.
-  if (agent_step_ > 0) {
-    throw InvalidArgument("the SPLAM mission is already at step " + std::to_string(agent_step_) +
+  const int agent_step = peers_.furthestRunningStep(dds::Role::kSimulator);
+  if (agent_step > 0) {
+    throw InvalidArgument("the SPLAM mission is already at step " + std::to_string(agent_step) +
                           " (its agent says so): a restarted SPLAM simulator cannot go on from "
                           "there, and starting the world again at step 0 would mix two worlds. "
                           "Start a new mission");

@@ -37,7 +37,6 @@ class SplamSimulatorNode {
   dds::NodeEndpoint endpoint_;
   dds::PeerTable peers_;
   std::map<int, UnicycleControl> commands_;  // step -> control
-  int agent_step_ = 0;                       // the latest step the running agent says it works on
   SimulatorReport report_;
 };
 

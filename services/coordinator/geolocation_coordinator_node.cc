@@ -374,14 +374,6 @@ CoordinatorReport GeolocationCoordinatorNode::run() {
     log()->warn("coordinator: {}", warning);
   }
 
-  auto posesOf = [&](int step) {
-    std::vector<UavPose> poses;
-    for (const GeolocationUavConfig& uav : config_.uavs) {
-      poses.push_back(poses_.at(step).at(uav.id.value));
-    }
-    return poses;
-  };
-
   // The simulator's clock says where the mission is: step 0 on a fresh start; later after a
   // restart, when the belief is rebuilt from the agents' durable contributions.
   int first_step = 0;
@@ -422,7 +414,7 @@ CoordinatorReport GeolocationCoordinatorNode::run() {
     report_.drops = endpoint_.drops();
     return report_;
   }
-  std::vector<UavPose> poses = posesOf(first_step);
+  std::vector<UavPose> poses = *receivedPoses(first_step);  // stepObserved: all there
   if (first_step == 0) centre.start(poses);  // after a restart, rebuild() recorded 0..first_step
   endpoint_.publish(dds::FusedEstimateSample{first_step, centre.belief()});
 
@@ -453,7 +445,7 @@ CoordinatorReport GeolocationCoordinatorNode::run() {
     if (dds::stopRequested()) break;
     report_.incomplete_fusions += complete ? 0 : 1;
 
-    const std::vector<UavPose> next_poses = posesOf(next);
+    const std::vector<UavPose> next_poses = *receivedPoses(next);
     const GeolocationStepRecord record{k,          poses,
                                        next_poses, *receivedObservations(next),
                                        true,       planningSummary(planned.result, planned.seconds),

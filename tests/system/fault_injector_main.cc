@@ -17,6 +17,7 @@
 #include "igmpc/dds/publisher_partition.h"
 #include "igmpc/logging.h"
 #include "igmpc/scenario/input_file.h"
+#include "igmpc/scenario/scenario_overrides.h"
 #include "igmpc/scenario/shipped_files.h"
 
 int main(int argc, char** argv) {
@@ -53,10 +54,11 @@ int main(int argc, char** argv) {
   options.participant_name = "igmpc-fault-injector";
   try {
     if (!scenario_path.empty()) {
+      ScenarioOverrides overrides;  // as the runtime binaries take them (runtime_flags.h)
+      if (steps > 0) overrides.steps = steps;
       options.mission = dds::missionTag(
           readInputFile(resolveShippedPath(scenario_path), kMaxScenarioBytes, "a scenario"),
-          // As the runtimes spell the overrides (runtime_flags.cc).
-          steps > 0 ? "steps=" + std::to_string(steps) + "\n" : "", run_id);
+          overridesText(overrides), run_id);
     }
     if (!options.security_dir.empty() && partition_flag->count() == 0) {
       options.partition = dds::identityPartition(options.security_identity);

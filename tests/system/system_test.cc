@@ -303,26 +303,41 @@ TEST(DockerCompose, ConfigValidatesWithOneServicePerProcess) {
   }
 }
 
-TEST(ScaleTest, EightUavsAndTwentyTargetsInLockstep) {
-  const std::string dir = freshRunDir("scale-8x20");
-  const std::string command = sourceDir() + "/deploy/scale-test.sh --uavs 8 --targets 20 " +
-                              "--steps 5 --out " + dir + " --timeout 150 --bin " + binDir() +
-                              " --domain " + std::to_string(testDomain());
+/// deploy/scale-test.sh with `uavs` UAVs and `targets` targets for `steps` steps (its default
+/// options: greedy, 3 options each) in run folder `name`; checks that it completed with every
+/// agent on the coordinator's plans.
+struct ScaleRun {
+  std::string dir;
+  std::string report;  ///< The script's summary.
+};
+ScaleRun runScaleTest(const std::string& name, int uavs, int targets, int steps) {
+  const std::string dir = freshRunDir(name);
+  const std::string command = sourceDir() + "/deploy/scale-test.sh --uavs " + std::to_string(uavs) +
+                              " --targets " + std::to_string(targets) + " --steps " +
+                              std::to_string(steps) + " --out " + dir + " --timeout 200 --bin " +
+                              binDir() + " --domain " + std::to_string(testDomain());
   const std::string report = output(command + " 2>" + dir + "/scale.log");
-  EXPECT_NE(report.find("uavs 8 targets 20 steps 5 status 0"), std::string::npos)
-      << report << readText(dir + "/scale.log");
+  const std::string status = "uavs " + std::to_string(uavs) + " targets " +
+                             std::to_string(targets) + " steps " + std::to_string(steps) +
+                             " status 0";
+  EXPECT_NE(report.find(status), std::string::npos) << report << readText(dir + "/scale.log");
+  EXPECT_EQ(readJson(dir + "/coordinator.json")["steps_fused"].get<int>(), steps);
+  for (int robot = 0; robot < uavs; ++robot) {
+    const json agent = readJson(dir + "/agent-" + std::to_string(robot) + ".json");
+    EXPECT_TRUE(agent["completed"].get<bool>()) << robot;
+    EXPECT_EQ(agent["fallback_steps"].get<int>(), 0) << robot;
+  }
+  return {dir, report};
+}
+
+TEST(ScaleTest, EightUavsAndTwentyTargetsInLockstep) {
+  const auto [dir, report] = runScaleTest("scale-8x20", 8, 20, 5);
   const json coordinator = readJson(dir + "/coordinator.json");
-  EXPECT_EQ(coordinator["steps_fused"].get<int>(), 5);
   EXPECT_EQ(coordinator["incomplete_fusions"].get<int>(), 0);
   // The summary reports step percentiles and every process's peak memory.
   EXPECT_NE(report.find(" p99 "), std::string::npos) << report;
   EXPECT_NE(report.find("peak memory      simulator "), std::string::npos) << report;
   EXPECT_GT(coordinator["peak_rss_kib"].get<long>(), 1024) << "at least 1 MiB resident";
-  for (int robot = 0; robot < 8; ++robot) {
-    const json agent = readJson(dir + "/agent-" + std::to_string(robot) + ".json");
-    EXPECT_TRUE(agent["completed"].get<bool>()) << robot;
-    EXPECT_EQ(agent["fallback_steps"].get<int>(), 0) << robot;
-  }
 }
 
 TEST(ScaleTest, SixteenUavsAndAHundredTargetsPlanEveryStepWithTheDefaultOptions) {
@@ -330,21 +345,9 @@ TEST(ScaleTest, SixteenUavsAndAHundredTargetsPlanEveryStepWithTheDefaultOptions)
   // greedy has 3^16 = 43 million children per node: 18-83 s and 11 GiB a step, every agent
   // waiting out its plan timeout). The default team search ("auto") plans it by coordinate
   // descent: every step has the coordinator's plan, in a small fraction of that memory.
-  const std::string dir = freshRunDir("scale-16x100");
-  const std::string command = sourceDir() + "/deploy/scale-test.sh --uavs 16 --targets 100 " +
-                              "--steps 3 --out " + dir + " --timeout 200 --bin " + binDir() +
-                              " --domain " + std::to_string(testDomain());
-  const std::string report = output(command + " 2>" + dir + "/scale.log");
-  EXPECT_NE(report.find("uavs 16 targets 100 steps 3 status 0"), std::string::npos)
-      << report << readText(dir + "/scale.log");
+  const auto [dir, report] = runScaleTest("scale-16x100", 16, 100, 3);
   const json coordinator = readJson(dir + "/coordinator.json");
-  EXPECT_EQ(coordinator["steps_fused"].get<int>(), 3);
   EXPECT_LT(coordinator["peak_rss_kib"].get<long>(), 1024L * 1024L) << "under 1 GiB resident";
-  for (int robot = 0; robot < 16; ++robot) {
-    const json agent = readJson(dir + "/agent-" + std::to_string(robot) + ".json");
-    EXPECT_TRUE(agent["completed"].get<bool>()) << robot;
-    EXPECT_EQ(agent["fallback_steps"].get<int>(), 0) << robot;
-  }
   std::cout << "[ measured ] " << report;
 }
 

@@ -71,7 +71,7 @@ target_include_directories(igmpc_dds PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SO
 # Fast DDS and the generated types stay PRIVATE: no other target can include them.
 target_link_libraries(igmpc_dds
   PUBLIC igmpc::core igmpc::logging Threads::Threads
-  PRIVATE igmpc_dds_types $<BUILD_INTERFACE:igmpc_warnings>)
+  PRIVATE igmpc_dds_types igmpc::report $<BUILD_INTERFACE:igmpc_warnings>)
 
 # The command-line flags every runtime process shares (scenario, domain, QoS, mode, overrides):
 # only the runtimes' main files use it.

@@ -38,6 +38,7 @@
 #include "igmpc/dds/publisher_partition.h"
 #include "igmpc/dds/wire_types.h"
 #include "igmpc/logging.h"
+#include "igmpc/report/text_escaping.h"
 #include "igmpcPubSubTypes.h"
 
 namespace igmpc::dds {
@@ -48,15 +49,6 @@ using eprosima::fastrtps::types::ReturnCode_t;
 
 // How often the stall watch wakes: any longer gap is a stall of the whole process.
 constexpr auto kStallPoll = std::chrono::milliseconds(250);
-
-// `text` with every byte outside printable ASCII shown as '?': a foreign mission's name is not
-// ours to trust on a terminal.
-std::string printable(std::string text) {
-  for (char& c : text) {
-    if (c < 0x20 || c > 0x7e) c = '?';
-  }
-  return text;
-}
 
 // Writes `value` (a sample of `topic`) with `writer`, stamped with the tag of its mission;
 // throws if the middleware refuses it.
@@ -180,7 +172,7 @@ class ReaderListener final : public SubscriptionListener {
           "another mission shares this DDS domain (scenario '{}', mission tag {:016x}; this "
           "mission's is {:016x}): its samples are dropped and counted as foreign_mission. Give "
           "each mission its own --domain",
-          printable(message.scenario().to_string()), message.mission(), mission_);
+          report::escapeForTerminal(message.scenario().to_string()), message.mission(), mission_);
     } else {
       log()->debug("dropped a {} sample of another mission (tag {:016x})", topicShortName(topic_),
                    message.mission());

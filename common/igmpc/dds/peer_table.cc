@@ -69,6 +69,16 @@ std::optional<Clock::time_point> PeerTable::lastHeard(Role role, RobotId robot) 
   return peer->second.last_seen;
 }
 
+int PeerTable::furthestRunningStep(Role except) const {
+  int furthest = 0;
+  for (const auto& [key, peer] : peers_) {
+    const HeartbeatSample& heartbeat = peer.heartbeat;
+    if (heartbeat.role == except || heartbeat.state != NodeState::kRunning) continue;
+    furthest = std::max(furthest, heartbeat.step);
+  }
+  return furthest;
+}
+
 void reportRival(HeartbeatClaim claim, const HeartbeatSample& heartbeat,
                  std::string_view receiver) {
   if (claim != HeartbeatClaim::kNewRival) return;

@@ -46,6 +46,9 @@ class PeerTable {
   /// Its last heartbeat said it hears every peer it needs (HeartbeatSample::connected).
   bool connected(Role role, RobotId robot = RobotId(-1)) const;
   std::optional<Clock::time_point> lastHeard(Role role, RobotId robot = RobotId(-1)) const;
+  /// The furthest step any peer not of role `except` says, in its last heartbeat, that it is
+  /// running; 0 if none is running. > 0 when a process starts into a mission under way.
+  int furthestRunningStep(Role except) const;
 
  private:
   struct Peer {

@@ -24,22 +24,12 @@ std::vector<Eigen::Matrix3d> informationBlocks(const GeolocationBelief& belief) 
 }  // namespace
 
 GeolocationRecorder::GeolocationRecorder(const GeolocationMissionConfig& config)
-    : config_(config), audit_(auditOf(config)) {
-  record_.scenario = config.name;
-  record_.mission = "geolocation";
-  record_.strategy = strategyName(config.planner.strategy);
-  record_.horizon = config.planner.strategy == Strategy::kGreedy ? 1
-                    : config.planner.strategy == Strategy::kMpc  ? config.planner.horizon
-                                                                 : 0;
-  record_.options = config.uavs.empty() ? 0 : static_cast<int>(config.uavs[0].roll_options.size());
-  record_.seed = config.seed;
-  record_.steps = config.steps;
-  record_.step_seconds = config.step_seconds;
-  record_.matrix_kind = "information";
-  record_.area_min_x = config.area.min_corner.x();
-  record_.area_min_y = config.area.min_corner.y();
-  record_.area_max_x = config.area.max_corner.x();
-  record_.area_max_y = config.area.max_corner.y();
+    : config_(config),
+      record_(newMissionRecord(
+          config.name, "geolocation", config.planner,
+          config.uavs.empty() ? 0 : static_cast<int>(config.uavs[0].roll_options.size()),
+          config.seed, config.steps, config.step_seconds, "information", config.area)),
+      audit_(auditOf(config)) {
   for (const GeolocationUavConfig& uav : config.uavs)
     record_.robots.push_back({uav.id, {}, {}, {}});
   for (const GeolocationTargetConfig& target : config.targets) {

@@ -5,6 +5,29 @@
 
 namespace igmpc {
 
+MissionRecord newMissionRecord(const std::string& scenario, const std::string& mission,
+                               const PlannerSettings& planner, int options, std::uint64_t seed,
+                               int steps, double step_seconds, const std::string& matrix_kind,
+                               const WorkingArea& area) {
+  MissionRecord record;
+  record.scenario = scenario;
+  record.mission = mission;
+  record.strategy = strategyName(planner.strategy);
+  record.horizon = planner.strategy == Strategy::kGreedy ? 1
+                   : planner.strategy == Strategy::kMpc  ? planner.horizon
+                                                         : 0;
+  record.options = options;
+  record.seed = seed;
+  record.steps = steps;
+  record.step_seconds = step_seconds;
+  record.matrix_kind = matrix_kind;
+  record.area_min_x = area.min_corner.x();
+  record.area_min_y = area.min_corner.y();
+  record.area_max_x = area.max_corner.x();
+  record.area_max_y = area.max_corner.y();
+  return record;
+}
+
 void markInterrupted(int steps_done, MissionRecord* record) {
   record->planned_steps = record->steps;
   record->steps = steps_done;

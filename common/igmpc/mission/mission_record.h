@@ -9,6 +9,7 @@
 #include "igmpc/core/ids.h"
 #include "igmpc/mission/constraint_audit.h"
 #include "igmpc/mission/record_provenance.h"
+#include "igmpc/planning/strategy.h"
 
 namespace igmpc {
 
@@ -106,6 +107,15 @@ struct MissionRecord {
   bool interrupted = false;
   int planned_steps = 0;  ///< Set when interrupted.
 };
+
+/// A record of no step yet, for the recorders of both missions: what was run (the scenario's
+/// name, `mission` "geolocation" or "splam", the strategy and the horizon it looks ahead: greedy
+/// 1, mpc N, fixed and random 0), `options` per robot, the seed, the length, `matrix_kind` and the
+/// working area.
+MissionRecord newMissionRecord(const std::string& scenario, const std::string& mission,
+                               const PlannerSettings& planner, int options, std::uint64_t seed,
+                               int steps, double step_seconds, const std::string& matrix_kind,
+                               const WorkingArea& area);
 
 /// Marks `record` as a mission stopped after `steps_done` of its steps: `steps` becomes the
 /// steps done (the per-step lists hold those), `planned_steps` what was asked for.

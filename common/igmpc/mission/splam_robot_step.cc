@@ -37,21 +37,9 @@ SplamRobotStep::SplamRobotStep(const SplamMissionConfig& config)
   belief_.mean = config.initial_pose;
   belief_.covariance = config.initial_covariance;
 
-  record_.scenario = config.name;
-  record_.mission = "splam";
-  record_.strategy = strategyName(config.planner.strategy);
-  record_.horizon = config.planner.strategy == Strategy::kGreedy ? 1
-                    : config.planner.strategy == Strategy::kMpc  ? config.planner.horizon
-                                                                 : 0;
-  record_.options = static_cast<int>(options_.size());
-  record_.seed = config.seed;
-  record_.steps = config.steps;
-  record_.step_seconds = config.step_seconds;
-  record_.matrix_kind = "covariance";
-  record_.area_min_x = config.area.min_corner.x();
-  record_.area_min_y = config.area.min_corner.y();
-  record_.area_max_x = config.area.max_corner.x();
-  record_.area_max_y = config.area.max_corner.y();
+  record_ =
+      newMissionRecord(config.name, "splam", config.planner, static_cast<int>(options_.size()),
+                       config.seed, config.steps, config.step_seconds, "covariance", config.area);
   record_.robots.push_back({config.robot, {}, {}, {}});
   for (const SimulatedFeature& feature : config.features) {
     record_.targets.push_back({feature.id, {feature.position.x(), feature.position.y()}, {}, {}});

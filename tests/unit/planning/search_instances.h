@@ -27,6 +27,20 @@ inline Measure measureNumber(int k) {
   return kMeasures[k % 5];
 }
 
+/// A UAV of the search instances: `speed` [m/s], bank limit 45 deg, roll rate 60 deg a step, a
+/// camera of 20 deg half field of view, roll options 0 and +/-30 deg.
+inline PlanningUav searchUav(double speed) {
+  UavParameters parameters;
+  parameters.speed = speed;
+  parameters.bank_limit = degreesToRadians(45.0);
+  parameters.roll_rate_limit = degreesToRadians(60.0);
+  CameraParameters camera;
+  camera.half_field_of_view = degreesToRadians(20.0);
+  return {UavModel(parameters),
+          BearingElevationCamera(camera),
+          {0.0, degreesToRadians(-30.0), degreesToRadians(30.0)}};
+}
+
 /// UAVs up to 250 m from the targets with the paper's narrow camera: many targets cannot be seen
 /// within the horizon, so many sequences tie and many bounds are exact.
 inline GeolocationPrediction spreadGeolocationInstance(std::mt19937_64& random, int uavs,
@@ -50,15 +64,7 @@ inline GeolocationPrediction spreadGeolocationInstance(std::mt19937_64& random, 
   std::vector<PlanningUav> planning;
   std::vector<UavPose> poses;
   for (int i = 0; i < uavs; ++i) {
-    UavParameters parameters;
-    parameters.speed = 25.0 + 5.0 * uniform(random);
-    parameters.bank_limit = degreesToRadians(45.0);
-    parameters.roll_rate_limit = degreesToRadians(60.0);
-    CameraParameters camera;
-    camera.half_field_of_view = degreesToRadians(20.0);
-    planning.push_back({UavModel(parameters),
-                        BearingElevationCamera(camera),
-                        {0.0, degreesToRadians(-30.0), degreesToRadians(30.0)}});
+    planning.push_back(searchUav(25.0 + 5.0 * uniform(random)));
     UavPose pose;
     pose.x = 250.0 * uniform(random);
     pose.y = 250.0 * uniform(random);

@@ -109,15 +109,7 @@ GeolocationPrediction plateauInstance() {
   std::vector<PlanningUav> uavs;
   std::vector<UavPose> poses;
   for (int i = 0; i < 2; ++i) {
-    UavParameters parameters;
-    parameters.speed = 25.0;
-    parameters.bank_limit = degreesToRadians(45.0);
-    parameters.roll_rate_limit = degreesToRadians(60.0);
-    CameraParameters camera;
-    camera.half_field_of_view = degreesToRadians(20.0);
-    uavs.push_back({UavModel(parameters),
-                    BearingElevationCamera(camera),
-                    {0.0, degreesToRadians(-30.0), degreesToRadians(30.0)}});
+    uavs.push_back(testing::searchUav(25.0));
     UavPose pose;
     pose.x = -60.0;
     pose.y = 400.0 * i;
