@@ -13,7 +13,7 @@ PACKAGES=(
   coinor-libipopt-dev
   libfastrtps-dev libfastcdr-dev fastdds-tools fastddsgen
   libgtest-dev libgmock-dev libbenchmark-dev
-  chromium libxml2-utils
+  chromium libxml2-utils doxygen
   iproute2 procps
   docker-compose nlohmann-json3-dev nftables openssl
   clang libclang-rt-14-dev

@@ -2,6 +2,7 @@
 # What another project sees of igmpc: the install tree and its CMake package, the examples built
 # against it, the parts a configure turns off, the Debian packages, --version, and the shipped
 # files found from any folder (README.md, "Installing igmpc and using it from another project"). Label "install".
+# Also the exit codes (label "cli") and the API reference of the public headers (label "docs").
 set(work ${CMAKE_CURRENT_BINARY_DIR})
 
 # The consumers link igmpc's libraries as they are built; under the sanitizers those need the
@@ -57,3 +58,10 @@ add_test(NAME ExitCodes.UsageErrorsExitTwoAndInterruptsExit130
                  ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${work}/exit_codes)
 set_tests_properties(ExitCodes.UsageErrorsExitTwoAndInterruptsExit130 PROPERTIES
                      LABELS cli TIMEOUT 120)
+
+# The API reference of the public headers (docs/Doxyfile) builds with no doxygen warning.
+add_test(NAME ApiDocs.PublicHeadersAreDocumentedWithoutDoxygenWarnings
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/api_docs_test.sh ${PROJECT_SOURCE_DIR}
+                 ${work}/api_docs)
+set_tests_properties(ApiDocs.PublicHeadersAreDocumentedWithoutDoxygenWarnings PROPERTIES
+                     LABELS docs TIMEOUT 120)

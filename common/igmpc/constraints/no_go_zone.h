@@ -16,15 +16,16 @@ constexpr double kConfidence95Scale2d = 2.447746830680816;
 /// with radius = the major semi-axis of the 95% confidence ellipse of the horizontal marginal of
 /// its covariance plus a safety distance. It shrinks as information about the feature grows.
 struct NoGoZone {
-  TargetId feature;
-  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
-  double radius = 0.0;
+  TargetId feature;                                  ///< The feature (target) it surrounds.
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();  ///< The feature's (x, y) estimate [m].
+  double radius = 0.0;                               ///< [m].
 
   /// The zone for a feature with horizontal (x, y) covariance block `horizontal_covariance`.
   static NoGoZone fromCovariance(TargetId feature, const Eigen::Vector2d& centre,
                                  const Eigen::Matrix2d& horizontal_covariance,
                                  double safety_distance);
 
+  /// True if `point` is strictly inside the disc.
   bool contains(const Eigen::Vector2d& point) const;
   /// True if any point of the straight segment a-b lies inside the zone.
   bool intersectsSegment(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
@@ -32,9 +33,12 @@ struct NoGoZone {
 
 /// The working area: an axis-aligned box the robots must stay inside.
 struct WorkingArea {
+  /// (x, y) of the lower corner [m]; by default the box is in effect the whole plane.
   Eigen::Vector2d min_corner = Eigen::Vector2d::Constant(-1e18);
+  /// (x, y) of the upper corner [m].
   Eigen::Vector2d max_corner = Eigen::Vector2d::Constant(1e18);
 
+  /// True if `point` is inside the box or on its boundary.
   bool contains(const Eigen::Vector2d& point) const;
   /// Euclidean distance from the point to the box; 0 inside.
   double distanceOutside(const Eigen::Vector2d& point) const;
@@ -45,11 +49,15 @@ struct WorkingArea {
 class SafeRegion {
  public:
   SafeRegion() = default;
+  /// The region inside `area` and outside every zone of `zones`.
   SafeRegion(WorkingArea area, std::vector<NoGoZone> zones);
 
+  /// The working area.
   const WorkingArea& area() const { return area_; }
+  /// The no-go zones.
   const std::vector<NoGoZone>& zones() const { return zones_; }
 
+  /// True if `point` is inside the area and outside every zone.
   bool contains(const Eigen::Vector2d& point) const;
   /// True if the polyline through `points` stays inside the area and outside every zone. A path
   /// that starts outside the area must not get farther from it. A zone

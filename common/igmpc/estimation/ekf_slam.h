@@ -12,9 +12,12 @@ namespace igmpc {
 /// EKF-SLAM with a unicycle robot and a range-bearing sensor (eqs. 10-14). Returns new beliefs.
 class EkfSlam {
  public:
+  /// The filter of a robot with motion model `motion` and sensor `sensor`.
   EkfSlam(const UnicycleModel& motion, const RangeBearingSensor& sensor);
 
+  /// The robot's motion model.
   const UnicycleModel& motion() const { return motion_; }
+  /// The robot's sensor.
   const RangeBearingSensor& sensor() const { return sensor_; }
 
   /// Prediction step (eq. 11). Only the robot rows and columns of P change.

@@ -9,10 +9,11 @@ namespace igmpc {
 
 /// Belief about one stationary ground target: estimate x_fj and information matrix I_j (eq. 15).
 struct TargetBelief {
-  TargetId id;
+  TargetId id;                                            ///< The target.
   Eigen::Vector3d estimate = Eigen::Vector3d::Zero();     ///< World ENU [m].
   Eigen::Matrix3d information = Eigen::Matrix3d::Zero();  ///< [1/m^2].
 
+  /// P_j = I_j^-1 [m^2].
   Eigen::Matrix3d covariance() const;
 };
 
@@ -21,11 +22,15 @@ struct TargetBelief {
 class GeolocationBelief {
  public:
   GeolocationBelief() = default;
+  /// Sorts `targets` by id; throws InvalidArgument if an id appears twice.
   explicit GeolocationBelief(std::vector<TargetBelief> targets);
 
+  /// Every target detected so far, sorted by id.
   const std::vector<TargetBelief>& targets() const { return targets_; }
+  /// How many targets have been detected.
   std::size_t size() const { return targets_.size(); }
 
+  /// True if the target has been detected.
   bool contains(TargetId id) const { return find(id) != nullptr; }
   /// Null when the target has not been detected yet.
   const TargetBelief* find(TargetId id) const;

@@ -17,11 +17,11 @@ namespace igmpc {
 /// Fusing adds `information` to I_j and `information_vector` to y_j = I_j x_fj, which reproduces
 /// eq. 16 exactly when every contribution of a step shares x_lin, and makes fusion commutative.
 struct InformationContribution {
-  RobotId robot;
-  TargetId target;
-  int step = 0;
-  Eigen::Matrix3d information = Eigen::Matrix3d::Zero();
-  Eigen::Vector3d information_vector = Eigen::Vector3d::Zero();
+  RobotId robot;                                                 ///< The robot that observed.
+  TargetId target;                                               ///< The target observed.
+  int step = 0;                                                  ///< The step k of the observation.
+  Eigen::Matrix3d information = Eigen::Matrix3d::Zero();         ///< H^T R^-1 H [1/m^2].
+  Eigen::Vector3d information_vector = Eigen::Vector3d::Zero();  ///< H^T R^-1 (mu + H x_lin) [1/m].
 };
 
 /// Settings for initialising a target from its first observation.

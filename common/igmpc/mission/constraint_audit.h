@@ -20,23 +20,24 @@ enum class ViolationCause {
                   ///< out of its previous disc within the last few steps.
 };
 
+/// "avoidable", "start_inside" or "estimate_jump" (run.json's word).
 const char* violationCauseName(ViolationCause cause);
 
 /// One UAV-step that broke a constraint: a target's zone, or (no target) the working area.
 struct ViolationEvent {
-  int step = 0;
-  RobotId robot;
-  std::optional<TargetId> target;
-  ViolationCause cause = ViolationCause::kAvoidable;
+  int step = 0;                    ///< The step k the UAV flew from.
+  RobotId robot;                   ///< The UAV.
+  std::optional<TargetId> target;  ///< The zone's target; none for the working area.
+  ViolationCause cause = ViolationCause::kAvoidable;  ///< Why it broke the constraint.
   double depth = 0.0;  ///< How far inside the zone, or outside the area, the step went [m].
 };
 
 /// Counts of UAV-steps by cause; `area` counts steps that left (or stayed outside) the area.
 struct ViolationCounts {
-  int avoidable = 0;
-  int start_inside = 0;
-  int estimate_jump = 0;
-  int area = 0;
+  int avoidable = 0;      ///< Zone events of cause ViolationCause::kAvoidable.
+  int start_inside = 0;   ///< Zone events of cause ViolationCause::kStartInside.
+  int estimate_jump = 0;  ///< Zone events of cause ViolationCause::kEstimateJump.
+  int area = 0;           ///< Steps that left, or stayed outside, the working area.
 };
 
 /// Audits every executed step of a geolocation mission against the constraints it was planned
@@ -52,10 +53,12 @@ struct ViolationCounts {
 /// would not have. tests/checker has an independent implementation of the same rules.
 class ConstraintAudit {
  public:
-  static constexpr int kJumpMemory = 8;
-  static constexpr int kArcSamples = 32;
-  static constexpr int kRollSweep = 41;
+  static constexpr int kJumpMemory = 8;   ///< Steps a zone's move is remembered for.
+  static constexpr int kArcSamples = 32;  ///< Sub-points of each flown step's arc checked.
+  static constexpr int kRollSweep = 41;   ///< Rolls swept from the admissible range per step.
 
+  /// An audit of the UAVs `robots` with kinematics `models` (one per robot) and steps of
+  /// `step_seconds` [s]; throws InvalidArgument if the counts differ.
   ConstraintAudit(std::vector<RobotId> robots, std::vector<UavModel> models, double step_seconds);
 
   /// Audits the step from `poses` (step `step`) under `controls` against `region`; returns the
@@ -63,7 +66,9 @@ class ConstraintAudit {
   std::vector<ViolationEvent> audit(int step, const std::vector<UavPose>& poses,
                                     const std::vector<double>& controls, const SafeRegion& region);
 
+  /// The UAV-steps found so far, by cause.
   const ViolationCounts& counts() const { return counts_; }
+  /// Every event found so far, in the order found.
   const std::vector<ViolationEvent>& events() const { return events_; }
   /// Steps with at least one event.
   int violatingSteps() const { return violating_steps_; }

@@ -16,13 +16,13 @@ namespace igmpc {
 
 /// What a step k -> k + 1 gives the run record besides the fused belief.
 struct GeolocationStepRecord {
-  int step = 0;
+  int step = 0;                     ///< The step k.
   std::vector<UavPose> poses;       ///< Step k, in scenario order.
   std::vector<UavPose> next_poses;  ///< Step k + 1 (their rolls are the controls applied).
   std::vector<CameraObservation> observations;  ///< Of step k + 1.
   /// False: the step was not planned centrally, or its planning is not known (recordUnplanned).
   bool planned = true;
-  PlanningSummary planning;
+  PlanningSummary planning;     ///< How the step was planned (when `planned`).
   double budget_seconds = 0.0;  ///< The planning budget (1e9 or more: none).
 };
 
@@ -30,9 +30,9 @@ struct GeolocationStepRecord {
 /// the fused belief of the step before, detections of targets it does not hold, and each UAV's
 /// camera and pose, with which a detection initialises its target.
 struct TeamStepOutput {
-  std::vector<InformationContribution> contributions;
-  std::vector<CameraObservation> detections;
-  std::map<int, RobotView> views;
+  std::vector<InformationContribution> contributions;  ///< Of every UAV, for known targets.
+  std::vector<CameraObservation> detections;           ///< Of targets the belief does not hold.
+  std::map<int, RobotView> views;                      ///< Each UAV's camera and pose, by robot id.
 };
 
 /// The one place a geolocation mission advances (issue 17): the central planner, the fused
@@ -42,10 +42,14 @@ struct TeamStepOutput {
 /// records are equal by construction.
 class GeolocationFusionCentre {
  public:
+  /// The mission `config` at step 0: its planner (with `refiner`, may be null), initial belief,
+  /// planner seed and an empty record. `config` and `refiner` must outlive it.
   GeolocationFusionCentre(const GeolocationMissionConfig& config,
                           GeolocationRefiner* refiner = nullptr);
 
+  /// The central planner.
   const GeolocationPlanner& planner() const { return planner_; }
+  /// The fused belief of the current step (eq. 15).
   const GeolocationBelief& belief() const { return belief_; }
   /// The step the next plan() is for.
   int step() const { return step_; }
@@ -57,10 +61,10 @@ class GeolocationFusionCentre {
 
   /// A planned step: the planner's result, the first controls to fly and what planning took.
   struct PlannedStep {
-    GeolocationPlanningResult result;
-    std::vector<double> controls;
-    double seconds = 0.0;
-    double budget_seconds = 0.0;
+    GeolocationPlanningResult result;  ///< The planner's result.
+    std::vector<double> controls;      ///< The roll to fly now, one per UAV [rad].
+    double seconds = 0.0;              ///< Wall time of planning [s].
+    double budget_seconds = 0.0;       ///< The planning budget it was given [s].
   };
   /// Plans step step() from `poses` within `budget_seconds` (cancelled when `*cancel` turns
   /// true: a stop request), flying on the previous plan where it ties (keepCommittedPlanOnTies).

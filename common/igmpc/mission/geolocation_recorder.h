@@ -17,26 +17,31 @@ struct GeolocationMissionConfig;
 /// What a step's planning contributes to the record (GeolocationRecorder::recordPlanning), apart
 /// from the plan itself: what a restarted coordinator reads back from its journal.
 struct PlanningSummary {
-  double seconds = 0.0;  ///< Wall time of planning [s].
-  int horizon_steps = 0;
-  int doublings = 0;
-  bool timeout = false;
-  bool infeasible = false;
-  bool refinement_tried = false;
-  bool refinement_accepted = false;
+  double seconds = 0.0;              ///< Wall time of planning [s].
+  int horizon_steps = 0;             ///< Steps the plan looked ahead.
+  int doublings = 0;                 ///< Horizon doublings before the plan was found.
+  bool timeout = false;              ///< The search hit its deadline (kTimeout).
+  bool infeasible = false;           ///< No full-horizon sequence was feasible (kInfeasible).
+  bool refinement_tried = false;     ///< The plan was given to the refiner.
+  bool refinement_accepted = false;  ///< The refined plan was flown.
 };
 
+/// The summary of `result`, planned in `seconds` [s] of wall time.
 PlanningSummary planningSummary(const GeolocationPlanningResult& result, double seconds);
 
 /// Builds the MissionRecord of a geolocation mission step by step, so the in-process loop and the
 /// distributed coordinator write the same run.json.
 class GeolocationRecorder {
  public:
+  /// A record of no step yet for the mission `config`, which must outlive the recorder.
   explicit GeolocationRecorder(const GeolocationMissionConfig& config);
 
   /// Poses, estimates and objective after the update of `step` (0 = the initial state).
   void recordState(int step, const std::vector<UavPose>& poses, const GeolocationBelief& belief);
+  /// Appends a step's planning: planningSummary(result, seconds).
   void recordPlanning(const GeolocationPlanningResult& result, double seconds);
+  /// Appends a step's planning: its time, horizon, and the doubling, timeout, infeasible and
+  /// refinement counts.
   void recordPlanning(const PlanningSummary& planning);
   /// Step `step` was not planned centrally, or its planning is not known (a restarted
   /// coordinator): recorded as a zero PlanningSummary and listed in `unplanned_steps`.
@@ -50,8 +55,11 @@ class GeolocationRecorder {
                          const std::vector<double>& controls, const SafeRegion& region);
   /// The step's planning budget and the wall time planning took [s] (recordDeadline).
   void recordDeadline(double budget_seconds, double planning_seconds);
+  /// Appends the rolls applied in a step, one per UAV in scenario order [rad].
   void recordControls(const std::vector<double>& rolls);
+  /// Appends a step's camera measurements.
   void recordObservations(const std::vector<CameraObservation>& observations);
+  /// The zones of `region` as the initial zones (step 0).
   void recordInitialZones(const SafeRegion& region);
 
   /// Final matrices, final objective and zones; the recorder should not be used afterwards.

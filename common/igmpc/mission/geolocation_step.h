@@ -12,8 +12,8 @@ namespace igmpc {
 /// the fused belief (linearised at the fused estimates, eq. 17), and detections of targets the
 /// belief does not hold yet, which only the fusion centre can initialise.
 struct RobotStepOutput {
-  std::vector<InformationContribution> contributions;
-  std::vector<CameraObservation> detections;
+  std::vector<InformationContribution> contributions;  ///< For targets the belief holds (eq. 17).
+  std::vector<CameraObservation> detections;           ///< Of targets it does not hold yet.
 };
 
 /// The agent's share of eqs. 16-17 for one robot and step.
@@ -23,8 +23,8 @@ RobotStepOutput robotStepOutput(const BearingElevationCamera& camera, const UavP
 
 /// The robot's camera and pose at the step, as the fusion centre knows them.
 struct RobotView {
-  const BearingElevationCamera* camera = nullptr;
-  UavPose pose;
+  const BearingElevationCamera* camera = nullptr;  ///< The robot's camera (not owned).
+  UavPose pose;                                    ///< Its pose at the step.
 };
 
 /// The fusion centre's step: every undetected target is initialised from its detection by the

@@ -16,7 +16,7 @@ namespace igmpc {
 /// Per-step trajectory of one robot. Geolocation poses are (x, y, altitude, heading, roll),
 /// controls (roll); SPLAM poses are (x, y, heading), controls (velocity, turn_rate).
 struct RobotTrack {
-  RobotId id;
+  RobotId id;                                        ///< The robot.
   std::vector<std::vector<double>> poses;            ///< Steps 0..T (true poses).
   std::vector<std::vector<double>> estimated_poses;  ///< SPLAM only: filter mean, steps 0..T.
   std::vector<std::vector<double>> controls;         ///< Steps 0..T-1 (applied).
@@ -24,7 +24,7 @@ struct RobotTrack {
 
 /// One target or feature: truth, per-step estimate and the final uncertainty matrix.
 struct TargetTrack {
-  TargetId id;
+  TargetId id;                ///< The target or feature.
   std::vector<double> truth;  ///< 3 numbers (geolocation) or 2 (SPLAM).
   /// Per step 0..T; empty where the target was not yet detected.
   std::vector<std::vector<double>> estimates;
@@ -33,34 +33,40 @@ struct TargetTrack {
   std::vector<double> final_matrix;
 };
 
+/// One measurement as the record keeps it.
 struct ObservationRecord {
-  int step = 0;
-  RobotId robot;
-  TargetId target;
+  int step = 0;                ///< The step it was made at (after that step's motion).
+  RobotId robot;               ///< The robot that measured.
+  TargetId target;             ///< The target or feature measured.
   std::vector<double> values;  ///< (bearing, elevation) or (range, bearing) [rad, m].
 };
 
+/// One no-go zone as the record keeps it (NoGoZone).
 struct ZoneRecord {
-  TargetId target;
+  TargetId target;  ///< The target or feature the zone surrounds.
+  ///@{
+  /// Centre (the target's estimate) and radius (the major semi-axis of the horizontal 95%
+  /// ellipse plus the safety distance) [m].
   double centre_x = 0.0, centre_y = 0.0, radius = 0.0;
+  ///@}
 };
 
 /// Everything a mission produced, written as run.json by the I/O layer (docs/run-record.md).
 struct MissionRecord {
-  std::string scenario;
-  std::string mission;  ///< "geolocation" or "splam".
-  std::string strategy;
-  int horizon = 0;
-  int options = 0;
-  std::uint64_t seed = 0;
-  int steps = 0;
-  double step_seconds = 0.0;
-  std::string matrix_kind;  ///< "information" or "covariance".
+  std::string scenario;  ///< The scenario's name.
+  std::string mission;   ///< "geolocation" or "splam".
+  std::string strategy;  ///< "mpc", "greedy", "fixed" or "random".
+  int horizon = 0;  ///< Steps the strategy looks ahead: N (mpc), 1 (greedy), 0 (fixed, random).
+  int options = 0;  ///< Nw: control options of the first robot.
+  std::uint64_t seed = 0;     ///< The mission's seed.
+  int steps = 0;              ///< T: steps run.
+  double step_seconds = 0.0;  ///< The length of a step [s].
+  std::string matrix_kind;    ///< "information" or "covariance".
 
   std::vector<std::string> objective_names;  ///< Objective in force at each step 0..T.
   std::vector<double> objective_values;      ///< Its value after the update of step 0..T.
   std::string final_objective_name;          ///< The mission's reported measure.
-  double final_objective_value = 0.0;
+  double final_objective_value = 0.0;        ///< Its value of the final belief.
 
   std::vector<double> planning_seconds;  ///< Per step 0..T-1.
   std::vector<int> horizon_steps;        ///< Steps the plan of each step looked ahead.
@@ -69,12 +75,12 @@ struct MissionRecord {
   int constraint_violations = 0;
   /// Geolocation: UAV-steps by cause (ConstraintAudit), and each of them.
   ViolationCounts violations;
-  std::vector<ViolationEvent> violation_events;
-  int horizon_doublings = 0;
-  int planner_timeouts = 0;
-  int infeasible_steps = 0;
-  int refinements_tried = 0;
-  int refinements_accepted = 0;
+  std::vector<ViolationEvent> violation_events;  ///< Geolocation: each violating UAV-step.
+  int horizon_doublings = 0;     ///< Horizon doublings summed over all steps (Section 3.3.1).
+  int planner_timeouts = 0;      ///< Steps whose search hit its deadline.
+  int infeasible_steps = 0;      ///< Steps no full-horizon sequence met the hard constraints.
+  int refinements_tried = 0;     ///< Steps whose plan was given to the refiner.
+  int refinements_accepted = 0;  ///< Of those, steps whose refined plan was flown.
 
   // Deadlines (recordDeadline), per step 0..T-1.
   /// The planning budget of step k [s]; 0 where none was set.
@@ -94,12 +100,15 @@ struct MissionRecord {
   /// asked (--allow-gaps).
   std::vector<int> missing_steps;
 
+  ///@{
+  /// The working area's corners [m].
   double area_min_x = 0.0, area_min_y = 0.0, area_max_x = 0.0, area_max_y = 0.0;
-  std::vector<RobotTrack> robots;
-  std::vector<TargetTrack> targets;
-  std::vector<ObservationRecord> observations;
-  std::vector<ZoneRecord> initial_zones;
-  std::vector<ZoneRecord> final_zones;
+  ///@}
+  std::vector<RobotTrack> robots;               ///< One per robot, in scenario order.
+  std::vector<TargetTrack> targets;             ///< One per target or feature, in scenario order.
+  std::vector<ObservationRecord> observations;  ///< Every measurement, in the order made.
+  std::vector<ZoneRecord> initial_zones;        ///< The no-go zones at step 0.
+  std::vector<ZoneRecord> final_zones;          ///< The no-go zones at the end.
   /// Set by the program that writes the record; empty from the library alone.
   RecordProvenance provenance;
   /// The mission was stopped (SIGINT/SIGTERM) before its end: the record holds the `steps` done

@@ -8,8 +8,8 @@ namespace igmpc {
 
 /// An objective that takes over from `from_step` on (Section 5.4: changing objectives).
 struct ObjectivePhase {
-  int from_step = 0;
-  Measure measure = Measure::kMinEigenvalue;
+  int from_step = 0;                          ///< The first step k it is in force.
+  Measure measure = Measure::kMinEigenvalue;  ///< What it measures.
 };
 
 /// The objective in force at `step`: the last phase whose from_step <= step (phases sorted by

@@ -20,6 +20,7 @@ struct RecordProvenance {
   /// The override flags given (scenario_overrides.h, overridesText): "name=value" lines.
   std::string overrides;
 
+  /// True if no program set it (no version and no scenario text).
   bool empty() const { return igmpc_version.empty() && scenario_text.empty(); }
 };
 

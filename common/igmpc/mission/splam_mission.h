@@ -17,12 +17,13 @@ namespace igmpc {
 
 /// A whole SPLAM mission, as a scenario file describes it (Section 4.1).
 struct SplamMissionConfig {
-  std::string name = "splam";
-  double step_seconds = 0.4;
-  int steps = 1000;
-  std::uint64_t seed = 1;
-  RobotId robot{0};
-  PlanarPose initial_pose = PlanarPose::Zero();
+  std::string name = "splam";  ///< The mission's name, as its record carries it.
+  double step_seconds = 0.4;   ///< The length of a step [s].
+  int steps = 1000;            ///< Steps T of the mission.
+  std::uint64_t seed = 1;      ///< The one seed of every random stream (MissionSeeds).
+  RobotId robot{0};            ///< The robot.
+  PlanarPose initial_pose = PlanarPose::Zero();  ///< True and estimated pose at step 0 [m, m, rad].
+  /// The covariance of the initial pose estimate [m^2, rad^2].
   Eigen::Matrix3d initial_covariance = Eigen::Matrix3d::Identity() * 1e-6;
   double velocity = 0.5;                  ///< Forward speed of every option [m/s].
   std::vector<double> turn_rate_options;  ///< Nw turn rates [rad/s], in tie-break order.
@@ -32,11 +33,12 @@ struct SplamMissionConfig {
   /// 1: the filter's model is exact; 0: the robot follows its controls exactly (a study of how
   /// much the realised noise, rather than the modelled one, costs the planner).
   double simulated_noise_scale = 1.0;
-  RangeBearingParameters sensor;
-  std::vector<SimulatedFeature> features;
-  double safety_distance = 0.3;  ///< Added to each feature's 95% ellipse [m].
-  WorkingArea area;
-  PlannerSettings planner;
+  RangeBearingParameters sensor;           ///< The range-bearing sensor.
+  std::vector<SimulatedFeature> features;  ///< The point features and their true positions.
+  double safety_distance = 0.3;            ///< Added to each feature's 95% ellipse [m].
+  WorkingArea area;                        ///< The box the robot must stay inside.
+  PlannerSettings planner;                 ///< How each step is planned.
+  /// The objective of each phase of the mission, on the covariance (trace per row by default).
   std::vector<ObjectivePhase> objective_schedule{{0, Measure::kTracePerRow}};
 };
 

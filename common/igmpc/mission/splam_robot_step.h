@@ -17,6 +17,8 @@ namespace igmpc {
 /// advance() with what the world gave, then finish().
 class SplamRobotStep {
  public:
+  /// The robot of `config` at step 0 (its prior, planner, planner seed and an empty record);
+  /// `config` must outlive it.
   explicit SplamRobotStep(const SplamMissionConfig& config);
 
   /// Step 0: updates the prior with the first observations and records the state.

@@ -10,12 +10,13 @@ namespace igmpc {
 /// heading is measured counter-clockwise from +x; roll is positive with the left wing down,
 /// which turns the aircraft left (heading increases). Altitude is held constant per UAV.
 struct UavPose {
-  double x = 0.0;
-  double y = 0.0;
-  double altitude = 0.0;
-  double heading = 0.0;
-  double roll = 0.0;
+  double x = 0.0;         ///< East [m].
+  double y = 0.0;         ///< North [m].
+  double altitude = 0.0;  ///< z, held constant [m].
+  double heading = 0.0;   ///< Counter-clockwise from +x [rad].
+  double roll = 0.0;      ///< The roll being held (the last control applied) [rad].
 
+  /// (x, y, altitude) [m].
   Eigen::Vector3d position() const { return {x, y, altitude}; }
 };
 
@@ -57,8 +58,10 @@ void integrateCoordinatedTurn(const T& x, const T& y, const T& heading, const T&
 /// Kinematics of a UAV flying a coordinated turn at constant speed and altitude.
 class UavModel {
  public:
+  /// Throws InvalidArgument unless speed > 0, bank_limit in (0, pi/2) and roll_rate_limit > 0.
   explicit UavModel(const UavParameters& parameters);
 
+  /// The limits and constants it was built with.
   const UavParameters& parameters() const { return parameters_; }
 
   /// Propagates `pose` over `dt` [s] holding `roll_command` [rad]; the new pose carries that roll.

@@ -6,9 +6,10 @@ namespace igmpc {
 
 /// Control of a unicycle robot, constant over one step [m/s, rad/s].
 struct UnicycleControl {
-  double velocity = 0.0;
-  double turn_rate = 0.0;
+  double velocity = 0.0;   ///< Forward speed v [m/s].
+  double turn_rate = 0.0;  ///< Turn rate w, counter-clockwise [rad/s].
 
+  /// Equal when both components are equal.
   friend bool operator==(const UnicycleControl&, const UnicycleControl&) = default;
 };
 
@@ -23,8 +24,10 @@ using PlanarPose = Eigen::Vector3d;
 class UnicycleModel {
  public:
   /// `control_noise_covariance` is Sigma: the covariance of (dv, dw) [(m/s)^2, (rad/s)^2].
+  /// Throws InvalidArgument unless it is finite with non-negative variances.
   explicit UnicycleModel(const Eigen::Matrix2d& control_noise_covariance);
 
+  /// Sigma, the covariance of the control noise (dv, dw) [(m/s)^2, (rad/s)^2].
   const Eigen::Matrix2d& controlNoiseCovariance() const { return noise_covariance_; }
 
   /// Propagates the pose over `dt` [s] with noise (dv, dw). `J_pose` receives F1 = d pose+ /

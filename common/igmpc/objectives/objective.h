@@ -7,7 +7,8 @@
 
 namespace igmpc {
 
-/// Which matrix an objective reads.
+/// Which matrix an objective reads: kCovariance (its measure is minimised) or kInformation, the
+/// inverse covariance (its measure is maximised).
 enum class MatrixKind { kCovariance, kInformation };
 
 /// What a measure of uncertainty computes (Section 2.3).
@@ -25,16 +26,21 @@ enum class Measure {
 /// either into "higher is better" for the planners.
 class Objective {
  public:
+  /// The objective computing `measure` of a matrix of kind `kind`.
   Objective(Measure measure, MatrixKind kind);
 
+  /// What it computes.
   Measure measure() const { return measure_; }
+  /// Which matrix it reads.
   MatrixKind kind() const { return kind_; }
+  /// True for an information measure (maximised), false for a covariance one (minimised).
   bool maximised() const { return kind_ == MatrixKind::kInformation; }
   /// For example "min_eig(information)".
   std::string name() const;
 
   /// The measure of blockdiag(blocks). Each block must be square and symmetric.
   double value(std::span<const Eigen::MatrixXd> blocks) const;
+  /// The measure of one full matrix (one block).
   double value(const Eigen::MatrixXd& matrix) const;
   /// The measure of blockdiag(blocks) for 3x3 blocks, without heap allocation.
   double value(std::span<const Eigen::Matrix3d> blocks) const;
@@ -57,6 +63,7 @@ bool hasPlateaus(const Objective& objective);
 
 /// Parses "trace", "trace_per_row", "min_eig", "max_eig", "log_det"; throws InvalidArgument.
 Measure parseMeasure(const std::string& text);
+/// The name parseMeasure reads: "trace", "trace_per_row", "min_eig", "max_eig", "log_det".
 std::string measureName(Measure measure);
 
 }  // namespace igmpc

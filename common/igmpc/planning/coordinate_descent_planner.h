@@ -44,6 +44,7 @@ enum class CoordinateDescentStatus {
                 ///< any hold: no plan (the caller's safety fallback acts).
 };
 
+/// "converged", "deadline", "round_limit" or "infeasible".
 std::string coordinateDescentStatusName(CoordinateDescentStatus status);
 
 /// What a coordinate-descent solve returns.
@@ -52,7 +53,7 @@ struct CoordinateDescentResult {
   /// (as the EETS scores a leaf). Plan status: kApproximateSolution when converged or at the
   /// round limit, kTimeout at the deadline, kInfeasible (empty plan) when infeasible.
   Plan<double> plan;
-  CoordinateDescentStatus status = CoordinateDescentStatus::kInfeasible;
+  CoordinateDescentStatus status = CoordinateDescentStatus::kInfeasible;  ///< How it ended.
   double objective = 0.0;  ///< The measure of the plan's predicted information (plan.score).
   int rounds = 0;          ///< Improvement rounds (of single robots or blocks) after the seed.
   int seeded_robots = 0;   ///< Robots whose seed was the previous plan shifted by one step.

@@ -177,9 +177,11 @@ struct Candidate {
 template <typename Problem>
 class ExhaustiveTreeSearch {
  public:
-  using Node = typename Problem::Node;
-  using Control = typename Problem::Control;
+  using Node = typename Problem::Node;        ///< The problem's search node.
+  using Control = typename Problem::Control;  ///< One robot's control.
 
+  /// Throws InvalidArgument if an option is out of its range (decisions >= 1, max_doublings >= 0,
+  /// first_doubling in [0, max_doublings], deadline_check_interval >= 1, threads in [1, 256]).
   explicit ExhaustiveTreeSearch(const TreeSearchOptions& options) : options_(options) {
     if (options.decisions < 1) throw InvalidArgument("TreeSearchOptions.decisions must be >= 1");
     if (options.max_doublings < 0) {
@@ -196,6 +198,10 @@ class ExhaustiveTreeSearch {
     }
   }
 
+  /// The best plan of `options.decisions` decisions from the problem's root by exhaustive
+  /// search (Section 3.3.1): each decision held 1 step, doubled (up to max_doublings times) while
+  /// no leaf gains; status kExactSolution, kInfeasible, or kTimeout (the best found) once
+  /// `deadline` passes.
   Plan<Control> solve(const Problem& problem, const Deadline& deadline) {
     setUp(problem);
     Plan<Control> plan;

@@ -18,39 +18,43 @@ namespace igmpc {
 
 /// Everything the centralised geolocation planner needs that does not change during a mission.
 struct GeolocationPlannerConfig {
-  std::vector<PlanningUav> uavs;
+  std::vector<PlanningUav> uavs;    ///< The team, in scenario order.
   std::vector<double> fixed_rolls;  ///< Per UAV: the constant roll of the fixed strategy [rad].
-  WorkingArea area;
-  double safety_distance = 20.0;  ///< Added to each target's 95% ellipse major axis [m].
+  WorkingArea area;                 ///< The box the UAVs must stay inside (eq. 2).
+  double safety_distance = 20.0;    ///< Added to each target's 95% ellipse major axis [m].
   /// The planner keeps clear of each zone widened by this many standard deviations of the shift
   /// the next update can give its estimate (nextUpdateShiftStddev); 0: the zones alone.
   double zone_shift_sigmas = 3.0;
-  double step_seconds = 1.0;
-  int arc_samples = 4;
-  PlannerSettings settings;
+  double step_seconds = 1.0;  ///< The length of a step [s].
+  int arc_samples = 4;        ///< Sub-points of each step's arc checked against the zones.
+  PlannerSettings settings;   ///< Strategy, horizon N, deadline and search settings.
 };
 
 /// Result of planning one step.
 struct GeolocationPlanningResult {
-  Plan<double> plan;
-  bool refinement_tried = false;
-  bool refinement_accepted = false;
-  double seed_score = 0.0;
-  std::string refinement_status;
+  Plan<double> plan;                 ///< The plan to fly (refined if the refinement was accepted).
+  bool refinement_tried = false;     ///< A refiner was asked (mpc with refine and a search plan).
+  bool refinement_accepted = false;  ///< Its plan replaced the seed (true score not lower).
+  double seed_score = 0.0;           ///< The score of the plan before refinement.
+  std::string refinement_status;     ///< The refiner's solver status, when one was tried.
   /// How the refinement ended, when one was tried.
   std::optional<RefinementStatus> refinement;
   /// Set when the team was planned by coordinate descent (settings.team_search): how it ended
   /// and how many improvement rounds it ran.
   std::optional<CoordinateDescentStatus> team_search_status;
-  int team_search_rounds = 0;
+  int team_search_rounds = 0;  ///< The coordinate-descent rounds (0 for the exact search).
 };
 
 /// Builds the N-step problem from the current belief (dynamic no-go zones from the 95% ellipses,
 /// Section 4.2.2) and solves it with the configured strategy, then refines it if asked.
 class GeolocationPlanner {
  public:
+  /// The planner of `config`; `refiner` (may be null; must outlive the planner) refines mpc plans
+  /// when settings.refine is set. Throws InvalidArgument unless there is one fixed roll per UAV
+  /// and the settings are valid (PlannerSettings::validate).
   GeolocationPlanner(GeolocationPlannerConfig config, GeolocationRefiner* refiner = nullptr);
 
+  /// The configuration it plans with.
   const GeolocationPlannerConfig& config() const { return config_; }
 
   /// The safe region for the current belief: the area and the paper's zones (Section 4.2.2).

@@ -17,8 +17,8 @@ namespace igmpc {
 
 /// One UAV as the planner sees it: its model, camera and roll options (Nw values).
 struct PlanningUav {
-  UavModel model;
-  BearingElevationCamera camera;
+  UavModel model;                    ///< Its kinematics and roll limits.
+  BearingElevationCamera camera;     ///< Its camera.
   std::vector<double> roll_options;  ///< [rad]
 };
 
@@ -32,10 +32,11 @@ class GeolocationPrediction {
  public:
   using Control = double;  ///< Roll command [rad].
 
+  /// A node of the search tree: the team's state after the decisions on its path.
   struct Node {
-    std::vector<UavPose> poses;
+    std::vector<UavPose> poses;                ///< Per UAV, in scenario order.
     std::vector<Eigen::Matrix3d> information;  ///< Per target, in belief order.
-    int observations = 0;
+    int observations = 0;  ///< Observations predicted along the path from the root.
     /// Caches that expand() keeps up to date; callers never need to set them. Per UAV, the
     /// (cos, sin) of its heading (one sincos per step); empty means "compute".
     std::vector<Eigen::Vector2d> heading_directions;
@@ -50,6 +51,7 @@ class GeolocationPrediction {
   class SearchTables {
    public:
     SearchTables() = default;
+    /// False if the tables were not built (too large, or the deadline passed).
     bool valid() const { return problem_ != nullptr; }
     /// The child whose UAVs' own option sequences are `sequences`; equals expand() bit for bit.
     bool expand(const Node& parent, int depth, std::span<const int> sequences, Node* child) const;
@@ -108,10 +110,17 @@ class GeolocationPrediction {
                         const GeolocationBelief& belief, SafeRegion safe_region,
                         Objective objective, double step_seconds, int arc_samples = 4);
 
+  /// The number of UAVs n.
   int robotCount() const { return static_cast<int>(uavs_.size()); }
+  /// The number of targets in the belief.
   int targetCount() const { return static_cast<int>(estimates_.size()); }
+  /// UAV `robot`'s roll options [rad].
   std::span<const double> options(int robot) const { return uavs_[robot].roll_options; }
+  /// The node of step k: the current poses and the belief's information.
   const Node& root() const { return root_; }
+  /// The child of `parent` when every UAV holds its roll of `joint` [rad] for `hold_steps` steps,
+  /// accumulating the predicted information H^T R^-1 H of each target in view (eq. 26); false if
+  /// a hard constraint (bank, roll rate, area, no-go zone) is violated.
   bool expand(const Node& parent, std::span<const double> joint, int hold_steps, Node* child) const;
   /// True if every UAV can loiter clear of everything from `node` (loiterClear): the terminal
   /// condition of every plan, which makes the constraints recursively feasible.
@@ -136,8 +145,8 @@ class GeolocationPrediction {
   /// What escape searches may spend: steps to fly (under 1 us each) and a time to stop at. One
   /// budget can be shared by several searches.
   struct EscapeBudget {
-    int steps = 20000;
-    Deadline deadline = Deadline::never();
+    int steps = 20000;                      ///< Steps the searches may still fly.
+    Deadline deadline = Deadline::never();  ///< When the searches stop.
   };
   /// The rolls of the first `steps` steps (more if the escape itself is longer) of the shortest
   /// escape of UAV `uav` from a zone that moved or appeared over it or next to it, where no
@@ -158,6 +167,7 @@ class GeolocationPrediction {
   static constexpr int kEscapeDepth = 8;
   /// Radius of UAV `uav`'s loiter circle at its bank limit [m].
   double loiterRadius(int uav) const;
+  /// The objective's score of value(node): higher is better.
   double score(const Node& node) const { return objective_.score(value(node)); }
 
   /// Ranks plans of equal score lexicographically by the plateau tie-break (HasTieBreak in
@@ -169,12 +179,15 @@ class GeolocationPrediction {
   /// (hasTieBreak() false). Only for min or max eig of information (hasPlateaus), else
   /// InvalidArgument; false: ranks by score alone.
   void setPlateauTieBreak(bool enabled);
+  /// True if a plateau tie-break is set (setPlateauTieBreak).
   bool hasTieBreak() const { return tie_break_; }
   /// The plateau's targets (empty without a tie-break), ascending.
   const std::vector<int>& tieBreakTargets() const { return tie_break_targets_; }
   /// The tie-break score of `node`; 0 without a tie-break.
   double tieBreakScore(const Node& node) const;
+  /// The objective's measure of the node's information, blockdiag(I_j) (eq. 26).
   double value(const Node& node) const;
+  /// The observations predicted along the path to `node`.
   int observations(const Node& node) const { return node.observations; }
 
   /// False only if no sequence of `steps` steps can see any target: each is farther from every
@@ -193,14 +206,20 @@ class GeolocationPrediction {
   /// constraint (bank, roll rate, area, no-go zone) is violated. The true objective of a plan.
   std::optional<Node> rollout(const std::vector<std::vector<double>>& controls) const;
 
+  /// The UAVs, in scenario order.
   const std::vector<PlanningUav>& uavs() const { return uavs_; }
+  /// The target estimates held over the horizon (Assumption I), world ENU [m], in belief order.
   const std::vector<Eigen::Vector3d>& estimates() const { return estimates_; }
   /// The belief the prediction starts from: per target (ids 0, 1, ... in order) its held
   /// estimate and the root's information, for building a variant of this problem.
   GeolocationBelief rootBelief() const;
+  /// The safe region, fixed over the horizon (Assumption I).
   const SafeRegion& safeRegion() const { return safe_region_; }
+  /// The objective plans are scored by.
   const Objective& objective() const { return objective_; }
+  /// The length of a step [s].
   double stepSeconds() const { return step_seconds_; }
+  /// Sub-points of each step's arc checked against the zones.
   int arcSamples() const { return arc_samples_; }
 
   /// Most sub-points per step `arc_samples` may ask for: each option's arc is precomputed into a

@@ -19,8 +19,10 @@ enum class PlannerStatus {
                          ///< plan is the best of the longest feasible prefixes (possibly empty).
 };
 
+/// "exact", "approximate", "timeout" or "infeasible" (run.json's word).
 std::string plannerStatusName(PlannerStatus status);
 
+/// The monotonic clock of planning deadlines.
 using Clock = std::chrono::steady_clock;
 
 /// `seconds` as a Clock duration, capped at 1e9 s: an option may say "no limit" with a huge
@@ -29,17 +31,21 @@ Clock::duration durationOf(double seconds);
 
 /// When a planner must answer by.
 struct Deadline {
-  Clock::time_point at = Clock::time_point::max();
+  Clock::time_point at = Clock::time_point::max();  ///< The time to answer by; max(): never.
   /// When set and true, the deadline has passed whatever the time: a process asked to stop
   /// (SIGTERM) ends its planning at once with the best plan so far (null: no such flag).
   const std::atomic<bool>* cancel = nullptr;
 
+  /// A deadline that never passes (unless cancelled).
   static Deadline never() { return {}; }
+  /// `seconds` [s] from now; never() for 1e9 s or more.
   static Deadline in(double seconds);
+  /// True once the time is reached or the cancel flag is set.
   bool passed() const {
     return (cancel != nullptr && cancel->load(std::memory_order_relaxed)) ||
            (at != Clock::time_point::max() && Clock::now() >= at);
   }
+  /// Seconds until `at` [s] (negative once passed); infinity for never.
   double secondsLeft() const;
   /// This deadline moved `seconds` earlier (never stays never), with the same cancel flag.
   Deadline earlier(double seconds) const;
@@ -54,7 +60,7 @@ struct Deadline {
 /// An N-step plan for n robots (eq. 21). `controls[t][i]` is robot i's control at step k + t.
 template <typename Control>
 struct Plan {
-  std::vector<std::vector<Control>> controls;
+  std::vector<std::vector<Control>> controls;  ///< [step][robot]: N steps of n controls.
   /// Option chosen per decision and robot (a decision covers `hold_steps` steps); empty for
   /// planners that do not choose among options.
   std::vector<std::vector<int>> options;
@@ -65,10 +71,12 @@ struct Plan {
   /// ranks plans of equal score; -infinity when the search had no tie-break.
   double tie_break_score = -std::numeric_limits<double>::infinity();
   bool gains_information = false;  ///< Some observation is predicted along the plan.
-  PlannerStatus status = PlannerStatus::kInfeasible;
-  std::int64_t nodes_expanded = 0;
+  PlannerStatus status = PlannerStatus::kInfeasible;  ///< How the search that found it ended.
+  std::int64_t nodes_expanded = 0;                    ///< Search nodes expanded to find it.
 
+  /// The number of steps it covers.
   int horizonSteps() const { return static_cast<int>(controls.size()); }
+  /// True if it has no step.
   bool empty() const { return controls.empty(); }
 };
 

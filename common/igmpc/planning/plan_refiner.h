@@ -22,18 +22,19 @@ enum class RefinementStatus {
   kFailed,         ///< The solver failed (an evaluation threw, the solver could not start).
 };
 
+/// "improved", "no_improvement", "skipped", "deadline", "unsupported" or "failed".
 std::string refinementStatusName(RefinementStatus status);
 
 /// What a refiner reports besides its controls.
 struct RefinementOutcome {
-  std::optional<std::vector<std::vector<double>>> controls;  ///< [step][robot]; none on failure.
-  RefinementStatus status = RefinementStatus::kNoImprovement;
+  std::optional<std::vector<std::vector<double>>> controls;    ///< [step][robot]; none on failure.
+  RefinementStatus status = RefinementStatus::kNoImprovement;  ///< How it ended.
   std::string solver_status;  ///< The solver's own word (for example Ipopt's return status).
-  int iterations = 0;
+  int iterations = 0;         ///< The solver's iterations.
   /// Calls of the problem's functions by the solver, and those of them that began after the
   /// deadline had passed (each of those ends its solve at once, so at most one per solve).
   int evaluations = 0;
-  int late_evaluations = 0;
+  int late_evaluations = 0;  ///< Of `evaluations`, those that began after the deadline.
 };
 
 /// Continuous refinement of an EETS plan (Section 3.3.2), seeded by it. Implementations live

@@ -8,8 +8,8 @@ namespace igmpc {
 /// pocket from which every option enters a zone. decisions = 0 switches it off. (The geolocation
 /// planner ends every plan in a loiter instead: GeolocationPrediction::loiterClear.)
 struct SafetyLookahead {
-  int decisions = 3;
-  int hold_steps = 4;
+  int decisions = 3;   ///< Decisions searched beyond the plan's end; 0: no lookahead.
+  int hold_steps = 4;  ///< Steps each of those decisions is held.
 };
 
 }  // namespace igmpc

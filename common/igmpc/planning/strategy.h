@@ -16,6 +16,7 @@ namespace igmpc {
 /// and a random admissible option per step.
 enum class Strategy { kMpc, kGreedy, kFixed, kRandom };
 
+/// "mpc", "greedy", "fixed" or "random" (what parseStrategy reads).
 std::string strategyName(Strategy strategy);
 /// Parses "mpc", "greedy", "fixed" or "random"; throws InvalidArgument otherwise.
 Strategy parseStrategy(const std::string& text);
@@ -36,17 +37,18 @@ enum class TeamSearch {
 /// UAVs with three options each).
 inline constexpr double kExactJointOptions = 59049;
 
+/// "exact", "coordinate_descent" or "auto" (what parseTeamSearch reads).
 std::string teamSearchName(TeamSearch team_search);
 /// Parses "exact", "coordinate_descent" or "auto"; throws InvalidArgument otherwise.
 TeamSearch parseTeamSearch(const std::string& text);
 
 /// Planner settings shared by both missions.
 struct PlannerSettings {
-  Strategy strategy = Strategy::kMpc;
-  int horizon = 5;                 ///< N (decisions) for mpc; greedy always uses 1.
-  int max_doublings = 3;           ///< Horizon doublings allowed when nothing is gained.
-  bool refine = false;             ///< Continuous refinement of the EETS plan (mpc only).
-  double deadline_seconds = 1e30;  ///< Planning budget per step; the best-so-far is used after.
+  Strategy strategy = Strategy::kMpc;  ///< How each step is planned.
+  int horizon = 5;                     ///< N (decisions) for mpc; greedy always uses 1.
+  int max_doublings = 3;               ///< Horizon doublings allowed when nothing is gained.
+  bool refine = false;                 ///< Continuous refinement of the EETS plan (mpc only).
+  double deadline_seconds = 1e30;      ///< Planning budget per step; the best-so-far is used after.
   TeamSearch team_search = TeamSearch::kAuto;  ///< mpc and greedy.
   /// Threads of the exact search (TreeSearchOptions::threads), in [1, 256]; the plan is the same
   /// for any count.

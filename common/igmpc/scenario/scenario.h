@@ -22,7 +22,7 @@ class ScenarioError : public std::runtime_error {
 /// A loaded, validated scenario: exactly one mission, with every angle in radians.
 struct Scenario {
   std::string source;  ///< Path or name it was read from.
-  std::variant<GeolocationMissionConfig, SplamMissionConfig> mission;
+  std::variant<GeolocationMissionConfig, SplamMissionConfig> mission;  ///< The one mission.
 };
 
 /// Reads and validates a Protobuf text-format scenario file (schema: scenario.proto, described in

@@ -10,7 +10,7 @@ namespace igmpc {
 /// The folders that may hold the files igmpc ships (scenarios/, fastdds_profiles.xml), in the
 /// order they are searched:
 ///   1. $IGMPC_DATA_DIR, if set;
-///   2. <folder of the running binary>/../share/igmpc, where `cmake --install` and the Debian
+///   2. `<folder of the running binary>/../share/igmpc`, where `cmake --install` and the Debian
 ///      package put them;
 ///   3. the source tree the library was built from and its deploy/ folder (where
 ///      fastdds_profiles.xml is), so binaries of a build tree work too.

@@ -64,8 +64,11 @@ Eigen::Matrix<T, 2, 1> bearingElevation(const Eigen::Matrix<T, 3, 3>& axes,
 /// The roll-mounted bearing/elevation camera of the geolocation mission.
 class BearingElevationCamera {
  public:
+  /// Throws InvalidArgument unless half_field_of_view is in (0, pi/2) and both noise standard
+  /// deviations are > 0.
   explicit BearingElevationCamera(const CameraParameters& parameters);
 
+  /// The field of view and noise it was built with.
   const CameraParameters& parameters() const { return parameters_; }
 
   /// Predicted measurement (bearing, elevation) [rad] of a target at `target` seen from `pose`;

@@ -19,8 +19,11 @@ struct RangeBearingParameters {
 /// wrapped to (-pi, pi].
 class RangeBearingSensor {
  public:
+  /// Throws InvalidArgument unless max_range, half_field_of_view and both standard deviations
+  /// are > 0.
   explicit RangeBearingSensor(const RangeBearingParameters& parameters);
 
+  /// The limits and noise it was built with.
   const RangeBearingParameters& parameters() const { return parameters_; }
 
   /// h(x_r, x_f) with `J_pose` = dh/dx_r (2x3) and `J_feature` = dh/dx_f (2x2).
@@ -37,6 +40,7 @@ class RangeBearingSensor {
   /// True if the feature is within range and field of view (membership of J(k), eq. 3).
   bool visible(const PlanarPose& pose, const Eigen::Vector2d& feature) const;
 
+  /// R = diag(range_stddev^2, bearing_stddev^2) [m^2, rad^2] (eq. 3).
   Eigen::Matrix2d noiseCovariance() const;
 
  private:

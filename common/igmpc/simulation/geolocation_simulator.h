@@ -13,23 +13,23 @@ namespace igmpc {
 
 /// A simulated UAV: its id, kinematics, camera and initial pose.
 struct SimulatedUav {
-  RobotId id;
-  UavParameters model;
-  CameraParameters camera;
-  UavPose initial_pose;
+  RobotId id;               ///< The UAV.
+  UavParameters model;      ///< Its speed, bank and roll-rate limits.
+  CameraParameters camera;  ///< Its camera's field of view and noise.
+  UavPose initial_pose;     ///< Its pose at step 0.
 };
 
 /// A ground target's true position.
 struct SimulatedTarget {
-  TargetId id;
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  TargetId id;                                         ///< The target.
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< World ENU [m].
 };
 
 /// One noisy camera measurement (eq. 5) made at `step`.
 struct CameraObservation {
-  int step = 0;
-  RobotId robot;
-  TargetId target;
+  int step = 0;     ///< The step k of the measurement.
+  RobotId robot;    ///< The UAV whose camera measured.
+  TargetId target;  ///< The target measured (known data association).
   Eigen::Vector2d measurement = Eigen::Vector2d::Zero();  ///< (bearing, elevation) [rad].
 };
 
@@ -38,12 +38,18 @@ struct CameraObservation {
 /// one seeded std::mt19937_64, in robot order then target order.
 class GeolocationSimulator {
  public:
+  /// The world at step 0: every UAV at its initial pose; a step lasts `step_seconds` [s]; the
+  /// noise stream is seeded with `seed`.
   GeolocationSimulator(std::vector<SimulatedUav> uavs, std::vector<SimulatedTarget> targets,
                        double step_seconds, std::uint64_t seed);
 
+  /// The current step k (0 before the first advance).
   int step() const { return step_; }
+  /// The true pose of every UAV at the current step, in the order of uavs().
   const std::vector<UavPose>& poses() const { return poses_; }
+  /// The simulated UAVs.
   const std::vector<SimulatedUav>& uavs() const { return uavs_; }
+  /// The targets and their true positions.
   const std::vector<SimulatedTarget>& targets() const { return targets_; }
 
   /// Flies every UAV one step with its roll command (one per UAV, in order) and advances the step.
