@@ -112,22 +112,24 @@ Row flyOne(const Options& options, int index, std::mutex& refine_mutex) {
 std::string csvOf(const std::vector<Row>& rows) {
   std::string text =
       "index,label,uavs,targets,bank_limit_deg,start_inside_zone,steps,kinematic_errors,"
-      "limit_errors,area_exits,area_exits_avoidable,area_steps_outside,zone_avoidable,"
+      "limit_errors,area_exits,area_exits_avoidable,area_exits_estimate_jump,area_steps_outside,"
+      "area_steps_returning,zone_avoidable,"
       "zone_trapped,zone_start_inside,zone_estimate_jump,deepest_zone_entry_m,"
       "field_of_view_errors,estimate_mismatches,final_objective,late_steps,max_late_ms,seconds,"
       "error\n";
   char line[1024];
   for (const Row& row : rows) {
     const igmpc::check::Verdict& v = row.verdict;
-    std::snprintf(line, sizeof(line),
-                  "%d,%s,%d,%d,%.2f,%d,%d,%d,%d,%d,%d,%d,%d,%d,%d,%d,%.4g,%d,%d,%.6g,%d,%.3f,%.3f,",
-                  row.index, row.scenario.label.c_str(), row.scenario.uavs, row.scenario.targets,
-                  row.scenario.bank_limit_deg, row.scenario.start_inside_zone ? 1 : 0, v.steps,
-                  v.kinematic_errors, v.limit_errors, v.area_exits, v.area_exits_avoidable,
-                  v.area_steps_outside, v.zone_steps[0], v.zone_steps[3], v.zone_steps[1],
-                  v.zone_steps[2], v.deepest_zone_entry, v.field_of_view_errors,
-                  v.estimate_mismatches, row.final_objective, row.late_steps, row.max_late_ms,
-                  row.seconds);
+    std::snprintf(
+        line, sizeof(line),
+        "%d,%s,%d,%d,%.2f,%d,%d,%d,%d,%d,%d,%d,%d,%d,%d,%d,%d,%d,%.4g,%d,%d,%.6g,%d,%.3f,%.3f,",
+        row.index, row.scenario.label.c_str(), row.scenario.uavs, row.scenario.targets,
+        row.scenario.bank_limit_deg, row.scenario.start_inside_zone ? 1 : 0, v.steps,
+        v.kinematic_errors, v.limit_errors, v.area_exits, v.avoidableAreaExits(),
+        v.area_exits_by_cause[2], v.area_steps_outside, v.area_steps_returning, v.zone_steps[0],
+        v.zone_steps[3], v.zone_steps[1], v.zone_steps[2], v.deepest_zone_entry,
+        v.field_of_view_errors, v.estimate_mismatches, row.final_objective, row.late_steps,
+        row.max_late_ms, row.seconds);
     text += line;
     std::string error = row.error;
     for (char& c : error) {
@@ -142,8 +144,8 @@ std::string csvOf(const std::vector<Row>& rows) {
 std::string summaryOf(const std::vector<Row>& rows, const Options& options) {
   struct Totals {
     int runs = 0, clean = 0, uav_steps = 0, kinematic = 0, limits = 0, area_exits = 0,
-        area_outside = 0, avoidable = 0, trapped = 0, start_inside = 0, jumps = 0, fov = 0,
-        estimates = 0, late = 0, errors = 0;
+        area_exits_avoidable = 0, area_outside = 0, not_returning = 0, avoidable = 0, trapped = 0,
+        start_inside = 0, jumps = 0, fov = 0, estimates = 0, late = 0, errors = 0;
     double deepest = 0.0, max_late_ms = 0.0;
   };
   std::map<std::string, Totals> by_label;
@@ -155,7 +157,9 @@ std::string summaryOf(const std::vector<Row>& rows, const Options& options) {
     t.kinematic += v.kinematic_errors;
     t.limits += v.limit_errors;
     t.area_exits += v.area_exits;
+    t.area_exits_avoidable += v.avoidableAreaExits();
     t.area_outside += v.area_steps_outside;
+    t.not_returning += v.area_steps_outside - v.area_exits - v.area_steps_returning;
     t.avoidable += v.zone_steps[0];
     t.trapped += v.zone_steps[3];
     t.start_inside += v.zone_steps[1];
@@ -174,15 +178,18 @@ std::string summaryOf(const std::vector<Row>& rows, const Options& options) {
   }
   std::string text = "# Planner stress run\n\n";
   char line[1024];
-  std::snprintf(line, sizeof(line),
-                "%d runs of %d steps, seed %llu%s%s. Counts are UAV-steps (a step of one UAV). "
-                "Zone steps by cause: avoidable (some admissible roll kept clear), trapped (no "
-                "roll could, and no zone had moved: an earlier choice), start inside (inside "
-                "since step 0, or no roll of step 0 kept clear), estimate jump (no roll could, "
-                "after a zone moved).\n\n",
-                all.runs, options.steps, static_cast<unsigned long long>(options.seed),
-                options.deadline_seconds > 0.0 ? ", with a deadline" : "",
-                options.refine ? ", Ipopt refinement" : "");
+  std::snprintf(
+      line, sizeof(line),
+      "%d runs of %d steps, seed %llu%s%s. Counts are UAV-steps (a step of one UAV). "
+      "Zone steps by cause: avoidable (some admissible roll kept clear), trapped (no "
+      "roll could, and no zone had moved: an earlier choice), start inside (inside "
+      "since step 0, or no roll of step 0 kept clear), estimate jump (no roll could, "
+      "after a zone moved). Area exits are judged the same way (avoidable: some roll kept "
+      "inside and clear of every zone); steps outside after an exit must fly a return "
+      "(heading into the area, or turning as hard as the limits allow).\n\n",
+      all.runs, options.steps, static_cast<unsigned long long>(options.seed),
+      options.deadline_seconds > 0.0 ? ", with a deadline" : "",
+      options.refine ? ", Ipopt refinement" : "");
   text += line;
   if (options.deadline_seconds > 0.0) {
     std::snprintf(line, sizeof(line), "Deadline %.3f s; a step is late past %.1f ms over it.\n\n",
@@ -190,17 +197,19 @@ std::string summaryOf(const std::vector<Row>& rows, const Options& options) {
     text += line;
   }
   text +=
-      "| strategy | runs | clean | UAV-steps | kinematic | limits | area exits | steps outside "
-      "| zone: avoidable | trapped | start inside | estimate jump | deepest [m] | field of view "
+      "| strategy | runs | clean | UAV-steps | kinematic | limits | area exits | avoidable "
+      "| steps outside | not returning | zone: avoidable | trapped | start inside | estimate jump "
+      "| deepest [m] | field of view "
       "| estimate mismatches | late steps | max late [ms] | errors |\n"
-      "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+      "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   auto rowOf = [&](const std::string& label, const Totals& t) {
-    std::snprintf(line, sizeof(line),
-                  "| %s | %d | %d | %d | %d | %d | %d | %d | %d | %d | %d | %d | %.3g | %d | %d "
-                  "| %d | %.1f | %d |\n",
-                  label.c_str(), t.runs, t.clean, t.uav_steps, t.kinematic, t.limits, t.area_exits,
-                  t.area_outside, t.avoidable, t.trapped, t.start_inside, t.jumps, t.deepest, t.fov,
-                  t.estimates, t.late, t.max_late_ms, t.errors);
+    std::snprintf(
+        line, sizeof(line),
+        "| %s | %d | %d | %d | %d | %d | %d | %d | %d | %d | %d | %d | %d | %d | %.3g | %d | %d "
+        "| %d | %.1f | %d |\n",
+        label.c_str(), t.runs, t.clean, t.uav_steps, t.kinematic, t.limits, t.area_exits,
+        t.area_exits_avoidable, t.area_outside, t.not_returning, t.avoidable, t.trapped,
+        t.start_inside, t.jumps, t.deepest, t.fov, t.estimates, t.late, t.max_late_ms, t.errors);
     text += line;
   };
   for (const auto& [label, totals] : by_label) rowOf(label, totals);

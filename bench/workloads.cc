@@ -113,25 +113,10 @@ void GeolocationWorkload::advance(const Plan<double>& plan) {
 }
 
 SplamWorkload::SplamWorkload(const SplamMissionConfig& config)
-    : config_(config),
-      filter_(std::make_unique<EkfSlam>(UnicycleModel(config.control_noise),
-                                        RangeBearingSensor(config.sensor))),
-      simulator_(filter_->motion(), filter_->sensor(), config.initial_pose, config.features,
-                 config.step_seconds, MissionSeeds::from(config.seed).simulator) {
-  for (double turn_rate : config.turn_rate_options)
-    options_.push_back({config.velocity, turn_rate});
-  belief_.mean = config.initial_pose;
-  belief_.covariance = config.initial_covariance;
-  observeAndUpdate();
-}
-
-void SplamWorkload::observeAndUpdate() { belief_ = filter_->update(belief_, simulator_.observe()); }
-
-SplamPrediction SplamWorkload::problem() const {
-  const Objective objective =
-      objectiveAt(config_.objective_schedule, MatrixKind::kCovariance, step_);
-  return SplamPrediction(*filter_, belief_, options_, splamSafeRegion(belief_, config_), objective,
-                         config_.step_seconds);
+    : config_(std::make_unique<SplamMissionConfig>(config)),
+      world_(splamWorld(*config_)),
+      robot_(std::make_unique<SplamRobotStep>(*config_)) {
+  robot_->start(world_.observe(), world_.pose());
 }
 
 void SplamWorkload::warmUp(int features, int horizon, int max_steps) {
@@ -144,11 +129,9 @@ void SplamWorkload::warmUp(int features, int horizon, int max_steps) {
 }
 
 void SplamWorkload::advance(const Plan<UnicycleControl>& plan) {
-  const UnicycleControl control = plan.empty() ? options_.front() : plan.controls.front().front();
-  simulator_.advance(control);
-  belief_ = filter_->predict(belief_, control, config_.step_seconds);
-  observeAndUpdate();
-  ++step_;
+  const UnicycleControl control = robot_->controlOf(plan);
+  world_.advance(control);
+  robot_->advance(control, world_.observe(), world_.pose());
 }
 
 }  // namespace igmpc::bench

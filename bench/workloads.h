@@ -12,6 +12,7 @@
 #include "igmpc/mission/geolocation_fusion_centre.h"
 #include "igmpc/mission/geolocation_mission.h"
 #include "igmpc/mission/splam_mission.h"
+#include "igmpc/mission/splam_robot_step.h"
 #include "igmpc/planning/geolocation_prediction.h"
 #include "igmpc/planning/plan.h"
 #include "igmpc/planning/splam_prediction.h"
@@ -60,28 +61,25 @@ class GeolocationWorkload {
   GeolocationSimulator simulator_;
 };
 
-/// A SPLAM mission stepped by whatever plan the caller chooses.
+/// A SPLAM mission stepped by whatever plan the caller chooses: the mission's world
+/// (splamWorld) and its robot (SplamRobotStep), as `igmpc run` flies them.
 class SplamWorkload {
  public:
   explicit SplamWorkload(const SplamMissionConfig& config);
 
-  SplamPrediction problem() const;
+  SplamPrediction problem() const { return robot_->problem(); }
   void advance(const Plan<UnicycleControl>& plan);
-  int step() const { return step_; }
-  int mappedFeatures() const { return static_cast<int>(belief_.features.size()); }
+  int step() const { return robot_->step(); }
+  int mappedFeatures() const { return static_cast<int>(robot_->belief().features.size()); }
   /// Steps the mission with EETS of `horizon` decisions until `features` are mapped or
   /// `max_steps` have passed, so the measured steps plan over a full map.
   void warmUp(int features, int horizon, int max_steps);
 
  private:
-  void observeAndUpdate();
-
-  SplamMissionConfig config_;
-  std::unique_ptr<EkfSlam> filter_;  ///< Referenced by every SplamPrediction: a stable address.
-  SplamSimulator simulator_;
-  std::vector<UnicycleControl> options_;
-  SlamBelief belief_;
-  int step_ = 0;
+  // Behind pointers: a workload is returned by value, and the robot refers to its config.
+  std::unique_ptr<SplamMissionConfig> config_;
+  SplamSimulator world_;
+  std::unique_ptr<SplamRobotStep> robot_;
 };
 
 /// The baseline the paper's complexity figure describes: every one of the (Nw)^(N n) sequences

@@ -44,7 +44,7 @@ if [ "${1:-}" = --version ]; then  # deploy/version.sh: version, commit, tree, b
 fi
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-usage() { sed -n '2,/^set -uo/p' "${BASH_SOURCE[0]}" | sed '$d' | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,/^set -uo/p' "${BASH_SOURCE[0]}" | sed '$d' | grep -v SPDX- | sed 's/^# \{0,1\}//'; }
 
 scenario=""
 out=""

@@ -30,7 +30,7 @@ timeout=600
 extra=()
 while [ $# -gt 0 ]; do
   case "$1" in
-    -h|--help) sed -n '2,/^set -uo/p' "${BASH_SOURCE[0]}" | sed '$d' | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,/^set -uo/p' "${BASH_SOURCE[0]}" | sed '$d' | grep -v SPDX- | sed 's/^# \{0,1\}//'; exit 0 ;;
     --uavs) uavs="$2"; shift 2 ;;
     --targets) targets="$2"; shift 2 ;;
     --steps) steps="$2"; shift 2 ;;

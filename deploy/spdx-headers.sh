@@ -15,13 +15,13 @@ fi
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 check=0
 if [ "${1:-}" = --check ]; then check=1; shift; fi
-if [ "${1:-}" = -h ] || [ "${1:-}" = --help ]; then sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'; exit 0; fi
+if [ "${1:-}" = -h ] || [ "${1:-}" = --help ]; then sed -n '3,10p' "$0" | sed 's/^# \{0,1\}//'; exit 0; fi
 cd "$root"
 tag="SPDX-License-Identifier: Apache-2.0"
 
 comment_for() {  # the comment line for FILE, or nothing if the file is not one we mark
   case "$1" in
-    tests/fuzz/regressions/*|*/bad/*.expected) ;;
+    tests/fuzz/regressions/*|*/bad/*) ;;  # inputs whose line numbers their expected messages name
     *.h|*.cc|*.cpp|*.hpp|*.cc.in|*.h.in|*.idl|*.proto) echo "// $tag" ;;
     CMakeLists.txt|*/CMakeLists.txt|*.cmake|*.cmake.in|*.sh|*.py|*.textproto|*.cff|Dockerfile|*/Dockerfile|*.yml) echo "# $tag" ;;
     *.md) echo "<!-- $tag -->" ;;

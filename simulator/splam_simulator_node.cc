@@ -14,11 +14,7 @@ SplamSimulatorNode::SplamSimulatorNode(const SplamMissionConfig& config, dds::Tr
                                        SimulatorNodeOptions options)
     : config_(config),
       options_(options),
-      // The simulated robot's noise, as runSplamMission's: the filter's Sigma times the scale.
-      motion_(config.simulated_noise_scale * config.control_noise),
-      sensor_(config.sensor),
-      simulator_(motion_, sensor_, config.initial_pose, config.features, config.step_seconds,
-                 MissionSeeds::from(config.seed).simulator),
+      simulator_(splamWorld(config)),  // runSplamMission's world
       endpoint_(transport, dds::missionIds(config)),
       peers_(options.liveliness_timeout_seconds) {
   if (const std::string error = options_.validate(); !error.empty()) {
@@ -122,6 +118,7 @@ SimulatorReport SplamSimulatorNode::run() {
     previous = control;
     simulator_.advance(control);
     publishStep(k + 1 == config_.steps);
+    log()->debug("simulator: step {} published", k + 1);
     const Clock::time_point now = Clock::now();
     report_.step_wall_seconds.push_back(std::chrono::duration<double>(now - step_start).count());
     step_start = now;

@@ -31,8 +31,6 @@ class SplamSimulatorNode {
 
   const SplamMissionConfig& config_;
   SimulatorNodeOptions options_;
-  UnicycleModel motion_;
-  RangeBearingSensor sensor_;
   SplamSimulator simulator_;
   dds::NodeEndpoint endpoint_;
   dds::PeerTable peers_;

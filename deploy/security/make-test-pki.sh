@@ -25,7 +25,7 @@ if [ "${1:-}" = --version ]; then  # deploy/version.sh: version, commit, tree, b
   exec "$(dirname "${BASH_SOURCE[0]}")/../version.sh" "$(basename "${BASH_SOURCE[0]}")"
 fi
 
-usage() { sed -n '2,/^set -euo/p' "${BASH_SOURCE[0]}" | sed '$d' | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,/^set -euo/p' "${BASH_SOURCE[0]}" | sed '$d' | grep -v SPDX- | sed 's/^# \{0,1\}//'; }
 
 out=""
 robots=2

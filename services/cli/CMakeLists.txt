@@ -6,6 +6,7 @@ add_executable(igmpc
   experiment_command.cc
   main.cc
   paper_tables.cc
+  progress_line.cc
   report_command.cc
   run_command.cc
   subcommand_registry.cc

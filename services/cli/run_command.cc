@@ -31,6 +31,7 @@
 #include "igmpc/scenario/scenario.h"
 #include "igmpc/scenario/scenario_overrides.h"
 #include "igmpc/scenario/shipped_files.h"
+#include "progress_line.h"
 #include "subcommand_registry.h"
 
 #if defined(IGMPC_HAVE_IPOPT_REFINER)
@@ -62,65 +63,6 @@ struct RunRequest {
 };
 
 using Seconds = std::chrono::duration<double>;
-
-/// "0.8 s", "12.3 s", "4m05s", "2h07m".
-std::string durationText(double seconds) {
-  char text[32];
-  if (seconds < 60.0) {
-    std::snprintf(text, sizeof(text), "%.1f s", seconds);
-  } else if (seconds < 3600.0) {
-    const int whole = static_cast<int>(seconds);
-    std::snprintf(text, sizeof(text), "%dm%02ds", whole / 60, whole % 60);
-  } else {
-    const int minutes = static_cast<int>(seconds / 60.0);
-    std::snprintf(text, sizeof(text), "%dh%02dm", minutes / 60, minutes % 60);
-  }
-  return text;
-}
-
-/// Progress on stderr: one line rewritten in place (at most 10 times a second) when stderr is a
-/// terminal, otherwise an info log line at every tenth of the mission. Silent when the log level
-/// is above info.
-class ProgressReporter {
- public:
-  explicit ProgressReporter(std::string label)
-      : label_(std::move(label)),
-        terminal_(::isatty(STDERR_FILENO) == 1),
-        enabled_(log()->should_log(spdlog::level::info)),
-        start_(std::chrono::steady_clock::now()) {}
-
-  void operator()(int done, int total) {
-    if (!enabled_ || total <= 0) return;
-    const auto now = std::chrono::steady_clock::now();
-    const double elapsed = Seconds(now - start_).count();
-    const double eta = done > 0 ? elapsed * (total - done) / done : 0.0;
-    char counts[64];
-    std::snprintf(counts, sizeof(counts), "step %d/%d (%d%%)", done, total,
-                  static_cast<int>(100.0 * done / total));
-    const std::string line = label_ + ": " + counts + ", elapsed " + durationText(elapsed) +
-                             ", ETA " + durationText(eta);
-    if (terminal_) {
-      if (done < total && now - last_draw_ < std::chrono::milliseconds(100)) return;
-      last_draw_ = now;
-      std::fprintf(stderr, "\r\033[K%s%s", line.c_str(), done == total ? "\n" : "");
-      std::fflush(stderr);
-      return;
-    }
-    const int tenth = 10 * done / total;
-    if (tenth > last_tenth_) {
-      last_tenth_ = tenth;
-      log()->info("{}", line);
-    }
-  }
-
- private:
-  std::string label_;
-  bool terminal_;
-  bool enabled_;
-  std::chrono::steady_clock::time_point start_;
-  std::chrono::steady_clock::time_point last_draw_{};
-  int last_tenth_ = 0;
-};
 
 ScenarioOverrides overridesOf(const RunRequest& request) {
   ScenarioOverrides overrides;
@@ -210,7 +152,7 @@ void printSummary(const MissionRecord& record, const std::string& run_json, doub
     std::printf("refinements  %d tried, %d accepted\n", record.refinements_tried,
                 record.refinements_accepted);
   }
-  std::printf("planning     mean %.3f ms, max %.3f ms per step (wall %s)\n", 1e3 * mean, 1e3 * max,
+  std::printf("planning     mean %.4g ms, max %.4g ms per step (wall %s)\n", 1e3 * mean, 1e3 * max,
               durationText(wall_seconds).c_str());
   std::printf("run record   %s\n", report::escapeForTerminal(run_json).c_str());
 }
@@ -250,7 +192,7 @@ void run(const RunRequest& request) {
       log()->warn("{}: {}", report::escapeForTerminal(scenario.source), warning);
     }
   }
-  ProgressReporter progress(scenarioName(scenario) + " " + strategyName(settings.strategy));
+  ProgressLine progress(scenarioName(scenario) + " " + strategyName(settings.strategy), "step");
   const auto start = std::chrono::steady_clock::now();
   // Ctrl-C (or SIGTERM) ends the mission after the step under way: the steps done are written,
   // marked interrupted, and igmpc exits 130 (3 after a SIGTERM).

@@ -20,6 +20,7 @@
 #include "igmpc/report/text_escaping.h"
 #include "igmpc/report/text_file.h"
 #include "igmpc/scenario/input_file.h"
+#include "progress_line.h"
 
 namespace igmpc::cli {
 namespace {
@@ -42,13 +43,6 @@ std::string headerLine(const std::vector<std::string>& labels,
   for (const std::string& column : labels) line += (line.empty() ? "" : ",") + column;
   for (const std::string& column : metrics) line += "," + column;
   return line;
-}
-
-std::string clockText(double seconds) {
-  const long whole = static_cast<long>(seconds + 0.5);
-  char text[32];
-  std::snprintf(text, sizeof(text), "%ldm%02lds", whole / 60, whole % 60);
-  return text;
 }
 
 std::string systemError(int error_number) { return std::strerror(error_number); }
@@ -309,7 +303,9 @@ std::vector<TrialRow> TrialRunner::run(const std::vector<TrialSpec>& trials,
   std::size_t finished = 0;
   std::mutex mutex;
   std::exception_ptr failure;
-  const auto start = std::chrono::steady_clock::now();
+  // A line per trial in a log: each says one more row is durable.
+  ProgressLine progress(experiment_name, "trials", static_cast<int>(reused),
+                        ProgressLine::LogEvery::kItem);
   // Nothing escapes a worker: the first failure stops the others and is thrown by run().
   auto worker = [&]() {
     while (true) {
@@ -339,11 +335,7 @@ std::vector<TrialRow> TrialRunner::run(const std::vector<TrialSpec>& trials,
       }
       rows[index] = row;
       ++finished;
-      const double elapsed =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      const double eta = elapsed / finished * (pending.size() - finished);
-      log()->info("{}: {}/{} trials done, elapsed {}, ETA {}", experiment_name, reused + finished,
-                  total, clockText(elapsed), clockText(eta));
+      progress(static_cast<int>(reused + finished), static_cast<int>(total));
     }
   };
   std::vector<std::thread> threads;

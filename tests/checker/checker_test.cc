@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "geolocation_run_checker.h"
@@ -75,6 +76,77 @@ TEST(GeolocationRunChecker, SmallerAreaIsAnExit) {
   ASSERT_NE(first, last);
   const Verdict verdict = checkGeolocationRun(paperRun().run, missionSpecOf(config));
   EXPECT_GE(verdict.area_exits + verdict.area_steps_outside, 1) << verdict.summary();
+}
+
+// A fixed-roll mission flown in an area too large to matter, to be judged against a smaller one.
+nlohmann::json fixedRollRun(GeolocationMissionConfig& config, double roll) {
+  config.planner.strategy = Strategy::kFixed;
+  config.area.min_corner = {-1e6, -1e6};
+  config.area.max_corner = {1e6, 1e6};
+  for (GeolocationUavConfig& uav : config.uavs) uav.fixed_roll = roll;
+  return nlohmann::json::parse(runRecordToJson(runGeolocationMission(config)));
+}
+
+// The box around every UAV's poses of steps 0..last.
+WorkingArea boxAround(const nlohmann::json& run, int last) {
+  WorkingArea area;
+  area.min_corner = Eigen::Vector2d::Constant(1e300);
+  area.max_corner = Eigen::Vector2d::Constant(-1e300);
+  for (const nlohmann::json& robot : run["robots"]) {
+    const int size = robot["pose_size"].get<int>();
+    for (int k = 0; k <= last; ++k) {
+      const Eigen::Vector2d point(robot["poses"][k * size].get<double>(),
+                                  robot["poses"][k * size + 1].get<double>());
+      area.min_corner = area.min_corner.cwiseMin(point);
+      area.max_corner = area.max_corner.cwiseMax(point);
+    }
+  }
+  return area;
+}
+
+TEST(GeolocationRunChecker, FlyingStraightOutOfTheAreaIsAnAvoidableExitAndNoReturn) {
+  GeolocationMissionConfig config = paperMission(30);
+  const nlohmann::json run = fixedRollRun(config, 0.0);
+  config.area = boxAround(run, 10);
+  const Verdict verdict = checkGeolocationRun(run, missionSpecOf(config));
+  EXPECT_GE(verdict.area_exits, 1) << verdict.summary();
+  EXPECT_EQ(verdict.avoidableAreaExits(), verdict.area_exits) << verdict.summary();
+  EXPECT_GT(verdict.area_steps_outside, verdict.area_exits) << verdict.summary();
+  EXPECT_EQ(verdict.area_steps_returning, 0) << verdict.summary();
+  EXPECT_FALSE(verdict.clean());
+}
+
+TEST(GeolocationRunChecker, TurningAtTheBankLimitOutsideTheAreaIsAReturn) {
+  GeolocationMissionConfig config = paperMission(30);
+  const nlohmann::json run = fixedRollRun(config, config.uavs[0].model.bank_limit);
+  // The east edge 30 m inside the easternmost circle: that UAV leaves and turns back.
+  config.area = boxAround(run, 30);
+  config.area.max_corner.x() -= 30.0;
+  const Verdict verdict = checkGeolocationRun(run, missionSpecOf(config));
+  EXPECT_GE(verdict.area_exits, 1) << verdict.summary();
+  EXPECT_GE(verdict.area_steps_returning, 1) << verdict.summary();
+  EXPECT_EQ(verdict.area_steps_outside, verdict.area_exits + verdict.area_steps_returning)
+      << verdict.summary();
+}
+
+TEST(GeolocationRunChecker, AnExitTradedForAZoneThatAppearedIsAnEstimateJump) {
+  // Target 2 is found near the west edge and its zone appears across UAV 0's only turn back:
+  // each roll then either enters the zone or leaves the area (docs/stress.md, run 202). The
+  // exit is counted by its cause, and the flight outside must be a return.
+  const Scenario scenario = loadScenario(std::string(IGMPC_SOURCE_DIR) +
+                                         "/tests/checker/scenarios/"
+                                         "zone_appears_over_the_turn_back.textproto");
+  const auto& config = std::get<GeolocationMissionConfig>(scenario.mission);
+  const nlohmann::json run = nlohmann::json::parse(runRecordToJson(runGeolocationMission(config)));
+  const Verdict verdict = checkGeolocationRun(run, missionSpecOf(config));
+  EXPECT_EQ(verdict.area_exits,
+            verdict.area_exits_by_cause[static_cast<int>(ZoneCause::kEstimateJump)])
+      << verdict.summary();
+  EXPECT_EQ(verdict.area_steps_outside, verdict.area_exits + verdict.area_steps_returning)
+      << verdict.summary();
+  EXPECT_TRUE(verdict.clean()) << verdict.summary();
+  std::cout << "[ measured ] " << verdict.area_exits << " exit, " << verdict.area_steps_outside
+            << " steps outside, " << verdict.area_steps_returning << " of them returning\n";
 }
 
 TEST(GeolocationRunChecker, LargerSafetyDistanceIsAZoneEntry) {

@@ -5,6 +5,7 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -452,18 +453,11 @@ class RunCheck {
     if (!flown_arc.in_area) {
       ++verdict_.area_steps_outside;
       if (started_inside) {
-        ++verdict_.area_exits;
-        bool avoidable = false;
-        for (double other : admissibleRolls(uav, start.roll)) {
-          const std::vector<Eigen::Vector2d> alternative =
-              arcPoints(start, other, uav, spec_.step_seconds);
-          avoidable = avoidable || std::all_of(alternative.begin(), alternative.end(),
-                                               [&](const auto& p) { return insideArea(p); });
-        }
-        verdict_.area_exits_avoidable += avoidable ? 1 : 0;
-        note(k, robot,
-             std::string("leaves the working area") +
-                 (avoidable ? " (avoidable)" : " (no admissible roll stays inside)"));
+        countAreaExit(k, i, start);
+      } else if (returning(end, roll, start.roll, uav)) {
+        ++verdict_.area_steps_returning;
+      } else {
+        note(k, robot, "outside the working area and not flying a return");
       }
     }
     // Zones the UAV starts inside of, and why it is there: it started there, the step that took
@@ -520,6 +514,50 @@ class RunCheck {
         }
       }
     }
+  }
+
+  // An exit from the area in step k: why no roll kept inside (ZoneCause, as for zones).
+  void countAreaExit(int k, std::size_t i, const Pose& start) {
+    const UavSpec& uav = spec_.uavs[i];
+    bool avoidable = false;
+    for (double other : admissibleRolls(uav, start.roll)) {
+      const ArcVerdict alternative = judge(arcPoints(start, other, uav, spec_.step_seconds), k);
+      avoidable = avoidable || (alternative.in_area && alternative.deepest <= 0.0);
+    }
+    const ZoneCause cause = avoidable               ? ZoneCause::kAvoidable
+                            : k == 0                ? ZoneCause::kStartInside
+                            : zonesMovedRecently(k) ? ZoneCause::kEstimateJump
+                                                    : ZoneCause::kTrapped;
+    ++verdict_.area_exits;
+    ++verdict_.area_exits_by_cause[static_cast<int>(cause)];
+    note(k, uav.id, "leaves the working area (" + zoneCauseName(cause) + ")");
+  }
+
+  // A step flown from outside the area returns when its end heading points into the area, or
+  // when it turns as hard as the limits allow (the first part of the shortest return).
+  bool returning(const Pose& end, double roll, double previous_roll, const UavSpec& uav) const {
+    const Eigen::Vector2d direction(std::cos(end.heading), std::sin(end.heading));
+    double enter = 0.0;
+    double leave = std::numeric_limits<double>::infinity();
+    for (int axis = 0; axis < 2; ++axis) {
+      const double low = spec_.area_min[axis] - end.planar()[axis];
+      const double high = spec_.area_max[axis] - end.planar()[axis];
+      if (std::abs(direction[axis]) < 1e-12) {
+        if (low > 0.0 || high < 0.0) return hardestTurn(roll, previous_roll, uav);
+        continue;
+      }
+      const double a = low / direction[axis];
+      const double b = high / direction[axis];
+      enter = std::max(enter, std::min(a, b));
+      leave = std::min(leave, std::max(a, b));
+    }
+    return enter <= leave || hardestTurn(roll, previous_roll, uav);
+  }
+
+  static bool hardestTurn(double roll, double previous_roll, const UavSpec& uav) {
+    const double right = std::min(uav.bank_limit, previous_roll + uav.roll_rate_limit);
+    const double left = std::max(-uav.bank_limit, previous_roll - uav.roll_rate_limit);
+    return std::abs(roll - right) < 1e-9 || std::abs(roll - left) < 1e-9;
   }
 
   void countZoneStep(int k, int robot, ZoneCause cause, int target_index, double depth) {
@@ -608,19 +646,21 @@ std::string zoneCauseName(ZoneCause cause) {
 }
 
 bool Verdict::clean() const {
-  return kinematic_errors == 0 && limit_errors == 0 && area_exits == 0 && area_steps_outside == 0 &&
-         avoidableZoneSteps() == 0 && field_of_view_errors == 0 && estimate_mismatches == 0 &&
-         non_finite_numbers == 0;
+  return kinematic_errors == 0 && limit_errors == 0 && avoidableAreaExits() == 0 &&
+         area_steps_outside == area_exits + area_steps_returning && avoidableZoneSteps() == 0 &&
+         field_of_view_errors == 0 && estimate_mismatches == 0 && non_finite_numbers == 0;
 }
 
 std::string Verdict::summary() const {
   std::ostringstream text;
   text << steps << " steps x " << robots << " UAVs: " << kinematic_errors << " kinematic, "
-       << limit_errors << " limit, " << area_exits << " area exits (" << area_exits_avoidable
-       << " avoidable, " << area_steps_outside << " steps outside), zone steps " << zone_steps[0]
-       << " avoidable / " << zone_steps[3] << " trapped / " << zone_steps[1] << " start inside / "
-       << zone_steps[2] << " estimate jump (deepest " << deepest_zone_entry << " m), "
-       << field_of_view_errors << " field-of-view, " << estimate_mismatches
+       << limit_errors << " limit, " << area_exits << " area exits (" << area_exits_by_cause[0]
+       << " avoidable / " << area_exits_by_cause[3] << " trapped / " << area_exits_by_cause[1]
+       << " start inside / " << area_exits_by_cause[2] << " estimate jump; " << area_steps_outside
+       << " steps outside, " << area_steps_returning << " of them returning), zone steps "
+       << zone_steps[0] << " avoidable / " << zone_steps[3] << " trapped / " << zone_steps[1]
+       << " start inside / " << zone_steps[2] << " estimate jump (deepest " << deepest_zone_entry
+       << " m), " << field_of_view_errors << " field-of-view, " << estimate_mismatches
        << " estimate mismatches (largest " << largest_estimate_difference << " m), "
        << non_finite_numbers << " non-finite";
   for (const Finding& finding : findings) {

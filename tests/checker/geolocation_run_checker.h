@@ -75,8 +75,14 @@ struct Verdict {
   /// Steps (per UAV) whose flown arc leaves the area, and of those the ones that started inside.
   int area_steps_outside = 0;
   int area_exits = 0;
-  /// Of the exits, those some admissible roll would have avoided.
-  int area_exits_avoidable = 0;
+  /// The exits by cause, in ZoneCause order, judged as zone entries are: avoidable when some
+  /// admissible roll would have kept inside the area and clear of every zone; else start inside
+  /// at step 0, estimate jump when a zone had moved or appeared within the last kJumpMemory
+  /// steps (the exit traded for a zone the plan could not foresee), trapped otherwise.
+  int area_exits_by_cause[4] = {0, 0, 0, 0};
+  /// Of the steps outside, those that start outside and fly a return: the end heading points
+  /// into the area, or the roll turns as hard as the bank and roll-rate limits allow.
+  int area_steps_returning = 0;
   /// Steps (per UAV) whose flown arc enters a zone, by cause (ZoneCause order).
   int zone_steps[4] = {0, 0, 0, 0};
   double deepest_zone_entry = 0.0;  ///< [m] inside the zone's radius, over all violations.
@@ -95,6 +101,7 @@ struct Verdict {
   std::vector<Finding> findings;
 
   int avoidableZoneSteps() const { return zone_steps[0] + zone_steps[3]; }
+  int avoidableAreaExits() const { return area_exits_by_cause[0] + area_exits_by_cause[3]; }
   /// Nothing wrong that a planner or the record could have avoided.
   bool clean() const;
   std::string summary() const;

@@ -3,6 +3,8 @@
 # The exit-code convention (README.md, "Exit codes"): 0 done, 1 failed, 2 usage or input error,
 # 3 mission incomplete, 130 interrupted.
 #   - igmpc: an unknown subcommand exits 2 and names the closest one; --help exits 0.
+#   - the runtime binaries' --help leaves out the fault-injection flags; --help-faults exits 0
+#     and lists them.
 #   - igmpc-agent without --robot, igmpc-simulator without SCENARIO, an unknown flag: 2 (CLI11
 #     alone would exit 106, 105, 109), with CLI11's message.
 #   - igmpc run interrupted: 130, and its run.json holds the steps done, marked interrupted.
@@ -35,6 +37,13 @@ expect 2 "--robot is required" "$bin/igmpc-agent" "$scenario"
 expect 2 "scenario is required" "$bin/igmpc-simulator"
 expect 2 "--no-such-flag" "$bin/igmpc-coordinator" "$scenario" --no-such-flag
 expect 0 "--robot" "$bin/igmpc-agent" --help
+# The fault-injection flags are not part of the everyday --help; --help-faults shows them.
+for process in igmpc-agent igmpc-coordinator igmpc-simulator; do
+  expect 0 "--help-faults" "$bin/$process" --help
+  ! "$bin/$process" --help 2>&1 | grep -q -- "--inject-" || fail "$process --help lists --inject-*"
+  expect 0 "^Fault injection" "$bin/$process" --help-faults
+  expect 0 "--inject-delay-ms" "$bin/$process" --help-faults
+done
 # deploy/demo.sh --help prints its usage and does nothing else (no bootstrap, no build): at once.
 expect 0 "^Usage: deploy/demo.sh" timeout 10 "$source/deploy/demo.sh" --help
 

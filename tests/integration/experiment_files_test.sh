@@ -86,7 +86,7 @@ full-disk)
   [ "$status" -eq 1 ] || { cat "$work/full.log"; fail "a full disk: exit $status, expected 1"; }
   grep -qE "results.csv: cannot append a row: (No space left on device|File too large)" "$work/full.log" \
     || { cat "$work/full.log"; fail "a full disk: no clear error"; }
-  done_logged=$(grep -c "trials done" "$work/full.log" || true)
+  done_logged=$(grep -cE "trials [0-9]+/120 \(" "$work/full.log" || true)
   [ "$done_logged" -ge 1 ] && [ "$done_logged" -lt 60 ] \
     || { cat "$work/full.log"; fail "a full disk: $done_logged trials logged done, expected 1-59"; }
   # Exactly the trials logged as done reached the file, each whole.

@@ -308,6 +308,39 @@ TEST(Faults, RestartedSimulatorGoesOnFromItsJournalAndTheRunIsTheFaultFreeOne) {
                "one\n";
 }
 
+TEST(Faults, RestartedSplamSimulatorRefusesToStartTheWorldAgain) {
+  // Issue 23: the SPLAM simulator keeps no journal, so a restart into a SPLAM mission under way
+  // must refuse (exit 2, saying why) rather than start the world again at step 0 under an agent
+  // that is past it.
+  const std::string dir = freshRunDir("fault-splam-simulator-restart");
+  ChildProcess launch(
+      sourceDir() + "/deploy/launch-local.sh " + scenario("splam_paper") + " --bin " + binDir() +
+          " --out " + dir + " --domain " + std::to_string(testDomain()) +
+          " --timeout 300 --log-level debug --network udp --steps 1000 --external simulator",
+      dir + "/launch.log");
+  const std::string path = dir + "/simulator.command";
+  ASSERT_TRUE(waitUntil([&] { return !readText(path).empty(); }, std::chrono::seconds(30)))
+      << launchLog(dir);
+  std::string command = readText(path);
+  while (!command.empty() && (command.back() == '\n' || command.back() == ' ')) command.pop_back();
+  auto first = std::make_unique<ChildProcess>(command, dir + "/simulator-first.log");
+  ASSERT_TRUE(waitUntil([&] { return lastSimulatedStep(dir + "/simulator-first.log") >= 5; },
+                        std::chrono::seconds(60)))
+      << readText(dir + "/simulator-first.log") << launchLog(dir);
+  first->signal(SIGKILL);
+  ASSERT_EQ(first->wait(std::chrono::seconds(10)), 128 + SIGKILL);
+  const int died_after = lastSimulatedStep(dir + "/simulator-first.log");
+  ChildProcess refused(command, dir + "/simulator-refused.log");
+  EXPECT_EQ(refused.wait(std::chrono::seconds(90)), 2) << readText(dir + "/simulator-refused.log");
+  const std::string said = readText(dir + "/simulator-refused.log");
+  EXPECT_NE(said.find("cannot go on from there"), std::string::npos) << said;
+  EXPECT_EQ(said.find("step 1 published"), std::string::npos) << said;
+  launch.signal(SIGTERM);
+  EXPECT_NE(launch.wait(std::chrono::seconds(60)), 0);
+  std::cout << "[ measured ] SPLAM simulator killed after step " << died_after
+            << "; its restart refused\n";
+}
+
 TEST(Faults, SecondAgentForOneRobotRefusesToStartAndChangesNothing) {
   // Issue 23: a second `igmpc-agent --robot 1` started mid-mission (without --secure, which
   // refuses it by its permissions) used to join and send its own camera's contributions under

@@ -2,6 +2,7 @@
 // Fast DDS, against the in-process mission (runGeolocationMission, runSplamMission).
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <chrono>
 #include <cstdlib>
 #include <thread>
@@ -187,6 +188,28 @@ TEST(InProcessRuntime, LockstepSplamRecordEqualsInProcessMission) {
   EXPECT_TRUE(simulator_report.completed);
   EXPECT_EQ(runRecordToJson(agent.record(), false), runRecordToJson(expected, false));
 }
+
+// Every other geolocation strategy (mpc: LockstepGeolocationRecordEqualsInProcessMission; SPLAM's
+// strategies, a step without a plan and a noise scale: DistributedLockstep in system_test.cc).
+class LockstepGeolocation : public ::testing::TestWithParam<Strategy> {};
+
+TEST_P(LockstepGeolocation, RecordEqualsInProcessMission) {
+  GeolocationMissionConfig config = paperGeolocation(12);
+  config.planner.strategy = GetParam();
+  const MissionRecord expected = runGeolocationMission(config);
+  const GeolocationRun run = runDistributed(config, true);
+  ASSERT_TRUE(run.coordinator.completed);
+  EXPECT_EQ(run.simulator.missing_commands, 0);
+  EXPECT_EQ(runRecordToJson(run.record, false), runRecordToJson(expected, false));
+}
+
+INSTANTIATE_TEST_SUITE_P(InProcessRuntime, LockstepGeolocation,
+                         ::testing::Values(Strategy::kGreedy, Strategy::kFixed, Strategy::kRandom),
+                         [](const ::testing::TestParamInfo<Strategy>& info) {
+                           std::string name = strategyName(info.param);
+                           name[0] = static_cast<char>(std::toupper(name[0]));
+                           return name;
+                         });
 
 }  // namespace
 }  // namespace igmpc::runtime

@@ -2,6 +2,7 @@
 
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastrtps/xmlparser/XMLProfileManager.h>
+#include <atomic>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/dds/log/Log.hpp>
@@ -40,7 +41,9 @@ class LogForwarder final : public fdds::LogConsumer {
         log()->error("fastdds [{}] {}", category, entry.message);
         break;
       case fdds::Log::Warning:
-        if (expected(entry.message)) {
+        if (entry.message.find("segment_size may be insufficient") != std::string::npos) {
+          sharedMemoryOverflow(category, entry.message);
+        } else if (expected(entry.message)) {
           log()->debug("fastdds [{}] {}", category, entry.message);
         } else {
           log()->warn("fastdds [{}] {}", category, entry.message);
@@ -53,6 +56,20 @@ class LogForwarder final : public fdds::LogConsumer {
   }
 
  private:
+  // Discovery at start-up floods the shared-memory ports of a host for a moment, and Fast DDS
+  // warns that a buffer was dropped; the reliable topics repair it (docs/runtime.md, "Known
+  // problems"). Said once, as what it is, rather than as a warning in every process's log.
+  void sharedMemoryOverflow(const char* category, const std::string& message) {
+    if (!shared_memory_overflow_said_.exchange(true)) {
+      log()->info(
+          "fastdds: a shared-memory buffer overflowed (discovery traffic at start-up; the "
+          "reliable topics resend what it dropped, docs/runtime.md)");
+    }
+    log()->debug("fastdds [{}] {}", category, message);
+  }
+
+  std::atomic<bool> shared_memory_overflow_said_{false};
+
   // Warnings a secured mission produces by design, hundreds of times at start-up: a reader of
   // one robot's partition meeting the writers of the others (publisher_partition.h), and
   // samples that arrive while a peer's crypto handshake is still under way (repaired by the

@@ -11,8 +11,8 @@ namespace igmpc::dds {
 /// mission goes, so that the process restarted with the same output folder can take up where it
 /// was (the coordinator's record, the simulator's world: docs/reliability.md). The first line
 /// names the mission (its tag, mission_identity.h); a line is "<step> <payload>", the payload
-/// being the caller's (JSON, one line). A journal of another mission, or one not resumed, is
-/// begun anew.
+/// being the caller's (JSON, one line). A journal not resumed is begun anew; one of another
+/// mission is first set aside (renamed PATH.other-mission), never overwritten.
 class StepJournal {
  public:
   /// `kind` names the journal in its header and the logs ("coordinator", "simulator").
@@ -21,7 +21,8 @@ class StepJournal {
   StepJournal(std::string path, std::string kind, std::uint64_t mission_tag, bool resume);
 
   /// The payloads read back on resuming, by step (a later line of a step wins). A last line cut
-  /// by a kill is ignored, with a warning.
+  /// by a kill is ignored and removed from the file (so that the next append starts a line of
+  /// its own), an unreadable line ignored, each with a warning naming its line.
   const std::map<int, std::string>& steps() const { return steps_; }
   /// Appends the payload of `step` and flushes it. A failed write is logged (the first) and
   /// counted: that step would not survive a restart.
@@ -30,6 +31,11 @@ class StepJournal {
   const std::string& path() const { return path_; }
 
  private:
+  // Reads the lines of `text` from `begin` into steps_; removes a cut last line from the file.
+  void readBack(const std::string& text, std::size_t begin);
+  // Renames another mission's journal to PATH.other-mission.
+  void setAside() const;
+
   std::string path_;
   std::string kind_;
   std::ofstream out_;

@@ -15,12 +15,15 @@ SafeRegion splamSafeRegion(const SlamBelief& belief, const SplamMissionConfig& c
   return SafeRegion(config.area, std::move(zones));
 }
 
+SplamSimulator splamWorld(const SplamMissionConfig& config) {
+  return SplamSimulator(UnicycleModel(config.simulated_noise_scale * config.control_noise),
+                        RangeBearingSensor(config.sensor), config.initial_pose, config.features,
+                        config.step_seconds, MissionSeeds::from(config.seed).simulator);
+}
+
 MissionRecord runSplamMission(const SplamMissionConfig& config, const ProgressCallback& progress,
                               const std::atomic<bool>* stop) {
-  const RangeBearingSensor sensor(config.sensor);
-  SplamSimulator simulator(UnicycleModel(config.simulated_noise_scale * config.control_noise),
-                           sensor, config.initial_pose, config.features, config.step_seconds,
-                           MissionSeeds::from(config.seed).simulator);
+  SplamSimulator simulator = splamWorld(config);
   SplamRobotStep robot(config);
   robot.start(simulator.observe(), simulator.pose());
   for (int k = 0; k < config.steps; ++k) {

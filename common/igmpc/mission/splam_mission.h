@@ -40,6 +40,11 @@ struct SplamMissionConfig {
   std::vector<ObjectivePhase> objective_schedule{{0, Measure::kTracePerRow}};
 };
 
+/// The simulated world of a SPLAM mission: the true robot, moved with `simulated_noise_scale`
+/// times the control noise Sigma, the features and the sensor, drawn from the simulator's seed.
+/// The one world of `igmpc run`, the simulator process and the bench.
+SplamSimulator splamWorld(const SplamMissionConfig& config);
+
 /// The hard constraints of a SPLAM step: the working area and one no-go zone per mapped feature
 /// (its 95% ellipse from the belief plus the safety distance).
 SafeRegion splamSafeRegion(const SlamBelief& belief, const SplamMissionConfig& config);

@@ -3,7 +3,6 @@
 #include <chrono>
 #include <cmath>
 
-#include "igmpc/planning/splam_prediction.h"
 #include "igmpc/planning/strategy.h"
 
 namespace igmpc {
@@ -79,11 +78,15 @@ void SplamRobotStep::start(const std::vector<RangeBearingObservation>& observati
   record_.initial_zones = zoneRecords(splamSafeRegion(belief_, config_));
 }
 
-UnicycleControl SplamRobotStep::plan(double budget_seconds) {
+SplamPrediction SplamRobotStep::problem() const {
   const Objective objective =
       objectiveAt(config_.objective_schedule, MatrixKind::kCovariance, step_);
-  const SplamPrediction problem(filter_, belief_, options_, splamSafeRegion(belief_, config_),
-                                objective, config_.step_seconds);
+  return SplamPrediction(filter_, belief_, options_, splamSafeRegion(belief_, config_), objective,
+                         config_.step_seconds);
+}
+
+UnicycleControl SplamRobotStep::plan(double budget_seconds) {
+  const SplamPrediction problem = this->problem();
   const auto start = Clock::now();
   plan_ = planWithStrategy(problem, config_.planner, std::span(&fixed_, 1), random_,
                            Deadline::in(budget_seconds), &plan_);
@@ -93,7 +96,7 @@ UnicycleControl SplamRobotStep::plan(double budget_seconds) {
   record_.horizon_doublings += plan_.doublings;
   record_.planner_timeouts += plan_.status == PlannerStatus::kTimeout ? 1 : 0;
   record_.infeasible_steps += plan_.status == PlannerStatus::kInfeasible ? 1 : 0;
-  const UnicycleControl control = plan_.empty() ? escape_ : plan_.controls.front().front();
+  const UnicycleControl control = controlOf(plan_);
   SplamPrediction::Node next;
   last_feasible_ = problem.expand(problem.root(), std::span(&control, 1), 1, &next);
   if (!last_feasible_) ++record_.constraint_violations;

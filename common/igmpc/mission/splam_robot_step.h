@@ -7,6 +7,7 @@
 #include "igmpc/mission/mission_record.h"
 #include "igmpc/mission/splam_mission.h"
 #include "igmpc/planning/plan.h"
+#include "igmpc/planning/splam_prediction.h"
 
 namespace igmpc {
 
@@ -25,6 +26,14 @@ class SplamRobotStep {
   /// control to apply: the plan's first, or with no plan the escape control (turn in place at
   /// the fastest option's rate: no deeper into a zone that appeared around the robot).
   UnicycleControl plan(double budget_seconds);
+  /// The planning problem of step `step()` (the prediction plan() searches): for a caller that
+  /// plans with a planner of its own (the bench), then advances with controlOf() its plan.
+  SplamPrediction problem() const;
+  /// The control a plan of problem() applies: its first, or with no plan the escape control.
+  UnicycleControl controlOf(const Plan<UnicycleControl>& plan) const {
+    return plan.empty() ? escape_ : plan.controls.front().front();
+  }
+  const SlamBelief& belief() const { return belief_; }
   /// The control plan() returned satisfies every hard constraint of the step it was planned in.
   bool lastControlFeasible() const { return last_feasible_; }
   /// The robot flew `applied` (recorded); predicts, updates with the next step's observations

@@ -17,6 +17,12 @@
 #include "igmpc/scenario/shipped_files.h"
 
 namespace igmpc::dds {
+namespace {
+
+constexpr const char* kHiddenGroup = "";  // CLI11 leaves options of the empty group out of --help
+constexpr const char* kFaultGroup = "Fault injection (fault tests; docs/reliability.md)";
+
+}  // namespace
 
 void addRuntimeFlags(CLI::App& app, RuntimeFlags& flags, const std::string& program) {
   app.set_version_flag("--version", versionLine(program),
@@ -71,22 +77,29 @@ void addRuntimeFlags(CLI::App& app, RuntimeFlags& flags, const std::string& prog
                  "certificates, governance and permissions in DIR (deploy/security/"
                  "make-test-pki.sh; docs/security.md). Every process of a mission needs it")
       ->check(CLI::ExistingDirectory);
+  // The fault-injection flags are for the fault tests, not for everyday use: --help leaves
+  // them out and --help-faults shows them (parseCommandLine).
+  app.add_flag("--help-faults", "Print the fault-injection flags of the fault tests and exit");
   app.add_option("--inject-delay-ms", flags.datagram_faults.delay_ms,
-                 "Fault tests: deliver every UDP datagram received this long after it arrived "
+                 "Deliver every UDP datagram received this long after it arrived "
                  "[ms] (needs --network udp; docs/reliability.md)")
-      ->check(CLI::Range(0, 10000));
+      ->check(CLI::Range(0, 10000))
+      ->group(kHiddenGroup);
   app.add_option("--inject-duplicate", flags.datagram_faults.duplicate,
-                 "Fault tests: deliver a received UDP datagram twice with this probability "
+                 "Deliver a received UDP datagram twice with this probability "
                  "(needs --network udp)")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(CLI::Range(0.0, 1.0))
+      ->group(kHiddenGroup);
   app.add_option("--inject-reorder", flags.datagram_faults.reorder,
-                 "Fault tests: hold a received UDP datagram back behind the next one from its "
+                 "Hold a received UDP datagram back behind the next one from its "
                  "sender with this probability (needs --network udp)")
-      ->check(CLI::Range(0.0, 1.0));
+      ->check(CLI::Range(0.0, 1.0))
+      ->group(kHiddenGroup);
   app.add_option("--inject-seed", flags.datagram_faults.seed,
-                 "Fault tests: seed of the --inject-duplicate and --inject-reorder draws")
+                 "Seed of the --inject-duplicate and --inject-reorder draws")
       ->transform(CLI::Validator(checkSeedFlag, "SEED"))
-      ->capture_default_str();
+      ->capture_default_str()
+      ->group(kHiddenGroup);
   app.add_option("--rejoin-after", flags.rejoin_after_seconds,
                  "Before the mission starts: rejoin the DDS domain as a new participant when a "
                  "peer this process needs is still not heard after this long (up to 3 times; "
@@ -110,6 +123,13 @@ void addRuntimeFlags(CLI::App& app, RuntimeFlags& flags, const std::string& prog
 }
 
 std::optional<int> parseCommandLine(CLI::App& app, int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    if (std::string_view(argv[i]) != "--help-faults") continue;
+    for (CLI::Option* option : app.get_options()) {
+      if (option->get_name().rfind("--inject-", 0) == 0) option->group(kFaultGroup);
+    }
+    return app.exit(CLI::CallForHelp());
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
