@@ -129,6 +129,21 @@ TEST(GeolocationRunChecker, TurningAtTheBankLimitOutsideTheAreaIsAReturn) {
       << verdict.summary();
 }
 
+TEST(GeolocationRunChecker, CirclingOutsideTheAreaIsAReturnOnlyForAFullCircleAndADiameter) {
+  GeolocationMissionConfig config = paperMission(60);
+  const nlohmann::json run = fixedRollRun(config, config.uavs[0].model.bank_limit);
+  // An area far from every circle: each UAV turns as hard as it may at every step, and never
+  // comes back.
+  config.area.min_corner = {1e5, 1e5};
+  config.area.max_corner = {1e5 + 1.0, 1e5 + 1.0};
+  const Verdict verdict = checkGeolocationRun(run, missionSpecOf(config));
+  EXPECT_EQ(verdict.area_exits, 0) << verdict.summary();
+  EXPECT_EQ(verdict.area_steps_outside, 60 * static_cast<int>(config.uavs.size()));
+  EXPECT_GT(verdict.area_steps_returning, 0) << verdict.summary();
+  EXPECT_LT(verdict.area_steps_returning, verdict.area_steps_outside) << verdict.summary();
+  EXPECT_FALSE(verdict.clean());
+}
+
 TEST(GeolocationRunChecker, AnExitTradedForAZoneThatAppearedIsAnEstimateJump) {
   // Target 2 is found near the west edge and its zone appears across UAV 0's only turn back:
   // each roll then either enters the zone or leaves the area (docs/stress.md, run 202). The

@@ -454,11 +454,18 @@ class RunCheck {
       ++verdict_.area_steps_outside;
       if (started_inside) {
         countAreaExit(k, i, start);
-      } else if (returning(end, roll, start.roll, uav)) {
-        ++verdict_.area_steps_returning;
+        outside_since_[i] = k;
       } else {
-        note(k, robot, "outside the working area and not flying a return");
+        const int since = outside_since_.try_emplace(i, k).first->second;  // k: began outside
+        if (returning(end, roll, start.roll, uav) &&
+            (k - since) * spec_.step_seconds <= longestReturnSeconds(uav)) {
+          ++verdict_.area_steps_returning;
+        } else {
+          note(k, robot, "outside the working area and not flying a return");
+        }
       }
+    } else {
+      outside_since_.erase(i);
     }
     // Zones the UAV starts inside of, and why it is there: it started there, the step that took
     // it in said why, or else the zone moved over it between two steps.
@@ -554,6 +561,14 @@ class RunCheck {
     return enter <= leave || hardestTurn(roll, previous_roll, uav);
   }
 
+  // However it left, a UAV that turns at the bank limit and then flies straight is back inside
+  // within a full circle and a diameter: a return that takes longer is not one (circling
+  // outside at the limit forever turns as hard as it may at every step).
+  static double longestReturnSeconds(const UavSpec& uav) {
+    const double radius = uav.speed * uav.speed / (kGravity * std::tan(uav.bank_limit));
+    return (2.0 * std::acos(-1.0) * radius + 2.0 * radius) / uav.speed;
+  }
+
   static bool hardestTurn(double roll, double previous_roll, const UavSpec& uav) {
     const double right = std::min(uav.bank_limit, previous_roll + uav.roll_rate_limit);
     const double left = std::max(-uav.bank_limit, previous_roll - uav.roll_rate_limit);
@@ -627,6 +642,7 @@ class RunCheck {
   std::vector<Observation> observations_;
   std::vector<std::map<int, Zone>> zones_;                   ///< Per step, by target index.
   std::map<std::pair<int, int>, ZoneCause> inside_because_;  ///< (UAV, target index)
+  std::map<std::size_t, int> outside_since_;  ///< UAV index -> the step it left the area
 };
 
 }  // namespace

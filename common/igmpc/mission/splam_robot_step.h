@@ -35,6 +35,7 @@ class SplamRobotStep {
   UnicycleControl controlOf(const Plan<UnicycleControl>& plan) const {
     return plan.empty() ? escape_ : plan.controls.front().front();
   }
+  /// The EKF-SLAM belief (estimate and covariance, eq. 8) after the last step advanced.
   const SlamBelief& belief() const { return belief_; }
   /// The control plan() returned satisfies every hard constraint of the step it was planned in.
   bool lastControlFeasible() const { return last_feasible_; }

@@ -79,7 +79,8 @@ void addRuntimeFlags(CLI::App& app, RuntimeFlags& flags, const std::string& prog
       ->check(CLI::ExistingDirectory);
   // The fault-injection flags are for the fault tests, not for everyday use: --help leaves
   // them out and --help-faults shows them (parseCommandLine).
-  app.add_flag("--help-faults", "Print the fault-injection flags of the fault tests and exit");
+  app.add_flag("--help-faults")
+      ->description("Print the fault-injection flags of the fault tests and exit");
   app.add_option("--inject-delay-ms", flags.datagram_faults.delay_ms,
                  "Deliver every UDP datagram received this long after it arrived "
                  "[ms] (needs --network udp; docs/reliability.md)")
@@ -126,7 +127,9 @@ std::optional<int> parseCommandLine(CLI::App& app, int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     if (std::string_view(argv[i]) != "--help-faults") continue;
     for (CLI::Option* option : app.get_options()) {
-      if (option->get_name().rfind("--inject-", 0) == 0) option->group(kFaultGroup);
+      // By its long name: a hidden option has no get_name().
+      const std::vector<std::string>& names = option->get_lnames();
+      if (!names.empty() && names.front().rfind("inject-", 0) == 0) option->group(kFaultGroup);
     }
     return app.exit(CLI::CallForHelp());
   }
