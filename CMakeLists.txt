@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 cmake_minimum_required(VERSION 3.25)
 project(igmpc VERSION 0.2.0 LANGUAGES CXX
         DESCRIPTION "Planning under uncertainty with Model Predictive Control for information gathering")

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # igmpc-agent: one robot of the distributed runtime. The logic is in igmpc_agent_node (tests run
 # it over the in-process transport); main.cc only wires.
 find_package(nlohmann_json 3 REQUIRED)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // igmpc-agent: one robot of a distributed mission (docs/runtime.md).
 #include <CLI/CLI.hpp>
 #include <filesystem>

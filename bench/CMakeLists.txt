@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Benchmarks: Google Benchmark micro-benchmarks of the planner's inner pieces, and planning time
 # per step of every planner variant on closed-loop missions (docs/performance.md).
 find_package(benchmark REQUIRED)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // Whether planners answer by their deadline: closed-loop missions planned with a deadline at

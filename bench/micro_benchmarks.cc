@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Google Benchmark micro-benchmarks of the planner's inner pieces: the 3x3 eigenvalues of the
 // min-eig objective, one node expansion (node by node and through the search tables), the
 // branch-and-bound upper bound, building the tables, fusing contributions, a SPLAM expansion.

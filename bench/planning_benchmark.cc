@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Planning time per step, measured on closed-loop missions with every planner variant run on the
 // same problem at every step (interleaved, so the ratios hold on a busy machine), and checked to
 // return the same plan. Prints a Markdown table per workload; --out also writes it to a file.

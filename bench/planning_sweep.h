@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // Planning time per step of every planner variant, measured side by side on closed-loop missions:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // igmpc_stress: flies thousands of random geolocation scenarios with every strategy and checks
 // each run with the independent checker of tests/checker (kinematics, working area, no-go zones
 // rebuilt from a replay of the information filter, field of view). Writes stress.csv (one row a

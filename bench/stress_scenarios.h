@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // Random geolocation scenarios for the planner stress run (bench/stress_main.cc): the scenarios a

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # igmpc_bench_workloads: the closed-loop planning workloads and the side-by-side planner sweep,
 # shared by the benchmark binaries in bench/ and by `igmpc bench` (services/cli). Both include
 # this file (services/ comes first in the build); the first include defines the target.

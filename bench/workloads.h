@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // Closed-loop planning workloads for the benchmarks: a mission stepped in one process, so every

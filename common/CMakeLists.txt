@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Layers (each a target; the graph forbids a lower layer from reaching a higher one):
 #   igmpc::core      Eigen only: models, sensors, estimators, objectives, constraints, planning,
 #                    simulation, in-process missions. No DDS, Ipopt, Protobuf or I/O.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The igmpc runtime on Debian 12 with the packages deploy/bootstrap.sh installs. Build from the
 # repository root: docker build -f deploy/Dockerfile -t igmpc . (docker-compose.yml does).
 FROM debian:bookworm

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Installs every Debian 12 package igmpc needs to build, test and run. Idempotent: quiet when all
 # packages are already present. Must run as root (or with sudo available).
 set -euo pipefail

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # The README's first command: installs what is missing (deploy/bootstrap.sh), configures and
 # builds into build/ (as deploy/test.sh does), then flies the paper's geolocation mission
 # (2 UAVs, 3 targets, MPC with N = 5, EETS refined by Ipopt) distributed over Fast DDS through

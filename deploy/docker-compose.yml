@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The distributed geolocation mission of the paper (2 UAVs, 3 targets, N = 5), one container per
 # process, on one bridge network. Run where Docker exists:
 #   docker-compose -f deploy/docker-compose.yml up --build --abort-on-container-exit

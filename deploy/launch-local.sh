@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Runs one mission distributed over Fast DDS on this host: the simulator, the coordinator
 # (geolocation only) and one agent per robot of the scenario, each a separate process. Waits for
 # the end, collects every log and output file into one run directory and prints a summary. On

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # The suite under AddressSanitizer and UndefinedBehaviorSanitizer, then every libFuzzer target for
 # a bounded time (issue 7, "Bad input"; the targets are described in tests/fuzz/CMakeLists.txt).
 #

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Generates a geolocation scenario with N UAVs and M targets and runs it distributed
 # (deploy/launch-local.sh), then prints the step times and message counts of the run.
 #

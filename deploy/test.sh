@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # The whole test suite from a clean clone, in two builds (both unity builds: a target's sources
 # are compiled a few to a translation unit, about a third quicker):
 #   1. build/ (Release): every test that starts processes or a browser, through ctest:

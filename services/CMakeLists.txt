@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 if(IGMPC_BUILD_COMMAND)
   add_subdirectory(cli)
 endif()

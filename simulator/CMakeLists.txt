@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # igmpc-simulator: the ground-truth process of the distributed runtime. The logic is in the
 # igmpc_simulator_node library (tests run it over the in-process transport); main.cc only wires.
 find_package(nlohmann_json 3 REQUIRED)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // igmpc-simulator: the ground truth of a distributed mission (docs/runtime.md).
 #include <CLI/CLI.hpp>
 #include <cstdio>

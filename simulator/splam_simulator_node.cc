@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "simulator/splam_simulator_node.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 include(GoogleTest)
 
 # libFuzzer targets (clang only): deploy/sanitize.sh builds and runs them. They keep the build

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Makes a TEST public-key infrastructure for a secured igmpc mission (DDS-Security: PKI-DH
 # authentication, Access-Permissions access control, AES-GCM-GMAC encryption), with openssl and
 # ECDSA prime256v1 keys. docs/security.md says what it protects.

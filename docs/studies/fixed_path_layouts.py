@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
 """Table 2's ordering (fixed < greedy < MPC) over many starting layouts, not just the shipped one.
 
 Section 4.2.1 of the paper repositions the UAVs until the fixed path sees every target and

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
 """Why Table 1's benefit of long horizons shrinks with the process noise, and where.
 
 The paper's Table 1 has R = Trc / Trc(greedy) rise towards 1 as the process noise grows, fastest

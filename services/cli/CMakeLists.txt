@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # igmpc: the command-line front end (build/bin/igmpc). Each subcommand is one file that registers
 # itself with the SubcommandRegistry; list new command files here.
 add_executable(igmpc

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `igmpc bench [--out DIR] [--quick] [--deadlines-only]`: planning time per step and nodes
 // expanded of every planner variant against robots n, horizon N and targets m, SPLAM, the anytime
 // planner for a large team, and how late every planner answers under a deadline, all in one run

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "bench_report.h"
 
 #include <algorithm>
@@ -242,7 +243,7 @@ ReportTable anytimeTable(const BenchRun& run) {
   return table;
 }
 
-/// How late a planner may answer [ms] (issue 18).
+/// How late a planner may answer [ms] (docs/performance.md, "Deadlines").
 constexpr double kDeadlineTolerance = 10.0;
 
 struct Target {
@@ -324,7 +325,7 @@ std::vector<Target> targets(const BenchRun& run) {
   const double late = maxDeadlineLateness(run);
   std::size_t calls = 0;
   for (const bench::DeadlineRun& deadline_run : run.deadlines) calls += deadline_run.samples.size();
-  result.push_back({"every deadline met to within 10 ms, with and without Ipopt (issue 18)",
+  result.push_back({"every deadline met to within 10 ms, with and without Ipopt",
                     "max " + fixed(late, 3) + " ms past the deadline over " +
                         std::to_string(calls) + " planning calls",
                     verdict(std::isfinite(late), late <= kDeadlineTolerance)});
@@ -333,7 +334,7 @@ std::vector<Target> targets(const BenchRun& run) {
 
 ReportTable targetTable(const BenchRun& run) {
   ReportTable table;
-  table.caption = "Targets of issues 6 and 18 (this run)";
+  table.caption = "Targets (this run)";
   table.header = {"target", "measured", "met"};
   for (const Target& target : targets(run)) {
     table.rows.push_back({target.name, target.measured, target.met});
@@ -457,7 +458,7 @@ std::vector<double> latenessOf(const bench::DeadlineRun& run, bool bound_only) {
 ReportTable deadlineTable(const BenchRun& run) {
   ReportTable table;
   table.caption =
-      "Planning under a deadline (issue 18): wall time of each planning call minus its deadline "
+      "Planning under a deadline: wall time of each planning call minus its deadline "
       "[ms], negative when early; \"bound\": steps whose search timed out or whose refinement "
       "was cut short by the deadline";
   table.header = {"n",

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `igmpc experiment table1|table2`: the paper's Tables 1 and 2 from one command each.
 #include <CLI/CLI.hpp>
 

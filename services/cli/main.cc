@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // igmpc: the command-line front end. Each subcommand lives in its own file and registers itself
 // with the SubcommandRegistry; this file only builds the app and maps errors to exit codes.
 #include <CLI/CLI.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "paper_tables.h"
 
 #include "igmpc/build_info/build_info.h"

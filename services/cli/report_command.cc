@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `igmpc report RUN_JSON [--out DIR]`: figures and report.html for a run record, for example one
 // written by the distributed coordinator.
 #include <CLI/CLI.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "run_command.h"
 
 #include <signal.h>
@@ -326,7 +327,8 @@ void addRunCommand(CLI::App& app) {
       ->capture_default_str();
   command->footer(
       "Prints a summary on stdout and progress on stderr. Exit codes: 0 done, 2 bad scenario or "
-      "flag (one line on stderr), 1 failure while running or writing.");
+      "flag (one line on stderr), 1 failure while running or writing, 130 interrupted by "
+      "SIGINT and 3 stopped by SIGTERM (both after writing run.json with the steps done).");
   command->callback([request] { run(*request); });
 }
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "trial_runner.h"
 
 #include <fcntl.h>

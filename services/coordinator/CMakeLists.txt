@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # igmpc-coordinator: the fusion centre and central planner of the distributed runtime. The
 # logic is in igmpc_coordinator_node (tests run it over the in-process transport).
 find_package(nlohmann_json 3 REQUIRED)

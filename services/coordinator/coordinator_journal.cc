@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "services/coordinator/coordinator_journal.h"
 
 #include <nlohmann/json.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "services/coordinator/geolocation_coordinator_node.h"
 
 #include <algorithm>

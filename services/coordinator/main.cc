@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // igmpc-coordinator: the fusion centre and central planner of a distributed geolocation mission
 // (docs/runtime.md).
 #include <CLI/CLI.hpp>

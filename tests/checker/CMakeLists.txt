@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The independent checker of geolocation run records: its own turn, camera, filter replay and
 # zones (no library model code), used by the stress command (bench/stress_main.cc) and the tests.
 find_package(nlohmann_json 3 REQUIRED)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The checker is only worth its verdicts if it sees what it claims to: each test breaks one
 // promise in a real record and expects the checker to say so, and a clean mission to pass.
 

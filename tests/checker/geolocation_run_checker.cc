@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "geolocation_run_checker.h"
 
 #include <Eigen/Eigenvalues>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // An independent checker of geolocation run records (run.json), for the stress command and the

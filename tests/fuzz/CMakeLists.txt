@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # libFuzzer targets (issue 7, "Bad input"): bytes from outside a process through the code that
 # parses them. One target per concept:
 #   scenario_loader_fuzzer  scenario text through the loader and validation `igmpc run` uses.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer target: arbitrary bytes as a received DDS sample. The first byte picks the topic (its
 // value modulo the topic count), the rest is the serialized payload (encapsulation header and CDR
 // body) a Fast DDS reader hands to the generated PubSubType::deserialize. A payload the reader

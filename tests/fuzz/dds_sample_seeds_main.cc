@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // igmpc_dds_sample_seeds DIR: writes the DDS sample fuzzer's seed corpus into DIR, one file per
 // topic named after it: the topic's index byte and the serialized payload of a valid sample
 // (fuzz_mission.h). Fails if a sample is not accepted by the fuzzer's validator, so every seed

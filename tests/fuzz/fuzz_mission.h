@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // The mission the DDS sample fuzzer's receiver belongs to, and one valid sample of it per topic

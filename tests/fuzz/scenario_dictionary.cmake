@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # cmake -DPROTO=scenario.proto -DOUT=scenario.dict -P scenario_dictionary.cmake
 # Writes a libFuzzer dictionary for scenario text: every field name of the schema (so the fuzzer
 # need not guess them byte by byte) and the tokens of Protobuf text format and of its numbers.

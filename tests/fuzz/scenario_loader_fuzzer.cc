@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer target: arbitrary bytes as a scenario text file, through what `igmpc run` does with
 // one before its mission starts: parseScenario (loadScenario after the file is read), then
 // applyOverrides without flags and the accessors the run reads.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // Core samples to and from the bytes a Fast DDS writer puts on the wire, through the generated

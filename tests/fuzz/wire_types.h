@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // The wire types as the Fast DDS transport pairs them (common/igmpc/dds/wire_types.h), under the

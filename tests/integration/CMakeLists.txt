@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Integration tests: whole missions in one process, and the experiment commands end to end.
 add_executable(igmpc_integration_tests
   mission_test.cc

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Runs `igmpc bench --quick` and checks its files and the exactness of the exact planners: at
 # every step of every workload, every exact planner (naive rollouts, exhaustive tree, branch and
 # bound, on one or two threads) gives the same status and the same objective to the last digit.
@@ -19,7 +20,7 @@ for file in bench.csv bench.md plans.csv report.html planning_time_vs_horizon.sv
   [ -s "$out/bench/$file" ] || fail "$file missing or empty"
 done
 grep -q "<svg" "$out/bench/report.html" || fail "report.html has no figure"
-grep -q "Targets of issues 6 and 18" "$out/bench/bench.md" || fail "bench.md has no target table"
+grep -q "Targets (this run)" "$out/bench/bench.md" || fail "bench.md has no target table"
 
 # plans.csv: section,robots,horizon,targets,step,variant,exact,status,objective,milliseconds,nodes
 awk -F, 'NR > 1 && $7 == 1 {

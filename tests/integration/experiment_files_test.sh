@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # What `igmpc experiment` does with its output directory when the file system or another process
 # gets in the way (docs/reliability.md, "Experiment files"). Each CASE is one ctest test:
 #   full-disk   a real full file system (a small tmpfs) stops the run with exit 1 and a clear

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Runs tiny versions of `igmpc experiment table1` and `table2` and checks their files and
 # invariants: every trial present, Ratio(greedy) = 1, no constraint violation, figures and a
 # report with inline SVG. Usage: experiment_test.sh IGMPC SOURCE_DIR

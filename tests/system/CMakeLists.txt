@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The distributed runtime's tests.
 #   igmpc_runtime_tests: the adapter and the runtimes in one process (in-process transport, Fast
 #                        DDS loopback, datagram faults between two participants). Fast.

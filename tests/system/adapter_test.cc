@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The Fast DDS adapter (igmpc::dds): validation, exactly-once bookkeeping, the in-process
 // transport, and the Fast DDS transport inside one process.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Datagram faults the distributed runtime must survive (issue 7): every process's UDP transport
 // delays, duplicates and reorders what it receives, on top of 30% packet loss in network
 // namespaces, and the lockstep mission still computes every number of the fault-free run.

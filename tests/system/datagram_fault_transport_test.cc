@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Datagram faults (delay, duplication, reordering) in the Fast DDS UDP transport: two
 // participants of this process, whose reliable protocol must repair what the faults do.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // igmpc-fault-injector (test tool): publishes contributions no correct agent sends on the real
 // contribution topic of a domain, for the system test that proves the coordinator counts and
 // drops them. One of each: a NaN information vector, an unknown target id, 8 information numbers

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Faults the distributed runtime must survive (issue 7), with real processes over real Fast DDS
 // in lockstep: an agent killed and restarted, an agent hung and resumed, the coordinator killed
 // and restarted, a partition and a restart soak (packet loss, delay, duplication and reordering:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The distributed runtimes over the in-process transport: the lockstep protocol itself, without
 // Fast DDS, against the in-process mission (runGeolocationMission, runSplamMission).
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // System tests of the secured runtime (docs/security.md): DDS-Security authentication, access
 // control and encryption between real processes, with the test PKI of
 // deploy/security/make-test-pki.sh.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The step journals a restarted process takes its mission up from (dds::StepJournal, the
 // coordinator's CoordinatorJournal): what a kill, a hand edit or another mission leaves in the
 // file is never read as a step, and nothing is lost.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // System tests: real processes over real Fast DDS, started by deploy/launch-local.sh.
 #include <gtest/gtest.h>
 #include <signal.h>

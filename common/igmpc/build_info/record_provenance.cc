@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "igmpc/build_info/record_provenance.h"
 
 #include <chrono>

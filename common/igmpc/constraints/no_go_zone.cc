@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "igmpc/constraints/no_go_zone.h"
 
 #include <Eigen/Eigenvalues>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # igmpc::dds: the Fast DDS adapter. The ONLY target (with the generated code) that includes Fast
 # DDS headers: wire types generated from idl/igmpc.idl, toMsg/fromMsg conversions, the Transport
 # interface with its Fast DDS and in-process implementations, sample validation and the small

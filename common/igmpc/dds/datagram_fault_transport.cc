@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "igmpc/dds/datagram_fault_transport.h"
 
 #include <fastdds/rtps/network/SenderResource.h>

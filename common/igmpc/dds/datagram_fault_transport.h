@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // Private to igmpc_dds: a Fast DDS transport that delays, duplicates and reorders the datagrams

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "igmpc/dds/fastdds_factory.h"
 
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // Private to igmpc_dds: shared set-up of the Fast DDS participant factory.

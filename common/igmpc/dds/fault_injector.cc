@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "igmpc/dds/fault_injector.h"
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>

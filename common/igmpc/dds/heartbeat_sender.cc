@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "igmpc/dds/heartbeat_sender.h"
 
 #include <chrono>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // Who a sample belongs to, so that missions sharing one DDS domain never mix (docs/runtime.md,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "igmpc/dds/mission_ids.h"
 
 namespace igmpc::dds {

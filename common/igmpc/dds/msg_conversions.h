@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // Conversions between the generated wire types (idl/igmpc.idl) and the core's types, in one place

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // Stalls of this whole process (a SIGSTOP, a paused VM, a starved host), as seen from inside it.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "igmpc/dds/publisher_partition.h"
 
 #include <string_view>

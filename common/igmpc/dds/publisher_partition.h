@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // DDS partitions of a secured mission (docs/security.md). DDS-Security permissions restrict the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // The generated wire type of each core sample type, and a way to run code for the sample type of

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "igmpc/estimation/ekf_slam.h"
 
 #include <Eigen/Cholesky>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "igmpc/estimation/information_filter.h"
 
 #include <Eigen/Cholesky>

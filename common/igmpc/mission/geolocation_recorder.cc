@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "igmpc/mission/geolocation_recorder.h"
 
 #include "igmpc/mission/geolocation_mission.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "igmpc/mission/objective_schedule.h"
 
 #include "igmpc/core/error.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "igmpc/mission/splam_mission.h"
 
 #include "igmpc/mission/splam_robot_step.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "igmpc/models/uav_model.h"
 
 #include <unsupported/Eigen/AutoDiff>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // GeolocationPrediction::escapeManoeuvre: the fallback of a UAV that a zone moved or appeared
 // over, when no safe manoeuvre exists (docs/models.md, "Plans that can always go on").
 #include <algorithm>

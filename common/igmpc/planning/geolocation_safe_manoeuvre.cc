@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // GeolocationPrediction::safeManoeuvre: the shortest safe manoeuvre of one UAV, the fallback of a
 // UAV with no plan (docs/models.md, "Plans that can always go on").
 #include <climits>

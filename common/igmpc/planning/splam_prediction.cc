@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "igmpc/planning/splam_prediction.h"
 
 #include <array>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "igmpc/planning/zone_shift.h"
 
 #include <Eigen/Eigenvalues>

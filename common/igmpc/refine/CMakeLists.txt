@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # igmpc::refine: the Ipopt refiner behind the core's GeolocationRefiner interface. Ipopt headers
 # stay in ipopt_geolocation_refiner.cc; the NLP formulation is solver independent.
 add_library(igmpc_refine

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "igmpc/refine/ipopt_geolocation_refiner.h"
 
 #include <IpIpoptApplication.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // Internal to igmpc::refine (Drake's *_internal.h): Ipopt's view of the refinement NLP and the

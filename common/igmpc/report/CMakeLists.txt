@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # igmpc::report: SVG figures and self-contained HTML reports of runs and experiments. Links the
 # core only (it reads MissionRecord); writes files but never prints.
 add_library(igmpc_report

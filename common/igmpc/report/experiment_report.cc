@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "igmpc/report/experiment_report.h"
 
 #include "igmpc/report/html_page.h"

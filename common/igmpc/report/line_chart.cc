@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "igmpc/report/line_chart.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # igmpc::scenario: Protobuf scenario files -> core configs, and run records <-> JSON. The
 # generated Protobuf code stays private: the public headers speak only core types. It quotes
 # what a file holds with igmpc::report's terminal escaping (report/text_escaping.h).

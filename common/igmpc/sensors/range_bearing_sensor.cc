@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "igmpc/sensors/range_bearing_sensor.h"
 
 #include <cmath>

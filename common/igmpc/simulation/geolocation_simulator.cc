@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "igmpc/simulation/geolocation_simulator.h"
 
 #include "igmpc/core/error.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // The one logging header of igmpc (as Drake's text_logging.h): every binary and adapter logs

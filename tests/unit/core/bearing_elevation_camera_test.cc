@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "igmpc/sensors/bearing_elevation_camera.h"
 
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // ConstraintAudit: every executed step is judged against the constraints it was planned with, and
 // what broke them is told apart: a choice, a start inside a zone, or a zone that jumped.
 #include <gtest/gtest.h>

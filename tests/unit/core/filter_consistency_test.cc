@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Monte Carlo consistency of the two estimators: over seeded runs, the normalised estimation
 // error squared (NEES) e^T P^-1 e of a consistent filter is chi-square distributed with dim(e)
 // degrees of freedom, so its average over R independent runs, times R, is chi-square with

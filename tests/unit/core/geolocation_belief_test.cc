@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "igmpc/estimation/geolocation_belief.h"
 
 #include <gtest/gtest.h>

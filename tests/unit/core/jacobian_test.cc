@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // One typed suite that checks every analytic Jacobian of the core against central finite
 // differences. Each type is an adapter: a sampler of random evaluation points (a `Context`), the
 // function of the input being differentiated, and the analytic Jacobian the core returns.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "igmpc/objectives/objective.h"
 
 #include <gtest/gtest.h>

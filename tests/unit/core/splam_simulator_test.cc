@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "igmpc/simulation/splam_simulator.h"
 
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "igmpc/mission/truth_linearised_covariance.h"
 
 #include <gtest/gtest.h>

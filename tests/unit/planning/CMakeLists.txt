@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 if(NOT IGMPC_UNIT_TESTS)
   return()
 endif()

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Expanding and bounding nodes must not touch the heap: the search's inner loop reuses its nodes.
 // The global operator new is replaced for this test binary to count allocations; a geolocation
 // node holds only std::vector storage (fixed-size Eigen types inside), so this counts them all.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Deadlines: the Deadline type, and how the exact search and the planner end at one. The search
 // tests put the deadline exactly where they want it: a problem wrapper stalls at a chosen point
 // until the deadline has passed, so the assertions are on statuses and plans, never on times.

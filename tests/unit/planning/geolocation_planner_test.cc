@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // GeolocationPlanner: the fallback flown when no plan exists (for example after an estimate
 // update has moved a no-go zone next to a UAV), and the tie-break that keeps the last plan.
 #include <gtest/gtest.h>

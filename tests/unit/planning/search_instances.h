@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // Planning instances and helpers for the search tests beside the lead's planning_test_instances.h:

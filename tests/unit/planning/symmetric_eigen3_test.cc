@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "igmpc/core/symmetric_eigen3.h"
 
 #include <gtest/gtest.h>

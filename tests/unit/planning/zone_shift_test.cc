@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // nextUpdateShiftStddev bounds how far the next update moves a zone; the planner widens zones by
 // it. Checked against Monte Carlo updates of the information filter.
 #include <gtest/gtest.h>

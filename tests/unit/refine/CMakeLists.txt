@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 if(IGMPC_UNIT_TESTS)
   add_executable(igmpc_refine_tests
     geolocation_refinement_nlp_test.cc

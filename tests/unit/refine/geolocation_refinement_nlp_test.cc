@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "igmpc/refine/geolocation_refinement_nlp.h"
 
 #include <gtest/gtest.h>

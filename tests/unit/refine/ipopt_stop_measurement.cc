@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Not a test: what Ipopt 3.11.9 does when a TNLP callback asks it to stop, the measurement behind
 // the refiner's choice (docs/refinement.md, "Deadline"). A chained Rosenbrock problem of n
 // variables with n - 1 inequalities is solved until the `trip`-th evaluation call; from then on

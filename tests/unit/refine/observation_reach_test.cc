@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The refiner's skip rule (observation_reach.h) against brute force: roll sequences over a grid
 // of the whole bank range and random ones, rolled out with every hard constraint.
 #include "igmpc/refine/observation_reach.h"

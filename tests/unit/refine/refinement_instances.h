@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 
 // Seeded geolocation planning instances shared by the refinement tests and the measurement tool.

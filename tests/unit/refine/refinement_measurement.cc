@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Measures the Ipopt refinement (docs/refinement.md): solve time per refinement, how often the
 // refined plan is accepted and by how much it beats its EETS seed, over seeded random instances
 // and, when a scenario file is given and the scenario loader is built, over a whole mission.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The refiner's Ipopt adapter at a deadline: Ipopt itself solves, and a forwarding TNLP moves the
 // deadline into the past at a chosen evaluation call, so what follows does not depend on the
 // machine's speed.

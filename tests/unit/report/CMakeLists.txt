@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Unit tests of igmpc::report: geometry, escaping, well-formed SVG/HTML and their content.
 add_library(igmpc_report_test_support STATIC test_records.cc xml_checker.cc)
 target_include_directories(igmpc_report_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

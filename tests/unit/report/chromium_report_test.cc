@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Renders report.html pages in headless Chromium (Debian package `chromium`): the DOM the browser
 // builds must hold every figure, robot path and ellipse, and a screenshot must not be blank.
 // Registered with the ctest label "chromium". Set IGMPC_REPORT_OUTPUT_DIR to keep the pages and

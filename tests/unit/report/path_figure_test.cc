@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "igmpc/report/path_figure.h"
 
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # igmpc_scenario_tests: scenario files, validation messages, run.json; plus ctest checks of the
 # igmpc binary (cli_test.cmake).
 if(IGMPC_UNIT_TESTS)

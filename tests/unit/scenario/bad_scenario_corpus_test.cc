@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Every file in tests/unit/scenario/bad/ must fail to load with exactly the one line in the
 // .expected file beside it (which names the file by its file name).
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # ctest checks of the igmpc binary, run as
 #   cmake -DIGMPC=<igmpc> -DMODE=<mode> [-DSCENARIO=..] [-DOUT=..] [-DEXPECTED=..] -P cli_test.cmake
 # MODE run:     `igmpc run SCENARIO --steps 5 --out OUT` exits 0 and OUT/run.json parses as a

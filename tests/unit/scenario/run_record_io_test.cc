@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "igmpc/scenario/run_record_io.h"
 
 #include <gtest/gtest.h>
