@@ -17,6 +17,8 @@ check=0
 if [ "${1:-}" = --check ]; then check=1; shift; fi
 if [ "${1:-}" = -h ] || [ "${1:-}" = --help ]; then sed -n '3,10p' "$0" | sed 's/^# \{0,1\}//'; exit 0; fi
 cd "$root"
+git rev-parse --is-inside-work-tree >/dev/null 2>&1 ||
+  { echo "spdx-headers: $root is not a git checkout: it reads the files git tracks" >&2; exit 1; }
 tag="SPDX-License-Identifier: Apache-2.0"
 
 comment_for() {  # the comment line for FILE, or nothing if the file is not one we mark

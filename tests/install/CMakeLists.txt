@@ -65,3 +65,8 @@ add_test(NAME ApiDocs.PublicHeadersAreDocumentedWithoutDoxygenWarnings
                  ${work}/api_docs)
 set_tests_properties(ApiDocs.PublicHeadersAreDocumentedWithoutDoxygenWarnings PROPERTIES
                      LABELS docs TIMEOUT 120)
+
+# Every source file names its licence in its first comment (deploy/spdx-headers.sh).
+add_test(NAME Licence.EverySourceFileNamesItsLicence
+  COMMAND ${PROJECT_SOURCE_DIR}/deploy/spdx-headers.sh --check)
+set_tests_properties(Licence.EverySourceFileNamesItsLicence PROPERTIES LABELS docs TIMEOUT 120)
