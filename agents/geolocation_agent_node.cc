@@ -11,11 +11,11 @@
 #include "igmpc/dds/mission_identity.h"
 #include "igmpc/dds/mission_ids.h"
 #include "igmpc/dds/peak_memory.h"
-#include "igmpc/dds/report_file.h"
 #include "igmpc/dds/startup_rejoin.h"
 #include "igmpc/dds/stop_signal.h"
 #include "igmpc/logging.h"
 #include "igmpc/mission/geolocation_step.h"
+#include "igmpc/report/text_file.h"
 
 namespace igmpc::runtime {
 namespace {
@@ -51,9 +51,10 @@ std::string AgentNodeOptions::validate() const {
     return "real_time_plan_fraction: must be in (0, 1)";
   }
   if (!(simulator_timeout_seconds > 0.0)) return "simulator_timeout_seconds: must be > 0";
-  if (!(liveliness_timeout_seconds > 0.0)) return "liveliness_timeout_seconds: must be > 0";
-  if (!(heartbeat_period_seconds > 0.0 && heartbeat_period_seconds < liveliness_timeout_seconds)) {
-    return "heartbeat_period_seconds: must be in (0, liveliness_timeout_seconds)";
+  if (std::string error =
+          dds::checkLivenessTimings(heartbeat_period_seconds, liveliness_timeout_seconds);
+      !error.empty()) {
+    return error;
   }
   return {};
 }
@@ -426,7 +427,7 @@ void writeAgentReport(const AgentReport& report, const std::string& path) {
   json["steps"] = steps;
   json["messages"] = nlohmann::json::parse(report.counts.toJson());
   json["drops"] = nlohmann::json::parse(report.drops.toJson());
-  dds::writeFileAtomically(path, json.dump(2) + "\n");
+  writeTextFile(path, json.dump(2) + "\n");
 }
 
 }  // namespace igmpc::runtime

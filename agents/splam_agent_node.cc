@@ -97,10 +97,9 @@ AgentReport SplamAgentNode::run() {
     forget(0);
     for (int k = 0; k < config_.steps; ++k) {
       heartbeat.update(k, dds::NodeState::kRunning);
-      double budget = config_.planner.deadline_seconds;
-      if (options_.mode == dds::StepMode::kRealTime) {
-        budget = std::min(budget, options_.real_time_plan_fraction * config_.step_seconds);
-      }
+      const double budget =
+          dds::planningBudgetSeconds(options_.mode, config_.planner.deadline_seconds,
+                                     options_.real_time_plan_fraction, config_.step_seconds);
       const UnicycleControl control = robot.plan(budget);
       endpoint_.publish(dds::UnicycleCommandSample{config_.robot, k, control});
       report_.steps.push_back(

@@ -14,7 +14,7 @@ target_compile_definitions(igmpc_micro_benchmarks PRIVATE
 
 add_executable(igmpc_planning_benchmark planning_benchmark.cc)
 target_link_libraries(igmpc_planning_benchmark PRIVATE igmpc_bench_workloads igmpc::core
-                      CLI11::CLI11 Threads::Threads igmpc_warnings)
+                      igmpc::report CLI11::CLI11 Threads::Threads igmpc_warnings)
 target_compile_definitions(igmpc_planning_benchmark PRIVATE
                            IGMPC_SCENARIO_DIRECTORY="${PROJECT_SOURCE_DIR}/scenarios")
 
@@ -23,7 +23,7 @@ target_compile_definitions(igmpc_planning_benchmark PRIVATE
 if(TARGET igmpc_run_checker)
   add_executable(igmpc_stress stress_main.cc stress_scenarios.cc)
   target_link_libraries(igmpc_stress PRIVATE igmpc_run_checker igmpc::core igmpc::scenario
-                        igmpc::refine igmpc::logging CLI11::CLI11 Threads::Threads igmpc_warnings)
+                        igmpc::report igmpc::refine igmpc::logging CLI11::CLI11 Threads::Threads igmpc_warnings)
   if(IGMPC_BUILD_TESTS)
     add_test(NAME Stress.RandomScenariosAreFlownWithinEveryConstraint
              COMMAND igmpc_stress --runs 48 --steps 60 --seed 20261221 --threads 2

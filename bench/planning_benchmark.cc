@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "igmpc/planning/exhaustive_tree_search.h"
+#include "igmpc/report/text_file.h"
 #include "sample_statistics.h"
 #include "workloads.h"
 
@@ -322,10 +323,10 @@ int main(int argc, char** argv) {
   }
   std::cout << report.str();
   if (!out.empty()) {
-    std::ofstream file(out);
-    file << report.str();
-    if (!file) {
-      std::cerr << "igmpc_planning_benchmark: cannot write " << out << "\n";
+    try {
+      igmpc::writeTextFile(out, report.str());
+    } catch (const std::exception& error) {
+      std::cerr << "igmpc_planning_benchmark: " << error.what() << "\n";
       return 1;
     }
   }

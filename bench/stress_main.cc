@@ -23,6 +23,7 @@
 #include "igmpc/logging.h"
 #include "igmpc/mission/geolocation_mission.h"
 #include "igmpc/refine/ipopt_geolocation_refiner.h"
+#include "igmpc/report/text_file.h"
 #include "igmpc/scenario/run_record_io.h"
 #include "igmpc/scenario/scenario.h"
 #include "mission_spec.h"
@@ -58,10 +59,7 @@ struct Row {
 };
 
 void writeText(const std::filesystem::path& path, const std::string& text) {
-  std::ofstream out(path);
-  out << text;
-  out.flush();
-  if (!out) throw std::runtime_error(path.string() + ": cannot write");
+  igmpc::writeTextFile(path.string(), text);
 }
 
 Row flyOne(const Options& options, int index, std::mutex& refine_mutex) {

@@ -12,8 +12,8 @@
 #   logging    igmpc::logging                               spdlog
 #   scenario   igmpc::scenario                              core, report, Protobuf
 #   refine     igmpc::refine                                core, logging, Ipopt (pkg-config)
-#   dds        igmpc::dds (the Fast DDS adapter)            core, logging, Threads, Fast DDS
-#   runtime    igmpc::runtime = igmpc::agent_node,          dds, nlohmann_json
+#   dds        igmpc::dds (the Fast DDS adapter)            core, logging, report, Threads, Fast DDS
+#   runtime    igmpc::runtime = igmpc::agent_node,          dds, report, nlohmann_json
 #              igmpc::simulator_node, igmpc::coordinator_node
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)

@@ -10,7 +10,7 @@ add_library(igmpc_simulator_node
 target_include_directories(igmpc_simulator_node PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(igmpc_simulator_node
   PUBLIC igmpc::dds igmpc::core
-  PRIVATE nlohmann_json::nlohmann_json $<BUILD_INTERFACE:igmpc_warnings>)
+  PRIVATE igmpc::report nlohmann_json::nlohmann_json $<BUILD_INTERFACE:igmpc_warnings>)
 
 add_executable(igmpc-simulator main.cc)
 target_link_libraries(igmpc-simulator PRIVATE igmpc_simulator_node igmpc::dds_cli igmpc_warnings)

@@ -9,10 +9,10 @@
 #include "igmpc/dds/heartbeat_sender.h"
 #include "igmpc/dds/mission_ids.h"
 #include "igmpc/dds/peak_memory.h"
-#include "igmpc/dds/report_file.h"
 #include "igmpc/dds/startup_rejoin.h"
 #include "igmpc/dds/stop_signal.h"
 #include "igmpc/logging.h"
+#include "igmpc/report/text_file.h"
 
 namespace igmpc::runtime {
 namespace {
@@ -27,9 +27,10 @@ std::string SimulatorNodeOptions::validate() const {
   if (!(startup_timeout_seconds >= 0.0)) return "startup_timeout_seconds: must be >= 0";
   if (!(start_delay_seconds >= 0.0)) return "start_delay_seconds: must be >= 0";
   if (!(command_timeout_seconds > 0.0)) return "command_timeout_seconds: must be > 0";
-  if (!(liveliness_timeout_seconds > 0.0)) return "liveliness_timeout_seconds: must be > 0";
-  if (!(heartbeat_period_seconds > 0.0 && heartbeat_period_seconds < liveliness_timeout_seconds)) {
-    return "heartbeat_period_seconds: must be in (0, liveliness_timeout_seconds)";
+  if (std::string error =
+          dds::checkLivenessTimings(heartbeat_period_seconds, liveliness_timeout_seconds);
+      !error.empty()) {
+    return error;
   }
   if (!(finish_timeout_seconds >= 0.0)) return "finish_timeout_seconds: must be >= 0";
   return {};
@@ -325,7 +326,7 @@ void writeSimulatorReport(const SimulatorReport& report, const std::string& path
   json["poses"] = report.poses;
   json["messages"] = nlohmann::json::parse(report.counts.toJson());
   json["drops"] = nlohmann::json::parse(report.drops.toJson());
-  dds::writeFileAtomically(path, json.dump(2) + "\n");
+  writeTextFile(path, json.dump(2) + "\n");
 }
 
 }  // namespace igmpc::runtime

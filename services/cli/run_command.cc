@@ -27,6 +27,7 @@
 #include "igmpc/report/run_report.h"
 #include "igmpc/report/text_escaping.h"
 #include "igmpc/report/text_file.h"
+#include "igmpc/scenario/cli/override_flags.h"
 #include "igmpc/scenario/input_file.h"
 #include "igmpc/scenario/run_record_io.h"
 #include "igmpc/scenario/scenario.h"
@@ -45,37 +46,14 @@ namespace {
 /// What `igmpc run` was asked to do; the Option pointers tell which flags were given.
 struct RunRequest {
   std::string scenario_path;
-  std::string strategy;
-  int horizon = 0;
-  int max_doublings = 0;
-  int options = 0;
-  std::string refine;
-  int steps = 0;
-  std::uint64_t seed = 0;
+  OverrideFlags overrides;
   std::string out;
   std::string log_level = "info";
-  CLI::Option* strategy_flag = nullptr;
-  CLI::Option* horizon_flag = nullptr;
-  CLI::Option* max_doublings_flag = nullptr;
-  CLI::Option* options_flag = nullptr;
-  CLI::Option* refine_flag = nullptr;
-  CLI::Option* steps_flag = nullptr;
-  CLI::Option* seed_flag = nullptr;
 };
 
 using Seconds = std::chrono::duration<double>;
 
-ScenarioOverrides overridesOf(const RunRequest& request) {
-  ScenarioOverrides overrides;
-  if (request.strategy_flag->count() > 0) overrides.strategy = parseStrategy(request.strategy);
-  if (request.horizon_flag->count() > 0) overrides.horizon = request.horizon;
-  if (request.max_doublings_flag->count() > 0) overrides.max_doublings = request.max_doublings;
-  if (request.options_flag->count() > 0) overrides.options = request.options;
-  if (request.refine_flag->count() > 0) overrides.refine = request.refine == "ipopt";
-  if (request.steps_flag->count() > 0) overrides.steps = request.steps;
-  if (request.seed_flag->count() > 0) overrides.seed = request.seed;
-  return overrides;
-}
+ScenarioOverrides overridesOf(const RunRequest& request) { return request.overrides.overrides(); }
 
 std::unique_ptr<GeolocationRefiner> makeRefiner(const Scenario& scenario) {
   const auto* mission = std::get_if<GeolocationMissionConfig>(&scenario.mission);
@@ -282,38 +260,7 @@ void addRunCommand(CLI::App& app) {
                    "Scenario file in Protobuf text format (docs/scenarios.md)")
       ->required()
       ->type_name("SCENARIO");
-  request->strategy_flag =
-      command->add_option("--strategy", request->strategy, "Control strategy (Section 4)")
-          ->type_name("NAME")
-          ->check(CLI::IsMember({"mpc", "greedy", "fixed", "random"}));
-  request->horizon_flag = command
-                              ->add_option("--horizon", request->horizon,
-                                           "Planning horizon N in decisions, 1 to 12 (mpc only)")
-                              ->type_name("N");
-  request->max_doublings_flag =
-      command
-          ->add_option("--max-doublings", request->max_doublings,
-                       "Times a plan that gains nothing may double its horizon, 0 to 8")
-          ->type_name("D");
-  request->options_flag = command
-                              ->add_option("--options", request->options,
-                                           "Keep the first K control options (Nw) of every robot, "
-                                           "in the file's order; K must not "
-                                           "exceed any robot's count")
-                              ->type_name("K");
-  request->refine_flag =
-      command
-          ->add_option("--refine", request->refine,
-                       "Refine each EETS plan with Ipopt (Section 3.3.2; geolocation only)")
-          ->type_name("NAME")
-          ->check(CLI::IsMember({"ipopt", "none"}));
-  request->steps_flag =
-      command->add_option("--steps", request->steps, "Mission length T_0 in steps (>= 1)")
-          ->type_name("T");
-  request->seed_flag =
-      command->add_option("--seed", request->seed, "Seed of every random stream of the run")
-          ->type_name("S")
-          ->transform(CLI::Validator(checkSeedFlag, "in [0, 2^64 - 1]"));
+  request->overrides.addTo(*command, OverrideFlags::Refine::kIncluded);
   command
       ->add_option("--out", request->out,
                    "Output folder (created if missing); default "

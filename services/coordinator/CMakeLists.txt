@@ -7,7 +7,7 @@ add_library(igmpc_coordinator_node coordinator_journal.cc geolocation_coordinato
 target_include_directories(igmpc_coordinator_node PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(igmpc_coordinator_node
   PUBLIC igmpc::dds igmpc::core
-  PRIVATE nlohmann_json::nlohmann_json $<BUILD_INTERFACE:igmpc_warnings>)
+  PRIVATE igmpc::report nlohmann_json::nlohmann_json $<BUILD_INTERFACE:igmpc_warnings>)
 
 add_executable(igmpc-coordinator main.cc)
 target_link_libraries(igmpc-coordinator PRIVATE igmpc_coordinator_node igmpc::dds_cli

@@ -9,13 +9,13 @@
 #include "igmpc/dds/heartbeat_sender.h"
 #include "igmpc/dds/mission_ids.h"
 #include "igmpc/dds/peak_memory.h"
-#include "igmpc/dds/report_file.h"
 #include "igmpc/dds/startup_rejoin.h"
 #include "igmpc/dds/stop_signal.h"
 #include "igmpc/logging.h"
 #include "igmpc/mission/geolocation_fusion_centre.h"
 #include "igmpc/mission/geolocation_step.h"
 #include "igmpc/planning/geolocation_planner.h"
+#include "igmpc/report/text_file.h"
 
 namespace igmpc::runtime {
 namespace {
@@ -36,9 +36,10 @@ std::string CoordinatorNodeOptions::validate() const {
   }
   if (!(startup_grace_seconds >= 0.0)) return "startup_grace_seconds: must be >= 0";
   if (!(simulator_timeout_seconds > 0.0)) return "simulator_timeout_seconds: must be > 0";
-  if (!(liveliness_timeout_seconds > 0.0)) return "liveliness_timeout_seconds: must be > 0";
-  if (!(heartbeat_period_seconds > 0.0 && heartbeat_period_seconds < liveliness_timeout_seconds)) {
-    return "heartbeat_period_seconds: must be in (0, liveliness_timeout_seconds)";
+  if (std::string error =
+          dds::checkLivenessTimings(heartbeat_period_seconds, liveliness_timeout_seconds);
+      !error.empty()) {
+    return error;
   }
   return {};
 }
@@ -421,10 +422,9 @@ CoordinatorReport GeolocationCoordinatorNode::run() {
 
   for (int k = first_step; k < config_.steps; ++k) {
     heartbeat.update(k, dds::NodeState::kRunning);
-    double budget = config_.planner.deadline_seconds;
-    if (options_.mode == dds::StepMode::kRealTime) {
-      budget = std::min(budget, options_.real_time_plan_fraction * config_.step_seconds);
-    }
+    const double budget =
+        dds::planningBudgetSeconds(options_.mode, config_.planner.deadline_seconds,
+                                   options_.real_time_plan_fraction, config_.step_seconds);
     const GeolocationFusionCentre::PlannedStep planned =
         centre.plan(poses, budget, dds::stopFlag());
     publishPlans(k, planned.result, planned.controls);
@@ -524,7 +524,7 @@ void writeCoordinatorReport(const CoordinatorReport& report, const std::string& 
   json["loop_wall_seconds"] = report.loop_wall_seconds;
   json["messages"] = nlohmann::json::parse(report.counts.toJson());
   json["drops"] = nlohmann::json::parse(report.drops.toJson());
-  dds::writeFileAtomically(path, json.dump(2) + "\n");
+  writeTextFile(path, json.dump(2) + "\n");
 }
 
 }  // namespace igmpc::runtime

@@ -70,3 +70,8 @@ set_tests_properties(ApiDocs.PublicHeadersAreDocumentedWithoutDoxygenWarnings PR
 add_test(NAME Licence.EverySourceFileNamesItsLicence
   COMMAND ${PROJECT_SOURCE_DIR}/deploy/spdx-headers.sh --check)
 set_tests_properties(Licence.EverySourceFileNamesItsLicence PROPERTIES LABELS docs TIMEOUT 120)
+
+# The layers of docs/architecture.md, on every #include of common/igmpc.
+add_test(NAME Layering.EveryIncludeKeepsToItsLayer
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(Layering.EveryIncludeKeepsToItsLayer PROPERTIES LABELS docs TIMEOUT 60)

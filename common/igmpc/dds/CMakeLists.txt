@@ -44,6 +44,7 @@ add_library(igmpc_dds
   mission_ids.cc
   peak_memory.cc
   fastdds_factory.cc
+  fastdds_options.cc
   fastdds_transport.cc
   fault_injector.cc
   heartbeat_sender.cc
@@ -54,7 +55,6 @@ add_library(igmpc_dds
   peer_table.cc
   process_stall.cc
   publisher_partition.cc
-  report_file.cc
   sample_validator.cc
   startup_rejoin.cc
   step_journal.cc

@@ -20,7 +20,7 @@
 #include <utility>
 #include <vector>
 
-#include "igmpc/dds/fastdds_transport.h"
+#include "igmpc/dds/fastdds_options.h"
 
 namespace igmpc::dds {
 

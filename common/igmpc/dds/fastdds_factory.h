@@ -8,7 +8,7 @@
 #include <string>
 
 #include "igmpc/dds/datagram_fault_transport.h"
-#include "igmpc/dds/fastdds_transport.h"
+#include "igmpc/dds/fastdds_options.h"
 
 namespace igmpc::dds {
 

@@ -4,7 +4,7 @@
 #include <chrono>
 #include <memory>
 
-#include "igmpc/dds/fastdds_transport.h"
+#include "igmpc/dds/fastdds_options.h"
 #include "igmpc/dds/samples.h"
 
 namespace igmpc::dds {

@@ -6,9 +6,9 @@
 #include <mutex>
 #include <optional>
 
+#include "igmpc/core/clock.h"
 #include "igmpc/dds/samples.h"
 #include "igmpc/dds/transport.h"
-#include "igmpc/planning/plan.h"
 
 namespace igmpc::dds {
 

@@ -91,4 +91,13 @@ void reportRival(HeartbeatClaim claim, const HeartbeatSample& heartbeat,
       heartbeat.instance, heartbeat.robot.value >= 0 ? "robot" : "role");
 }
 
+std::string checkLivenessTimings(double heartbeat_period_seconds,
+                                 double liveliness_timeout_seconds) {
+  if (!(liveliness_timeout_seconds > 0.0)) return "liveliness_timeout_seconds: must be > 0";
+  if (!(heartbeat_period_seconds > 0.0 && heartbeat_period_seconds < liveliness_timeout_seconds)) {
+    return "heartbeat_period_seconds: must be in (0, liveliness_timeout_seconds)";
+  }
+  return {};
+}
+
 }  // namespace igmpc::dds

@@ -5,11 +5,12 @@
 #include <map>
 #include <optional>
 #include <set>
+#include <string>
 #include <string_view>
 #include <utility>
 
+#include "igmpc/core/clock.h"
 #include "igmpc/dds/samples.h"
-#include "igmpc/planning/plan.h"
 
 namespace igmpc::dds {
 
@@ -21,6 +22,12 @@ enum class HeartbeatClaim {
   kNewRival,
   kRival,
 };
+
+/// Empty if a process may use these timings, else the first bad one and why: the liveliness
+/// timeout is positive and the heartbeat period shorter than it (a peer must be heard at least
+/// once per timeout). The runtime nodes' options validate with it.
+std::string checkLivenessTimings(double heartbeat_period_seconds,
+                                 double liveliness_timeout_seconds);
 
 /// The other processes of a mission as their heartbeats describe them: who was seen, when last,
 /// and in which state. Used from the runtime's own thread.

@@ -7,7 +7,7 @@
 // fly on without their commands (issue 23). PeerTable therefore counts a peer's silence only
 // from the later of its last heartbeat and the end of this process's last stall.
 
-#include "igmpc/planning/plan.h"
+#include "igmpc/core/clock.h"
 
 namespace igmpc::dds {
 

@@ -3,8 +3,8 @@
 
 #include <string_view>
 
+#include "igmpc/core/clock.h"
 #include "igmpc/dds/transport.h"
-#include "igmpc/planning/plan.h"
 
 namespace igmpc::dds {
 

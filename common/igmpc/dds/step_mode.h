@@ -20,4 +20,9 @@ std::string_view stepModeName(StepMode mode);
 /// Parses "lockstep" or "realtime"; throws InvalidArgument otherwise.
 StepMode parseStepMode(const std::string& text);
 
+/// How long a step's planning may take [s]: the scenario's planner deadline, and in real time
+/// also no more than `real_time_fraction` of the step (the rest carries the plan to the robots).
+double planningBudgetSeconds(StepMode mode, double deadline_seconds, double real_time_fraction,
+                             double step_seconds);
+
 }  // namespace igmpc::dds

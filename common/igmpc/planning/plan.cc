@@ -19,11 +19,6 @@ std::string plannerStatusName(PlannerStatus status) {
   return "unknown";
 }
 
-Clock::duration durationOf(double seconds) {
-  return std::chrono::duration_cast<Clock::duration>(
-      std::chrono::duration<double>(std::min(seconds, 1e9)));
-}
-
 Deadline Deadline::in(double seconds) {
   if (!(seconds < 1e9)) return never();
   Deadline deadline;

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "igmpc/core/clock.h"
+
 namespace igmpc {
 
 /// How a planner's search ended (as OMPL's PlannerStatus).
@@ -22,13 +24,6 @@ enum class PlannerStatus {
 
 /// "exact", "approximate", "timeout" or "infeasible" (run.json's word).
 std::string plannerStatusName(PlannerStatus status);
-
-/// The monotonic clock of planning deadlines.
-using Clock = std::chrono::steady_clock;
-
-/// `seconds` as a Clock duration, capped at 1e9 s: an option may say "no limit" with a huge
-/// number, and the conversion must not overflow.
-Clock::duration durationOf(double seconds);
 
 /// When a planner must answer by.
 struct Deadline {

@@ -14,9 +14,9 @@
 namespace igmpc {
 namespace {
 
-[[noreturn]] void fail(const std::string& what, const std::string& path, int error_number) {
-  throw std::runtime_error("writeTextFile: cannot " + what + " " + path + ": " +
-                           std::strerror(error_number));
+// "PATH: cannot WHAT: REASON", naming the file the caller asked for (not the temporary).
+[[noreturn]] void fail(const std::string& path, const std::string& what, int error_number) {
+  throw std::runtime_error(path + ": cannot " + what + ": " + std::strerror(error_number));
 }
 
 }  // namespace
@@ -29,15 +29,14 @@ void writeTextFile(const std::string& path, std::string_view text) {
     std::error_code error;
     fs::create_directories(target.parent_path(), error);
     if (error) {
-      throw std::runtime_error("writeTextFile: cannot create the directory of " + path + ": " +
-                               error.message());
+      throw std::runtime_error(path + ": cannot create its folder: " + error.message());
     }
   }
   static std::atomic<unsigned> counter{0};
   const std::string temporary =
       path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter.fetch_add(1));
   const int descriptor = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-  if (descriptor < 0) fail("create", temporary, errno);
+  if (descriptor < 0) fail(path, "write", errno);
   std::size_t written = 0;
   while (written < text.size()) {
     const ssize_t count = ::write(descriptor, text.data() + written, text.size() - written);
@@ -46,7 +45,7 @@ void writeTextFile(const std::string& path, std::string_view text) {
       const int error_number = errno;
       ::close(descriptor);
       ::unlink(temporary.c_str());
-      fail("write", temporary, error_number);
+      fail(path, "write", error_number);
     }
     written += static_cast<std::size_t>(count);
   }
@@ -57,12 +56,12 @@ void writeTextFile(const std::string& path, std::string_view text) {
   if (synced != 0 || closed != 0) {
     const int error_number = synced != 0 ? sync_error : errno;
     ::unlink(temporary.c_str());
-    fail("flush", temporary, error_number);
+    fail(path, "write", error_number);
   }
   if (std::rename(temporary.c_str(), path.c_str()) != 0) {
     const int error_number = errno;
     ::unlink(temporary.c_str());
-    fail("rename a temporary file onto", path, error_number);
+    fail(path, "rename the temporary file into place", error_number);
   }
 }
 

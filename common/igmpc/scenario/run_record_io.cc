@@ -2,19 +2,17 @@
 #include "igmpc/scenario/run_record_io.h"
 
 #include <google/protobuf/util/json_util.h>
-#include <unistd.h>
 
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <memory>
 #include <stdexcept>
 
 #include "igmpc/core/error.h"
+#include "igmpc/report/text_file.h"
 #include "igmpc/scenario/input_file.h"
 #include "igmpc/scenario/run_record.pb.h"
 
@@ -451,8 +449,6 @@ MissionRecord fromMessage(const pb::RunRecord& message, const std::string& sourc
   return record;
 }
 
-using File = std::unique_ptr<std::FILE, int (*)(std::FILE*)>;
-
 }  // namespace
 
 std::string runRecordToJson(const MissionRecord& record, bool include_timing) {
@@ -483,24 +479,8 @@ MissionRecord runRecordFromJson(const std::string& json, const std::string& sour
 }
 
 void writeRunRecord(const MissionRecord& record, const std::string& path) {
-  const std::string json = runRecordToJson(record);
-  // Readers never see a half-written run.json: write a sibling, flush it to disk, rename it.
-  const std::string temporary = path + ".tmp." + std::to_string(::getpid());
-  auto failure = [&](const std::string& what) {
-    const std::string reason = std::strerror(errno);
-    std::remove(temporary.c_str());
-    return std::runtime_error(path + ": cannot " + what + ": " + reason);
-  };
-  {
-    File file(std::fopen(temporary.c_str(), "wb"), &std::fclose);
-    if (!file) throw failure("write");
-    if (std::fwrite(json.data(), 1, json.size(), file.get()) != json.size() ||
-        std::fflush(file.get()) != 0 || ::fsync(::fileno(file.get())) != 0) {
-      throw failure("write");
-    }
-    if (std::fclose(file.release()) != 0) throw failure("write");
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) throw failure("rename into place");
+  // Readers never see a half-written run.json (a sibling, flushed to disk, renamed into place).
+  writeTextFile(path, runRecordToJson(record));
 }
 
 MissionRecord readRunRecord(const std::string& path) {

@@ -9,6 +9,7 @@ add_executable(igmpc_core_tests
   filter_consistency_test.cc
   geolocation_belief_test.cc
   geolocation_simulator_test.cc
+  geolocation_step_test.cc
   information_filter_test.cc
   jacobian_test.cc
   no_go_zone_test.cc

@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cmath>
+
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -350,14 +352,22 @@ TEST(RunRecordFile, WriteThenReadGivesTheSameRecordAndLeavesNoTemporaryFile) {
   fs::remove_all(directory);
 }
 
-TEST(RunRecordFile, WritingIntoAMissingFolderThrowsNamingThePath) {
+TEST(RunRecordFile, AMissingFolderIsCreatedAndOneThatCannotBeThrowsNamingThePath) {
+  const fs::path directory =
+      fs::temp_directory_path() / ("igmpc_run_record_folders_" + std::to_string(::getpid()));
+  fs::remove_all(directory);
+  writeRunRecord(awkwardRecord(), (directory / "new" / "folder" / "run.json").string());
+  EXPECT_TRUE(fs::exists(directory / "new" / "folder" / "run.json"));
+  // A folder where a file is: nothing can be created there.
+  const std::string blocked = (directory / "new" / "folder" / "run.json" / "run.json").string();
   try {
-    writeRunRecord(awkwardRecord(), "/nonexistent/folder/run.json");
-    FAIL() << "writing into a missing folder succeeded";
+    writeRunRecord(awkwardRecord(), blocked);
+    FAIL() << "writing under a file succeeded";
   } catch (const std::runtime_error& error) {
-    EXPECT_STREQ(error.what(),
-                 "/nonexistent/folder/run.json: cannot write: No such file or directory");
+    EXPECT_EQ(std::string(error.what()).rfind(blocked + ": cannot create its folder: ", 0), 0u)
+        << error.what();
   }
+  fs::remove_all(directory);
 }
 
 TEST(RunRecordFile, ReadingAMissingFileThrowsNamingIt) {

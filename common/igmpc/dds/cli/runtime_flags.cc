@@ -112,16 +112,7 @@ void addRuntimeFlags(CLI::App& app, RuntimeFlags& flags, const std::string& prog
                  "Names this launch: processes ignore (and count) samples of a mission with "
                  "another scenario, overrides or run id on their domain. Every process of a "
                  "mission needs the same; deploy/launch-local.sh gives each launch its own");
-  flags.strategy_flag =
-      app.add_option("--strategy", flags.strategy, "Override the control strategy (Section 4)")
-          ->check(CLI::IsMember({"mpc", "greedy", "fixed", "random"}));
-  flags.horizon_flag =
-      app.add_option("--horizon", flags.horizon, "Override the horizon N (decisions, 1 to 12)");
-  flags.options_flag = app.add_option("--options", flags.options,
-                                      "Keep the first K control options of every robot (Nw)");
-  flags.steps_flag = app.add_option("--steps", flags.steps, "Override the mission length T_0");
-  flags.seed_flag = app.add_option("--seed", flags.seed, "Override the seed of every random stream")
-                        ->transform(CLI::Validator(checkSeedFlag, "SEED"));
+  flags.overrides.addTo(app, OverrideFlags::Refine::kLeftOut);
 }
 
 std::optional<int> parseCommandLine(CLI::App& app, int argc, char** argv) {
@@ -145,13 +136,7 @@ std::optional<int> parseCommandLine(CLI::App& app, int argc, char** argv) {
 }
 
 ScenarioOverrides runtimeOverrides(const RuntimeFlags& flags) {
-  ScenarioOverrides overrides;
-  if (flags.strategy_flag->count() > 0) overrides.strategy = parseStrategy(flags.strategy);
-  if (flags.horizon_flag->count() > 0) overrides.horizon = flags.horizon;
-  if (flags.options_flag->count() > 0) overrides.options = flags.options;
-  if (flags.steps_flag->count() > 0) overrides.steps = flags.steps;
-  if (flags.seed_flag->count() > 0) overrides.seed = flags.seed;
-  return overrides;
+  return flags.overrides.overrides();
 }
 
 Scenario loadRuntimeScenario(const RuntimeFlags& flags) {

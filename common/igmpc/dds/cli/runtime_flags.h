@@ -7,9 +7,10 @@
 #include <optional>
 #include <string>
 
-#include "igmpc/dds/fastdds_transport.h"
+#include "igmpc/dds/fastdds_options.h"
 #include "igmpc/dds/step_mode.h"
 #include "igmpc/mission/record_provenance.h"
+#include "igmpc/scenario/cli/override_flags.h"
 #include "igmpc/scenario/scenario.h"
 #include "igmpc/scenario/scenario_overrides.h"
 
@@ -37,16 +38,9 @@ struct RuntimeFlags {
   /// two missions (mission_identity.h). Every process of a mission must be given the same.
   std::string run_id;
 
-  std::string strategy;
-  int horizon = 0;
-  int options = 0;
-  int steps = 0;
-  std::uint64_t seed = 0;
-  CLI::Option* strategy_flag = nullptr;
-  CLI::Option* horizon_flag = nullptr;
-  CLI::Option* options_flag = nullptr;
-  CLI::Option* steps_flag = nullptr;
-  CLI::Option* seed_flag = nullptr;
+  /// --strategy, --horizon, --max-doublings, --options, --steps, --seed, as `igmpc run` takes
+  /// them (the coordinator's --refine is its own flag).
+  OverrideFlags overrides;
 };
 
 /// Adds the positional SCENARIO and the common flags to `app`, and `--version`, which prints
