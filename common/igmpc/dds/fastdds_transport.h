@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "igmpc/core/ids.h"
-
+#include "igmpc/dds/fastdds_options.h"
 #include "igmpc/dds/transport.h"
 
 namespace igmpc::dds {

@@ -16,16 +16,6 @@
 namespace igmpc {
 namespace {
 
-UavPose uavAt(double x, double y, double altitude, double heading, double roll) {
-  UavPose pose;
-  pose.x = x;
-  pose.y = y;
-  pose.altitude = altitude;
-  pose.heading = heading;
-  pose.roll = roll;
-  return pose;
-}
-
 TargetBelief targetAt(int id, const Eigen::Vector3d& estimate) {
   TargetBelief target;
   target.id = TargetId(id);
@@ -60,9 +50,9 @@ bool sameBelief(const GeolocationBelief& a, const GeolocationBelief& b) {
 // UAVs: the robots' outputs and views of one step.
 struct Step {
   BearingElevationCamera camera{CameraParameters{}};
-  std::vector<UavPose> poses = {uavAt(0.0, 0.0, 300.0, 0.3, 0.05),
-                                uavAt(40.0, 60.0, 350.0, -2.0, -0.1),
-                                uavAt(-20.0, 30.0, 400.0, 1.5, 0.0)};
+  std::vector<UavPose> poses = {UavPose{0.0, 0.0, 300.0, 0.3, 0.05},
+                                UavPose{40.0, 60.0, 350.0, -2.0, -0.1},
+                                UavPose{-20.0, 30.0, 400.0, 1.5, 0.0}};
   Eigen::Vector3d truth_1{10.0, 20.0, 0.0}, truth_2{-15.0, 35.0, 0.0}, truth_9{25.0, 5.0, 0.0};
   GeolocationBelief belief{
       std::vector<TargetBelief>{targetAt(1, truth_1 + Eigen::Vector3d(4.0, -3.0, 1.0)),
