@@ -9,7 +9,7 @@ add_library(igmpc_agent_node
 )
 target_include_directories(igmpc_agent_node PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(igmpc_agent_node
-  PUBLIC igmpc::dds igmpc::core
+  PUBLIC igmpc::dds igmpc::core igmpc_node_report
   PRIVATE igmpc::report nlohmann_json::nlohmann_json $<BUILD_INTERFACE:igmpc_warnings>)
 
 add_executable(igmpc-agent main.cc)

@@ -391,22 +391,15 @@ AgentReport GeolocationAgentNode::run() {
                    report_.completed ? dds::NodeState::kFinished : dds::NodeState::kStopping);
   // The coordinator must receive the last contributions before this writer goes away.
   // (A stopped agent does not wait long: its peers are stopping too.)
-  endpoint_.transport().flush(report_.completed ? std::chrono::milliseconds(10000)
-                                                : std::chrono::milliseconds(500));
-  report_.counts = endpoint_.counts();
-  report_.drops = endpoint_.drops();
+  report_.finish(endpoint_, peers_, std::chrono::milliseconds(10000));
   log()->info("agent {}: {} steps, {} on the fallback", options_.robot.value, report_.steps_done,
               report_.fallback_steps);
   return report_;
 }
 
 void writeAgentReport(const AgentReport& report, const std::string& path) {
-  nlohmann::json json;
+  nlohmann::json json = nodeReportJson(report);
   json["robot"] = report.robot.value;
-  json["steps_done"] = report.steps_done;
-  json["completed"] = report.completed;
-  json["stopped"] = report.stopped;
-  json["peak_rss_kib"] = dds::peakResidentSetKib();
   json["fallback_steps"] = report.fallback_steps;
   json["infeasible_fallbacks"] = report.infeasible_fallbacks;
   json["late_plans"] = report.late_plans;
@@ -425,9 +418,7 @@ void writeAgentReport(const AgentReport& report, const std::string& path) {
                      {"late", step.late}});
   }
   json["steps"] = steps;
-  json["messages"] = nlohmann::json::parse(report.counts.toJson());
-  json["drops"] = nlohmann::json::parse(report.drops.toJson());
-  writeTextFile(path, json.dump(2) + "\n");
+  writeReportJson(path, json);
 }
 
 }  // namespace igmpc::runtime

@@ -13,6 +13,7 @@
 #include "igmpc/dds/transport.h"
 #include "igmpc/mission/geolocation_mission.h"
 #include "igmpc/planning/geolocation_planner.h"
+#include "igmpc/runtime/node_report.h"
 
 namespace igmpc::runtime {
 
@@ -56,11 +57,8 @@ struct AgentStepRecord {
 };
 
 /// What an agent did, written as agent-<id>.json.
-struct AgentReport {
+struct AgentReport : NodeReport {
   RobotId robot;
-  int steps_done = 0;
-  bool completed = false;
-  bool stopped = false;
   int fallback_steps = 0;
   int infeasible_fallbacks = 0;  ///< Fallback commands that violate a constraint (none found).
   int late_plans = 0;            ///< Plans that arrived after the agent had fallen back.
@@ -68,8 +66,6 @@ struct AgentReport {
   int rejoins = 0;               ///< Times it found itself behind the simulator and caught up.
   int skipped_steps = 0;         ///< Steps simulated while it was behind (nothing sent for them).
   std::vector<AgentStepRecord> steps;
-  dds::MessageCounts counts;
-  dds::DropCounters drops;
 };
 
 /// The agent of one UAV (issue 5): receives its pose and camera observations, computes its

@@ -116,10 +116,7 @@ AgentReport SplamAgentNode::run() {
   report_.stopped = dds::stopRequested();
   heartbeat.update(report_.steps_done,
                    report_.completed ? dds::NodeState::kFinished : dds::NodeState::kStopping);
-  endpoint_.transport().flush(report_.completed ? std::chrono::milliseconds(5000)
-                                                : std::chrono::milliseconds(500));
-  report_.counts = endpoint_.counts();
-  report_.drops = endpoint_.drops();
+  report_.finish(endpoint_, peers_, std::chrono::milliseconds(5000));
   log()->info("agent {} (splam): {} of {} steps", options_.robot.value, report_.steps_done,
               config_.steps);
   return report_;

@@ -105,8 +105,10 @@ if(TARGET igmpc_dds)
     add_library(igmpc::${node}_node ALIAS igmpc_${node}_node)
   endforeach()
   set_target_properties(igmpc_runtime PROPERTIES EXPORT_NAME runtime)
+  set_target_properties(igmpc_node_report PROPERTIES EXPORT_NAME node_report)
   igmpc_install_component(runtime TARGETS igmpc_runtime igmpc_agent_node igmpc_simulator_node
-                                          igmpc_coordinator_node)
+                                          igmpc_coordinator_node igmpc_node_report)
+  igmpc_install_headers(${IGMPC_SOURCE_HEADERS}/runtime igmpc/runtime)
   # Included as "agents/...", "simulator/...", "services/coordinator/..." as in the source tree.
   igmpc_install_headers(${PROJECT_SOURCE_DIR}/agents igmpc/runtime/agents)
   igmpc_install_headers(${PROJECT_SOURCE_DIR}/simulator igmpc/runtime/simulator)

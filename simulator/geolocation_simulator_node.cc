@@ -300,11 +300,7 @@ SimulatorReport GeolocationSimulatorNode::run() {
       pollOnce(finish_deadline, config_.steps);
     }
   }
-  endpoint_.transport().flush(report_.completed ? std::chrono::milliseconds(2000)
-                                                : std::chrono::milliseconds(500));
-  report_.rival_processes = peers_.rivals();
-  report_.counts = endpoint_.counts();
-  report_.drops = endpoint_.drops();
+  report_.finish(endpoint_, peers_, std::chrono::milliseconds(2000));
   log()->info("simulator: {} of {} steps, {} missing commands, {} fallback commands",
               report_.steps_done, config_.steps, report_.missing_commands,
               report_.fallback_commands);
@@ -312,21 +308,14 @@ SimulatorReport GeolocationSimulatorNode::run() {
 }
 
 void writeSimulatorReport(const SimulatorReport& report, const std::string& path) {
-  nlohmann::json json;
-  json["steps_done"] = report.steps_done;
-  json["completed"] = report.completed;
-  json["stopped"] = report.stopped;
-  json["peak_rss_kib"] = dds::peakResidentSetKib();
+  nlohmann::json json = nodeReportJson(report);
   json["missing_commands"] = report.missing_commands;
-  json["rival_processes"] = report.rival_processes;
   json["late_commands"] = report.late_commands;
   json["fallback_commands"] = report.fallback_commands;
   json["late_steps"] = report.late_steps;
   json["step_wall_seconds"] = report.step_wall_seconds;
   json["poses"] = report.poses;
-  json["messages"] = nlohmann::json::parse(report.counts.toJson());
-  json["drops"] = nlohmann::json::parse(report.drops.toJson());
-  writeTextFile(path, json.dump(2) + "\n");
+  writeReportJson(path, json);
 }
 
 }  // namespace igmpc::runtime

@@ -13,6 +13,7 @@
 #include "igmpc/dds/step_mode.h"
 #include "igmpc/dds/transport.h"
 #include "igmpc/mission/geolocation_mission.h"
+#include "igmpc/runtime/node_report.h"
 
 namespace igmpc::runtime {
 
@@ -48,23 +49,17 @@ struct SimulatorNodeOptions {
 };
 
 /// What the simulator did, written as simulator.json.
-struct SimulatorReport {
-  int steps_done = 0;
-  bool completed = false;  ///< All T steps were simulated.
-  bool stopped = false;    ///< SIGINT/SIGTERM ended the run early.
+/// What the simulator did, written as simulator.json (completed: all T steps were simulated).
+struct SimulatorReport : NodeReport {
   /// (robot, step) pairs advanced without that robot's command: the UAV held its roll.
   int missing_commands = 0;
   int late_commands = 0;      ///< Commands that arrived after their step was simulated.
   int fallback_commands = 0;  ///< Commands the agents chose with their own fallback planner.
   /// Real time: steps at whose tick some live agent's command had not arrived.
   int late_steps = 0;
-  /// Processes ignored because another live one held their role and robot (a second agent).
-  int rival_processes = 0;
   std::vector<double> step_wall_seconds;  ///< From publishing step k to publishing step k + 1.
   /// True poses per step 0..T and UAV (scenario order): x, y, altitude, heading, roll.
   std::vector<std::vector<std::vector<double>>> poses;
-  dds::MessageCounts counts;
-  dds::DropCounters drops;
 };
 
 /// The geolocation simulator process (issue 5): owns the ground truth (GeolocationSimulator),

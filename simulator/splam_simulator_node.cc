@@ -137,10 +137,7 @@ SimulatorReport SplamSimulatorNode::run() {
       pollOnce(finish_deadline, config_.steps);
     }
   }
-  endpoint_.transport().flush(report_.completed ? std::chrono::milliseconds(2000)
-                                                : std::chrono::milliseconds(500));
-  report_.counts = endpoint_.counts();
-  report_.drops = endpoint_.drops();
+  report_.finish(endpoint_, peers_, std::chrono::milliseconds(2000));
   return report_;
 }
 

@@ -6,7 +6,7 @@ find_package(nlohmann_json 3 REQUIRED)
 add_library(igmpc_coordinator_node coordinator_journal.cc geolocation_coordinator_node.cc)
 target_include_directories(igmpc_coordinator_node PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(igmpc_coordinator_node
-  PUBLIC igmpc::dds igmpc::core
+  PUBLIC igmpc::dds igmpc::core igmpc_node_report
   PRIVATE igmpc::report nlohmann_json::nlohmann_json $<BUILD_INTERFACE:igmpc_warnings>)
 
 add_executable(igmpc-coordinator main.cc)

@@ -93,9 +93,9 @@ int GeolocationCoordinatorNode::pendingStep(int step) {
   // A step fused already (its robot was late: hung, restarted or cut off) still carries
   // information: the targets do not move, so it is fused with the next step. Replays never get
   // here: the ledger refuses a number it admitted before.
-  if (step > report_.steps_fused) return step;
+  if (step > report_.steps_done) return step;
   ++report_.late_samples;
-  return report_.steps_fused + 1;
+  return report_.steps_done + 1;
 }
 
 void GeolocationCoordinatorNode::notePeerChanges(int step) {
@@ -319,7 +319,7 @@ void GeolocationCoordinatorNode::rebuild(int step, GeolocationFusionCentre& cent
     last_known = recovered.next_poses;
   }
   report_.rebuilt_at_step = step;
-  report_.steps_fused = step;
+  report_.steps_done = step;
   report_.rebuild_seconds = secondsSince(start);
   log()->warn(
       "coordinator: started at step {}: rebuilt the fused estimate from {} durable "
@@ -454,7 +454,7 @@ CoordinatorReport GeolocationCoordinatorNode::run() {
     advance(centre, record, received(next, centre.planner().config()));
     endpoint_.publish(dds::FusedEstimateSample{next, centre.belief()});
     report_.loop_wall_seconds.push_back(secondsSince(plans_published));
-    report_.steps_fused = next;
+    report_.steps_done = next;
 
     // The simulator's samples of a fused step are stale (an agent's late ones are not).
     for (dds::Topic topic : {dds::Topic::kCameraObservations, dds::Topic::kUavPose}) {
@@ -464,33 +464,26 @@ CoordinatorReport GeolocationCoordinatorNode::run() {
     observations_.erase(next);
     poses = next_poses;
   }
-  report_.completed = report_.steps_fused == config_.steps;
+  report_.completed = report_.steps_done == config_.steps;
   report_.stopped = dds::stopRequested();
   // Stopped (SIGINT/SIGTERM): the steps fused so far, marked interrupted.
   if (report_.completed || report_.stopped) record_ = centre.finish();
-  heartbeat.update(report_.steps_fused,
+  heartbeat.update(report_.steps_done,
                    report_.completed ? dds::NodeState::kFinished : dds::NodeState::kStopping);
-  endpoint_.transport().flush(report_.completed ? std::chrono::milliseconds(5000)
-                                                : std::chrono::milliseconds(500));
+  report_.finish(endpoint_, peers_, std::chrono::milliseconds(5000));
   report_.duplicates = ledger_.duplicates();
   report_.gaps = ledger_.gaps();
-  report_.rival_processes = peers_.rivals();
-  report_.counts = endpoint_.counts();
-  report_.drops = endpoint_.drops();
   report_.drops.add(duplicates_);
   log()->info(
       "coordinator: {} of {} steps fused, {} invalid samples dropped, {} duplicates, {} gaps",
-      report_.steps_fused, config_.steps, report_.drops.totalInvalid(), report_.duplicates,
+      report_.steps_done, config_.steps, report_.drops.totalInvalid(), report_.duplicates,
       report_.gaps);
   return report_;
 }
 
 void writeCoordinatorReport(const CoordinatorReport& report, const std::string& path) {
-  nlohmann::json json;
-  json["completed"] = report.completed;
-  json["stopped"] = report.stopped;
-  json["peak_rss_kib"] = dds::peakResidentSetKib();
-  json["steps_fused"] = report.steps_fused;
+  nlohmann::json json = nodeReportJson(report);
+  json["steps_fused"] = report.steps_done;
   json["incomplete_fusions"] = report.incomplete_fusions;
   json["late_plans"] = report.late_plans;
   json["contributions_fused"] = report.contributions_fused;
@@ -503,7 +496,6 @@ void writeCoordinatorReport(const CoordinatorReport& report, const std::string& 
   json["rebuild_seconds"] = report.rebuild_seconds;
   json["agent_losses"] = report.agent_losses;
   json["agent_rejoins"] = report.agent_rejoins;
-  json["rival_processes"] = report.rival_processes;
   nlohmann::json events = nlohmann::json::array();
   for (const PeerEvent& event : report.peer_events) {
     events.push_back({{"robot", event.robot.value},
@@ -522,9 +514,7 @@ void writeCoordinatorReport(const CoordinatorReport& report, const std::string& 
   json["invalid_samples"] = report.drops.totalInvalid();
   json["planning_wall_seconds"] = report.planning_wall_seconds;
   json["loop_wall_seconds"] = report.loop_wall_seconds;
-  json["messages"] = nlohmann::json::parse(report.counts.toJson());
-  json["drops"] = nlohmann::json::parse(report.drops.toJson());
-  writeTextFile(path, json.dump(2) + "\n");
+  writeReportJson(path, json);
 }
 
 }  // namespace igmpc::runtime

@@ -17,6 +17,7 @@
 #include "igmpc/mission/mission_record.h"
 #include "igmpc/planning/geolocation_planner.h"
 #include "igmpc/planning/plan_refiner.h"
+#include "igmpc/runtime/node_report.h"
 #include "services/coordinator/coordinator_journal.h"
 
 namespace igmpc::runtime {
@@ -61,10 +62,9 @@ struct PeerEvent {
 };
 
 /// What the coordinator did besides the run record, written as coordinator.json.
-struct CoordinatorReport {
-  bool completed = false;
-  bool stopped = false;
-  int steps_fused = 0;
+/// What the coordinator did, written as coordinator.json; steps_done counts the steps fused
+/// (written as `steps_fused` too).
+struct CoordinatorReport : NodeReport {
   /// Steps fused without every robot's full contributions (deadline passed or agent absent).
   int incomplete_fusions = 0;
   /// Real time: plans that took longer than the planning budget.
@@ -88,15 +88,11 @@ struct CoordinatorReport {
   double rebuild_seconds = 0.0;
   int agent_losses = 0;
   int agent_rejoins = 0;
-  /// Processes ignored because another live one held their role and robot (a second agent).
-  int rival_processes = 0;
   std::vector<PeerEvent> peer_events;
   std::vector<double> planning_wall_seconds;  ///< Per step: planning only.
   /// Per step k >= 1: from the plan of step k - 1 published to the fused estimate of step k
   /// published (the time the distributed loop takes around the plan).
   std::vector<double> loop_wall_seconds;
-  dds::MessageCounts counts;
-  dds::DropCounters drops;
 };
 
 /// The fusion centre and central planner (issue 5): fuses each contribution exactly once

@@ -17,6 +17,7 @@ rules=(
   "scenario|$core report"
   "refine|$core"
   "dds|$core report"
+  "runtime|$core dds report"
   "dds/cli|$core dds report scenario build_info"
 )
 # Known exceptions, each with its reason.

@@ -20,6 +20,7 @@
 #include "igmpc/dds/publisher_partition.h"
 #include "igmpc/dds/sample_validator.h"
 #include "igmpc/dds/startup_rejoin.h"
+#include "igmpc/runtime/node_report.h"
 #include "test_domain.h"
 
 namespace igmpc::dds {
@@ -132,7 +133,11 @@ TEST(SampleValidator, AcceptCountsTheReason) {
   EXPECT_TRUE(validator.accept(goodContribution(), drops));
   EXPECT_EQ(drops.count(Topic::kContribution, DropReason::kNonFinite), 1);
   EXPECT_EQ(drops.totalInvalid(), 1);
-  EXPECT_EQ(drops.toJson(), "{\"contribution\": {\"non_finite\": 1}}");
+  // As a process's report says it (runtime::nodeReportJson): by topic and reason, zeros left out.
+  runtime::NodeReport report;
+  report.drops = drops;
+  EXPECT_EQ(runtime::nodeReportJson(report).at("drops").dump(),
+            R"({"contribution":{"non_finite":1}})");
 }
 
 TEST(ContributionLedger, AdmitsEachSequenceNumberOnce) {

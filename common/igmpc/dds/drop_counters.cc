@@ -87,23 +87,4 @@ void DropCounters::add(const DropCounters& other) {
   }
 }
 
-std::string DropCounters::toJson() const {
-  const std::lock_guard lock(mutex_);
-  std::string json = "{";
-  for (int topic = 0; topic < kTopicCount; ++topic) {
-    std::string reasons;
-    for (int reason = 0; reason < kDropReasonCount; ++reason) {
-      if (counts_[topic][reason] == 0) continue;
-      if (!reasons.empty()) reasons.append(", ");
-      reasons.append("\"").append(dropReasonName(static_cast<DropReason>(reason)));
-      reasons.append("\": ").append(std::to_string(counts_[topic][reason]));
-    }
-    if (reasons.empty()) continue;
-    if (json.size() > 1) json.append(", ");
-    json.append("\"").append(topicShortName(static_cast<Topic>(topic))).append("\": {");
-    json.append(reasons).append("}");
-  }
-  return json.append("}");
-}
-
 }  // namespace igmpc::dds

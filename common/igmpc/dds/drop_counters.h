@@ -45,8 +45,6 @@ class DropCounters {
   std::int64_t totalInvalid() const;
   /// Adds another set of counts (for the report of a process with several sources).
   void add(const DropCounters& other);
-  /// {"contribution": {"non_finite": 1, ...}, ...}, topics and reasons with zero counts left out.
-  std::string toJson() const;
 
  private:
   mutable std::mutex mutex_;

@@ -2,20 +2,6 @@
 #include "igmpc/dds/node_endpoint.h"
 
 namespace igmpc::dds {
-namespace {
-
-std::string countsJson(const std::array<std::int64_t, kTopicCount>& counts) {
-  std::string json = "{";
-  for (int topic = 0; topic < kTopicCount; ++topic) {
-    if (counts[topic] == 0) continue;
-    if (json.size() > 1) json.append(", ");
-    json.append("\"").append(topicShortName(static_cast<Topic>(topic))).append("\": ");
-    json.append(std::to_string(counts[topic]));
-  }
-  return json.append("}");
-}
-
-}  // namespace
 
 std::int64_t MessageCounts::totalPublished() const {
   std::int64_t total = 0;
@@ -27,18 +13,6 @@ std::int64_t MessageCounts::totalReceived() const {
   std::int64_t total = 0;
   for (std::int64_t count : received) total += count;
   return total;
-}
-
-std::string MessageCounts::toJson() const {
-  std::string json = "{\"published\": ";
-  json.append(countsJson(published)).append(", \"received\": ").append(countsJson(received));
-  return json.append(", \"participants_dropped\": ")
-      .append(std::to_string(discovery.participants_dropped))
-      .append(", \"stall_rejoins\": ")
-      .append(std::to_string(discovery.stall_rejoins))
-      .append(", \"republished\": ")
-      .append(std::to_string(discovery.republished))
-      .append("}");
 }
 
 NodeEndpoint::NodeEndpoint(Transport& transport, MissionIds ids)

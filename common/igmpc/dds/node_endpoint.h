@@ -28,9 +28,6 @@ struct MessageCounts {
 
   std::int64_t totalPublished() const;
   std::int64_t totalReceived() const;
-  /// {"published": {"contribution": 12, ...}, "received": {...}, "participants_dropped": 0,
-  /// "stall_rejoins": 0, "republished": 0}, topics with zero counts left out.
-  std::string toJson() const;
 };
 
 /// One runtime's side of the transport: what it subscribed to arrives in its inbox; next()
