@@ -470,7 +470,17 @@ void runTable1(const ExperimentOptions& options) {
     }
     for (const TableRow& variant : variants) {
       std::vector<std::string> row{variant.label()};
-      double violations = 0.0;
+      // Counts, never a rounded mean: violating steps, and the trials that had any.
+      double violating_steps = 0.0;
+      int trials = 0, trials_with_any = 0;
+      for (std::size_t level = 0; level < levels.size(); ++level) {
+        for (const auto& metric :
+             cells[noiseLevelName(levels[level]) + "/" + variantKey(variant)]) {
+          violating_steps += metric[1];
+          trials_with_any += metric[1] > 0.0 ? 1 : 0;
+          ++trials;
+        }
+      }
       for (std::size_t level = 0; level < levels.size(); ++level) {
         const double trc = cellMean(level, variant, column);
         const double ratio = trc / cellMean(level, greedy, column);
@@ -483,10 +493,10 @@ void runTable1(const ExperimentOptions& options) {
         }
         row.push_back(format("%.5f", trc) + paper_trc);
         row.push_back(format("%.2f", ratio) + paper_ratio);
-        violations += cellMean(level, variant, 1);
         (*series)[level].points.emplace_back(variant.horizon, ratio);
       }
-      row.push_back(format("%.1f", violations));
+      row.push_back(format("%.0f", violating_steps) + " in " + std::to_string(trials_with_any) +
+                    " of " + std::to_string(trials) + " trials");
       table.rows.push_back(row);
     }
     return table;
