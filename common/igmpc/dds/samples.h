@@ -14,7 +14,8 @@
 #include "igmpc/estimation/slam_belief.h"
 #include "igmpc/models/uav_model.h"
 #include "igmpc/models/unicycle_model.h"
-#include "igmpc/simulation/geolocation_simulator.h"
+#include "igmpc/sensors/bearing_elevation_camera.h"
+#include "igmpc/sensors/range_bearing_sensor.h"
 
 namespace igmpc::dds {
 

@@ -26,10 +26,4 @@ struct SlamBelief {
   Eigen::Vector2d feature(int index) const { return mean.segment<2>(3 + 2 * index); }
 };
 
-/// A range-bearing measurement of a feature with known data association.
-struct RangeBearingObservation {
-  TargetId feature;             ///< The feature observed.
-  Eigen::Vector2d measurement;  ///< (range [m], bearing [rad]).
-};
-
 }  // namespace igmpc

@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <cmath>
 
+#include "igmpc/core/ids.h"
 #include "igmpc/models/uav_model.h"
 
 namespace igmpc {
@@ -108,6 +109,14 @@ class BearingElevationCamera {
   CameraParameters parameters_;
   Eigen::Matrix2d noise_information_;
   double cos2_half_field_of_view_;
+};
+
+/// One noisy camera measurement (eq. 5) made at `step`.
+struct CameraObservation {
+  int step = 0;     ///< The step k of the measurement.
+  RobotId robot;    ///< The UAV whose camera measured.
+  TargetId target;  ///< The target measured (known data association).
+  Eigen::Vector2d measurement = Eigen::Vector2d::Zero();  ///< (bearing, elevation) [rad].
 };
 
 }  // namespace igmpc

@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 
+#include "igmpc/core/ids.h"
 #include "igmpc/models/unicycle_model.h"
 
 namespace igmpc {
@@ -46,6 +47,12 @@ class RangeBearingSensor {
 
  private:
   RangeBearingParameters parameters_;
+};
+
+/// A range-bearing measurement of a feature with known data association.
+struct RangeBearingObservation {
+  TargetId feature;             ///< The feature observed.
+  Eigen::Vector2d measurement;  ///< (range [m], bearing [rad]).
 };
 
 }  // namespace igmpc

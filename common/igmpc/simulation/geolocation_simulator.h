@@ -26,14 +26,6 @@ struct SimulatedTarget {
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< World ENU [m].
 };
 
-/// One noisy camera measurement (eq. 5) made at `step`.
-struct CameraObservation {
-  int step = 0;     ///< The step k of the measurement.
-  RobotId robot;    ///< The UAV whose camera measured.
-  TargetId target;  ///< The target measured (known data association).
-  Eigen::Vector2d measurement = Eigen::Vector2d::Zero();  ///< (bearing, elevation) [rad].
-};
-
 /// Ground truth of the geolocation mission: UAVs fly the commanded rolls exactly (their poses are
 /// GPS-known, Section 2.2.2), cameras measure every target in view with Gaussian noise drawn from
 /// one seeded std::mt19937_64, in robot order then target order.
