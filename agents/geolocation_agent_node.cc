@@ -272,12 +272,7 @@ AgentReport GeolocationAgentNode::run() {
   // A finished simulator still heartbeats until its peers are done; only silence or a stop
   // means it is gone.
   auto simulatorGone = [&] {
-    if (!peers_.seen(dds::Role::kSimulator)) {
-      return Clock::now() - started_ > durationOf(options_.simulator_timeout_seconds);
-    }
-    return peers_.state(dds::Role::kSimulator) == dds::NodeState::kStopping ||
-           !peers_.heardWithin(dds::Role::kSimulator, RobotId(-1), Clock::now(),
-                               options_.simulator_timeout_seconds);
+    return peers_.simulatorGone(started_, options_.simulator_timeout_seconds);
   };
 
   // Join at the simulator's current step: 0 on a fresh start (it waits for every agent to say it

@@ -149,12 +149,7 @@ bool GeolocationCoordinatorNode::waitFor(Done done, Clock::time_point until) {
 }
 
 bool GeolocationCoordinatorNode::simulatorGone() const {
-  if (!peers_.seen(dds::Role::kSimulator)) {
-    return Clock::now() - started_ > durationOf(options_.simulator_timeout_seconds);
-  }
-  return peers_.state(dds::Role::kSimulator) == dds::NodeState::kStopping ||
-         !peers_.heardWithin(dds::Role::kSimulator, RobotId(-1), Clock::now(),
-                             options_.simulator_timeout_seconds);
+  return peers_.simulatorGone(started_, options_.simulator_timeout_seconds);
 }
 
 bool GeolocationCoordinatorNode::agentAbsent(RobotId robot) const {

@@ -197,6 +197,19 @@ TEST(PeerTable, FinishedPeerIsHeardButNotLive) {
   EXPECT_FALSE(peers.seen(Role::kCoordinator));
 }
 
+TEST(PeerTable, TheSimulatorIsGoneWhenNeverHeardSilentOrStoppingButNotWhenFinished) {
+  PeerTable peers;
+  const Clock::time_point now = Clock::now();
+  EXPECT_FALSE(peers.simulatorGone(now, 60.0));  // not heard yet, but just joined
+  EXPECT_TRUE(peers.simulatorGone(now - std::chrono::seconds(61), 60.0));
+  peers.record({Role::kSimulator, RobotId(-1), 5, NodeState::kFinished, "x"}, Clock::now());
+  EXPECT_FALSE(peers.simulatorGone(now - std::chrono::seconds(61), 60.0));
+  std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  EXPECT_TRUE(peers.simulatorGone(now, 1e-3));  // heard, then silent longer than the timeout
+  peers.record({Role::kSimulator, RobotId(-1), 5, NodeState::kStopping, "x"}, Clock::now());
+  EXPECT_TRUE(peers.simulatorGone(now, 60.0));
+}
+
 TEST(PeerTable, ConnectedIsWhatThePeersLastHeartbeatSaid) {
   PeerTable peers;
   const Clock::time_point now = Clock::now();

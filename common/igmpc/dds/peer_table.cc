@@ -80,6 +80,13 @@ int PeerTable::furthestRunningStep(Role except) const {
   return furthest;
 }
 
+bool PeerTable::simulatorGone(Clock::time_point joined, double timeout_seconds) const {
+  const Clock::time_point now = Clock::now();
+  if (!seen(Role::kSimulator)) return now - joined > durationOf(timeout_seconds);
+  return state(Role::kSimulator) == NodeState::kStopping ||
+         !heardWithin(Role::kSimulator, RobotId(-1), now, timeout_seconds);
+}
+
 void reportRival(HeartbeatClaim claim, const HeartbeatSample& heartbeat,
                  std::string_view receiver) {
   if (claim != HeartbeatClaim::kNewRival) return;

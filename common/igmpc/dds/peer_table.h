@@ -57,6 +57,10 @@ class PeerTable {
   /// The furthest step any peer not of role `except` says, in its last heartbeat, that it is
   /// running; 0 if none is running. > 0 when a process starts into a mission under way.
   int furthestRunningStep(Role except) const;
+  /// The simulator is gone for a process that joined at `joined`: never heard and
+  /// `timeout_seconds` have passed since, or it said it is stopping, or it has been silent that
+  /// long. A finished simulator still heartbeats until its peers are done, so it is not gone.
+  bool simulatorGone(Clock::time_point joined, double timeout_seconds) const;
 
  private:
   struct Peer {
