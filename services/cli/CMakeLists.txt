@@ -6,17 +6,16 @@ add_executable(igmpc
   bench_report.cc
   experiment_command.cc
   main.cc
-  paper_tables.cc
   progress_line.cc
   report_command.cc
   run_command.cc
   subcommand_registry.cc
-  trial_runner.cc
 )
 target_include_directories(igmpc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # `igmpc bench` measures the workloads of bench/ (defined here if bench/ is not built).
 include(${PROJECT_SOURCE_DIR}/bench/workloads.cmake)
-target_link_libraries(igmpc PRIVATE igmpc::core igmpc::scenario igmpc::report igmpc::logging CLI11::CLI11
+target_link_libraries(igmpc PRIVATE igmpc::core igmpc_experiments igmpc::scenario igmpc::report
+                      igmpc::logging CLI11::CLI11
                       igmpc_bench_workloads igmpc_build_info igmpc_warnings)
 # --refine ipopt needs the refiner layer; without it the flag fails with a clear error.
 if(TARGET igmpc::refine AND

@@ -61,10 +61,12 @@ void measurePlanningTimes(const BenchOptions& options, BenchRun* result) {
   for (int robots : run.robots) {
     for (int horizon : run.horizons) {
       for (int targets : run.targets) {
-        GeolocationMissionConfig config = bench::geolocationTeam(options.scenarios, robots, targets);
+        GeolocationMissionConfig config =
+            bench::geolocationTeam(options.scenarios, robots, targets);
         config.planner.horizon = horizon;
-        const std::string what = "n = " + std::to_string(robots) + ", N = " +
-                                 std::to_string(horizon) + ", m = " + std::to_string(targets);
+        const std::string what = "n = " + std::to_string(robots) +
+                                 ", N = " + std::to_string(horizon) +
+                                 ", m = " + std::to_string(targets);
         log()->info("bench: {}", what);
         run.grid.push_back(bench::measureGeolocation(config, grid, stepLogger(what)));
       }
@@ -75,8 +77,8 @@ void measurePlanningTimes(const BenchOptions& options, BenchRun* result) {
     config.planner.horizon = run.splam_horizon;
     log()->info("bench: SPLAM, N = {} (warming up to {} steps with N = 3)", run.splam_horizon,
                 splam_warm_up);
-    run.splam = bench::measureSplam(config, run.splam_horizon, splam_warm_up, grid,
-                                    stepLogger("SPLAM"));
+    run.splam =
+        bench::measureSplam(config, run.splam_horizon, splam_warm_up, grid, stepLogger("SPLAM"));
   }
   {
     GeolocationMissionConfig config =

@@ -24,9 +24,12 @@ using bench::StepSample;
 using bench::Variant;
 using bench::VariantRun;
 
-constexpr Variant kVariants[] = {Variant::kNaiveRollouts,      Variant::kExhaustiveTree,
-                                 Variant::kExhaustiveTreeTwoThreads, Variant::kBranchAndBound,
-                                 Variant::kBranchAndBoundTwoThreads, Variant::kCoordinateDescent};
+constexpr Variant kVariants[] = {Variant::kNaiveRollouts,
+                                 Variant::kExhaustiveTree,
+                                 Variant::kExhaustiveTreeTwoThreads,
+                                 Variant::kBranchAndBound,
+                                 Variant::kBranchAndBoundTwoThreads,
+                                 Variant::kCoordinateDescent};
 
 std::string fixed(double value, int decimals) {
   if (!std::isfinite(value)) return "-";
@@ -135,9 +138,21 @@ ReportTable gridTable(const BenchRun& run) {
   table.caption =
       "Geolocation: median planning time per step [ms] and median nodes expanded, against robots "
       "n, horizon N and targets m (Nw = 3)";
-  table.header = {"n", "N", "m", "sequences", "naive ms", "tree ms", "tree 2 threads ms",
-                  "B&B ms", "B&B 2 threads ms", "CD ms", "naive nodes", "tree nodes",
-                  "B&B nodes", "CD nodes", "CD / exact objective (median, min)",
+  table.header = {"n",
+                  "N",
+                  "m",
+                  "sequences",
+                  "naive ms",
+                  "tree ms",
+                  "tree 2 threads ms",
+                  "B&B ms",
+                  "B&B 2 threads ms",
+                  "CD ms",
+                  "naive nodes",
+                  "tree nodes",
+                  "B&B nodes",
+                  "CD nodes",
+                  "CD / exact objective (median, min)",
                   "exact plans differing"};
   for (const Measurement& measurement : run.grid) {
     const bench::Workload& w = measurement.workload;
@@ -167,21 +182,20 @@ ReportTable gridTable(const BenchRun& run) {
 ReportTable variantTable(const Measurement& measurement, const std::string& caption) {
   ReportTable table;
   table.caption = caption;
-  table.header = {"planner", "steps", "median ms", "p90 ms", "max ms", "median nodes",
-                  "plans differing"};
+  table.header = {"planner", "steps",        "median ms",      "p90 ms",
+                  "max ms",  "median nodes", "plans differing"};
   for (const VariantRun& run : measurement.runs) {
     const std::vector<double> times = values(&run, millisecondsOf);
     table.rows.push_back({bench::variantName(run.variant), std::to_string(run.samples.size()),
                           fixed(bench::median(times), 3), fixed(bench::quantile(times, 0.9), 3),
-                          fixed(bench::quantile(times, 1.0), 3),
-                          fixed(medianOf(&run, nodesOf), 0),
+                          fixed(bench::quantile(times, 1.0), 3), fixed(medianOf(&run, nodesOf), 0),
                           std::to_string(mismatchesOf(measurement, run))});
   }
   return table;
 }
 
 struct AnytimeSummary {
-  double max_late_ms = 0.0;   ///< Largest time past the short deadline.
+  double max_late_ms = 0.0;  ///< Largest time past the short deadline.
   double min_ratio = std::nan("");
   double median_ratio = std::nan("");
   /// Per step, the short plan's log det gain over the root divided by the long plan's.
@@ -213,12 +227,13 @@ AnytimeSummary anytimeSummary(const BenchRun& run) {
 ReportTable anytimeTable(const BenchRun& run) {
   ReportTable table;
   table.caption = "Anytime coordinate descent, n = " + std::to_string(run.anytime_robots) +
-                  ", m = " + std::to_string(run.anytime_targets) + ", N = " +
-                  std::to_string(run.anytime_horizon) +
+                  ", m = " + std::to_string(run.anytime_targets) +
+                  ", N = " + std::to_string(run.anytime_horizon) +
                   ", Nw = 3: the same problem at every step under a short and a long deadline";
-  table.header = {"deadline s", "steps", "median ms", "max ms", "max past deadline ms",
-                  "median rounds", "converged steps", "median objective (min eig)",
-                  "median log det gain"};
+  table.header = {
+      "deadline s",           "steps",         "median ms",       "max ms",
+      "max past deadline ms", "median rounds", "converged steps", "median objective (min eig)",
+      "median log det gain"};
   for (int which = 0; which < 2; ++which) {
     const double deadline = which == 0 ? run.short_deadline : run.long_deadline;
     std::vector<double> times, rounds, objectives, gains;
@@ -290,9 +305,8 @@ std::vector<Target> targets(const BenchRun& run) {
                         fixed(100.0 * anytime.min_gain_ratio, 2) + "%",
                     verdict(std::isfinite(anytime.min_ratio), anytime.min_ratio >= 0.95)});
   const double splam_ms =
-      run.splam.runs.empty()
-          ? std::nan("")
-          : medianOf(runOf(run.splam, Variant::kExhaustiveTree), millisecondsOf);
+      run.splam.runs.empty() ? std::nan("")
+                             : medianOf(runOf(run.splam, Variant::kExhaustiveTree), millisecondsOf);
   result.push_back({"SPLAM, 20 features, N = 7, median <= 20 ms",
                     fixed(splam_ms, 3) + " ms (" + std::to_string(run.splam.workload.targets) +
                         " features mapped)",
@@ -406,9 +420,9 @@ std::optional<Figure> againstAxis(const BenchRun& run, const std::string& axis, 
 std::optional<Figure> anytimeFigure(const BenchRun& run) {
   if (run.anytime_profile.empty()) return std::nullopt;
   LineChart chart;
-  chart.title = "Anytime planner (n = " + std::to_string(run.anytime_robots) + ", m = " +
-                std::to_string(run.anytime_targets) + ", N = " +
-                std::to_string(run.anytime_horizon) + ")";
+  chart.title = "Anytime planner (n = " + std::to_string(run.anytime_robots) +
+                ", m = " + std::to_string(run.anytime_targets) +
+                ", N = " + std::to_string(run.anytime_horizon) + ")";
   chart.x_label = "deadline [s]";
   chart.y_label = "log det gain";
   chart.x_scale = AxisScale::kLog;
@@ -420,9 +434,10 @@ std::optional<Figure> anytimeFigure(const BenchRun& run) {
   chart.series.push_back(series);
   Figure figure;
   figure.file = "anytime_profile.svg";
-  figure.caption = "Anytime planner: log det of the plan's predicted information over the "
-                   "root's against the deadline (min eig stays at the prior's: no plan sees all " +
-                   std::to_string(run.anytime_targets) + " targets)";
+  figure.caption =
+      "Anytime planner: log det of the plan's predicted information over the "
+      "root's against the deadline (min eig stays at the prior's: no plan sees all " +
+      std::to_string(run.anytime_targets) + " targets)";
   figure.svg = lineChartSvg(chart);
   return figure;
 }
@@ -577,11 +592,11 @@ std::string benchCsv(const BenchRun& run) {
       csv << w.section << "," << w.robots << "," << w.horizon << "," << w.targets << ","
           << fixed(w.sequences, 0) << "," << bench::variantName(variant_run.variant) << ","
           << (bench::isExact(variant_run.variant) ? 1 : 0) << "," << variant_run.samples.size()
-          << "," << fixed(bench::median(times), 4) << ","
-          << fixed(bench::quantile(times, 0.9), 4) << "," << fixed(bench::quantile(times, 1.0), 4)
-          << "," << fixed(medianOf(&variant_run, nodesOf), 0) << ","
-          << mismatchesOf(measurement, variant_run) << "," << fixed(bench::median(ratios), 6)
-          << "," << fixed(bench::quantile(ratios, 0.0), 6) << ",,\n";
+          << "," << fixed(bench::median(times), 4) << "," << fixed(bench::quantile(times, 0.9), 4)
+          << "," << fixed(bench::quantile(times, 1.0), 4) << ","
+          << fixed(medianOf(&variant_run, nodesOf), 0) << ","
+          << mismatchesOf(measurement, variant_run) << "," << fixed(bench::median(ratios), 6) << ","
+          << fixed(bench::quantile(ratios, 0.0), 6) << ",,\n";
     }
   };
   for (const Measurement& measurement : run.grid) measurementRows(measurement);
@@ -601,12 +616,11 @@ std::string benchCsv(const BenchRun& run) {
       char variant[96];
       std::snprintf(variant, sizeof(variant), "coordinate descent deadline %g s", deadline);
       csv << "anytime," << run.anytime_robots << "," << run.anytime_horizon << ","
-          << run.anytime_targets << "," << fixed(std::pow(3.0, run.anytime_horizon *
-                                                                   run.anytime_robots), 0)
-          << "," << variant << ",0," << run.anytime.size() << "," << fixed(bench::median(times), 4)
-          << "," << fixed(bench::quantile(times, 0.9), 4) << ","
-          << fixed(bench::quantile(times, 1.0), 4) << ",,,"
-          << (which == 0 ? fixed(summary.median_ratio, 6) : "") << ","
+          << run.anytime_targets << ","
+          << fixed(std::pow(3.0, run.anytime_horizon * run.anytime_robots), 0) << "," << variant
+          << ",0," << run.anytime.size() << "," << fixed(bench::median(times), 4) << ","
+          << fixed(bench::quantile(times, 0.9), 4) << "," << fixed(bench::quantile(times, 1.0), 4)
+          << ",,," << (which == 0 ? fixed(summary.median_ratio, 6) : "") << ","
           << (which == 0 ? fixed(summary.min_ratio, 6) : "") << "," << fixed(std::max(late, 0.0), 4)
           << "," << fixed(bench::median(rounds), 1) << "\n";
     }
@@ -674,10 +688,10 @@ std::string writeBenchReport(const BenchRun& run, const std::string& directory) 
 
   std::vector<ReportTable> tables = {targetTable(run), gridTable(run)};
   if (!run.splam.runs.empty()) {
-    tables.push_back(variantTable(
-        run.splam, "SPLAM, N = " + std::to_string(run.splam_horizon) + ", Nw = 3, " +
-                       std::to_string(run.splam.workload.targets) +
-                       " features mapped: planning time per step"));
+    tables.push_back(variantTable(run.splam, "SPLAM, N = " + std::to_string(run.splam_horizon) +
+                                                 ", Nw = 3, " +
+                                                 std::to_string(run.splam.workload.targets) +
+                                                 " features mapped: planning time per step"));
   }
   if (!run.anytime.empty()) tables.push_back(anytimeTable(run));
   if (!run.anytime_profile.empty()) tables.push_back(anytimeProfileTable(run));

@@ -11,10 +11,10 @@ namespace igmpc::cli {
 
 /// Everything one `igmpc bench` run measured, in the order it was measured.
 struct BenchRun {
-  std::string command;                    ///< The command line, for the files' headers.
+  std::string command;                         ///< The command line, for the files' headers.
   std::vector<int> robots, horizons, targets;  ///< The grid's axes.
   bench::SweepOptions grid_options;
-  std::vector<bench::Measurement> grid;   ///< One per (n, N, m).
+  std::vector<bench::Measurement> grid;  ///< One per (n, N, m).
   bench::Measurement splam;
   int splam_horizon = 7;
   int anytime_robots = 8, anytime_targets = 40, anytime_horizon = 5;
@@ -23,7 +23,7 @@ struct BenchRun {
   std::vector<bench::AnytimeStep> anytime;
   std::vector<bench::AnytimePoint> anytime_profile;  ///< The first step under several deadlines.
   std::vector<bench::DeadlineRun> deadlines;         ///< Every planner under a deadline.
-  std::string started, finished;  ///< Local times.
+  std::string started, finished;                     ///< Local times.
 };
 
 /// Plans of exact variants that differ from branch and bound's (or the plain tree's) at the same

@@ -9,14 +9,17 @@
 #include <stdexcept>
 #include <thread>
 
+#include "igmpc/experiments/paper_tables.h"
 #include "igmpc/scenario/scenario.h"
 #include "igmpc/scenario/scenario_overrides.h"
 #include "igmpc/scenario/shipped_files.h"
-#include "paper_tables.h"
+#include "progress_line.h"
 #include "subcommand_registry.h"
 
 namespace igmpc::cli {
 namespace {
+
+using namespace igmpc::experiments;  // NOLINT: the tables this command runs
 
 /// Adds one table's subcommand, whose options write into `options`; `run` is runTable1 or
 /// runTable2.
@@ -46,8 +49,9 @@ CLI::App* addTable(CLI::App* experiment, const std::string& name, const std::str
       ->delimiter(',')
       ->capture_default_str()
       ->check(CLI::Range(1, 100000));
-  table->add_option("--max-doublings", options->max_doublings,
-                    "Horizon doublings allowed (default: the scenario's)")
+  table
+      ->add_option("--max-doublings", options->max_doublings,
+                   "Horizon doublings allowed (default: the scenario's)")
       ->check(CLI::Range(0, 8));
   table->add_option("--out", options->out, "Output directory; rerun the same command to resume")
       ->capture_default_str();
@@ -66,6 +70,10 @@ CLI::App* addTable(CLI::App* experiment, const std::string& name, const std::str
     // A relative path missing from here is looked for among the shipped files, so the default
     // works from any folder and after install.
     options->scenario = resolveShippedPath(options->scenario);
+    // On a terminal one line rewritten in place; in a log a line per trial whose row is durable.
+    auto progress = std::make_shared<ProgressLine>("igmpc experiment " + name, "trials",
+                                                   ProgressLine::LogEvery::kItem);
+    options->progress = [progress](int done, int total) { (*progress)(done, total); };
     try {
       run(*options);
     } catch (const ScenarioError& error) {

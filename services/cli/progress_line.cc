@@ -25,10 +25,9 @@ std::string durationText(double seconds) {
   return text;
 }
 
-ProgressLine::ProgressLine(std::string label, std::string unit, int already, LogEvery log_every)
+ProgressLine::ProgressLine(std::string label, std::string unit, LogEvery log_every)
     : label_(std::move(label)),
       unit_(std::move(unit)),
-      already_(already),
       log_every_(log_every),
       terminal_(::isatty(STDERR_FILENO) == 1),
       enabled_(log()->should_log(spdlog::level::info)),
@@ -36,6 +35,7 @@ ProgressLine::ProgressLine(std::string label, std::string unit, int already, Log
 
 void ProgressLine::operator()(int done, int total) {
   if (!enabled_ || total <= 0) return;
+  if (already_ < 0) already_ = done - 1;
   const auto now = std::chrono::steady_clock::now();
   const double elapsed = std::chrono::duration<double>(now - start_).count();
   const int done_here = done - already_;

@@ -17,18 +17,18 @@ class ProgressLine {
  public:
   /// How often the log is written when stderr is not a terminal.
   enum class LogEvery { kTenth, kItem };
-  /// `unit` names what is counted ("step", "trials"); `already` were done before this process
-  /// started (a resumed experiment): counted, but not in the rate the ETA is drawn from.
-  ProgressLine(std::string label, std::string unit, int already = 0,
-               LogEvery log_every = LogEvery::kTenth);
+  /// `unit` names what is counted ("step", "trials").
+  explicit ProgressLine(std::string label, std::string unit, LogEvery log_every = LogEvery::kTenth);
 
-  /// `done` of `total` are done; a line ends when done == total.
+  /// `done` of `total` are done, one more than at the call before; a line ends when
+  /// done == total. What was done before the first call (a resumed experiment's reused trials)
+  /// is counted but not in the rate the ETA is drawn from.
   void operator()(int done, int total);
 
  private:
   std::string label_;
   std::string unit_;
-  int already_;
+  int already_ = -1;  // done before the first call; -1 until it comes
   LogEvery log_every_;
   bool terminal_;
   bool enabled_;

@@ -15,6 +15,7 @@ rules=(
   "report|$core"
   "build_info|$core"
   "scenario|$core report"
+  "experiments|$core report scenario build_info"
   "refine|$core"
   "dds|$core report"
   "runtime|$core dds report"

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace igmpc::cli {
+namespace igmpc::experiments {
 
 /// One trial of an experiment: its label values (one per label column, e.g. noise level,
 /// strategy, horizon, trial index) identify it in results.csv.
@@ -23,8 +23,8 @@ struct TrialRow {
 /// Runs the trials of an experiment on `jobs` threads, appending one CSV row per finished trial
 /// to results.csv as soon as it finishes, so an interrupted experiment resumes without redoing
 /// finished trials: rows already in the file with the same labels are reused. A trial counts as
-/// done (and is logged with the progress: done/total, elapsed, ETA) only once its row is on disk
-/// (written whole and fsync'ed). Holds an exclusive lock on experiment.lock in the directory
+/// done (and is told to the progress callback) only once its row is on disk (written whole and
+/// fsync'ed). Holds an exclusive lock on experiment.lock in the directory
 /// while it exists, so that two experiments never write into one directory at once.
 class TrialRunner {
  public:
@@ -43,10 +43,15 @@ class TrialRunner {
   TrialRunner(const TrialRunner&) = delete;
   TrialRunner& operator=(const TrialRunner&) = delete;
 
+  /// Told (done, total) each time a trial's row is durable; done counts the reused rows too.
+  using Progress = std::function<void(int done, int total)>;
+
   /// Every trial's row, in the order of `trials`. Throws the first failure (of a trial, or of
-  /// writing a row: then the row is not in the file and no later trial starts).
+  /// writing a row: then the row is not in the file and no later trial starts). `progress`
+  /// (may be empty) is called under the runner's lock, once per trial done.
   std::vector<TrialRow> run(const std::vector<TrialSpec>& trials, const TrialFunction& function,
-                            int jobs, const std::string& experiment_name);
+                            int jobs, const std::string& experiment_name,
+                            const Progress& progress = {});
 
  private:
   void lockDirectory();
@@ -64,4 +69,4 @@ class TrialRunner {
   int csv_descriptor_ = -1;
 };
 
-}  // namespace igmpc::cli
+}  // namespace igmpc::experiments

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "trial_runner.h"
+#include "igmpc/experiments/trial_runner.h"
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -21,9 +21,8 @@
 #include "igmpc/report/text_escaping.h"
 #include "igmpc/report/text_file.h"
 #include "igmpc/scenario/input_file.h"
-#include "progress_line.h"
 
-namespace igmpc::cli {
+namespace igmpc::experiments {
 namespace {
 
 /// Largest results.csv or settings.txt read: far beyond any experiment's (100 bytes a trial).
@@ -284,7 +283,8 @@ void TrialRunner::appendRow(const TrialRow& row) {
 
 std::vector<TrialRow> TrialRunner::run(const std::vector<TrialSpec>& trials,
                                        const TrialFunction& function, int jobs,
-                                       const std::string& experiment_name) {
+                                       const std::string& experiment_name,
+                                       const Progress& progress) {
   std::vector<TrialRow> rows(trials.size());
   std::vector<std::size_t> pending;
   for (std::size_t i = 0; i < trials.size(); ++i) {
@@ -304,9 +304,6 @@ std::vector<TrialRow> TrialRunner::run(const std::vector<TrialSpec>& trials,
   std::size_t finished = 0;
   std::mutex mutex;
   std::exception_ptr failure;
-  // A line per trial in a log: each says one more row is durable.
-  ProgressLine progress(experiment_name, "trials", static_cast<int>(reused),
-                        ProgressLine::LogEvery::kItem);
   // Nothing escapes a worker: the first failure stops the others and is thrown by run().
   auto worker = [&]() {
     while (true) {
@@ -336,7 +333,7 @@ std::vector<TrialRow> TrialRunner::run(const std::vector<TrialSpec>& trials,
       }
       rows[index] = row;
       ++finished;
-      progress(static_cast<int>(reused + finished), static_cast<int>(total));
+      if (progress) progress(static_cast<int>(reused + finished), static_cast<int>(total));
     }
   };
   std::vector<std::thread> threads;
@@ -346,4 +343,4 @@ std::vector<TrialRow> TrialRunner::run(const std::vector<TrialSpec>& trials,
   return rows;
 }
 
-}  // namespace igmpc::cli
+}  // namespace igmpc::experiments

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "paper_tables.h"
+#include "igmpc/experiments/paper_tables.h"
 
 #include "igmpc/build_info/build_info.h"
 
@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "igmpc/core/angles.h"
+#include "igmpc/experiments/trial_runner.h"
 #include "igmpc/logging.h"
 #include "igmpc/mission/geolocation_mission.h"
 #include "igmpc/mission/splam_mission.h"
@@ -27,9 +28,8 @@
 #include "igmpc/scenario/run_record_io.h"
 #include "igmpc/scenario/scenario.h"
 #include "igmpc/scenario/scenario_overrides.h"
-#include "trial_runner.h"
 
-namespace igmpc::cli {
+namespace igmpc::experiments {
 namespace {
 
 /// The experiment's base scenario, with the planner overrides the experiment was given.
@@ -246,7 +246,7 @@ void runTable2(const ExperimentOptions& options) {
         values.push_back(record.violations.area);
         return values;
       },
-      options.jobs, "table2");
+      options.jobs, "table2", options.progress);
 
   // Means per variant and checkpoint; Ratio = mean Info / mean Info(greedy), as in the paper.
   std::map<std::string, std::vector<std::vector<double>>> by_variant;
@@ -437,7 +437,7 @@ void runTable1(const ExperimentOptions& options) {
                                    1000.0 * *std::max_element(seconds.begin(), seconds.end()),
                                    truthLinearisedTrc(config, record)};
       },
-      options.jobs, "table1");
+      options.jobs, "table1", options.progress);
 
   std::map<std::string, std::vector<std::vector<double>>> cells;  // level/strategy/horizon
   for (const TrialRow& row : rows) {
@@ -557,4 +557,4 @@ void runTable1(const ExperimentOptions& options) {
   std::printf("\nreport: %s/report.html\n", report::escapeForTerminal(options.out).c_str());
 }
 
-}  // namespace igmpc::cli
+}  // namespace igmpc::experiments

@@ -6,7 +6,9 @@
 #include <string>
 #include <vector>
 
-namespace igmpc::cli {
+#include "igmpc/experiments/trial_runner.h"
+
+namespace igmpc::experiments {
 
 /// A process-noise level of Table 1: velocity variance [(m/s)^2] and turn-rate variance
 /// [(deg/s)^2], the paper's "sigma^2 Vel noise" and "sigma^2 Turn noise".
@@ -47,6 +49,8 @@ struct ExperimentOptions {
   InitialCovariance initial_covariance = InitialCovariance::kOneStepProcessNoise;  ///< table1.
   /// table1: the simulated robot's control noise over the level's (the filter's), >= 0.
   double simulated_noise_scale = 1.0;
+  /// Told (done, total) each time a trial's row is durable (TrialRunner::run); may be empty.
+  TrialRunner::Progress progress;
 };
 
 /// Table 1 of the paper (Section 4.1.2): SPLAM, sensor limits removed, Nw = 3, one column per
@@ -58,4 +62,4 @@ void runTable1(const ExperimentOptions& options);
 /// `horizons`; Info = min eig(I(T0)) at each of `steps`, Ratio = Info / Info(greedy).
 void runTable2(const ExperimentOptions& options);
 
-}  // namespace igmpc::cli
+}  // namespace igmpc::experiments

@@ -1,0 +1,11 @@
+# SPDX-License-Identifier: Apache-2.0
+# igmpc_experiments_tests: the experiments library (the resumable trial runner); the whole
+# `igmpc experiment` commands are checked by tests/integration/experiment*_test.sh.
+if(NOT IGMPC_UNIT_TESTS OR NOT TARGET igmpc_experiments)
+  return()
+endif()
+add_executable(igmpc_experiments_tests trial_runner_test.cc)
+target_include_directories(igmpc_experiments_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/scenario)
+target_link_libraries(igmpc_experiments_tests PRIVATE igmpc_experiments GTest::gtest_main
+                      igmpc_warnings)
+gtest_discover_tests(igmpc_experiments_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
