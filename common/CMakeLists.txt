@@ -32,7 +32,7 @@ add_library(igmpc_core
   igmpc/planning/plan.cc
   igmpc/planning/plan_refiner.cc
   igmpc/planning/splam_prediction.cc
-  igmpc/planning/strategy.cc
+  igmpc/planning/planner_settings.cc
   igmpc/planning/zone_shift.cc
   igmpc/sensors/bearing_elevation_camera.cc
   igmpc/sensors/range_bearing_sensor.cc

@@ -10,7 +10,7 @@
 #include "igmpc/core/ids.h"
 #include "igmpc/mission/constraint_audit.h"
 #include "igmpc/mission/record_provenance.h"
-#include "igmpc/planning/strategy.h"
+#include "igmpc/planning/planner_settings.h"
 
 namespace igmpc {
 

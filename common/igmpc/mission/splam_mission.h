@@ -11,7 +11,7 @@
 #include "igmpc/mission/geolocation_mission.h"
 #include "igmpc/mission/mission_record.h"
 #include "igmpc/mission/objective_schedule.h"
-#include "igmpc/planning/strategy.h"
+#include "igmpc/planning/planner_settings.h"
 #include "igmpc/simulation/splam_simulator.h"
 
 namespace igmpc {

@@ -5,7 +5,7 @@
 #include <optional>
 #include <string>
 
-#include "igmpc/planning/strategy.h"
+#include "igmpc/planning/planner_settings.h"
 #include "igmpc/scenario/scenario.h"
 
 namespace igmpc {

@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "igmpc/planning/strategy.h"
+#include "igmpc/planning/planner_settings.h"
+
+#include "igmpc/core/error.h"
 
 namespace igmpc {
 
