@@ -92,7 +92,7 @@ if(TARGET igmpc_dds)
   # The headers that include Fast DDS or the generated types are the adapter's own.
   igmpc_install_headers(${IGMPC_SOURCE_HEADERS}/dds igmpc/dds
                         EXCLUDE datagram_fault_transport.h fastdds_factory.h msg_conversions.h
-                                wire_types.h)
+                                wire_types.h fault_injector.h)
 
   add_library(igmpc_runtime INTERFACE)
   add_library(igmpc::runtime ALIAS igmpc_runtime)

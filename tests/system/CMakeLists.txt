@@ -22,14 +22,16 @@ add_executable(igmpc_runtime_tests
 )
 target_compile_definitions(igmpc_runtime_tests PRIVATE IGMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(igmpc_runtime_tests PRIVATE
-  igmpc_simulator_node igmpc_agent_node igmpc_coordinator_node igmpc::dds igmpc::scenario
+  igmpc_simulator_node igmpc_agent_node igmpc_coordinator_node igmpc::dds igmpc_fault_injection
+  igmpc::scenario
   igmpc_test_domain GTest::gtest_main igmpc_warnings)
 gtest_discover_tests(igmpc_runtime_tests DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS runtime TIMEOUT 300)
 
 # Test tool: publishes malformed contributions on the real topic (links only the adapter).
 add_executable(igmpc-fault-injector fault_injector_main.cc)
-target_link_libraries(igmpc-fault-injector PRIVATE igmpc::dds igmpc::scenario CLI11::CLI11 igmpc_warnings)
+target_link_libraries(igmpc-fault-injector PRIVATE igmpc_fault_injection igmpc::scenario CLI11::CLI11
+                      igmpc_warnings)
 
 # One test executable per process-level area. Its tests start 4 to 10 real processes each, and
 # the binaries are built with it. ctest runs them side by side with other tests: each test process

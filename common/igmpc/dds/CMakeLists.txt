@@ -46,7 +46,6 @@ add_library(igmpc_dds
   fastdds_factory.cc
   fastdds_options.cc
   fastdds_transport.cc
-  fault_injector.cc
   heartbeat_sender.cc
   in_process_transport.cc
   inbox.cc
@@ -72,6 +71,14 @@ target_include_directories(igmpc_dds PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SO
 # Fast DDS and the generated types stay PRIVATE: no other target can include them.
 target_link_libraries(igmpc_dds
   PUBLIC igmpc::core igmpc::logging Threads::Threads
+  PRIVATE igmpc_dds_types igmpc::report $<BUILD_INTERFACE:igmpc_warnings>)
+
+# Fault injection for the fault tests (docs/reliability.md): a participant that writes
+# malformed or foreign samples on the real topics. Its own target, out of the adapter: only the
+# test tool igmpc-fault-injector and the adapter's tests link it.
+add_library(igmpc_fault_injection STATIC fault_injector.cc)
+target_link_libraries(igmpc_fault_injection
+  PUBLIC igmpc::dds
   PRIVATE igmpc_dds_types igmpc::report $<BUILD_INTERFACE:igmpc_warnings>)
 
 # The command-line flags every runtime process shares (scenario, domain, QoS, mode, overrides):
