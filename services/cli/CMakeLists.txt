@@ -9,6 +9,7 @@ add_executable(igmpc
   progress_line.cc
   report_command.cc
   run_command.cc
+  scenario_command.cc
   subcommand_registry.cc
 )
 target_include_directories(igmpc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

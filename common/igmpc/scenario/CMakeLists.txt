@@ -8,6 +8,7 @@ add_library(igmpc_scenario
   scenario.cc
   scenario_overrides.cc
   shipped_files.cc
+  team_scenario.cc
   run_record.proto
   scenario.proto
 )

@@ -7,6 +7,7 @@ if(IGMPC_UNIT_TESTS)
     input_file_test.cc
     run_record_io_test.cc
     scenario_overrides_test.cc
+    team_scenario_test.cc
     scenario_test.cc
   )
   target_link_libraries(igmpc_scenario_tests PRIVATE igmpc::scenario igmpc::core GTest::gtest_main
