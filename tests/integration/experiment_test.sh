@@ -25,7 +25,7 @@ done
 # table2: 3 variants (fixed, greedy, N=2) x 2 trials; table1: 4 noise levels x 3 variants x 2.
 [ "$(($(wc -l <"$out/t2/results.csv") - 1))" -eq 6 ] || fail "table2 results.csv rows"
 [ "$(($(wc -l <"$out/t1/results.csv") - 1))" -eq 24 ] || fail "table1 results.csv rows"
-grep -E '^\| 1 \(greedy\) \| 4 \| 3 \| [0-9.]+ \| 1\.00 \|' "$out/t2/table.md" >/dev/null \
+grep -E '^\| 1 \(greedy\) \| 4 \| 3 \| [0-9.]+ ± [0-9.]+ \| 1\.00 \|' "$out/t2/table.md" >/dev/null \
   || fail "table2: greedy ratio is not 1.00"
 grep -E '^\| 1 \(greedy\) \|' "$out/t1/table.md" | grep -qE '\| 1\.00( |\|)' \
   || fail "table1: greedy R is not 1.00"

@@ -67,6 +67,17 @@ double mean(const std::vector<double>& values) {
                         : std::accumulate(values.begin(), values.end(), 0.0) / values.size();
 }
 
+/// "MEAN ± SE" in `pattern`, SE the standard error of the mean (sample standard deviation over
+/// sqrt(n)); the mean alone for a single value.
+std::string meanWithError(const std::vector<double>& values, const char* pattern) {
+  const double average = mean(values);
+  if (values.size() < 2) return format(pattern, average);
+  double squares = 0.0;
+  for (double value : values) squares += (value - average) * (value - average);
+  const double error = std::sqrt(squares / (values.size() - 1) / values.size());
+  return format(pattern, average) + " ± " + format(pattern, error);
+}
+
 /// Keeps the first `count` options of every robot (Nw of the tables).
 template <typename Options>
 void keepOptions(Options* options, std::size_t count, const std::string& what) {
@@ -253,10 +264,13 @@ void runTable2(const ExperimentOptions& options) {
   for (const TrialRow& row : rows) {
     by_variant[row.labels[0] + "/" + row.labels[1]].push_back(row.metrics);
   }
-  auto metricMean = [&](const TableRow& variant, std::size_t column) {
+  auto metricValues = [&](const TableRow& variant, std::size_t column) {
     std::vector<double> values;
     for (const auto& metric : by_variant[variantKey(variant)]) values.push_back(metric[column]);
-    return mean(values);
+    return values;
+  };
+  auto metricMean = [&](const TableRow& variant, std::size_t column) {
+    return mean(metricValues(variant, column));
   };
   // Violations are counted, never averaged: a mean of 0.1 would print as 0.
   auto violationText = [&](const TableRow& variant) {
@@ -284,7 +298,7 @@ void runTable2(const ExperimentOptions& options) {
   const TableRow greedy{Strategy::kGreedy, 1};
   ReportTable table;
   table.caption = "Table 2: Info = min eig(I(T0)) averaged over " + std::to_string(options.trials) +
-                  " trials; Ratio = Info / Info(greedy)";
+                  " trials (± the standard error of the mean); Ratio = Info / Info(greedy)";
   table.header = {"N",
                   "Loop",
                   "Nw",
@@ -312,8 +326,9 @@ void runTable2(const ExperimentOptions& options) {
         }
       }
       table.rows.push_back({variant.label(), std::to_string(checkpoints[c]),
-                            variant.strategy == Strategy::kFixed ? "NA" : "3", format("%.4f", info),
-                            format("%.2f", ratio), paper_info, paper_ratio, violationText(variant),
+                            variant.strategy == Strategy::kFixed ? "NA" : "3",
+                            meanWithError(metricValues(variant, c), "%.4f"), format("%.2f", ratio),
+                            paper_info, paper_ratio, violationText(variant),
                             format("%.1f", metricMean(variant, checkpoints.size() + 3))});
       line.points.emplace_back(variant.horizon, ratio);
     }
@@ -443,12 +458,15 @@ void runTable1(const ExperimentOptions& options) {
   for (const TrialRow& row : rows) {
     cells[row.labels[0] + "/" + row.labels[1] + "/" + row.labels[2]].push_back(row.metrics);
   }
-  auto cellMean = [&](std::size_t level, const TableRow& variant, std::size_t column) {
+  auto cellValues = [&](std::size_t level, const TableRow& variant, std::size_t column) {
     std::vector<double> values;
     for (const auto& metric : cells[noiseLevelName(levels[level]) + "/" + variantKey(variant)]) {
       values.push_back(metric[column]);
     }
-    return mean(values);
+    return values;
+  };
+  auto cellMean = [&](std::size_t level, const TableRow& variant, std::size_t column) {
+    return mean(cellValues(level, variant, column));
   };
   const TableRow greedy{Strategy::kGreedy, 1};
   // One table per measure of the final covariance: column 0 is the EKF's own P (the paper's
@@ -457,8 +475,8 @@ void runTable1(const ExperimentOptions& options) {
                       std::vector<LineSeries>* series) {
     ReportTable table;
     table.caption = "Table 1: Trc = mean trace(P)/rows over " + std::to_string(options.trials) +
-                    " trials after " + std::to_string(steps) + " steps, " + what +
-                    "; R = Trc / Trc(greedy); paper values in brackets";
+                    " trials (± the standard error of the mean) after " + std::to_string(steps) +
+                    " steps, " + what + "; R = Trc / Trc(greedy); paper values in brackets";
     table.header = {"N"};
     for (const NoiseLevel& level : levels) {
       table.header.push_back("Trc " + noiseLevelName(level));
@@ -491,7 +509,7 @@ void runTable1(const ExperimentOptions& options) {
           paper_trc = " (" + format("%.4f", paper->second[*paper_column].first) + ")";
           paper_ratio = " (" + format("%.2f", paper->second[*paper_column].second) + ")";
         }
-        row.push_back(format("%.5f", trc) + paper_trc);
+        row.push_back(meanWithError(cellValues(level, variant, column), "%.5f") + paper_trc);
         row.push_back(format("%.2f", ratio) + paper_ratio);
         (*series)[level].points.emplace_back(variant.horizon, ratio);
       }
