@@ -43,7 +43,7 @@ awk -F, 'NR>1 && $7 != 0 {bad=1} END {exit bad}' "$out/t1/results.csv" \
 grep -q '| Trc 0.03/3 | R 0.03/3 | Trc 0.12/12 | R 0.12/12 |' "$out/t1levels/table.md" \
   || fail "table1 --noise-levels: header"
 grep -E '^\| 1 \(greedy\) \|' "$out/t1levels/table.md" | head -1 \
-  | grep -qE '^\| 1 \(greedy\) \| [0-9.]+ \(0\.0057\) \| 1\.00 \(1\.00\) \| [0-9.]+ \| 1\.00 \|' \
+  | grep -qE '^\| 1 \(greedy\) \| [0-9.]+ ± [0-9.]+ \(0\.0057\) \| 1\.00 \(1\.00\) \| [0-9.]+ ± [0-9.]+ \| 1\.00 \|' \
   || fail "table1 --noise-levels: paper values beside the paper's level only"
 grep -q "the scenario&#39;s initial_pose_stddev at every level" "$out/t1levels/report.html" \
   || fail "table1 --initial-covariance scenario: not in the report"
