@@ -84,16 +84,21 @@ void checkPositive(const LineChart& chart, bool y_axis) {
 
 AxisScale resolvedScale(AxisScale scale, const std::vector<double>& values) {
   if (scale != AxisScale::kAuto) return scale;
-  double low = std::numeric_limits<double>::infinity(), high = 0.0;
-  bool any = false;
+  std::vector<double> finite;
   for (double value : values) {
     if (!std::isfinite(value)) continue;
     if (value <= 0.0) return AxisScale::kLinear;
-    low = std::min(low, value);
-    high = std::max(high, value);
-    any = true;
+    finite.push_back(value);
   }
-  return any && high > 100.0 * low ? AxisScale::kLog : AxisScale::kLinear;
+  if (finite.empty()) return AxisScale::kLinear;
+  // Judged on the 5th to 95th percentiles (nearest rank), so that one value apart (a mission's
+  // step 0, before the first update) does not put the whole curve on a log axis.
+  std::sort(finite.begin(), finite.end());
+  const auto rank = [&](double q) {
+    const auto index = static_cast<std::size_t>(std::ceil(q * finite.size()));
+    return finite[std::clamp<std::size_t>(index, 1, finite.size()) - 1];
+  };
+  return rank(0.95) > 100.0 * rank(0.05) ? AxisScale::kLog : AxisScale::kLinear;
 }
 
 std::string lineChartSvg(const LineChart& chart) {

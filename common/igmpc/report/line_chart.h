@@ -12,7 +12,8 @@ namespace igmpc {
 enum class AxisScale {
   kLinear,
   kLog,   ///< log10; every value must be positive.
-  kAuto,  ///< log10 if all values are positive and span more than two decades, else linear.
+  kAuto,  ///< log10 if all values are positive and their 5th-95th percentiles span more than two
+          ///< decades, else linear.
 };
 
 /// One named curve of a LineChart.
@@ -43,7 +44,8 @@ struct LineChart {
 /// non-positive value on a kLog axis or the size is below 240 x 180 px.
 std::string lineChartSvg(const LineChart& chart);
 
-/// The scale kAuto resolves to for `values` (kLinear and kLog are returned unchanged).
+/// The scale kAuto resolves to for `values` (kLinear and kLog are returned unchanged): kLog when
+/// every finite value is positive and the 95th percentile is more than 100 times the 5th.
 AxisScale resolvedScale(AxisScale scale, const std::vector<double>& values);
 
 }  // namespace igmpc

@@ -8,6 +8,23 @@
 
 namespace igmpc {
 
+std::string objectiveAxisLabel(const std::string& name) {
+  const std::size_t open = name.find('(');
+  if (open == std::string::npos || name.back() != ')') return name;
+  const std::string measure = name.substr(0, open);
+  const std::string kind = name.substr(open + 1, name.size() - open - 2);
+  const bool information = kind == "information";
+  if (!information && kind != "covariance") return name;
+  const std::string matrix = information ? "I" : "P";
+  const std::string unit = information ? " [1/m^2]" : " [m^2]";
+  if (measure == "min_eig") return "min eigenvalue of " + kind + unit;
+  if (measure == "max_eig") return "max eigenvalue of " + kind + unit;
+  if (measure == "trace") return "trace(" + matrix + ")" + unit;
+  if (measure == "trace_per_row") return "trace(" + matrix + ") per row" + unit;
+  if (measure == "log_det") return "log det(" + matrix + ")";
+  return name;
+}
+
 LineChart objectiveChart(const MissionRecord& record, AxisScale y_scale) {
   const std::vector<std::string>& names = record.objective_names;
   const std::vector<double>& values = record.objective_values;
@@ -20,7 +37,7 @@ LineChart objectiveChart(const MissionRecord& record, AxisScale y_scale) {
   chart.title = "Objective over steps";
   chart.x_label = "step k";
   chart.y_scale = y_scale;
-  chart.height = 360.0;
+  chart.height = 420.0;  // room for the y label in words (objectiveAxisLabel)
   std::size_t current = 0;
   for (std::size_t k = 0; k < values.size(); ++k) {
     const std::string name =
@@ -43,9 +60,11 @@ LineChart objectiveChart(const MissionRecord& record, AxisScale y_scale) {
     chart.series[current].points.emplace_back(static_cast<double>(k), values[k]);
   }
   if (chart.series.size() == 1) {
-    chart.y_label = chart.series.front().name;
+    chart.y_label = objectiveAxisLabel(chart.series.front().name);
   } else if (chart.series.empty()) {
-    chart.y_label = record.final_objective_name.empty() ? "objective" : record.final_objective_name;
+    chart.y_label = record.final_objective_name.empty()
+                        ? "objective"
+                        : objectiveAxisLabel(record.final_objective_name);
   } else {
     chart.y_label = "objective value";
   }

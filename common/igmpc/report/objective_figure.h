@@ -16,6 +16,11 @@ namespace igmpc {
 /// both non-empty but of different lengths.
 std::string objectiveFigureSvg(const MissionRecord& record, AxisScale y_scale = AxisScale::kAuto);
 
+/// An objective's name as run.json writes it ("min_eig(information)") in words with its unit,
+/// for an axis: "min eigenvalue of information [1/m^2]", "trace(P) per row [m^2]"; a name it
+/// does not know is returned as it is.
+std::string objectiveAxisLabel(const std::string& name);
+
 /// The chart objectiveFigureSvg() draws, for callers that want to restyle it.
 LineChart objectiveChart(const MissionRecord& record, AxisScale y_scale = AxisScale::kAuto);
 

@@ -48,6 +48,15 @@ TEST(LineChart, LogAxisIsChosenWhenValuesSpanMoreThanTwoDecades) {
   EXPECT_EQ(resolvedScale(AxisScale::kAuto, {1e-4, 0.5}), AxisScale::kLog);
   EXPECT_EQ(resolvedScale(AxisScale::kAuto, {1.0, 50.0}), AxisScale::kLinear);
   EXPECT_EQ(resolvedScale(AxisScale::kAuto, {0.0, 1e6}), AxisScale::kLinear);
+  // One value apart (a SPLAM mission's step 0, before the first update) does not make it log.
+  std::vector<double> splam(100, 0.05);
+  for (std::size_t k = 0; k < splam.size(); ++k) splam[k] += 0.001 * k;
+  splam[0] = 9e-5;
+  EXPECT_EQ(resolvedScale(AxisScale::kAuto, splam), AxisScale::kLinear);
+  splam.assign(100, 1e-4);
+  splam.back() = 1.0;
+  for (std::size_t k = 50; k < splam.size(); ++k) splam[k] = 1.0;  // half the curve 4 decades up
+  EXPECT_EQ(resolvedScale(AxisScale::kAuto, splam), AxisScale::kLog);
   const std::string svg = lineChartSvg(chart);
   EXPECT_EQ(report::testing::xmlWellFormednessError(svg), "");
   EXPECT_NE(svg.find(">10\u207B\u2074<"), std::string::npos);  // 10^-4 labelled.
@@ -101,6 +110,18 @@ TEST(ObjectiveFigure, LabelsTheYAxisWithTheObjectiveAndUsesLogForGrowingInformat
   EXPECT_NE(svg.find(">10\u207B\u00B3<"), std::string::npos);  // Log axis from 10^-3.
   const std::string linear = objectiveFigureSvg(record, AxisScale::kLinear);
   EXPECT_EQ(linear.find(">10\u207B\u00B3<"), std::string::npos);
+}
+
+TEST(ObjectiveFigure, TheAxisNamesTheObjectiveInWordsWithItsUnit) {
+  EXPECT_EQ(objectiveAxisLabel("min_eig(information)"), "min eigenvalue of information [1/m^2]");
+  EXPECT_EQ(objectiveAxisLabel("trace_per_row(covariance)"), "trace(P) per row [m^2]");
+  EXPECT_EQ(objectiveAxisLabel("max_eig(covariance)"), "max eigenvalue of covariance [m^2]");
+  EXPECT_EQ(objectiveAxisLabel("log_det(information)"), "log det(I)");
+  EXPECT_EQ(objectiveAxisLabel("something else"), "something else");
+  MissionRecord record = report::testing::geolocationRecord();
+  for (std::string& name : record.objective_names) name = "min_eig(information)";
+  const std::string svg = objectiveFigureSvg(record);
+  EXPECT_NE(svg.find(">min eigenvalue of information [1/m^2]<"), std::string::npos);
 }
 
 TEST(ObjectiveFigure, ScheduleChangesGiveOneSeriesPerObjective) {
