@@ -58,10 +58,6 @@ struct Row {
   }
 };
 
-void writeText(const std::filesystem::path& path, const std::string& text) {
-  igmpc::writeTextFile(path.string(), text);
-}
-
 Row flyOne(const Options& options, int index, std::mutex& refine_mutex) {
   Row row;
   row.index = index;
@@ -100,10 +96,10 @@ Row flyOne(const Options& options, int index, std::mutex& refine_mutex) {
     const std::filesystem::path failures = std::filesystem::path(options.out) / "failures";
     std::filesystem::create_directories(failures);
     const std::string stem = "run-" + std::to_string(index);
-    writeText(failures / (stem + ".textproto"), row.scenario.text);
-    if (!json.empty()) writeText(failures / (stem + ".run.json"), json);
-    writeText(failures / (stem + ".txt"),
-              row.error.empty() ? row.verdict.summary() + "\n" : row.error + "\n");
+    igmpc::writeTextFile((failures / (stem + ".textproto")).string(), row.scenario.text);
+    if (!json.empty()) igmpc::writeTextFile((failures / (stem + ".run.json")).string(), json);
+    igmpc::writeTextFile((failures / (stem + ".txt")).string(),
+                         row.error.empty() ? row.verdict.summary() + "\n" : row.error + "\n");
   }
   return row;
 }
@@ -285,9 +281,9 @@ int main(int argc, char** argv) {
   for (std::thread& thread : threads) thread.join();
 
   const std::filesystem::path out(options.out);
-  writeText(out / "stress.csv", csvOf(rows));
+  igmpc::writeTextFile((out / "stress.csv").string(), csvOf(rows));
   const std::string summary = summaryOf(rows, options);
-  writeText(out / "stress.md", summary);
+  igmpc::writeTextFile((out / "stress.md").string(), summary);
   std::fputs(summary.c_str(), stdout);
   return unclean.load() == 0 ? 0 : 1;
 }

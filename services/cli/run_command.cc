@@ -53,8 +53,6 @@ struct RunRequest {
 
 using Seconds = std::chrono::duration<double>;
 
-ScenarioOverrides overridesOf(const RunRequest& request) { return request.overrides.overrides(); }
-
 std::unique_ptr<GeolocationRefiner> makeRefiner(const Scenario& scenario) {
   const auto* mission = std::get_if<GeolocationMissionConfig>(&scenario.mission);
   if (mission == nullptr || !mission->planner.refine) return nullptr;
@@ -142,9 +140,9 @@ void run(const RunRequest& request) {
   RecordProvenance provenance;
   try {
     const std::string path = resolveShippedPath(request.scenario_path);
-    scenario = applyOverrides(loadScenario(path), overridesOf(request));
+    scenario = applyOverrides(loadScenario(path), request.overrides.overrides());
     provenance = recordProvenance(path, readInputFile(path, kMaxScenarioBytes, "a scenario"),
-                                  overridesText(overridesOf(request)));
+                                  overridesText(request.overrides.overrides()));
   } catch (const ScenarioError& error) {
     throw CommandFailure(2, error.what());
   } catch (const InputFileError& error) {

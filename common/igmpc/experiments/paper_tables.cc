@@ -78,6 +78,20 @@ std::string meanWithError(const std::vector<double>& values, const char* pattern
   return format(pattern, average) + " ± " + format(pattern, error);
 }
 
+/// A table's ratio against the horizon, one series per column, with the greedy line at 1:
+/// `ratio` names the ratio on the axis ("R = Trc / Trc(greedy)"), `symbol` its letter.
+LineChart ratioChart(const std::string& title, const std::string& symbol, const std::string& ratio,
+                     std::vector<LineSeries> series) {
+  LineChart chart;
+  chart.title = title;
+  chart.x_label = "horizon N (0 = fixed, 1 = greedy)";
+  chart.y_label = ratio;
+  chart.series = std::move(series);
+  chart.reference_y = 1.0;
+  chart.reference_label = symbol + " = 1";
+  return chart;
+}
+
 /// Keeps the first `count` options of every robot (Nw of the tables).
 template <typename Options>
 void keepOptions(Options* options, std::size_t count, const std::string& what) {
@@ -343,14 +357,8 @@ void runTable2(const ExperimentOptions& options) {
       violationText(fixed) + ", mean targets observed " + format("%.1f", fixed_observed) + " of " +
       std::to_string(base->targets.size()) + ".";
 
-  LineChart chart;
-  chart.title = "Table 2: Ratio against N";
-  chart.x_label = "horizon N (0 = fixed, 1 = greedy)";
-  chart.y_label = "Ratio = Info / Info(greedy)";
-  chart.series = series;
-  chart.reference_y = 1.0;
-  chart.reference_label = "Ratio = 1";
-  const std::string ratio_svg = lineChartSvg(chart);
+  const std::string ratio_svg = lineChartSvg(
+      ratioChart("Table 2: Ratio against N", "Ratio", "Ratio = Info / Info(greedy)", series));
   writeTextFile(options.out + "/ratio_vs_horizon.svg", ratio_svg);
 
   std::vector<ReportFigure> figures{{"Ratio against N at each Loop", ratio_svg}};
@@ -524,13 +532,8 @@ void runTable1(const ExperimentOptions& options) {
   std::vector<LineSeries> reference_series;
   const ReportTable reference_table =
       trcTable(6, "P linearised at the true state along the same paths", &reference_series);
-  LineChart chart;
-  chart.title = "Table 1: R against N per process-noise level";
-  chart.x_label = "horizon N (0 = fixed, 1 = greedy)";
-  chart.y_label = "R = Trc / Trc(greedy)";
-  chart.series = series;
-  chart.reference_y = 1.0;
-  chart.reference_label = "R = 1";
+  LineChart chart = ratioChart("Table 1: R against N per process-noise level", "R",
+                               "R = Trc / Trc(greedy)", series);
   const std::string ratio_svg = lineChartSvg(chart);
   writeTextFile(options.out + "/ratio_vs_horizon.svg", ratio_svg);
   chart.title = "Table 1: R against N, P linearised at the true state";

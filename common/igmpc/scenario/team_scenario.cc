@@ -21,12 +21,6 @@ std::string format(const char* pattern, Args... args) {
 std::string TeamScenario::validate() const {
   if (uavs < 1) return "uavs: must be >= 1, got " + std::to_string(uavs);
   if (targets < 1) return "targets: must be >= 1, got " + std::to_string(targets);
-  if (steps < 1) return "steps: must be >= 1, got " + std::to_string(steps);
-  if (strategy != "mpc" && strategy != "greedy" && strategy != "fixed" && strategy != "random") {
-    return "strategy: expected mpc, greedy, fixed or random, got '" + strategy + "'";
-  }
-  if (horizon < 1 || horizon > 12)
-    return "horizon: must be in [1, 12], got " + std::to_string(horizon);
   if (options < 1 || options > 3)
     return "options: must be in [1, 3], got " + std::to_string(options);
   return {};

@@ -17,7 +17,8 @@ struct TeamScenario {
   int horizon = 1;                  ///< N for mpc, in [1, 12].
   int options = 3;                  ///< Roll options per UAV, the first K of {0, -30, 30} deg.
 
-  /// Empty if valid, else the first bad field and why.
+  /// Empty if the generator can write this team, else the first bad field and why; the steps,
+  /// strategy and horizon are checked by the loader (parseScenario) like any file's.
   std::string validate() const;
 };
 

@@ -135,26 +135,22 @@ std::optional<int> parseCommandLine(CLI::App& app, int argc, char** argv) {
   return std::nullopt;
 }
 
-ScenarioOverrides runtimeOverrides(const RuntimeFlags& flags) {
-  return flags.overrides.overrides();
-}
-
 Scenario loadRuntimeScenario(const RuntimeFlags& flags) {
   // A relative path missing from here may be a shipped scenario (shipped_files.h).
   return applyOverrides(loadScenario(resolveShippedPath(flags.scenario_path)),
-                        runtimeOverrides(flags));
+                        flags.overrides.overrides());
 }
 
 RecordProvenance runtimeProvenance(const RuntimeFlags& flags) {
   const std::string path = resolveShippedPath(flags.scenario_path);
   return recordProvenance(path, readInputFile(path, kMaxScenarioBytes, "a scenario"),
-                          overridesText(runtimeOverrides(flags)));
+                          overridesText(flags.overrides.overrides()));
 }
 
 std::uint64_t missionTag(const RuntimeFlags& flags) {
   const std::string text =
       readInputFile(resolveShippedPath(flags.scenario_path), kMaxScenarioBytes, "a scenario");
-  return dds::missionTag(text, overridesText(runtimeOverrides(flags)), flags.run_id);
+  return dds::missionTag(text, overridesText(flags.overrides.overrides()), flags.run_id);
 }
 
 FastDdsOptions fastDdsOptions(const RuntimeFlags& flags, const std::string& participant_name) {

@@ -52,9 +52,6 @@ void addRuntimeFlags(CLI::App& app, RuntimeFlags& flags, const std::string& prog
 /// (printed on stderr; the exit-code convention of README.md); std::nullopt to go on.
 std::optional<int> parseCommandLine(CLI::App& app, int argc, char** argv);
 
-/// The override flags given, as ScenarioOverrides.
-ScenarioOverrides runtimeOverrides(const RuntimeFlags& flags);
-
 /// The scenario with the override flags applied. Throws ScenarioError.
 Scenario loadRuntimeScenario(const RuntimeFlags& flags);
 
