@@ -9,9 +9,9 @@ add_library(igmpc_agent_node
 )
 target_include_directories(igmpc_agent_node PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(igmpc_agent_node
-  PUBLIC igmpc::dds igmpc::core igmpc_node_report
+  PUBLIC igmpc::dds igmpc::runtime igmpc::core
   PRIVATE igmpc::report nlohmann_json::nlohmann_json $<BUILD_INTERFACE:igmpc_warnings>)
 
 add_executable(igmpc-agent main.cc)
-target_link_libraries(igmpc-agent PRIVATE igmpc_agent_node igmpc::dds_cli igmpc::scenario
+target_link_libraries(igmpc-agent PRIVATE igmpc_agent_node igmpc::runtime_cli igmpc::scenario
                       igmpc_warnings)

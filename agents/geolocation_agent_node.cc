@@ -6,16 +6,16 @@
 #include <nlohmann/json.hpp>
 
 #include "igmpc/core/error.h"
-#include "igmpc/dds/contribution_ledger.h"
-#include "igmpc/dds/heartbeat_sender.h"
-#include "igmpc/dds/mission_identity.h"
-#include "igmpc/dds/mission_ids.h"
-#include "igmpc/dds/peak_memory.h"
-#include "igmpc/dds/startup_rejoin.h"
-#include "igmpc/dds/stop_signal.h"
 #include "igmpc/logging.h"
 #include "igmpc/mission/geolocation_step.h"
 #include "igmpc/report/text_file.h"
+#include "igmpc/runtime/contribution_ledger.h"
+#include "igmpc/runtime/heartbeat_sender.h"
+#include "igmpc/runtime/mission_identity.h"
+#include "igmpc/runtime/mission_ids.h"
+#include "igmpc/runtime/peak_memory.h"
+#include "igmpc/runtime/startup_rejoin.h"
+#include "igmpc/runtime/stop_signal.h"
 
 namespace igmpc::runtime {
 namespace {
@@ -52,7 +52,7 @@ std::string AgentNodeOptions::validate() const {
   }
   if (!(simulator_timeout_seconds > 0.0)) return "simulator_timeout_seconds: must be > 0";
   if (std::string error =
-          dds::checkLivenessTimings(heartbeat_period_seconds, liveliness_timeout_seconds);
+          runtime::checkLivenessTimings(heartbeat_period_seconds, liveliness_timeout_seconds);
       !error.empty()) {
     return error;
   }
@@ -60,7 +60,7 @@ std::string AgentNodeOptions::validate() const {
 }
 
 GeolocationAgentNode::GeolocationAgentNode(const GeolocationMissionConfig& config,
-                                           dds::Transport& transport, AgentNodeOptions options)
+                                           runtime::Transport& transport, AgentNodeOptions options)
     : config_(config),
       options_(options),
       index_(uavIndex(config, options.robot)),
@@ -68,7 +68,7 @@ GeolocationAgentNode::GeolocationAgentNode(const GeolocationMissionConfig& confi
       fallback_planner_(planner_config_),
       random_(MissionSeeds::from(config.seed).planner ^
               (0x9e3779b97f4a7c15ULL * static_cast<std::uint64_t>(options.robot.value + 1))),
-      endpoint_(transport, dds::missionIds(config)),
+      endpoint_(transport, runtime::missionIds(config)),
       peers_(options.liveliness_timeout_seconds),
       local_belief_(initialGeolocationBelief(config)) {
   if (const std::string error = options_.validate(); !error.empty()) {
@@ -78,34 +78,34 @@ GeolocationAgentNode::GeolocationAgentNode(const GeolocationMissionConfig& confi
 }
 
 bool GeolocationAgentNode::coordinatorLive() const {
-  return peers_.live(dds::Role::kCoordinator, RobotId(-1), Clock::now(),
+  return peers_.live(runtime::Role::kCoordinator, RobotId(-1), Clock::now(),
                      options_.liveliness_timeout_seconds);
 }
 
-void GeolocationAgentNode::handle(const dds::Sample& sample) {
+void GeolocationAgentNode::handle(const runtime::Sample& sample) {
   const RobotId own = options_.robot;
-  if (const auto* heartbeat = std::get_if<dds::HeartbeatSample>(&sample)) {
-    dds::reportRival(peers_.record(*heartbeat, Clock::now()), *heartbeat,
-                     "agent " + std::to_string(own.value));
+  if (const auto* heartbeat = std::get_if<runtime::HeartbeatSample>(&sample)) {
+    runtime::reportRival(peers_.record(*heartbeat, Clock::now()), *heartbeat,
+                         "agent " + std::to_string(own.value));
     // Another live agent for this very robot: the first to be heard holds it (run() refuses
     // to start while one does).
-    if (heartbeat->role == dds::Role::kAgent && heartbeat->robot == own &&
-        heartbeat->instance != dds::processInstance() &&
-        heartbeat->state != dds::NodeState::kFinished &&
-        heartbeat->state != dds::NodeState::kStopping && !rival_) {
+    if (heartbeat->role == runtime::Role::kAgent && heartbeat->robot == own &&
+        heartbeat->instance != runtime::processInstance() &&
+        heartbeat->state != runtime::NodeState::kFinished &&
+        heartbeat->state != runtime::NodeState::kStopping && !rival_) {
       rival_ = *heartbeat;
     }
-  } else if (const auto* clock = std::get_if<dds::StepClockSample>(&sample)) {
+  } else if (const auto* clock = std::get_if<runtime::StepClockSample>(&sample)) {
     clock_step_ = std::max(clock_step_, clock->step);
-  } else if (const auto* pose = std::get_if<dds::UavPoseSample>(&sample)) {
+  } else if (const auto* pose = std::get_if<runtime::UavPoseSample>(&sample)) {
     if (pose->robot != own) return;
     poses_[pose->step] = pose->pose;
     pose_arrivals_.try_emplace(pose->step, Clock::now());
-  } else if (const auto* camera = std::get_if<dds::CameraObservationsSample>(&sample)) {
+  } else if (const auto* camera = std::get_if<runtime::CameraObservationsSample>(&sample)) {
     if (camera->robot == own) observations_[camera->step] = camera->observations;
-  } else if (const auto* fused = std::get_if<dds::FusedEstimateSample>(&sample)) {
+  } else if (const auto* fused = std::get_if<runtime::FusedEstimateSample>(&sample)) {
     fused_[fused->step] = fused->belief;
-  } else if (const auto* plan = std::get_if<dds::PlanSample>(&sample)) {
+  } else if (const auto* plan = std::get_if<runtime::PlanSample>(&sample)) {
     if (plan->robot != own) return;
     if (plan->step < finished_plans_before_) {
       ++report_.late_plans;
@@ -125,8 +125,8 @@ void GeolocationAgentNode::drainInbox() {
 template <typename Done>
 bool GeolocationAgentNode::waitFor(Done done, Clock::time_point until) {
   while (!done()) {
-    if (dds::stopRequested() || Clock::now() >= until) return false;
-    if (auto sample = endpoint_.next(std::min(until, Clock::now() + dds::kPollPeriod))) {
+    if (runtime::stopRequested() || Clock::now() >= until) return false;
+    if (auto sample = endpoint_.next(std::min(until, Clock::now() + runtime::kPollPeriod))) {
       handle(*sample);
     }
   }
@@ -134,7 +134,7 @@ bool GeolocationAgentNode::waitFor(Done done, Clock::time_point until) {
 }
 
 Clock::time_point GeolocationAgentNode::planDeadline(Clock::time_point pose_arrival) const {
-  if (options_.mode == dds::StepMode::kRealTime) {
+  if (options_.mode == runtime::StepMode::kRealTime) {
     return pose_arrival + durationOf(options_.real_time_plan_fraction * config_.step_seconds);
   }
   if (coordinatorLive()) return pose_arrival + durationOf(options_.plan_timeout_seconds);
@@ -153,7 +153,7 @@ void GeolocationAgentNode::publishContributions(int step) {
   // estimate is on its way, or was lost while this process was hung (a reader keeps only the
   // last few), so give it a liveliness timeout, not the plan timeout.
   Clock::time_point until = planDeadline(arrival);
-  if (options_.mode == dds::StepMode::kRealTime) {
+  if (options_.mode == runtime::StepMode::kRealTime) {
     until = arrival + durationOf(0.3 * config_.step_seconds);
   } else if (catching_up_) {
     until = arrival + durationOf(options_.absent_coordinator_seconds);
@@ -164,7 +164,7 @@ void GeolocationAgentNode::publishContributions(int step) {
   catching_up_ = false;
   if (have_estimate) {
     local_belief_ = fused_.at(step - 1);
-  } else if (!dds::stopRequested()) {
+  } else if (!runtime::stopRequested()) {
     record.fused_estimate = false;
     log()->warn("agent {}: no fused estimate of step {}; contributions linearised at own belief",
                 options_.robot.value, step - 1);
@@ -177,15 +177,15 @@ void GeolocationAgentNode::publishObservationsOf(int step, AgentStepRecord* reco
   const UavPose& pose = poses_.at(step);
   const RobotStepOutput output =
       robotStepOutput(camera, pose, local_belief_, observations_.at(step));
-  const std::int64_t first = dds::firstSequenceNumber(step);
+  const std::int64_t first = runtime::firstSequenceNumber(step);
   std::int64_t next = first;
   for (const InformationContribution& contribution : output.contributions) {
-    endpoint_.publish(dds::ContributionSample{next++, contribution});
+    endpoint_.publish(runtime::ContributionSample{next++, contribution});
   }
   for (const CameraObservation& detection : output.detections) {
-    endpoint_.publish(dds::DetectionSample{next++, detection, pose});
+    endpoint_.publish(runtime::DetectionSample{next++, detection, pose});
   }
-  endpoint_.publish(dds::StepReportSample{options_.robot, step, first, next});
+  endpoint_.publish(runtime::StepReportSample{options_.robot, step, first, next});
   log()->debug("agent {}: step {}: published {} contributions and {} detections",
                options_.robot.value, step, output.contributions.size(), output.detections.size());
   record->contributions = static_cast<int>(output.contributions.size());
@@ -203,12 +203,12 @@ double GeolocationAgentNode::fallbackRoll(int step, AgentStepRecord* record) {
   const Objective objective =
       objectiveAt(config_.objective_schedule, MatrixKind::kInformation, step);
   const Deadline deadline =
-      options_.mode == dds::StepMode::kRealTime
+      options_.mode == runtime::StepMode::kRealTime
           ? Deadline::in(std::max(
                 0.01, (1.0 - options_.real_time_plan_fraction) * config_.step_seconds * 0.5))
           : Deadline::in(config_.planner.deadline_seconds);
   const GeolocationPlanningResult result = fallback_planner_.plan(
-      poses, belief, objective, random_, deadline.cancelledBy(dds::stopFlag()));
+      poses, belief, objective, random_, deadline.cancelledBy(runtime::stopFlag()));
   const double roll = fallback_planner_.firstControls(result, poses).front();
   record->feasible = fallback_planner_.feasibleStep(poses, belief, {roll});
   record->fallback = true;
@@ -253,21 +253,21 @@ int GeolocationAgentNode::catchUp(int k) {
 
 AgentReport GeolocationAgentNode::run() {
   started_ = Clock::now();
-  for (dds::Topic topic :
-       {dds::Topic::kStepClock, dds::Topic::kUavPose, dds::Topic::kCameraObservations,
-        dds::Topic::kFusedEstimate, dds::Topic::kPlan, dds::Topic::kHeartbeat}) {
+  for (runtime::Topic topic :
+       {runtime::Topic::kStepClock, runtime::Topic::kUavPose, runtime::Topic::kCameraObservations,
+        runtime::Topic::kFusedEstimate, runtime::Topic::kPlan, runtime::Topic::kHeartbeat}) {
     endpoint_.subscribe(topic);
   }
-  for (dds::Topic topic : {dds::Topic::kContribution, dds::Topic::kDetection,
-                           dds::Topic::kStepReport, dds::Topic::kCommand}) {
+  for (runtime::Topic topic : {runtime::Topic::kContribution, runtime::Topic::kDetection,
+                               runtime::Topic::kStepReport, runtime::Topic::kCommand}) {
     endpoint_.advertise(topic);
   }
-  dds::HeartbeatSender heartbeat(
+  runtime::HeartbeatSender heartbeat(
       endpoint_.transport(),
-      {dds::Role::kAgent, options_.robot, 0, dds::NodeState::kRunning, config_.name},
+      {runtime::Role::kAgent, options_.robot, 0, runtime::NodeState::kRunning, config_.name},
       options_.heartbeat_period_seconds);
   log()->info("agent {}: {} in {} mode", options_.robot.value, config_.name,
-              dds::stepModeName(options_.mode));
+              runtime::stepModeName(options_.mode));
 
   // A finished simulator still heartbeats until its peers are done; only silence or a stop
   // means it is gone.
@@ -279,11 +279,12 @@ AgentReport GeolocationAgentNode::run() {
   // hears the simulator and the coordinator: discovery of one pair can take seconds under packet
   // loss), later after a restart (the clock is durable).
   auto connected = [&] {
-    return peers_.seen(dds::Role::kSimulator) && peers_.seen(dds::Role::kCoordinator);
+    return peers_.seen(runtime::Role::kSimulator) && peers_.seen(runtime::Role::kCoordinator);
   };
   // Connected only after a claim window: a heartbeat of another live agent for this robot
   // would be heard within it (every process's heartbeats come each period).
-  const auto claim_window = durationOf(2.0 * options_.heartbeat_period_seconds) + dds::kPollPeriod;
+  const auto claim_window =
+      durationOf(2.0 * options_.heartbeat_period_seconds) + runtime::kPollPeriod;
   std::optional<Clock::time_point> connected_at;
   auto clockStarted = [&] {
     if (connected()) {
@@ -292,9 +293,9 @@ AgentReport GeolocationAgentNode::run() {
     }
     return clock_step_ >= 0;
   };
-  dds::StartupRejoin rejoin(endpoint_.transport(), options_.rejoin_after_seconds);
+  runtime::StartupRejoin rejoin(endpoint_.transport(), options_.rejoin_after_seconds);
   const std::string name = "agent " + std::to_string(options_.robot.value);
-  while (!clockStarted() && !dds::stopRequested() && !simulatorGone()) {
+  while (!clockStarted() && !runtime::stopRequested() && !simulatorGone()) {
     waitFor(clockStarted, Clock::now() + std::chrono::seconds(1));
     if (clock_step_ < 0) rejoin.check(connected(), name);
   }
@@ -325,7 +326,7 @@ AgentReport GeolocationAgentNode::run() {
     // The data of step k, unless the simulator is past it: this process was hung or cut off, and
     // the steps simulated without it are gone (after a rejoin their poses may be, too).
     bool ready = false;
-    while (!ready && !dds::stopRequested() && !simulatorGone()) {
+    while (!ready && !runtime::stopRequested() && !simulatorGone()) {
       drainInbox();
       if (clock_step_ > k) k = catchUp(k);
       ready = waitFor([&] { return haveStepData(k) || clock_step_ > k; },
@@ -333,12 +334,12 @@ AgentReport GeolocationAgentNode::run() {
               haveStepData(k);
     }
     if (!ready) break;
-    heartbeat.update(k, dds::NodeState::kRunning);
+    heartbeat.update(k, runtime::NodeState::kRunning);
     report_.steps.push_back({});
     AgentStepRecord& record = report_.steps.back();
     record.step = k;
     if (k > 0) publishContributions(k);
-    if (dds::stopRequested()) break;
+    if (runtime::stopRequested()) break;
     if (k == config_.steps) {
       report_.steps_done = k;
       break;
@@ -347,7 +348,7 @@ AgentReport GeolocationAgentNode::run() {
     // The plan of step k, or the fallback.
     const Clock::time_point arrival = pose_arrivals_.at(k);
     bool have_plan = false;
-    while (!dds::stopRequested()) {
+    while (!runtime::stopRequested()) {
       // Re-evaluated while waiting: the coordinator may appear or vanish meanwhile.
       const Clock::time_point deadline = planDeadline(arrival);
       if (waitFor([&] { return plans_.contains(k); },
@@ -360,7 +361,7 @@ AgentReport GeolocationAgentNode::run() {
       // have been lost meanwhile. The next step rejoins.
       if (clock_step_ > k) break;
     }
-    if (dds::stopRequested()) break;
+    if (runtime::stopRequested()) break;
     finished_plans_before_ = k + 1;
     if (!have_plan && clock_step_ > k) {
       record.late = true;
@@ -369,7 +370,7 @@ AgentReport GeolocationAgentNode::run() {
     }
     const double roll = have_plan ? plans_.at(k).front() : fallbackRoll(k, &record);
     record.roll = roll;
-    endpoint_.publish(dds::CommandSample{options_.robot, k, roll, !have_plan});
+    endpoint_.publish(runtime::CommandSample{options_.robot, k, roll, !have_plan});
     // Forget what no later step needs.
     plans_.erase(plans_.begin(), plans_.upper_bound(k));
     if (fused_.size() > 4) fused_.erase(fused_.begin(), fused_.lower_bound(k - 2));
@@ -381,9 +382,9 @@ AgentReport GeolocationAgentNode::run() {
   }
   report_.completed = report_.steps_done == config_.steps && !report_.steps.empty() &&
                       report_.steps.back().step == config_.steps;
-  report_.stopped = dds::stopRequested();
-  heartbeat.update(report_.steps_done,
-                   report_.completed ? dds::NodeState::kFinished : dds::NodeState::kStopping);
+  report_.stopped = runtime::stopRequested();
+  heartbeat.update(report_.steps_done, report_.completed ? runtime::NodeState::kFinished
+                                                         : runtime::NodeState::kStopping);
   // The coordinator must receive the last contributions before this writer goes away.
   // (A stopped agent does not wait long: its peers are stopping too.)
   report_.finish(endpoint_, peers_, std::chrono::milliseconds(10000));

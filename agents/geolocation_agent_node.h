@@ -7,20 +7,20 @@
 #include <string>
 #include <vector>
 
-#include "igmpc/dds/node_endpoint.h"
-#include "igmpc/dds/peer_table.h"
-#include "igmpc/dds/step_mode.h"
-#include "igmpc/dds/transport.h"
 #include "igmpc/mission/geolocation_mission.h"
 #include "igmpc/planning/geolocation_planner.h"
+#include "igmpc/runtime/node_endpoint.h"
 #include "igmpc/runtime/node_report.h"
+#include "igmpc/runtime/peer_table.h"
+#include "igmpc/runtime/step_mode.h"
+#include "igmpc/runtime/transport.h"
 
 namespace igmpc::runtime {
 
 /// Timing and identity of one agent process.
 struct AgentNodeOptions {
   RobotId robot;
-  dds::StepMode mode = dds::StepMode::kLockstep;
+  runtime::StepMode mode = runtime::StepMode::kLockstep;
   /// Lockstep with a live coordinator: wait this long for the step's plan before falling back [s].
   double plan_timeout_seconds = 100.0;
   /// With no live coordinator: fall back this long after the step's pose arrived [s].
@@ -35,7 +35,7 @@ struct AgentNodeOptions {
   double liveliness_timeout_seconds = 10.0;
   double heartbeat_period_seconds = 0.25;
   /// Before the mission starts, rejoin the domain when a needed peer is not heard after this
-  /// long [s] (dds::StartupRejoin); 0: never.
+  /// long [s] (runtime::StartupRejoin); 0: never.
   double rejoin_after_seconds = 15.0;
 
   std::string validate() const;
@@ -76,13 +76,13 @@ struct AgentReport : NodeReport {
 /// coordinator it also fuses its own contributions, so its belief and no-go zones still evolve.
 class GeolocationAgentNode {
  public:
-  GeolocationAgentNode(const GeolocationMissionConfig& config, dds::Transport& transport,
+  GeolocationAgentNode(const GeolocationMissionConfig& config, runtime::Transport& transport,
                        AgentNodeOptions options);
 
   AgentReport run();
 
  private:
-  void handle(const dds::Sample& sample);
+  void handle(const runtime::Sample& sample);
   /// Handles every sample already received, without waiting.
   void drainInbox();
   /// Handles samples until `done()` or `until`; false if it stopped for another reason.
@@ -107,8 +107,8 @@ class GeolocationAgentNode {
   GeolocationPlannerConfig planner_config_;
   GeolocationPlanner fallback_planner_;
   std::mt19937_64 random_;
-  dds::NodeEndpoint endpoint_;
-  dds::PeerTable peers_;
+  runtime::NodeEndpoint endpoint_;
+  runtime::PeerTable peers_;
   Clock::time_point started_;
   Clock::time_point joined_;  // when it heard the simulator's clock
 
@@ -123,7 +123,7 @@ class GeolocationAgentNode {
   GeolocationBelief local_belief_;
   int clock_step_ = -1;  // the simulator's latest step (-1: not heard yet)
   /// The first heartbeat of another live agent for this robot (a second process started for it).
-  std::optional<dds::HeartbeatSample> rival_;
+  std::optional<runtime::HeartbeatSample> rival_;
   bool catching_up_ = false;
   int latest_plan_step_ = -1;  // the newest step a plan of the coordinator arrived for  // joined
                                // late or found behind: the next step must not wait long

@@ -5,8 +5,8 @@
 
 #include "agents/geolocation_agent_node.h"
 #include "agents/splam_agent_node.h"
-#include "igmpc/dds/cli/runtime_flags.h"
 #include "igmpc/dds/fastdds_transport.h"
+#include "igmpc/runtime_cli/runtime_flags.h"
 #include "igmpc/scenario/run_record_io.h"
 
 int main(int argc, char** argv) {
@@ -16,8 +16,8 @@ int main(int argc, char** argv) {
       "contributions to the coordinator and forwards its plan as commands, falling back to its "
       "own greedy plan when no plan comes in time. SPLAM: runs its own EKF-SLAM and planner and "
       "writes DIR/run.json."};
-  dds::RuntimeFlags flags;
-  dds::addRuntimeFlags(app, flags, "igmpc-agent");
+  runtime::RuntimeFlags flags;
+  runtime::addRuntimeFlags(app, flags, "igmpc-agent");
   int robot = -1;
   app.add_option("--robot", robot, "Robot id of the scenario this agent flies")->required();
   runtime::AgentNodeOptions options;
@@ -35,15 +35,15 @@ int main(int argc, char** argv) {
   app.add_option("--liveliness-timeout", options.liveliness_timeout_seconds,
                  "A process silent for this long is not live [s]")
       ->capture_default_str();
-  if (const std::optional<int> code = dds::parseCommandLine(app, argc, argv)) return *code;
+  if (const std::optional<int> code = runtime::parseCommandLine(app, argc, argv)) return *code;
 
-  return dds::runProcess(flags, [&] {
-    const Scenario scenario = dds::loadRuntimeScenario(flags);
+  return runtime::runProcess(flags, [&] {
+    const Scenario scenario = runtime::loadRuntimeScenario(flags);
     options.robot = RobotId(robot);
-    options.mode = dds::stepMode(flags);
+    options.mode = runtime::stepMode(flags);
     options.rejoin_after_seconds = flags.rejoin_after_seconds;
     dds::FastDdsTransport transport(
-        dds::fastDdsOptions(flags, "igmpc-agent-" + std::to_string(robot)));
+        runtime::fastDdsOptions(flags, "igmpc-agent-" + std::to_string(robot)));
     const std::filesystem::path out(flags.out);
     const std::string report_file = "agent-" + std::to_string(robot) + ".json";
     if (const auto* geolocation = std::get_if<GeolocationMissionConfig>(&scenario.mission)) {
@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
     }
     runtime::SplamAgentNode node(std::get<SplamMissionConfig>(scenario.mission), transport,
                                  options);
-    const RecordProvenance provenance = dds::runtimeProvenance(flags);
+    const RecordProvenance provenance = runtime::runtimeProvenance(flags);
     const runtime::AgentReport report = node.run();
     if (!flags.out.empty()) {
       runtime::writeAgentReport(report, out / report_file);

@@ -6,11 +6,11 @@
 #include <vector>
 
 #include "agents/geolocation_agent_node.h"
-#include "igmpc/dds/node_endpoint.h"
-#include "igmpc/dds/peer_table.h"
-#include "igmpc/dds/transport.h"
 #include "igmpc/mission/mission_record.h"
 #include "igmpc/mission/splam_mission.h"
+#include "igmpc/runtime/node_endpoint.h"
+#include "igmpc/runtime/peer_table.h"
+#include "igmpc/runtime/transport.h"
 
 namespace igmpc::runtime {
 
@@ -22,7 +22,7 @@ namespace igmpc::runtime {
 /// run record equals `igmpc run`'s.
 class SplamAgentNode {
  public:
-  SplamAgentNode(const SplamMissionConfig& config, dds::Transport& transport,
+  SplamAgentNode(const SplamMissionConfig& config, runtime::Transport& transport,
                  AgentNodeOptions options);
 
   AgentReport run();
@@ -30,15 +30,15 @@ class SplamAgentNode {
   const MissionRecord& record() const { return record_; }
 
  private:
-  void handle(const dds::Sample& sample);
+  void handle(const runtime::Sample& sample);
   template <typename Done>
   bool waitFor(Done done, Clock::time_point until);
   bool simulatorGone() const;
 
   const SplamMissionConfig& config_;
   AgentNodeOptions options_;
-  dds::NodeEndpoint endpoint_;
-  dds::PeerTable peers_;
+  runtime::NodeEndpoint endpoint_;
+  runtime::PeerTable peers_;
   Clock::time_point started_;
   std::map<int, PlanarPose> truths_;
   std::map<int, std::vector<RangeBearingObservation>> observations_;

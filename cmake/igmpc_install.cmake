@@ -12,8 +12,10 @@
 #   logging    igmpc::logging                               spdlog
 #   scenario   igmpc::scenario                              core, report, Protobuf
 #   refine     igmpc::refine                                core, logging, Ipopt (pkg-config)
-#   dds        igmpc::dds (the Fast DDS adapter)            core, logging, report, Threads, Fast DDS
-#   runtime    igmpc::runtime = igmpc::agent_node,          dds, report, nlohmann_json
+#   runtime    igmpc::runtime (middleware-free runtime)     core, logging, report, Threads,
+#                                                           nlohmann_json
+#   dds        igmpc::dds (the Fast DDS adapter)            runtime, core, logging, report, Fast DDS
+#   nodes      igmpc::nodes = igmpc::agent_node,            dds, runtime, core, report
 #              igmpc::simulator_node, igmpc::coordinator_node
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
@@ -21,7 +23,7 @@ include(CMakePackageConfigHelpers)
 set(IGMPC_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/igmpc)
 set(IGMPC_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/igmpc)
 set(IGMPC_INSTALL_DOCDIR ${CMAKE_INSTALL_DATADIR}/doc/igmpc)
-set(IGMPC_SOURCE_HEADERS ${PROJECT_SOURCE_DIR}/common/igmpc)
+set(IGMPC_SOURCE_HEADERS ${PROJECT_SOURCE_DIR}/common)
 set(IGMPC_EXPORTED_COMPONENTS "")
 
 # igmpc_install_component(NAME TARGETS target... [HEADERS_FROM dir DESTINATION subdir
@@ -53,14 +55,14 @@ endfunction()
 set_target_properties(igmpc_core PROPERTIES EXPORT_NAME core)
 igmpc_install_component(core TARGETS igmpc_core)
 foreach(folder constraints core estimation mission models objectives planning sensors simulation)
-  igmpc_install_headers(${IGMPC_SOURCE_HEADERS}/${folder} igmpc/${folder})
+  igmpc_install_headers(${IGMPC_SOURCE_HEADERS}/core/igmpc/${folder} igmpc/${folder})
 endforeach()
 install(FILES ${IGMPC_GENERATED_INCLUDE_DIR}/igmpc/version.h
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/igmpc COMPONENT development)
 
 set_target_properties(igmpc_report PROPERTIES EXPORT_NAME report)
 igmpc_install_component(report TARGETS igmpc_report)
-igmpc_install_headers(${IGMPC_SOURCE_HEADERS}/report igmpc/report)
+igmpc_install_headers(${IGMPC_SOURCE_HEADERS}/report/igmpc/report igmpc/report)
 
 if(TARGET igmpc_logging)
   set_target_properties(igmpc_logging PROPERTIES EXPORT_NAME logging)
@@ -73,47 +75,49 @@ endif()
 if(TARGET igmpc_scenario)
   set_target_properties(igmpc_scenario PROPERTIES EXPORT_NAME scenario)
   igmpc_install_component(scenario TARGETS igmpc_scenario)
-  igmpc_install_headers(${IGMPC_SOURCE_HEADERS}/scenario igmpc/scenario)
+  igmpc_install_headers(${IGMPC_SOURCE_HEADERS}/scenario/igmpc/scenario igmpc/scenario)
 endif()
 
 if(TARGET igmpc_refine)
   set_target_properties(igmpc_refine PROPERTIES EXPORT_NAME refine)
   igmpc_install_component(refine TARGETS igmpc_refine)
   # The Ipopt adapter's header stays inside the library.
-  igmpc_install_headers(${IGMPC_SOURCE_HEADERS}/refine igmpc/refine
+  igmpc_install_headers(${IGMPC_SOURCE_HEADERS}/refine/igmpc/refine igmpc/refine
                         EXCLUDE refinement_tnlp_internal.h)
 endif()
 
 if(TARGET igmpc_dds)
+  set_target_properties(igmpc_runtime PROPERTIES EXPORT_NAME runtime)
+  igmpc_install_component(runtime TARGETS igmpc_runtime)
+  igmpc_install_headers(${IGMPC_SOURCE_HEADERS}/runtime/igmpc/runtime igmpc/runtime)
+
   # The generated wire types are linked, not installed: no installed header includes them.
   set_target_properties(igmpc_dds PROPERTIES EXPORT_NAME dds)
   set_target_properties(igmpc_dds_types PROPERTIES EXPORT_NAME dds_types)
   igmpc_install_component(dds TARGETS igmpc_dds igmpc_dds_types)
   # The headers that include Fast DDS or the generated types are the adapter's own.
-  igmpc_install_headers(${IGMPC_SOURCE_HEADERS}/dds igmpc/dds
+  igmpc_install_headers(${IGMPC_SOURCE_HEADERS}/dds/igmpc/dds igmpc/dds
                         EXCLUDE datagram_fault_transport.h fastdds_factory.h msg_conversions.h
                                 wire_types.h fault_injector.h)
 
-  add_library(igmpc_runtime INTERFACE)
-  add_library(igmpc::runtime ALIAS igmpc_runtime)
-  target_link_libraries(igmpc_runtime INTERFACE
+  add_library(igmpc_nodes INTERFACE)
+  add_library(igmpc::nodes ALIAS igmpc_nodes)
+  target_link_libraries(igmpc_nodes INTERFACE
                         igmpc_agent_node igmpc_simulator_node igmpc_coordinator_node)
-  set(runtime_include ${CMAKE_INSTALL_INCLUDEDIR}/igmpc/runtime)
+  set(nodes_include ${CMAKE_INSTALL_INCLUDEDIR}/igmpc/nodes)
   foreach(node agent simulator coordinator)
     set_target_properties(igmpc_${node}_node PROPERTIES EXPORT_NAME ${node}_node)
-    target_include_directories(igmpc_${node}_node PUBLIC $<INSTALL_INTERFACE:${runtime_include}>)
+    target_include_directories(igmpc_${node}_node PUBLIC $<INSTALL_INTERFACE:${nodes_include}>)
     add_library(igmpc::${node}_node ALIAS igmpc_${node}_node)
   endforeach()
-  set_target_properties(igmpc_runtime PROPERTIES EXPORT_NAME runtime)
-  set_target_properties(igmpc_node_report PROPERTIES EXPORT_NAME node_report)
-  igmpc_install_component(runtime TARGETS igmpc_runtime igmpc_agent_node igmpc_simulator_node
-                                          igmpc_coordinator_node igmpc_node_report)
-  igmpc_install_headers(${IGMPC_SOURCE_HEADERS}/runtime igmpc/runtime)
+  set_target_properties(igmpc_nodes PROPERTIES EXPORT_NAME nodes)
+  igmpc_install_component(nodes TARGETS igmpc_nodes igmpc_agent_node igmpc_simulator_node
+                                        igmpc_coordinator_node)
   # Included as "agents/...", "simulator/...", "services/coordinator/..." as in the source tree.
-  igmpc_install_headers(${PROJECT_SOURCE_DIR}/agents igmpc/runtime/agents)
-  igmpc_install_headers(${PROJECT_SOURCE_DIR}/simulator igmpc/runtime/simulator)
+  igmpc_install_headers(${PROJECT_SOURCE_DIR}/agents igmpc/nodes/agents)
+  igmpc_install_headers(${PROJECT_SOURCE_DIR}/simulator igmpc/nodes/simulator)
   igmpc_install_headers(${PROJECT_SOURCE_DIR}/services/coordinator
-                        igmpc/runtime/services/coordinator)
+                        igmpc/nodes/services/coordinator)
 endif()
 
 # --- binaries, shipped data, documents -----------------------------------------------------------

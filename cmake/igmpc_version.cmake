@@ -18,9 +18,9 @@ add_custom_target(igmpc_build_info_source
   COMMENT "Build info: version, git commit and tree state"
   VERBATIM)
 add_library(igmpc_build_info STATIC
-            ${PROJECT_SOURCE_DIR}/common/igmpc/build_info/version_line.cc
-            ${PROJECT_SOURCE_DIR}/common/igmpc/build_info/record_provenance.cc
+            ${PROJECT_SOURCE_DIR}/common/build_info/igmpc/build_info/version_line.cc
+            ${PROJECT_SOURCE_DIR}/common/build_info/igmpc/build_info/record_provenance.cc
             ${IGMPC_BUILD_INFO_SOURCE})
 add_dependencies(igmpc_build_info igmpc_build_info_source)
-target_include_directories(igmpc_build_info PUBLIC ${PROJECT_SOURCE_DIR}/common)
-target_link_libraries(igmpc_build_info PRIVATE igmpc_warnings)
+target_include_directories(igmpc_build_info PUBLIC ${PROJECT_SOURCE_DIR}/common/build_info)
+target_link_libraries(igmpc_build_info PUBLIC igmpc_core PRIVATE igmpc_warnings)

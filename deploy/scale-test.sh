@@ -53,7 +53,7 @@ done
 mkdir -p "$out"
 scenario="$out/scenario.textproto"
 
-# The one generator of these scenarios (common/igmpc/scenario/team_scenario.h).
+# The one generator of these scenarios (common/scenario/igmpc/scenario/team_scenario.h).
 "$bin/igmpc" scenario team --uavs "$uavs" --targets "$targets" --steps "$steps" \
   --strategy "$strategy" --horizon "$horizon" --options "$options" --out "$scenario" ||
   { echo "scale-test: cannot generate the scenario with $bin/igmpc" >&2; exit 2; }

@@ -9,8 +9,8 @@ add_library(igmpc_simulator_node
 )
 target_include_directories(igmpc_simulator_node PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_link_libraries(igmpc_simulator_node
-  PUBLIC igmpc::dds igmpc::core igmpc_node_report
+  PUBLIC igmpc::dds igmpc::runtime igmpc::core
   PRIVATE igmpc::report nlohmann_json::nlohmann_json $<BUILD_INTERFACE:igmpc_warnings>)
 
 add_executable(igmpc-simulator main.cc)
-target_link_libraries(igmpc-simulator PRIVATE igmpc_simulator_node igmpc::dds_cli igmpc_warnings)
+target_link_libraries(igmpc-simulator PRIVATE igmpc_simulator_node igmpc::runtime_cli igmpc_warnings)

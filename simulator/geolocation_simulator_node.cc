@@ -6,13 +6,13 @@
 #include <nlohmann/json.hpp>
 
 #include "igmpc/core/error.h"
-#include "igmpc/dds/heartbeat_sender.h"
-#include "igmpc/dds/mission_ids.h"
-#include "igmpc/dds/peak_memory.h"
-#include "igmpc/dds/startup_rejoin.h"
-#include "igmpc/dds/stop_signal.h"
 #include "igmpc/logging.h"
 #include "igmpc/report/text_file.h"
+#include "igmpc/runtime/heartbeat_sender.h"
+#include "igmpc/runtime/mission_ids.h"
+#include "igmpc/runtime/peak_memory.h"
+#include "igmpc/runtime/startup_rejoin.h"
+#include "igmpc/runtime/stop_signal.h"
 
 namespace igmpc::runtime {
 namespace {
@@ -28,7 +28,7 @@ std::string SimulatorNodeOptions::validate() const {
   if (!(start_delay_seconds >= 0.0)) return "start_delay_seconds: must be >= 0";
   if (!(command_timeout_seconds > 0.0)) return "command_timeout_seconds: must be > 0";
   if (std::string error =
-          dds::checkLivenessTimings(heartbeat_period_seconds, liveliness_timeout_seconds);
+          runtime::checkLivenessTimings(heartbeat_period_seconds, liveliness_timeout_seconds);
       !error.empty()) {
     return error;
   }
@@ -37,12 +37,12 @@ std::string SimulatorNodeOptions::validate() const {
 }
 
 GeolocationSimulatorNode::GeolocationSimulatorNode(const GeolocationMissionConfig& config,
-                                                   dds::Transport& transport,
+                                                   runtime::Transport& transport,
                                                    SimulatorNodeOptions options)
     : config_(config),
       options_(options),
       simulator_(geolocationSimulator(config)),
-      endpoint_(transport, dds::missionIds(config)),
+      endpoint_(transport, runtime::missionIds(config)),
       peers_(options.liveliness_timeout_seconds) {
   if (const std::string error = options_.validate(); !error.empty()) {
     throw InvalidArgument("SimulatorNodeOptions: " + error);
@@ -50,13 +50,14 @@ GeolocationSimulatorNode::GeolocationSimulatorNode(const GeolocationMissionConfi
 }
 
 bool GeolocationSimulatorNode::agentLive(RobotId robot) const {
-  return peers_.live(dds::Role::kAgent, robot, Clock::now(), options_.liveliness_timeout_seconds);
+  return peers_.live(runtime::Role::kAgent, robot, Clock::now(),
+                     options_.liveliness_timeout_seconds);
 }
 
-void GeolocationSimulatorNode::handle(const dds::Sample& sample, int current_step) {
-  if (const auto* heartbeat = std::get_if<dds::HeartbeatSample>(&sample)) {
-    dds::reportRival(peers_.record(*heartbeat, Clock::now()), *heartbeat, "simulator");
-  } else if (const auto* command = std::get_if<dds::CommandSample>(&sample)) {
+void GeolocationSimulatorNode::handle(const runtime::Sample& sample, int current_step) {
+  if (const auto* heartbeat = std::get_if<runtime::HeartbeatSample>(&sample)) {
+    runtime::reportRival(peers_.record(*heartbeat, Clock::now()), *heartbeat, "simulator");
+  } else if (const auto* command = std::get_if<runtime::CommandSample>(&sample)) {
     if (command->step < current_step) {
       ++report_.late_commands;
       log()->warn("command of robot {} for step {} arrived after that step was simulated",
@@ -68,7 +69,7 @@ void GeolocationSimulatorNode::handle(const dds::Sample& sample, int current_ste
 }
 
 void GeolocationSimulatorNode::pollOnce(Clock::time_point until, int current_step) {
-  if (auto sample = endpoint_.next(std::min(until, Clock::now() + dds::kPollPeriod))) {
+  if (auto sample = endpoint_.next(std::min(until, Clock::now() + runtime::kPollPeriod))) {
     handle(*sample, current_step);
   }
 }
@@ -87,19 +88,19 @@ void GeolocationSimulatorNode::publishStep(const std::vector<CameraObservation>&
                                            bool finished) {
   const int step = simulator_.step();
   for (std::size_t i = 0; i < config_.uavs.size(); ++i) {
-    endpoint_.publish(dds::UavPoseSample{config_.uavs[i].id, step, simulator_.poses()[i]});
+    endpoint_.publish(runtime::UavPoseSample{config_.uavs[i].id, step, simulator_.poses()[i]});
   }
   if (step > 0) {  // As in runGeolocationMission, nothing is observed at step 0.
     for (const GeolocationUavConfig& uav : config_.uavs) {
-      dds::CameraObservationsSample own{uav.id, step, {}};
+      runtime::CameraObservationsSample own{uav.id, step, {}};
       for (const CameraObservation& observation : observations) {
         if (observation.robot == uav.id) own.observations.push_back(observation);
       }
       endpoint_.publish(own);
     }
   }
-  endpoint_.publish(dds::StepClockSample{step, config_.steps, finished,
-                                         options_.mode == dds::StepMode::kRealTime});
+  endpoint_.publish(runtime::StepClockSample{step, config_.steps, finished,
+                                             options_.mode == runtime::StepMode::kRealTime});
   std::vector<std::vector<double>> poses;
   for (const UavPose& pose : simulator_.poses()) poses.push_back(poseNumbers(pose));
   report_.poses.push_back(poses);
@@ -141,14 +142,14 @@ int GeolocationSimulatorNode::replayJournal(std::vector<CameraObservation>* obse
 }
 
 SimulatorReport GeolocationSimulatorNode::run() {
-  endpoint_.subscribe(dds::Topic::kCommand);
-  endpoint_.subscribe(dds::Topic::kHeartbeat);
-  endpoint_.advertise(dds::Topic::kStepClock);
-  endpoint_.advertise(dds::Topic::kUavPose);
-  endpoint_.advertise(dds::Topic::kCameraObservations);
-  dds::HeartbeatSender heartbeat(
+  endpoint_.subscribe(runtime::Topic::kCommand);
+  endpoint_.subscribe(runtime::Topic::kHeartbeat);
+  endpoint_.advertise(runtime::Topic::kStepClock);
+  endpoint_.advertise(runtime::Topic::kUavPose);
+  endpoint_.advertise(runtime::Topic::kCameraObservations);
+  runtime::HeartbeatSender heartbeat(
       endpoint_.transport(),
-      {dds::Role::kSimulator, RobotId(-1), 0, dds::NodeState::kStarting, config_.name},
+      {runtime::Role::kSimulator, RobotId(-1), 0, runtime::NodeState::kStarting, config_.name},
       options_.heartbeat_period_seconds);
 
   // Wait for the peers, so the lockstep run does not start without them: each must be seen and,
@@ -156,24 +157,24 @@ SimulatorReport GeolocationSimulatorNode::run() {
   // the coordinator), since discovery is per pair and under loss one pair can take seconds more.
   const Clock::time_point startup_deadline =
       Clock::now() + durationOf(options_.startup_timeout_seconds);
-  auto ready = [&](dds::Role role, RobotId robot) {
+  auto ready = [&](runtime::Role role, RobotId robot) {
     return peers_.seen(role, robot) &&
            (!options_.expect_coordinator || peers_.connected(role, robot));
   };
   // Every agent and (if expected) the coordinator passes `test`.
   auto everyone = [&](const auto& test) {
     for (const GeolocationUavConfig& uav : config_.uavs) {
-      if (!test(dds::Role::kAgent, uav.id)) return false;
+      if (!test(runtime::Role::kAgent, uav.id)) return false;
     }
-    return !options_.expect_coordinator || test(dds::Role::kCoordinator, RobotId(-1));
+    return !options_.expect_coordinator || test(runtime::Role::kCoordinator, RobotId(-1));
   };
   auto everyoneSeen = [&] { return everyone(ready); };
   auto everyoneHeard = [&] {
-    return everyone([&](dds::Role role, RobotId robot) { return peers_.seen(role, robot); });
+    return everyone([&](runtime::Role role, RobotId robot) { return peers_.seen(role, robot); });
   };
-  dds::StartupRejoin rejoin(endpoint_.transport(), options_.rejoin_after_seconds);
+  runtime::StartupRejoin rejoin(endpoint_.transport(), options_.rejoin_after_seconds);
   const Clock::time_point earliest_start = Clock::now() + durationOf(options_.start_delay_seconds);
-  while (!dds::stopRequested() && (!everyoneSeen() || Clock::now() < earliest_start) &&
+  while (!runtime::stopRequested() && (!everyoneSeen() || Clock::now() < earliest_start) &&
          Clock::now() < std::max(startup_deadline, earliest_start)) {
     pollOnce(std::min(everyoneSeen() ? earliest_start : startup_deadline,
                       Clock::now() + std::chrono::seconds(1)),
@@ -181,25 +182,25 @@ SimulatorReport GeolocationSimulatorNode::run() {
     rejoin.check(everyoneHeard(), "simulator");
   }
   for (const GeolocationUavConfig& uav : config_.uavs) {
-    if (!peers_.seen(dds::Role::kAgent, uav.id)) {
+    if (!peers_.seen(runtime::Role::kAgent, uav.id)) {
       log()->warn("simulator: agent {} did not appear; its UAV holds its roll", uav.id.value);
-    } else if (!ready(dds::Role::kAgent, uav.id)) {
+    } else if (!ready(runtime::Role::kAgent, uav.id)) {
       log()->warn("simulator: agent {} does not hear the coordinator yet; starting anyway",
                   uav.id.value);
     }
   }
-  if (options_.expect_coordinator && !peers_.seen(dds::Role::kCoordinator)) {
+  if (options_.expect_coordinator && !peers_.seen(runtime::Role::kCoordinator)) {
     log()->warn("simulator: the coordinator did not appear; agents fly on their fallback");
-  } else if (options_.expect_coordinator && !ready(dds::Role::kCoordinator, RobotId(-1))) {
+  } else if (options_.expect_coordinator && !ready(runtime::Role::kCoordinator, RobotId(-1))) {
     log()->warn("simulator: the coordinator does not hear every agent yet; starting anyway");
   }
 
   log()->info("simulator: {} in {} mode, {} UAVs, {} targets, {} steps", config_.name,
-              dds::stepModeName(options_.mode), config_.uavs.size(), config_.targets.size(),
+              runtime::stepModeName(options_.mode), config_.uavs.size(), config_.targets.size(),
               config_.steps);
   // A mission under way (its peers are past step 0): this simulator was restarted. It goes on
   // from its journal, or refuses: starting the world again at step 0 would mix two worlds.
-  const int peer_step = peers_.furthestRunningStep(dds::Role::kSimulator);
+  const int peer_step = peers_.furthestRunningStep(runtime::Role::kSimulator);
   int first_step = 0;
   std::vector<CameraObservation> observations;
   if (!options_.journal_path.empty()) {
@@ -222,21 +223,21 @@ SimulatorReport GeolocationSimulatorNode::run() {
         "journal, going on from step {}",
         first_step - 1, first_step);
   }
-  heartbeat.update(first_step, dds::NodeState::kRunning);
+  heartbeat.update(first_step, runtime::NodeState::kRunning);
   const Clock::time_point start = Clock::now();
   auto step_start = start;
   publishStep(observations, first_step == config_.steps);
   report_.steps_done = first_step;
-  for (int k = first_step; k < config_.steps && !dds::stopRequested(); ++k) {
+  for (int k = first_step; k < config_.steps && !runtime::stopRequested(); ++k) {
     const Clock::time_point tick =
-        options_.mode == dds::StepMode::kLockstep
+        options_.mode == runtime::StepMode::kLockstep
             ? Clock::now() + durationOf(options_.command_timeout_seconds)
             : start + durationOf((k + 1 - first_step) * config_.step_seconds);
-    while (!dds::stopRequested() && Clock::now() < tick) {
-      if (options_.mode == dds::StepMode::kLockstep && commandsComplete(k)) break;
+    while (!runtime::stopRequested() && Clock::now() < tick) {
+      if (options_.mode == runtime::StepMode::kLockstep && commandsComplete(k)) break;
       pollOnce(tick, k);
     }
-    if (dds::stopRequested()) break;
+    if (runtime::stopRequested()) break;
 
     std::vector<double> rolls;
     bool late = false;
@@ -244,7 +245,7 @@ SimulatorReport GeolocationSimulatorNode::run() {
       const RobotId id = config_.uavs[i].id;
       const auto step_commands = commands_.find(k);
       if (step_commands != commands_.end() && step_commands->second.contains(id.value)) {
-        const dds::CommandSample& command = step_commands->second.at(id.value);
+        const runtime::CommandSample& command = step_commands->second.at(id.value);
         rolls.push_back(command.roll);
         report_.fallback_commands += command.fallback ? 1 : 0;
       } else {
@@ -255,7 +256,7 @@ SimulatorReport GeolocationSimulatorNode::run() {
                     k, rolls.back());
       }
     }
-    report_.late_steps += late && options_.mode == dds::StepMode::kRealTime ? 1 : 0;
+    report_.late_steps += late && options_.mode == runtime::StepMode::kRealTime ? 1 : 0;
     commands_.erase(k);
     if (journal_) {
       journal_->append(k, nlohmann::json{{"rolls", rolls},
@@ -273,13 +274,13 @@ SimulatorReport GeolocationSimulatorNode::run() {
     report_.step_wall_seconds.push_back(std::chrono::duration<double>(now - step_start).count());
     step_start = now;
     report_.steps_done = k + 1;
-    heartbeat.update(k + 1, dds::NodeState::kRunning);
+    heartbeat.update(k + 1, runtime::NodeState::kRunning);
     log()->debug("simulator: step {} published", k + 1);
   }
   report_.completed = report_.steps_done == config_.steps;
-  report_.stopped = dds::stopRequested();
-  heartbeat.update(report_.steps_done,
-                   report_.completed ? dds::NodeState::kFinished : dds::NodeState::kStopping);
+  report_.stopped = runtime::stopRequested();
+  heartbeat.update(report_.steps_done, report_.completed ? runtime::NodeState::kFinished
+                                                         : runtime::NodeState::kStopping);
 
   // Keep the transient-local samples available until every peer is done with them.
   if (report_.completed) {
@@ -287,7 +288,7 @@ SimulatorReport GeolocationSimulatorNode::run() {
         Clock::now() + durationOf(options_.finish_timeout_seconds);
     auto peersDone = [&] {
       const Clock::time_point now = Clock::now();
-      if (peers_.live(dds::Role::kCoordinator, RobotId(-1), now,
+      if (peers_.live(runtime::Role::kCoordinator, RobotId(-1), now,
                       options_.liveliness_timeout_seconds)) {
         return false;
       }
@@ -296,7 +297,7 @@ SimulatorReport GeolocationSimulatorNode::run() {
       }
       return true;
     };
-    while (!dds::stopRequested() && !peersDone() && Clock::now() < finish_deadline) {
+    while (!runtime::stopRequested() && !peersDone() && Clock::now() < finish_deadline) {
       pollOnce(finish_deadline, config_.steps);
     }
   }

@@ -7,19 +7,19 @@
 #include <string>
 #include <vector>
 
-#include "igmpc/dds/node_endpoint.h"
-#include "igmpc/dds/peer_table.h"
-#include "igmpc/dds/step_journal.h"
-#include "igmpc/dds/step_mode.h"
-#include "igmpc/dds/transport.h"
 #include "igmpc/mission/geolocation_mission.h"
+#include "igmpc/runtime/node_endpoint.h"
 #include "igmpc/runtime/node_report.h"
+#include "igmpc/runtime/peer_table.h"
+#include "igmpc/runtime/step_journal.h"
+#include "igmpc/runtime/step_mode.h"
+#include "igmpc/runtime/transport.h"
 
 namespace igmpc::runtime {
 
 /// Timing of the simulator process.
 struct SimulatorNodeOptions {
-  dds::StepMode mode = dds::StepMode::kLockstep;
+  runtime::StepMode mode = runtime::StepMode::kLockstep;
   /// Before step 0, wait at most this long for every agent (and the coordinator) [s].
   double startup_timeout_seconds = 60.0;
   /// Before step 0, wait at least this long [s]: time for processes outside the mission (a
@@ -33,15 +33,15 @@ struct SimulatorNodeOptions {
   double liveliness_timeout_seconds = 10.0;
   double heartbeat_period_seconds = 0.25;
   /// Before the mission starts, rejoin the domain when a needed peer is not heard after this
-  /// long [s] (dds::StartupRejoin); 0: never.
+  /// long [s] (runtime::StartupRejoin); 0: never.
   double rejoin_after_seconds = 15.0;
   /// After the last step, keep the samples available until the peers finished, at most [s].
   double finish_timeout_seconds = 30.0;
-  /// Where the simulator persists the rolls it applied, step by step (dds::StepJournal), so that
-  /// a simulator restarted with the same output folder replays the world to where it was and
+  /// Where the simulator persists the rolls it applied, step by step (runtime::StepJournal), so
+  /// that a simulator restarted with the same output folder replays the world to where it was and
   /// goes on (docs/reliability.md). Empty: nowhere, and a restart mid-mission is refused.
   std::string journal_path;
-  /// The mission's tag (dds::missionTag), which names the journal's mission.
+  /// The mission's tag (runtime::missionTag), which names the journal's mission.
   std::uint64_t mission_tag = 0;
 
   /// Empty if valid, else the first bad field and why.
@@ -69,14 +69,14 @@ struct SimulatorReport : NodeReport {
 /// step_seconds. A missing command holds the UAV's roll.
 class GeolocationSimulatorNode {
  public:
-  GeolocationSimulatorNode(const GeolocationMissionConfig& config, dds::Transport& transport,
+  GeolocationSimulatorNode(const GeolocationMissionConfig& config, runtime::Transport& transport,
                            SimulatorNodeOptions options);
 
-  /// Runs the mission to its end or until dds::stopRequested().
+  /// Runs the mission to its end or until runtime::stopRequested().
   SimulatorReport run();
 
  private:
-  void handle(const dds::Sample& sample, int current_step);
+  void handle(const runtime::Sample& sample, int current_step);
   /// Handles at most one sample, waiting until `until` or one poll period at most.
   void pollOnce(Clock::time_point until, int current_step);
   bool commandsComplete(int step) const;
@@ -89,10 +89,10 @@ class GeolocationSimulatorNode {
   const GeolocationMissionConfig& config_;
   SimulatorNodeOptions options_;
   GeolocationSimulator simulator_;
-  dds::NodeEndpoint endpoint_;
-  dds::PeerTable peers_;
-  std::map<int, std::map<int, dds::CommandSample>> commands_;  // step -> robot -> command
-  std::optional<dds::StepJournal> journal_;
+  runtime::NodeEndpoint endpoint_;
+  runtime::PeerTable peers_;
+  std::map<int, std::map<int, runtime::CommandSample>> commands_;  // step -> robot -> command
+  std::optional<runtime::StepJournal> journal_;
   SimulatorReport report_;
 };
 

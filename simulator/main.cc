@@ -5,9 +5,9 @@
 #include <filesystem>
 #include <string>
 
-#include "igmpc/dds/cli/runtime_flags.h"
 #include "igmpc/dds/fastdds_transport.h"
 #include "igmpc/logging.h"
+#include "igmpc/runtime_cli/runtime_flags.h"
 #include "simulator/geolocation_simulator_node.h"
 #include "simulator/splam_simulator_node.h"
 
@@ -16,8 +16,8 @@ int main(int argc, char** argv) {
   CLI::App app{
       "igmpc-simulator: owns the ground truth of a distributed mission, publishes the step clock, "
       "each robot's pose and its observations, and moves the robots with the agents' commands."};
-  dds::RuntimeFlags flags;
-  dds::addRuntimeFlags(app, flags, "igmpc-simulator");
+  runtime::RuntimeFlags flags;
+  runtime::addRuntimeFlags(app, flags, "igmpc-simulator");
   runtime::SimulatorNodeOptions options;
   app.add_option("--startup-timeout", options.startup_timeout_seconds,
                  "Wait at most this long for every agent (and the coordinator) before step 0 [s]")
@@ -39,11 +39,11 @@ int main(int argc, char** argv) {
   app.add_flag("--list-robots", list_robots,
                "Print the mission kind and its robot ids (\"geolocation 0 1\") and exit: what "
                "deploy/launch-local.sh starts agents for");
-  if (const std::optional<int> code = dds::parseCommandLine(app, argc, argv)) return *code;
+  if (const std::optional<int> code = runtime::parseCommandLine(app, argc, argv)) return *code;
   options.expect_coordinator = !no_coordinator;
 
-  return dds::runProcess(flags, [&] {
-    const Scenario scenario = dds::loadRuntimeScenario(flags);
+  return runtime::runProcess(flags, [&] {
+    const Scenario scenario = runtime::loadRuntimeScenario(flags);
     if (list_robots) {
       std::string line = missionKind(scenario);
       if (const auto* geolocation = std::get_if<GeolocationMissionConfig>(&scenario.mission)) {
@@ -56,12 +56,12 @@ int main(int argc, char** argv) {
       std::printf("%s\n", line.c_str());
       return 0;
     }
-    options.mode = dds::stepMode(flags);
+    options.mode = runtime::stepMode(flags);
     options.rejoin_after_seconds = flags.rejoin_after_seconds;
-    const dds::FastDdsOptions transport_options = dds::fastDdsOptions(flags, "igmpc-simulator");
+    const dds::FastDdsOptions transport_options = runtime::fastDdsOptions(flags, "igmpc-simulator");
     options.mission_tag = transport_options.mission;
     // Step by step, so that the process restarted with the same --out goes on from it.
-    options.journal_path = dds::journalPath(flags, "simulator");
+    options.journal_path = runtime::journalPath(flags, "simulator");
     dds::FastDdsTransport transport(transport_options);
     const std::filesystem::path out(flags.out);
     bool completed = false;

@@ -4,10 +4,10 @@
 #include <map>
 #include <string>
 
-#include "igmpc/dds/node_endpoint.h"
-#include "igmpc/dds/peer_table.h"
-#include "igmpc/dds/transport.h"
 #include "igmpc/mission/splam_mission.h"
+#include "igmpc/runtime/node_endpoint.h"
+#include "igmpc/runtime/peer_table.h"
+#include "igmpc/runtime/transport.h"
 #include "simulator/geolocation_simulator_node.h"
 
 namespace igmpc::runtime {
@@ -19,13 +19,13 @@ namespace igmpc::runtime {
 /// geolocation simulator; a missing command repeats the robot's previous control.
 class SplamSimulatorNode {
  public:
-  SplamSimulatorNode(const SplamMissionConfig& config, dds::Transport& transport,
+  SplamSimulatorNode(const SplamMissionConfig& config, runtime::Transport& transport,
                      SimulatorNodeOptions options);
 
   SimulatorReport run();
 
  private:
-  void handle(const dds::Sample& sample, int current_step);
+  void handle(const runtime::Sample& sample, int current_step);
   void pollOnce(Clock::time_point until, int current_step);
   bool agentLive() const;
   void publishStep(bool finished);
@@ -33,8 +33,8 @@ class SplamSimulatorNode {
   const SplamMissionConfig& config_;
   SimulatorNodeOptions options_;
   SplamSimulator simulator_;
-  dds::NodeEndpoint endpoint_;
-  dds::PeerTable peers_;
+  runtime::NodeEndpoint endpoint_;
+  runtime::PeerTable peers_;
   std::map<int, UnicycleControl> commands_;  // step -> control
   SimulatorReport report_;
 };

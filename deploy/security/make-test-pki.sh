@@ -73,7 +73,7 @@ out=$(cd "$out" && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
-# Topic names: common/igmpc/dds/samples.cc. Partitions: common/igmpc/dds/publisher_partition.cc.
+# Topic names: common/runtime/igmpc/runtime/samples.cc. Partitions: common/runtime/igmpc/runtime/publisher_partition.cc.
 topic() { echo "igmpc/$1"; }
 simulator_topics=(step_clock geolocation/uav_pose geolocation/camera_observations
                   splam/pose_truth splam/range_bearing_observations heartbeat)

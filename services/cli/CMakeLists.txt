@@ -20,7 +20,7 @@ target_link_libraries(igmpc PRIVATE igmpc::core igmpc_experiments igmpc::scenari
                       igmpc_bench_workloads igmpc_build_info igmpc_warnings)
 # --refine ipopt needs the refiner layer; without it the flag fails with a clear error.
 if(TARGET igmpc::refine AND
-   EXISTS ${PROJECT_SOURCE_DIR}/common/igmpc/refine/ipopt_geolocation_refiner.h)
+   EXISTS ${PROJECT_SOURCE_DIR}/common/refine/igmpc/refine/ipopt_geolocation_refiner.h)
   target_link_libraries(igmpc PRIVATE igmpc::refine)
   target_compile_definitions(igmpc PRIVATE IGMPC_HAVE_IPOPT_REFINER=1)
 endif()

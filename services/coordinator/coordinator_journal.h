@@ -6,12 +6,12 @@
 #include <string>
 #include <vector>
 
-#include "igmpc/dds/step_journal.h"
 #include "igmpc/mission/geolocation_fusion_centre.h"
+#include "igmpc/runtime/step_journal.h"
 
 namespace igmpc::runtime {
 
-/// The coordinator's record of the mission, persisted step by step (dds::StepJournal, one JSON
+/// The coordinator's record of the mission, persisted step by step (runtime::StepJournal, one JSON
 /// line a step), so that a coordinator restarted with the same output folder records every step
 /// its first life recorded (docs/run-record.md, "Gaps").
 class CoordinatorJournal {
@@ -25,7 +25,7 @@ class CoordinatorJournal {
   void append(const GeolocationStepRecord& step);
 
  private:
-  dds::StepJournal journal_;
+  runtime::StepJournal journal_;
   std::map<int, GeolocationStepRecord> steps_;
 };
 

@@ -6,16 +6,16 @@
 #include <nlohmann/json.hpp>
 
 #include "igmpc/core/error.h"
-#include "igmpc/dds/heartbeat_sender.h"
-#include "igmpc/dds/mission_ids.h"
-#include "igmpc/dds/peak_memory.h"
-#include "igmpc/dds/startup_rejoin.h"
-#include "igmpc/dds/stop_signal.h"
 #include "igmpc/logging.h"
 #include "igmpc/mission/geolocation_fusion_centre.h"
 #include "igmpc/mission/geolocation_step.h"
 #include "igmpc/planning/geolocation_planner.h"
 #include "igmpc/report/text_file.h"
+#include "igmpc/runtime/heartbeat_sender.h"
+#include "igmpc/runtime/mission_ids.h"
+#include "igmpc/runtime/peak_memory.h"
+#include "igmpc/runtime/startup_rejoin.h"
+#include "igmpc/runtime/stop_signal.h"
 
 namespace igmpc::runtime {
 namespace {
@@ -37,7 +37,7 @@ std::string CoordinatorNodeOptions::validate() const {
   if (!(startup_grace_seconds >= 0.0)) return "startup_grace_seconds: must be >= 0";
   if (!(simulator_timeout_seconds > 0.0)) return "simulator_timeout_seconds: must be > 0";
   if (std::string error =
-          dds::checkLivenessTimings(heartbeat_period_seconds, liveliness_timeout_seconds);
+          runtime::checkLivenessTimings(heartbeat_period_seconds, liveliness_timeout_seconds);
       !error.empty()) {
     return error;
   }
@@ -45,46 +45,46 @@ std::string CoordinatorNodeOptions::validate() const {
 }
 
 GeolocationCoordinatorNode::GeolocationCoordinatorNode(const GeolocationMissionConfig& config,
-                                                       dds::Transport& transport,
+                                                       runtime::Transport& transport,
                                                        CoordinatorNodeOptions options,
                                                        GeolocationRefiner* refiner)
     : config_(config),
       options_(options),
       refiner_(refiner),
-      endpoint_(transport, dds::missionIds(config)),
+      endpoint_(transport, runtime::missionIds(config)),
       peers_(options.liveliness_timeout_seconds) {
   if (const std::string error = options_.validate(); !error.empty()) {
     throw InvalidArgument("CoordinatorNodeOptions: " + error);
   }
 }
 
-void GeolocationCoordinatorNode::handle(const dds::Sample& sample) {
-  if (const auto* heartbeat = std::get_if<dds::HeartbeatSample>(&sample)) {
-    dds::reportRival(peers_.record(*heartbeat, Clock::now()), *heartbeat, "coordinator");
-  } else if (const auto* clock = std::get_if<dds::StepClockSample>(&sample)) {
+void GeolocationCoordinatorNode::handle(const runtime::Sample& sample) {
+  if (const auto* heartbeat = std::get_if<runtime::HeartbeatSample>(&sample)) {
+    runtime::reportRival(peers_.record(*heartbeat, Clock::now()), *heartbeat, "coordinator");
+  } else if (const auto* clock = std::get_if<runtime::StepClockSample>(&sample)) {
     if (clock_step_ < 0) joined_ = Clock::now();
     clock_step_ = std::max(clock_step_, clock->step);
-  } else if (const auto* pose = std::get_if<dds::UavPoseSample>(&sample)) {
+  } else if (const auto* pose = std::get_if<runtime::UavPoseSample>(&sample)) {
     poses_[pose->step][pose->robot.value] = pose->pose;
-  } else if (const auto* camera = std::get_if<dds::CameraObservationsSample>(&sample)) {
+  } else if (const auto* camera = std::get_if<runtime::CameraObservationsSample>(&sample)) {
     observations_[camera->step][camera->robot.value] = camera->observations;
-  } else if (const auto* contribution = std::get_if<dds::ContributionSample>(&sample)) {
+  } else if (const auto* contribution = std::get_if<runtime::ContributionSample>(&sample)) {
     const InformationContribution& value = contribution->contribution;
     if (!ledger_.admit(value.robot, contribution->sequence_number)) {
-      duplicates_.record(dds::Topic::kContribution, dds::DropReason::kDuplicate);
+      duplicates_.record(runtime::Topic::kContribution, runtime::DropReason::kDuplicate);
       log()->debug("coordinator: duplicate contribution {} of robot {} ignored",
                    contribution->sequence_number, value.robot.value);
       return;
     }
     contributions_[pendingStep(value.step)].push_back(value);
-  } else if (const auto* detection = std::get_if<dds::DetectionSample>(&sample)) {
+  } else if (const auto* detection = std::get_if<runtime::DetectionSample>(&sample)) {
     const CameraObservation& value = detection->observation;
     if (!ledger_.admit(value.robot, detection->sequence_number)) {
-      duplicates_.record(dds::Topic::kDetection, dds::DropReason::kDuplicate);
+      duplicates_.record(runtime::Topic::kDetection, runtime::DropReason::kDuplicate);
       return;
     }
     detections_[pendingStep(value.step)].push_back(*detection);
-  } else if (const auto* report = std::get_if<dds::StepReportSample>(&sample)) {
+  } else if (const auto* report = std::get_if<runtime::StepReportSample>(&sample)) {
     ledger_.report(*report);
   }
 }
@@ -105,7 +105,7 @@ void GeolocationCoordinatorNode::notePeerChanges(int step) {
     bool& was_absent = absent_[uav.id.value];
     if (absent == was_absent) continue;
     was_absent = absent;
-    const std::optional<Clock::time_point> last = peers_.lastHeard(dds::Role::kAgent, uav.id);
+    const std::optional<Clock::time_point> last = peers_.lastHeard(runtime::Role::kAgent, uav.id);
     PeerEvent event;
     event.robot = uav.id;
     event.step = step;
@@ -113,7 +113,7 @@ void GeolocationCoordinatorNode::notePeerChanges(int step) {
         std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
     event.silent_seconds = last ? std::chrono::duration<double>(now - *last).count() : -1.0;
     if (absent) {
-      event.kind = peers_.seen(dds::Role::kAgent, uav.id) ? "lost" : "never_seen";
+      event.kind = peers_.seen(runtime::Role::kAgent, uav.id) ? "lost" : "never_seen";
       ++report_.agent_losses;
       log()->warn(
           "coordinator: robot {} {} at step {} ({:.2f} s without a heartbeat); planning "
@@ -138,8 +138,8 @@ bool GeolocationCoordinatorNode::waitFor(Done done, Clock::time_point until) {
   // handled, a live agent would look silent.
   drainInbox();
   while (!done()) {
-    if (dds::stopRequested() || Clock::now() >= until || simulatorGone()) return false;
-    if (auto sample = endpoint_.next(std::min(until, Clock::now() + dds::kPollPeriod))) {
+    if (runtime::stopRequested() || Clock::now() >= until || simulatorGone()) return false;
+    if (auto sample = endpoint_.next(std::min(until, Clock::now() + runtime::kPollPeriod))) {
       handle(*sample);
       drainInbox();
     }
@@ -154,11 +154,11 @@ bool GeolocationCoordinatorNode::simulatorGone() const {
 
 bool GeolocationCoordinatorNode::agentAbsent(RobotId robot) const {
   // A finished agent sent everything before finishing: its samples are still on their way.
-  if (!peers_.seen(dds::Role::kAgent, robot)) {
+  if (!peers_.seen(runtime::Role::kAgent, robot)) {
     return clock_step_ >= 0 && Clock::now() - joined_ > durationOf(options_.startup_grace_seconds);
   }
-  return peers_.state(dds::Role::kAgent, robot) == dds::NodeState::kStopping ||
-         !peers_.heardWithin(dds::Role::kAgent, robot, Clock::now(),
+  return peers_.state(runtime::Role::kAgent, robot) == runtime::NodeState::kStopping ||
+         !peers_.heardWithin(runtime::Role::kAgent, robot, Clock::now(),
                              options_.liveliness_timeout_seconds);
 }
 
@@ -183,7 +183,7 @@ TeamStepOutput GeolocationCoordinatorNode::received(int step,
                                                     const GeolocationPlannerConfig& planner) {
   TeamStepOutput team;
   // A detection carries its UAV's pose: all the fusion needs to initialise its target.
-  for (const dds::DetectionSample& detection : detections_[step]) {
+  for (const runtime::DetectionSample& detection : detections_[step]) {
     team.detections.push_back(detection.observation);
     for (std::size_t i = 0; i < config_.uavs.size(); ++i) {
       if (config_.uavs[i].id == detection.observation.robot) {
@@ -334,38 +334,38 @@ void GeolocationCoordinatorNode::rebuild(int step, GeolocationFusionCentre& cent
 void GeolocationCoordinatorNode::publishPlans(int step, const GeolocationPlanningResult& result,
                                               const std::vector<double>& first_controls) {
   for (std::size_t i = 0; i < config_.uavs.size(); ++i) {
-    dds::PlanSample plan{config_.uavs[i].id, step, {}};
+    runtime::PlanSample plan{config_.uavs[i].id, step, {}};
     for (const std::vector<double>& joint : result.plan.controls) plan.rolls.push_back(joint[i]);
     if (plan.rolls.empty()) plan.rolls.push_back(first_controls[i]);
-    if (plan.rolls.size() > dds::kMaxPlanSteps) plan.rolls.resize(dds::kMaxPlanSteps);
+    if (plan.rolls.size() > runtime::kMaxPlanSteps) plan.rolls.resize(runtime::kMaxPlanSteps);
     endpoint_.publish(plan);
   }
 }
 
 CoordinatorReport GeolocationCoordinatorNode::run() {
   started_ = Clock::now();
-  for (dds::Topic topic :
-       {dds::Topic::kStepClock, dds::Topic::kUavPose, dds::Topic::kCameraObservations,
-        dds::Topic::kContribution, dds::Topic::kDetection, dds::Topic::kStepReport,
-        dds::Topic::kHeartbeat}) {
+  for (runtime::Topic topic :
+       {runtime::Topic::kStepClock, runtime::Topic::kUavPose, runtime::Topic::kCameraObservations,
+        runtime::Topic::kContribution, runtime::Topic::kDetection, runtime::Topic::kStepReport,
+        runtime::Topic::kHeartbeat}) {
     endpoint_.subscribe(topic);
   }
-  endpoint_.advertise(dds::Topic::kFusedEstimate);
-  endpoint_.advertise(dds::Topic::kPlan);
-  dds::SampleValidator& validator = endpoint_.validator();
+  endpoint_.advertise(runtime::Topic::kFusedEstimate);
+  endpoint_.advertise(runtime::Topic::kPlan);
+  runtime::SampleValidator& validator = endpoint_.validator();
   // Contributions exist from step 1 on; anything older is a replay.
-  for (dds::Topic topic : {dds::Topic::kContribution, dds::Topic::kDetection,
-                           dds::Topic::kStepReport, dds::Topic::kCameraObservations}) {
+  for (runtime::Topic topic : {runtime::Topic::kContribution, runtime::Topic::kDetection,
+                               runtime::Topic::kStepReport, runtime::Topic::kCameraObservations}) {
     validator.setOldestStep(topic, 1);
   }
-  dds::HeartbeatSender heartbeat(
+  runtime::HeartbeatSender heartbeat(
       endpoint_.transport(),
-      {dds::Role::kCoordinator, RobotId(-1), 0, dds::NodeState::kRunning, config_.name},
+      {runtime::Role::kCoordinator, RobotId(-1), 0, runtime::NodeState::kRunning, config_.name},
       options_.heartbeat_period_seconds);
 
   GeolocationFusionCentre centre(config_, refiner_);
   log()->info("coordinator: {} in {} mode, strategy {}{}", config_.name,
-              dds::stepModeName(options_.mode), strategyName(config_.planner.strategy),
+              runtime::stepModeName(options_.mode), strategyName(config_.planner.strategy),
               refiner_ != nullptr ? " with refinement" : "");
   for (const std::string& warning : startInsideZoneWarnings(config_)) {
     log()->warn("coordinator: {}", warning);
@@ -377,9 +377,9 @@ CoordinatorReport GeolocationCoordinatorNode::run() {
   // Connected (the simulator waits for it before step 0) once it hears the simulator and every
   // agent.
   auto connected = [&] {
-    bool everyone = peers_.seen(dds::Role::kSimulator);
+    bool everyone = peers_.seen(runtime::Role::kSimulator);
     for (const GeolocationUavConfig& uav : config_.uavs) {
-      everyone = everyone && peers_.seen(dds::Role::kAgent, uav.id);
+      everyone = everyone && peers_.seen(runtime::Role::kAgent, uav.id);
     }
     return everyone;
   };
@@ -387,10 +387,10 @@ CoordinatorReport GeolocationCoordinatorNode::run() {
     if (connected()) heartbeat.markConnected();
     return clock_step_ >= 0;
   };
-  dds::StartupRejoin rejoin(endpoint_.transport(), options_.rejoin_after_seconds);
+  runtime::StartupRejoin rejoin(endpoint_.transport(), options_.rejoin_after_seconds);
   bool started = false;
   while (!(started = waitFor(clockStarted, Clock::now() + std::chrono::seconds(1))) &&
-         !dds::stopRequested()) {
+         !runtime::stopRequested()) {
     rejoin.check(connected(), "coordinator");
   }
   if (started) {
@@ -404,7 +404,7 @@ CoordinatorReport GeolocationCoordinatorNode::run() {
     observations_.erase(observations_.begin(), observations_.lower_bound(first_step));
   }
   if (!started) {
-    report_.stopped = dds::stopRequested();
+    report_.stopped = runtime::stopRequested();
     log()->error("coordinator: no poses of step {} (simulator gone or stopped)", first_step);
     report_.rival_processes = peers_.rivals();
     report_.counts = endpoint_.counts();
@@ -413,19 +413,19 @@ CoordinatorReport GeolocationCoordinatorNode::run() {
   }
   std::vector<UavPose> poses = *receivedPoses(first_step);  // stepObserved: all there
   if (first_step == 0) centre.start(poses);  // after a restart, rebuild() recorded 0..first_step
-  endpoint_.publish(dds::FusedEstimateSample{first_step, centre.belief()});
+  endpoint_.publish(runtime::FusedEstimateSample{first_step, centre.belief()});
 
   for (int k = first_step; k < config_.steps; ++k) {
-    heartbeat.update(k, dds::NodeState::kRunning);
+    heartbeat.update(k, runtime::NodeState::kRunning);
     const double budget =
-        dds::planningBudgetSeconds(options_.mode, config_.planner.deadline_seconds,
-                                   options_.real_time_plan_fraction, config_.step_seconds);
+        runtime::planningBudgetSeconds(options_.mode, config_.planner.deadline_seconds,
+                                       options_.real_time_plan_fraction, config_.step_seconds);
     const GeolocationFusionCentre::PlannedStep planned =
-        centre.plan(poses, budget, dds::stopFlag());
+        centre.plan(poses, budget, runtime::stopFlag());
     publishPlans(k, planned.result, planned.controls);
     const auto plans_published = Clock::now();
     report_.planning_wall_seconds.push_back(planned.seconds);
-    if (options_.mode == dds::StepMode::kRealTime && planned.seconds > budget) {
+    if (options_.mode == runtime::StepMode::kRealTime && planned.seconds > budget) {
       ++report_.late_plans;
     }
 
@@ -434,11 +434,11 @@ CoordinatorReport GeolocationCoordinatorNode::run() {
     if (!waitFor([&] { return stepObserved(next); }, Clock::time_point::max())) break;
     const Clock::time_point observed = Clock::now();
     const Clock::time_point fusion_deadline =
-        options_.mode == dds::StepMode::kLockstep
+        options_.mode == runtime::StepMode::kLockstep
             ? observed + durationOf(options_.contribution_timeout_seconds)
             : observed + durationOf(options_.real_time_fusion_fraction * config_.step_seconds);
     const bool complete = waitFor([&] { return contributionsComplete(next); }, fusion_deadline);
-    if (dds::stopRequested()) break;
+    if (runtime::stopRequested()) break;
     report_.incomplete_fusions += complete ? 0 : 1;
 
     const std::vector<UavPose> next_poses = *receivedPoses(next);
@@ -447,12 +447,12 @@ CoordinatorReport GeolocationCoordinatorNode::run() {
                                        true,       planningSummary(planned.result, planned.seconds),
                                        budget};
     advance(centre, record, received(next, centre.planner().config()));
-    endpoint_.publish(dds::FusedEstimateSample{next, centre.belief()});
+    endpoint_.publish(runtime::FusedEstimateSample{next, centre.belief()});
     report_.loop_wall_seconds.push_back(secondsSince(plans_published));
     report_.steps_done = next;
 
     // The simulator's samples of a fused step are stale (an agent's late ones are not).
-    for (dds::Topic topic : {dds::Topic::kCameraObservations, dds::Topic::kUavPose}) {
+    for (runtime::Topic topic : {runtime::Topic::kCameraObservations, runtime::Topic::kUavPose}) {
       validator.setOldestStep(topic, next + 1);
     }
     poses_.erase(k);
@@ -460,11 +460,11 @@ CoordinatorReport GeolocationCoordinatorNode::run() {
     poses = next_poses;
   }
   report_.completed = report_.steps_done == config_.steps;
-  report_.stopped = dds::stopRequested();
+  report_.stopped = runtime::stopRequested();
   // Stopped (SIGINT/SIGTERM): the steps fused so far, marked interrupted.
   if (report_.completed || report_.stopped) record_ = centre.finish();
-  heartbeat.update(report_.steps_done,
-                   report_.completed ? dds::NodeState::kFinished : dds::NodeState::kStopping);
+  heartbeat.update(report_.steps_done, report_.completed ? runtime::NodeState::kFinished
+                                                         : runtime::NodeState::kStopping);
   report_.finish(endpoint_, peers_, std::chrono::milliseconds(5000));
   report_.duplicates = ledger_.duplicates();
   report_.gaps = ledger_.gaps();

@@ -7,24 +7,24 @@
 #include <string>
 #include <vector>
 
-#include "igmpc/dds/contribution_ledger.h"
-#include "igmpc/dds/node_endpoint.h"
-#include "igmpc/dds/peer_table.h"
-#include "igmpc/dds/step_mode.h"
-#include "igmpc/dds/transport.h"
 #include "igmpc/mission/geolocation_fusion_centre.h"
 #include "igmpc/mission/geolocation_mission.h"
 #include "igmpc/mission/mission_record.h"
 #include "igmpc/planning/geolocation_planner.h"
 #include "igmpc/planning/plan_refiner.h"
+#include "igmpc/runtime/contribution_ledger.h"
+#include "igmpc/runtime/node_endpoint.h"
 #include "igmpc/runtime/node_report.h"
+#include "igmpc/runtime/peer_table.h"
+#include "igmpc/runtime/step_mode.h"
+#include "igmpc/runtime/transport.h"
 #include "services/coordinator/coordinator_journal.h"
 
 namespace igmpc::runtime {
 
 /// Timing of the coordinator process.
 struct CoordinatorNodeOptions {
-  dds::StepMode mode = dds::StepMode::kLockstep;
+  runtime::StepMode mode = runtime::StepMode::kLockstep;
   /// Lockstep: fuse a step without the contributions still missing after this long [s].
   double contribution_timeout_seconds = 120.0;
   /// Real time: fuse this fraction of a step after the step's poses arrived, with what came.
@@ -40,12 +40,12 @@ struct CoordinatorNodeOptions {
   double liveliness_timeout_seconds = 10.0;
   double heartbeat_period_seconds = 0.25;
   /// Before the mission starts, rejoin the domain when a needed peer is not heard after this
-  /// long [s] (dds::StartupRejoin); 0: never.
+  /// long [s] (runtime::StartupRejoin); 0: never.
   double rejoin_after_seconds = 15.0;
   /// Where the record is persisted step by step (CoordinatorJournal); empty: nowhere, and a
   /// restarted coordinator recovers only what the durable topics still hold.
   std::string journal_path;
-  /// The mission's tag (dds::missionTag), which names the journal's mission.
+  /// The mission's tag (runtime::missionTag), which names the journal's mission.
   std::uint64_t mission_tag = 0;
 
   std::string validate() const;
@@ -102,17 +102,17 @@ struct CoordinatorReport : NodeReport {
 /// one `igmpc run` writes: in lockstep, the same numbers.
 class GeolocationCoordinatorNode {
  public:
-  GeolocationCoordinatorNode(const GeolocationMissionConfig& config, dds::Transport& transport,
+  GeolocationCoordinatorNode(const GeolocationMissionConfig& config, runtime::Transport& transport,
                              CoordinatorNodeOptions options, GeolocationRefiner* refiner = nullptr);
 
-  /// Runs the mission to its end or until dds::stopRequested().
+  /// Runs the mission to its end or until runtime::stopRequested().
   CoordinatorReport run();
 
   /// The run record: complete if run() reported `completed`, marked interrupted if `stopped`.
   const MissionRecord& record() const { return record_; }
 
  private:
-  void handle(const dds::Sample& sample);
+  void handle(const runtime::Sample& sample);
   /// Handles every sample already received, without waiting.
   void drainInbox();
   template <typename Done>
@@ -145,17 +145,17 @@ class GeolocationCoordinatorNode {
   const GeolocationMissionConfig& config_;
   CoordinatorNodeOptions options_;
   GeolocationRefiner* refiner_;
-  dds::NodeEndpoint endpoint_;
-  dds::PeerTable peers_;
-  dds::ContributionLedger ledger_;
-  dds::DropCounters duplicates_;
+  runtime::NodeEndpoint endpoint_;
+  runtime::PeerTable peers_;
+  runtime::ContributionLedger ledger_;
+  runtime::DropCounters duplicates_;
   Clock::time_point started_;
   Clock::time_point joined_;  // when the simulator's clock was first heard
 
   std::map<int, std::map<int, UavPose>> poses_;                                // step -> robot
   std::map<int, std::map<int, std::vector<CameraObservation>>> observations_;  // step -> robot
   std::map<int, std::vector<InformationContribution>> contributions_;          // step
-  std::map<int, std::vector<dds::DetectionSample>> detections_;                // step
+  std::map<int, std::vector<runtime::DetectionSample>> detections_;            // step
   std::map<int, bool> absent_;  // robot -> absent when last looked
   int clock_step_ = -1;         // the simulator's latest step (-1: not heard yet)
   MissionRecord record_;

@@ -5,9 +5,9 @@
 #include <filesystem>
 #include <memory>
 
-#include "igmpc/dds/cli/runtime_flags.h"
 #include "igmpc/dds/fastdds_transport.h"
 #include "igmpc/logging.h"
+#include "igmpc/runtime_cli/runtime_flags.h"
 #include "igmpc/scenario/run_record_io.h"
 #include "services/coordinator/geolocation_coordinator_node.h"
 
@@ -21,8 +21,8 @@ int main(int argc, char** argv) {
       "igmpc-coordinator: fuses every agent's contributions exactly once, publishes the fused "
       "estimates, plans centrally (EETS, optionally refined by Ipopt) and publishes each robot's "
       "plan; writes DIR/run.json as `igmpc run` does."};
-  dds::RuntimeFlags flags;
-  dds::addRuntimeFlags(app, flags, "igmpc-coordinator");
+  runtime::RuntimeFlags flags;
+  runtime::addRuntimeFlags(app, flags, "igmpc-coordinator");
   std::string refine;
   app.add_option("--refine", refine,
                  "Refine each EETS plan with Ipopt (Section 3.3.2); default: the scenario's")
@@ -35,10 +35,10 @@ int main(int argc, char** argv) {
   app.add_option("--liveliness-timeout", options.liveliness_timeout_seconds,
                  "A process silent for this long is not live [s]")
       ->capture_default_str();
-  if (const std::optional<int> code = dds::parseCommandLine(app, argc, argv)) return *code;
+  if (const std::optional<int> code = runtime::parseCommandLine(app, argc, argv)) return *code;
 
-  return dds::runProcess(flags, [&] {
-    Scenario scenario = dds::loadRuntimeScenario(flags);
+  return runtime::runProcess(flags, [&] {
+    Scenario scenario = runtime::loadRuntimeScenario(flags);
     auto* mission = std::get_if<GeolocationMissionConfig>(&scenario.mission);
     if (mission == nullptr) {
       throw InvalidArgument(scenario.source +
@@ -54,15 +54,16 @@ int main(int argc, char** argv) {
       throw InvalidArgument("--refine ipopt: built without the Ipopt refiner (igmpc::refine)");
 #endif
     }
-    options.mode = dds::stepMode(flags);
+    options.mode = runtime::stepMode(flags);
     options.rejoin_after_seconds = flags.rejoin_after_seconds;
-    const dds::FastDdsOptions transport_options = dds::fastDdsOptions(flags, "igmpc-coordinator");
+    const dds::FastDdsOptions transport_options =
+        runtime::fastDdsOptions(flags, "igmpc-coordinator");
     options.mission_tag = transport_options.mission;
     // Step by step, so that the process restarted with the same --out goes on from it.
-    options.journal_path = dds::journalPath(flags, "coordinator");
+    options.journal_path = runtime::journalPath(flags, "coordinator");
     dds::FastDdsTransport transport(transport_options);
     runtime::GeolocationCoordinatorNode node(*mission, transport, options, refiner.get());
-    const RecordProvenance provenance = dds::runtimeProvenance(flags);
+    const RecordProvenance provenance = runtime::runtimeProvenance(flags);
     const runtime::CoordinatorReport report = node.run();
     if (!flags.out.empty()) {
       const std::filesystem::path out(flags.out);

@@ -57,7 +57,7 @@ foreach(file IN LISTS scenario_seed_files)
        COMMAND ${CMAKE_COMMAND} -E copy ${file} ${scenario_seeds_dir}/${folder}_${name})
 endforeach()
 set(scenario_dictionary ${CMAKE_CURRENT_BINARY_DIR}/scenario.dict)
-set(scenario_proto ${PROJECT_SOURCE_DIR}/common/igmpc/scenario/scenario.proto)
+set(scenario_proto ${PROJECT_SOURCE_DIR}/common/scenario/igmpc/scenario/scenario.proto)
 add_custom_command(
   OUTPUT ${scenario_seeds_dir}.stamp ${scenario_dictionary}
   COMMAND ${CMAKE_COMMAND} -E rm -rf ${scenario_seeds_dir}

@@ -20,32 +20,32 @@
 #include <vector>
 
 #include "fuzz_mission.h"
-#include "igmpc/dds/invalid_sample.h"
-#include "igmpc/dds/publisher_partition.h"
-#include "igmpc/dds/sample_validator.h"
+#include "igmpc/runtime/invalid_sample.h"
+#include "igmpc/runtime/publisher_partition.h"
+#include "igmpc/runtime/sample_validator.h"
 #include "wire_codec.h"
 
 namespace {
 
 using namespace igmpc;
 
-[[noreturn]] void finding(dds::Topic topic, const std::string& what) {
+[[noreturn]] void finding(runtime::Topic topic, const std::string& what) {
   std::fprintf(stderr, "dds_sample_fuzzer: %s sample: %s\n",
-               std::string(dds::topicShortName(topic)).c_str(), what.c_str());
+               std::string(runtime::topicShortName(topic)).c_str(), what.c_str());
   std::abort();
 }
 
 // A sample the receiver accepted the conversions of must go back over the wire unchanged: the
 // coordinator republishes what it received (plans, estimates), and a writer refuses what does not
 // fit the type size.
-void checkRoundTrip(dds::Topic topic, const dds::Sample& sample) {
+void checkRoundTrip(runtime::Topic topic, const runtime::Sample& sample) {
   const std::vector<std::uint8_t> wire = fuzz::serializeSample(sample);
   if (wire.size() > fuzz::maxPayloadSize(topic)) {
     finding(topic, "accepted, but its payload of " + std::to_string(wire.size()) +
                        " bytes exceeds the type size " +
                        std::to_string(fuzz::maxPayloadSize(topic)));
   }
-  const std::optional<dds::Sample> again = fuzz::receiveSample(topic, wire.data(), wire.size());
+  const std::optional<runtime::Sample> again = fuzz::receiveSample(topic, wire.data(), wire.size());
   if (!again) finding(topic, "its own serialization does not deserialize");
   if (fuzz::serializeSample(*again) != wire) finding(topic, "changes on a second trip");
 }
@@ -54,17 +54,17 @@ void checkRoundTrip(dds::Topic topic, const dds::Sample& sample) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;
-  static const dds::SampleValidator validator = fuzz::fuzzValidator();
-  const auto topic = static_cast<dds::Topic>(data[0] % dds::kTopicCount);
-  std::optional<dds::Sample> sample;
+  static const runtime::SampleValidator validator = fuzz::fuzzValidator();
+  const auto topic = static_cast<runtime::Topic>(data[0] % runtime::kTopicCount);
+  std::optional<runtime::Sample> sample;
   try {
     sample = fuzz::receiveSample(topic, data + 1, size - 1);
-  } catch (const dds::InvalidSample&) {
+  } catch (const runtime::InvalidSample&) {
     return 0;  // Counted and dropped by the transport.
   }
   if (!sample) return 0;  // Dropped by Fast DDS itself.
-  if (dds::topicOf(*sample) != topic) finding(topic, "converted to another topic's sample");
-  (void)dds::publisherPartition(*sample);
+  if (runtime::topicOf(*sample) != topic) finding(topic, "converted to another topic's sample");
+  (void)runtime::publisherPartition(*sample);
   (void)validator.check(*sample);
   checkRoundTrip(topic, *sample);
   return 0;

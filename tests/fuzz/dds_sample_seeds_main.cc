@@ -20,10 +20,10 @@ int main(int argc, char** argv) {
   }
   const std::filesystem::path dir(argv[1]);
   std::filesystem::create_directories(dir);
-  const dds::SampleValidator validator = fuzz::fuzzValidator();
-  for (const dds::Sample& sample : fuzz::exampleSamples()) {
-    const dds::Topic topic = dds::topicOf(sample);
-    const std::string name(dds::topicShortName(topic));
+  const runtime::SampleValidator validator = fuzz::fuzzValidator();
+  for (const runtime::Sample& sample : fuzz::exampleSamples()) {
+    const runtime::Topic topic = runtime::topicOf(sample);
+    const std::string name(runtime::topicShortName(topic));
     if (const auto invalid = validator.check(sample)) {
       std::fprintf(stderr, "seed %s is not valid: %s\n", name.c_str(), invalid->what());
       return 1;

@@ -3,7 +3,7 @@
 
 #include <utility>
 
-#include "igmpc/dds/contribution_ledger.h"
+#include "igmpc/runtime/contribution_ledger.h"
 
 namespace igmpc::fuzz {
 namespace {
@@ -22,44 +22,44 @@ CameraObservation cameraObservation(int target, double bearing, double elevation
 
 }  // namespace
 
-dds::MissionIds fuzzMissionIds() {
-  dds::MissionIds ids;
+runtime::MissionIds fuzzMissionIds() {
+  runtime::MissionIds ids;
   for (int robot = 0; robot < 3; ++robot) ids.robots.push_back(RobotId(robot));
   for (int target = 0; target < 6; ++target) ids.targets.push_back(TargetId(target));
   ids.steps = 40;
   return ids;
 }
 
-dds::SampleValidator fuzzValidator() {
-  dds::SampleValidator validator(fuzzMissionIds());
-  for (int topic = 0; topic < dds::kTopicCount; ++topic) {
-    validator.setOldestStep(static_cast<dds::Topic>(topic), kFuzzOldestStep);
+runtime::SampleValidator fuzzValidator() {
+  runtime::SampleValidator validator(fuzzMissionIds());
+  for (int topic = 0; topic < runtime::kTopicCount; ++topic) {
+    validator.setOldestStep(static_cast<runtime::Topic>(topic), kFuzzOldestStep);
   }
   return validator;
 }
 
-std::vector<dds::Sample> exampleSamples() {
-  std::vector<dds::Sample> samples;
+std::vector<runtime::Sample> exampleSamples() {
+  std::vector<runtime::Sample> samples;
 
-  dds::StepClockSample clock;
+  runtime::StepClockSample clock;
   clock.step = kStep;
   clock.steps = fuzzMissionIds().steps;
   samples.emplace_back(clock);
 
-  dds::UavPoseSample pose;
+  runtime::UavPoseSample pose;
   pose.robot = kRobot;
   pose.step = kStep;
   pose.pose = {120.0, -40.0, 100.0, 0.5, 0.1};
   samples.emplace_back(pose);
 
-  dds::CameraObservationsSample camera;
+  runtime::CameraObservationsSample camera;
   camera.robot = kRobot;
   camera.step = kStep;
   camera.observations = {cameraObservation(0, 0.3, -0.6), cameraObservation(3, -1.2, -0.4)};
   samples.emplace_back(camera);
 
-  dds::ContributionSample contribution;
-  contribution.sequence_number = dds::firstSequenceNumber(kStep);
+  runtime::ContributionSample contribution;
+  contribution.sequence_number = runtime::firstSequenceNumber(kStep);
   contribution.contribution.robot = kRobot;
   contribution.contribution.target = TargetId(2);
   contribution.contribution.step = kStep;
@@ -67,19 +67,19 @@ std::vector<dds::Sample> exampleSamples() {
   contribution.contribution.information_vector = {1.0, -2.0, 0.5};
   samples.emplace_back(contribution);
 
-  dds::DetectionSample detection;
-  detection.sequence_number = dds::firstSequenceNumber(kStep) + 1;
+  runtime::DetectionSample detection;
+  detection.sequence_number = runtime::firstSequenceNumber(kStep) + 1;
   detection.observation = cameraObservation(4, 0.2, -0.7);
   samples.emplace_back(detection);
 
-  dds::StepReportSample report;
+  runtime::StepReportSample report;
   report.robot = kRobot;
   report.step = kStep;
-  report.first_sequence_number = dds::firstSequenceNumber(kStep);
+  report.first_sequence_number = runtime::firstSequenceNumber(kStep);
   report.end_sequence_number = report.first_sequence_number + 2;
   samples.emplace_back(report);
 
-  dds::FusedEstimateSample fused;
+  runtime::FusedEstimateSample fused;
   fused.step = kStep;
   TargetBelief first;
   first.id = TargetId(0);
@@ -91,39 +91,39 @@ std::vector<dds::Sample> exampleSamples() {
   fused.belief = GeolocationBelief({first, second});
   samples.emplace_back(std::move(fused));
 
-  dds::PlanSample plan;
+  runtime::PlanSample plan;
   plan.robot = kRobot;
   plan.step = kStep;
   plan.rolls = {0.1, -0.2, 0.0};
   samples.emplace_back(plan);
 
-  dds::CommandSample command;
+  runtime::CommandSample command;
   command.robot = kRobot;
   command.step = kStep;
   command.roll = 0.1;
   samples.emplace_back(command);
 
-  dds::HeartbeatSample heartbeat;
-  heartbeat.role = dds::Role::kAgent;
+  runtime::HeartbeatSample heartbeat;
+  heartbeat.role = runtime::Role::kAgent;
   heartbeat.robot = kRobot;
   heartbeat.step = kStep;
-  heartbeat.state = dds::NodeState::kRunning;
+  heartbeat.state = runtime::NodeState::kRunning;
   heartbeat.scenario = "geolocation_paper";
   samples.emplace_back(heartbeat);
 
-  dds::PlanarPoseTruthSample truth;
+  runtime::PlanarPoseTruthSample truth;
   truth.robot = RobotId(0);
   truth.step = kStep;
   truth.pose = {1.0, 2.0, 0.3};
   samples.emplace_back(truth);
 
-  dds::RangeBearingObservationsSample ranges;
+  runtime::RangeBearingObservationsSample ranges;
   ranges.robot = RobotId(0);
   ranges.step = kStep;
   ranges.observations = {{TargetId(1), {5.0, 0.2}}, {TargetId(5), {12.0, -0.4}}};
   samples.emplace_back(ranges);
 
-  dds::UnicycleCommandSample unicycle;
+  runtime::UnicycleCommandSample unicycle;
   unicycle.robot = RobotId(0);
   unicycle.step = kStep;
   unicycle.control = {1.0, 0.1};

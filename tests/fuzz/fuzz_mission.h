@@ -6,20 +6,20 @@
 
 #include <vector>
 
-#include "igmpc/dds/sample_validator.h"
-#include "igmpc/dds/samples.h"
+#include "igmpc/runtime/sample_validator.h"
+#include "igmpc/runtime/samples.h"
 
 namespace igmpc::fuzz {
 
 /// Robots 0..2, targets (features) 0..5, T = 40 steps.
-dds::MissionIds fuzzMissionIds();
+runtime::MissionIds fuzzMissionIds();
 
 /// The receiver's validator: fuzzMissionIds(), and every topic's steps before kFuzzOldestStep are
 /// stale, as for a receiver in the middle of the mission.
 inline constexpr int kFuzzOldestStep = 3;
-dds::SampleValidator fuzzValidator();
+runtime::SampleValidator fuzzValidator();
 
 /// One sample per topic, in Topic order, each accepted by fuzzValidator().
-std::vector<dds::Sample> exampleSamples();
+std::vector<runtime::Sample> exampleSamples();
 
 }  // namespace igmpc::fuzz

@@ -14,7 +14,7 @@ namespace igmpc::fuzz {
 
 using eprosima::fastrtps::rtps::SerializedPayload_t;
 
-std::vector<std::uint8_t> serializeSample(const dds::Sample& sample) {
+std::vector<std::uint8_t> serializeSample(const runtime::Sample& sample) {
   std::vector<std::uint8_t> bytes;
   std::visit(
       [&](const auto& value) {
@@ -24,7 +24,7 @@ std::vector<std::uint8_t> serializeSample(const dds::Sample& sample) {
         SerializedPayload_t payload(type.getSerializedSizeProvider(&message)());
         if (!type.serialize(&message, &payload)) {
           throw std::runtime_error("serialize refused a " +
-                                   std::string(dds::topicShortName(dds::topicOf(sample))) +
+                                   std::string(runtime::topicShortName(runtime::topicOf(sample))) +
                                    " message");
         }
         bytes.assign(payload.data, payload.data + payload.length);
@@ -33,7 +33,7 @@ std::vector<std::uint8_t> serializeSample(const dds::Sample& sample) {
   return bytes;
 }
 
-std::size_t maxPayloadSize(dds::Topic topic) {
+std::size_t maxPayloadSize(runtime::Topic topic) {
   std::size_t size = 0;
   withSampleType(topic, [&](auto sample_type) {
     using SampleType = typename decltype(sample_type)::type;
@@ -43,9 +43,9 @@ std::size_t maxPayloadSize(dds::Topic topic) {
   return size;
 }
 
-std::optional<dds::Sample> receiveSample(dds::Topic topic, const std::uint8_t* data,
-                                         std::size_t size) {
-  std::optional<dds::Sample> received;
+std::optional<runtime::Sample> receiveSample(runtime::Topic topic, const std::uint8_t* data,
+                                             std::size_t size) {
+  std::optional<runtime::Sample> received;
   withSampleType(topic, [&](auto sample_type) {
     using SampleType = typename decltype(sample_type)::type;
     using Wire = WireType<SampleType>;

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 
-// The wire types as the Fast DDS transport pairs them (common/igmpc/dds/wire_types.h), under the
+// The wire types as the Fast DDS transport pairs them (common/dds/igmpc/dds/wire_types.h), under the
 // names the fuzz targets use.
 
 #include "igmpc/dds/wire_types.h"

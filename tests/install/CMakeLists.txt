@@ -71,7 +71,32 @@ add_test(NAME Licence.EverySourceFileNamesItsLicence
   COMMAND ${PROJECT_SOURCE_DIR}/deploy/spdx-headers.sh --check)
 set_tests_properties(Licence.EverySourceFileNamesItsLicence PROPERTIES LABELS docs TIMEOUT 120)
 
-# The layers of docs/architecture.md, on every #include of common/igmpc.
+# The layers of docs/architecture.md, on every #include of common/
 add_test(NAME Layering.EveryIncludeKeepsToItsLayer
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/layering_test.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(Layering.EveryIncludeKeepsToItsLayer PROPERTIES LABELS docs TIMEOUT 60)
+
+# The CMake targets enforce the layers: each exports only its own include folder.
+set(eigen_includes $<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>)
+set(core_includes $<TARGET_PROPERTY:igmpc_core,INTERFACE_INCLUDE_DIRECTORIES>)
+add_test(NAME Layering.TheCoreTargetCannotSeeTheOtherLayers
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/include_folders_test.sh ${CMAKE_CXX_COMPILER}
+          ${work}/include_folders core "${core_includes};${eigen_includes}"
+          visible:igmpc/planning/geolocation_planner.h visible:igmpc/mission/geolocation_mission.h
+          hidden:igmpc/runtime/transport.h hidden:igmpc/dds/fastdds_transport.h
+          hidden:igmpc/scenario/scenario.h hidden:igmpc/report/svg_writer.h
+          hidden:igmpc/refine/ipopt_geolocation_refiner.h hidden:igmpc/logging.h)
+set_tests_properties(Layering.TheCoreTargetCannotSeeTheOtherLayers PROPERTIES
+                     LABELS docs TIMEOUT 120)
+if(TARGET igmpc_runtime)
+  set(runtime_includes $<TARGET_PROPERTY:igmpc_runtime,INTERFACE_INCLUDE_DIRECTORIES>)
+  add_test(NAME Layering.TheRuntimeTargetCannotSeeTheFastDdsAdapter
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/include_folders_test.sh ${CMAKE_CXX_COMPILER}
+            ${work}/include_folders runtime
+            "${runtime_includes};${core_includes};${eigen_includes}"
+            visible:igmpc/runtime/node_endpoint.h visible:igmpc/runtime/in_process_transport.h
+            hidden:igmpc/dds/fastdds_transport.h hidden:igmpc/dds/msg_conversions.h
+            hidden:igmpc/scenario/scenario.h)
+  set_tests_properties(Layering.TheRuntimeTargetCannotSeeTheFastDdsAdapter PROPERTIES
+                       LABELS docs TIMEOUT 120)
+endif()

@@ -23,13 +23,13 @@ libdir=$(cd "$prefix" && ls -d lib*/cmake/igmpc | head -1)
 for file in bin/igmpc bin/igmpc-simulator bin/igmpc-agent bin/igmpc-coordinator \
             "$libdir/igmpcConfig.cmake" "$libdir/igmpcConfigVersion.cmake" \
             include/igmpc/version.h include/igmpc/planning/geolocation_planner.h \
-            include/igmpc/scenario/scenario.h include/igmpc/dds/transport.h \
-            include/igmpc/runtime/agents/geolocation_agent_node.h \
+            include/igmpc/scenario/scenario.h include/igmpc/runtime/transport.h \
+            include/igmpc/nodes/agents/geolocation_agent_node.h \
             share/igmpc/scenarios/geolocation_paper.textproto share/igmpc/fastdds_profiles.xml \
             share/doc/igmpc/LICENSE; do
   [ -e "$prefix/$file" ] || fail "not installed: $file"
 done
-for component in core report logging scenario refine dds runtime; do
+for component in core report logging scenario refine runtime dds nodes; do
   [ -f "$prefix/$libdir/igmpc-$component-targets.cmake" ] || fail "no export of $component"
 done
 # No installed header may pull in what the layers keep private.
@@ -64,7 +64,7 @@ cmake_minimum_required(VERSION 3.25)
 project(igmpc_probe LANGUAGES CXX)
 find_package(igmpc ${REQUEST} REQUIRED COMPONENTS ${COMPONENTS})
 set(found "")
-foreach(target core report logging scenario refine dds dds_types runtime agent_node
+foreach(target core report logging scenario refine runtime dds dds_types nodes agent_node
                simulator_node coordinator_node)
   if(TARGET igmpc::${target})
     list(APPEND found igmpc::${target})
@@ -91,7 +91,7 @@ probe scenario 0.2 scenario || { cat "$work/probe-scenario.log" >&2; fail "COMPO
 grep -q -- "-- igmpc targets: igmpc::core;igmpc::report;igmpc::scenario$" "$work/probe-scenario.log" ||
   { cat "$work/probe-scenario.log" >&2; fail "COMPONENTS scenario did not bring exactly core and report"; }
 probe all 0.2 "" || { cat "$work/probe-all.log" >&2; fail "find_package(igmpc 0.2) with no components"; }
-grep -q -- "-- igmpc targets: igmpc::core;igmpc::report;igmpc::logging;igmpc::scenario;igmpc::refine;igmpc::dds;igmpc::dds_types;igmpc::runtime;igmpc::agent_node;igmpc::simulator_node;igmpc::coordinator_node$" \
+grep -q -- "-- igmpc targets: igmpc::core;igmpc::report;igmpc::logging;igmpc::scenario;igmpc::refine;igmpc::runtime;igmpc::dds;igmpc::dds_types;igmpc::nodes;igmpc::agent_node;igmpc::simulator_node;igmpc::coordinator_node$" \
   "$work/probe-all.log" || { cat "$work/probe-all.log" >&2; fail "no COMPONENTS did not load every component"; }
 # Refused: another minor version, a later one, a component that does not exist.
 for request in 0.1 0.3 1.0; do

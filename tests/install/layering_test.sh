@@ -6,8 +6,16 @@
 # Usage: layering_test.sh SOURCE_DIR
 set -uo pipefail
 root=${1:?usage: layering_test.sh SOURCE_DIR}
-cd "$root/common/igmpc" || { echo "layering_test: no $root/common/igmpc" >&2; exit 1; }
+cd "$root/common" || { echo "layering_test: no $root/common" >&2; exit 1; }
 core="constraints core estimation mission models objectives planning sensors simulation"
+# Where a layer folder lives: common/core/igmpc/FOLDER for the core, common/FOLDER/igmpc/FOLDER
+# for every other target (each target exports only its own common/NAME).
+path_of() {
+  case " $core " in
+    *" $1 "*) echo "core/igmpc/$1" ;;
+    *) echo "$1/igmpc/$1" ;;
+  esac
+}
 # layer folder | igmpc folders it may include (besides its own)
 rules=(
   "constraints|$core" "core|$core" "estimation|$core" "mission|$core" "models|$core"
@@ -17,19 +25,16 @@ rules=(
   "scenario|$core report"
   "experiments|$core report scenario build_info"
   "refine|$core"
-  "dds|$core report"
-  "runtime|$core dds report"
-  "dds/cli|$core dds report scenario build_info"
+  "runtime|$core report"
+  "dds|$core runtime report"
+  "runtime_cli|$core runtime dds report scenario build_info"
 )
-# Known exceptions, each with its reason.
-exceptions=(
-  # The validator's ids are read from the mission configs; moves out with the runtime split.
-  "dds/mission_ids.h:mission"
-)
+# Known exceptions ("folder/file:included folder"), each with its reason. None today.
+exceptions=()
 broken=0
 check() {  # check FOLDER ALLOWED...: the includes of FOLDER's own files (not its subfolders)
   local folder=$1; shift
-  local allowed=" $folder ${folder%%/*} $* "
+  local allowed=" $folder $* "
   local file line target
   while IFS=: read -r file line target; do
     [[ $allowed == *" $target "* ]] && continue
@@ -39,7 +44,7 @@ check() {  # check FOLDER ALLOWED...: the includes of FOLDER's own files (not it
     done
     echo "layering: $file:$line includes igmpc/$target/, outside its layer ($folder may see: $*)"
     broken=$((broken + 1))
-  done < <(find "$folder" -maxdepth 1 -type f \( -name '*.h' -o -name '*.cc' -o -name '*.in' \) \
+  done < <(cd "$(path_of "$folder")/.." && find "$folder" -maxdepth 1 -type f \( -name '*.h' -o -name '*.cc' -o -name '*.in' \) \
              -exec grep -nHoE '#include "igmpc/[a-z_]+/' {} + |
            sed -E 's|#include "igmpc/([a-z_]+)/|\1|')
 }
@@ -54,8 +59,14 @@ for folder in $core; do
     echo "layering: $hit: the core sees no middleware, solver, file format, logging or I/O"
     broken=$((broken + 1))
   done < <(grep -nHE '#include (<(fastdds|fastrtps|fastcdr|coin|Ip[A-Z]|google/protobuf|spdlog|fmt|nlohmann|CLI|fstream|iostream|filesystem)|"igmpc/logging.h")' \
-             "$folder"/*.h "$folder"/*.cc 2>/dev/null)
+             core/igmpc/"$folder"/*.h core/igmpc/"$folder"/*.cc 2>/dev/null)
 done
+# The runtime is middleware-free: Fast DDS and the generated wire types are the adapter's alone.
+while IFS= read -r hit; do
+  echo "layering: $hit: the runtime sees no Fast DDS (the adapter igmpc::dds does)"
+  broken=$((broken + 1))
+done < <(grep -nHE '#include [<"](fastdds|fastrtps|fastcdr)/|#include "igmpc(PubSubTypes)?\.h"' \
+           runtime/igmpc/runtime/*.h runtime/igmpc/runtime/*.cc 2>/dev/null)
 if [ $broken -gt 0 ]; then
   echo "layering: $broken includes break the layers of docs/architecture.md" >&2
   exit 1

@@ -11,20 +11,22 @@
 #include <thread>
 
 #include "igmpc/core/error.h"
-#include "igmpc/dds/contribution_ledger.h"
 #include "igmpc/dds/fastdds_transport.h"
 #include "igmpc/dds/fault_injector.h"
-#include "igmpc/dds/in_process_transport.h"
-#include "igmpc/dds/mission_identity.h"
-#include "igmpc/dds/peer_table.h"
-#include "igmpc/dds/publisher_partition.h"
-#include "igmpc/dds/sample_validator.h"
-#include "igmpc/dds/startup_rejoin.h"
+#include "igmpc/runtime/contribution_ledger.h"
+#include "igmpc/runtime/in_process_transport.h"
+#include "igmpc/runtime/mission_identity.h"
 #include "igmpc/runtime/node_report.h"
+#include "igmpc/runtime/peer_table.h"
+#include "igmpc/runtime/publisher_partition.h"
+#include "igmpc/runtime/sample_validator.h"
+#include "igmpc/runtime/startup_rejoin.h"
 #include "test_domain.h"
 
 namespace igmpc::dds {
 namespace {
+
+using namespace runtime;  // NOLINT: the adapter is tested with the runtime types it carries
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 

@@ -13,12 +13,14 @@
 #include <vector>
 
 #include "igmpc/core/error.h"
-#include "igmpc/dds/contribution_ledger.h"
 #include "igmpc/dds/fastdds_transport.h"
+#include "igmpc/runtime/contribution_ledger.h"
 #include "test_domain.h"
 
 namespace igmpc::dds {
 namespace {
+
+using namespace runtime;  // NOLINT: the adapter is tested with the runtime types it carries
 
 constexpr int kSamples = 200;
 

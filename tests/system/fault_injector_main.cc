@@ -12,11 +12,11 @@
 #include <cmath>
 #include <limits>
 
-#include "igmpc/dds/contribution_ledger.h"
 #include "igmpc/dds/fault_injector.h"
-#include "igmpc/dds/mission_identity.h"
-#include "igmpc/dds/publisher_partition.h"
 #include "igmpc/logging.h"
+#include "igmpc/runtime/contribution_ledger.h"
+#include "igmpc/runtime/mission_identity.h"
+#include "igmpc/runtime/publisher_partition.h"
 #include "igmpc/scenario/input_file.h"
 #include "igmpc/scenario/scenario_overrides.h"
 #include "igmpc/scenario/shipped_files.h"
@@ -57,34 +57,35 @@ int main(int argc, char** argv) {
     if (!scenario_path.empty()) {
       ScenarioOverrides overrides;  // as the runtime binaries take them (runtime_flags.h)
       if (steps > 0) overrides.steps = steps;
-      options.mission = dds::missionTag(
+      options.mission = runtime::missionTag(
           readInputFile(resolveShippedPath(scenario_path), kMaxScenarioBytes, "a scenario"),
           overridesText(overrides), run_id);
     }
     if (!options.security_dir.empty() && partition_flag->count() == 0) {
-      options.partition = dds::identityPartition(options.security_identity);
+      options.partition = runtime::identityPartition(options.security_identity);
     }
     dds::FaultInjector injector(options);
-    dds::ContributionSample sample;
+    runtime::ContributionSample sample;
     // Numbers of the step no agent uses (an agent numbers a step's samples from the block's start).
-    sample.sequence_number = dds::firstSequenceNumber(step) + dds::kSequenceNumbersPerStep - 8;
+    sample.sequence_number =
+        runtime::firstSequenceNumber(step) + runtime::kSequenceNumbersPerStep - 8;
     sample.contribution.robot = RobotId(robot);
     sample.contribution.target = TargetId(target);
     sample.contribution.step = step;
     sample.contribution.information = Eigen::Matrix3d::Identity();
     sample.contribution.information_vector = Eigen::Vector3d::Ones();
 
-    dds::ContributionSample nan = sample;
+    runtime::ContributionSample nan = sample;
     nan.contribution.information_vector(1) = std::numeric_limits<double>::quiet_NaN();
     injector.publishContribution(nan);
-    dds::ContributionSample unknown = sample;
+    runtime::ContributionSample unknown = sample;
     unknown.sequence_number += 1;
     unknown.contribution.target = TargetId(999'999);
     injector.publishContribution(unknown);
-    dds::ContributionSample wrong_size = sample;
+    runtime::ContributionSample wrong_size = sample;
     wrong_size.sequence_number += 2;
     injector.publishContributionWithInformationSize(wrong_size, 8);
-    dds::ContributionSample replayed = sample;
+    runtime::ContributionSample replayed = sample;
     replayed.sequence_number += 3;
     replayed.contribution.step = 0;
     injector.publishContribution(replayed);

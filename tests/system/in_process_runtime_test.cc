@@ -10,9 +10,9 @@
 
 #include "agents/geolocation_agent_node.h"
 #include "agents/splam_agent_node.h"
-#include "igmpc/dds/in_process_transport.h"
-#include "igmpc/dds/stop_signal.h"
 #include "igmpc/logging.h"
+#include "igmpc/runtime/in_process_transport.h"
+#include "igmpc/runtime/stop_signal.h"
 #include "igmpc/scenario/run_record_io.h"
 #include "igmpc/scenario/scenario.h"
 #include "services/coordinator/geolocation_coordinator_node.h"
@@ -53,25 +53,27 @@ AgentNodeOptions agentFor(RobotId robot) {
 
 /// Delivers every contribution and detection twice, as a DDS redelivery after a reconnection
 /// would.
-class DuplicatingTransport final : public dds::Transport {
+class DuplicatingTransport final : public runtime::Transport {
  public:
-  void advertise(dds::Topic topic) override { inner_.advertise(topic); }
-  void publish(const dds::Sample& sample) override {
+  void advertise(runtime::Topic topic) override { inner_.advertise(topic); }
+  void publish(const runtime::Sample& sample) override {
     inner_.publish(sample);
-    const dds::Topic topic = dds::topicOf(sample);
-    if (topic == dds::Topic::kContribution || topic == dds::Topic::kDetection) {
+    const runtime::Topic topic = runtime::topicOf(sample);
+    if (topic == runtime::Topic::kContribution || topic == runtime::Topic::kDetection) {
       inner_.publish(sample);
     }
   }
-  dds::SubscriptionId subscribe(dds::Topic topic, dds::SampleHandler handler) override {
+  runtime::SubscriptionId subscribe(runtime::Topic topic, runtime::SampleHandler handler) override {
     return inner_.subscribe(topic, std::move(handler));
   }
-  void unsubscribe(dds::SubscriptionId subscription) override { inner_.unsubscribe(subscription); }
+  void unsubscribe(runtime::SubscriptionId subscription) override {
+    inner_.unsubscribe(subscription);
+  }
   bool flush(std::chrono::milliseconds timeout) override { return inner_.flush(timeout); }
-  const dds::DropCounters& drops() const override { return inner_.drops(); }
+  const runtime::DropCounters& drops() const override { return inner_.drops(); }
 
  private:
-  dds::InProcessTransport inner_;
+  runtime::InProcessTransport inner_;
 };
 
 struct GeolocationRun {
@@ -83,11 +85,11 @@ struct GeolocationRun {
 
 GeolocationRun runDistributed(const GeolocationMissionConfig& config, bool with_coordinator,
                               AgentNodeOptions agent_options = {},
-                              dds::Transport* shared_transport = nullptr) {
+                              runtime::Transport* shared_transport = nullptr) {
   if (const char* level = std::getenv("IGMPC_TEST_LOG_LEVEL")) setLogLevel(level);
-  dds::resetStop();
-  dds::InProcessTransport own_transport;
-  dds::Transport& transport = shared_transport != nullptr ? *shared_transport : own_transport;
+  runtime::resetStop();
+  runtime::InProcessTransport own_transport;
+  runtime::Transport& transport = shared_transport != nullptr ? *shared_transport : own_transport;
   GeolocationRun run;
   run.agents.resize(config.uavs.size());
   SimulatorNodeOptions simulator_options = fastSimulator();
@@ -175,8 +177,8 @@ TEST(InProcessRuntime, AgentsWithoutCoordinatorFlyTheirFallbackWithinConstraints
 TEST(InProcessRuntime, LockstepSplamRecordEqualsInProcessMission) {
   const SplamMissionConfig config = paperSplam(12);
   const MissionRecord expected = runSplamMission(config);
-  dds::resetStop();
-  dds::InProcessTransport transport;
+  runtime::resetStop();
+  runtime::InProcessTransport transport;
   SplamSimulatorNode simulator(config, transport, fastSimulator());
   SplamAgentNode agent(config, transport, agentFor(config.robot));
   SimulatorReport simulator_report;

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// The step journals a restarted process takes its mission up from (dds::StepJournal, the
+// The step journals a restarted process takes its mission up from (runtime::StepJournal, the
 // coordinator's CoordinatorJournal): what a kill, a hand edit or another mission leaves in the
 // file is never read as a step, and nothing is lost.
 #include <gtest/gtest.h>
@@ -10,10 +10,10 @@
 #include <sstream>
 #include <string>
 
-#include "igmpc/dds/step_journal.h"
+#include "igmpc/runtime/step_journal.h"
 #include "services/coordinator/coordinator_journal.h"
 
-namespace igmpc::dds {
+namespace igmpc::runtime {
 namespace {
 
 constexpr std::uint64_t kMission = 0x1234abcd5678ef00ULL;
@@ -114,13 +114,13 @@ TEST(StepJournal, AWriteThatFailsIsCounted) {
 }
 
 }  // namespace
-}  // namespace igmpc::dds
+}  // namespace igmpc::runtime
 
 namespace igmpc::runtime {
 namespace {
 
 TEST(CoordinatorJournal, AStepRecordRoundTripsExactlyAndAnUnparsableStepIsIgnored) {
-  const std::string path = dds::freshPath("coordinator");
+  const std::string path = runtime::freshPath("coordinator");
   GeolocationStepRecord step;
   step.step = 4;
   step.poses = {{1.0 / 3.0, -2e-17, 100.25, 0.1, -0.2}};
@@ -134,11 +134,11 @@ TEST(CoordinatorJournal, AStepRecordRoundTripsExactlyAndAnUnparsableStepIsIgnore
   step.planning = {0.0125, 5, 2, false, true, true, false};
   step.budget_seconds = 1.5;
   {
-    CoordinatorJournal journal(path, dds::kMission, false);
+    CoordinatorJournal journal(path, runtime::kMission, false);
     journal.append(step);
   }
-  dds::appendRaw(path, "5 {\"poses\": [[1, 2\n");  // JSON cut inside a line that is whole
-  const CoordinatorJournal resumed(path, dds::kMission, true);
+  runtime::appendRaw(path, "5 {\"poses\": [[1, 2\n");  // JSON cut inside a line that is whole
+  const CoordinatorJournal resumed(path, runtime::kMission, true);
   ASSERT_EQ(resumed.steps().size(), 1u);
   const GeolocationStepRecord& back = resumed.steps().at(4);
   EXPECT_EQ(back.step, 4);

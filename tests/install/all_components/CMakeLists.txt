@@ -5,8 +5,8 @@
 cmake_minimum_required(VERSION 3.25)
 project(igmpc_all_components LANGUAGES CXX)
 
-find_package(igmpc 0.2 REQUIRED COMPONENTS core report logging scenario refine dds runtime)
-foreach(target core report logging scenario refine dds runtime agent_node simulator_node
+find_package(igmpc 0.2 REQUIRED COMPONENTS core report logging scenario refine runtime dds nodes)
+foreach(target core report logging scenario refine runtime dds nodes agent_node simulator_node
                coordinator_node)
   if(NOT TARGET igmpc::${target})
     message(FATAL_ERROR "find_package(igmpc) gave no target igmpc::${target}")
@@ -20,5 +20,5 @@ message(STATUS "igmpc ${igmpc_VERSION} from ${igmpc_DIR}, data in ${igmpc_DATA_D
 
 add_executable(all_components main.cc)
 target_compile_features(all_components PRIVATE cxx_std_20)
-target_link_libraries(all_components PRIVATE igmpc::runtime igmpc::refine igmpc::scenario
+target_link_libraries(all_components PRIVATE igmpc::nodes igmpc::refine igmpc::scenario
                       igmpc::report igmpc::logging)

@@ -6,9 +6,9 @@
 
 #include "agents/geolocation_agent_node.h"
 #include "igmpc/dds/fastdds_transport.h"
-#include "igmpc/dds/in_process_transport.h"
 #include "igmpc/logging.h"
 #include "igmpc/refine/ipopt_geolocation_refiner.h"
+#include "igmpc/runtime/in_process_transport.h"
 #include "igmpc/scenario/scenario.h"
 #include "igmpc/version.h"
 #include "services/coordinator/geolocation_coordinator_node.h"
@@ -16,7 +16,7 @@
 
 int main(int argc, char**) {
   igmpc::IpoptGeolocationRefiner refiner;
-  igmpc::dds::InProcessTransport transport;
+  igmpc::runtime::InProcessTransport transport;
   igmpc::log()->info("igmpc {} linked with every component", IGMPC_VERSION_STRING);
   if (argc > 99) {  // never: only so that the Fast DDS transport is linked
     igmpc::dds::FastDdsTransport fast_dds{igmpc::dds::FastDdsOptions{}};
