@@ -191,7 +191,7 @@ void GeolocationAgentNode::publishObservationsOf(int step, AgentStepRecord* reco
   record->contributions = static_cast<int>(output.contributions.size());
   record->detections = static_cast<int>(output.detections.size());
   // The agent's own view of the step, for its fallback: what it knew plus what it saw.
-  const std::map<int, RobotView> views{{options_.robot.value, {&camera, pose}}};
+  const std::map<RobotId, RobotView> views{{options_.robot, {&camera, pose}}};
   local_belief_ = fuseStep(local_belief_, output.contributions, output.detections, views,
                            config_.initialisation);
 }

@@ -16,6 +16,10 @@
 #include "progress_line.h"
 #include "subcommand_registry.h"
 
+#if defined(IGMPC_HAVE_IPOPT_REFINER)
+#include "igmpc/refine/ipopt_geolocation_refiner.h"
+#endif
+
 namespace igmpc::cli {
 namespace {
 
@@ -127,6 +131,33 @@ void addTable1Options(CLI::App* table, const std::shared_ptr<ExperimentOptions>&
       ->check(CLI::Range(0.0, 100.0));
 }
 
+/// table2's own option: `--refine ipopt` adds every MPC row refined by Ipopt, as the paper
+/// combines EETS with SQP (Table 1's SPLAM has no refiner: refinement is the geolocation
+/// planner's).
+void addTable2Options(CLI::App* table, const std::shared_ptr<ExperimentOptions>& options) {
+  table
+      ->add_option_function<std::string>(
+          "--refine",
+          [options](const std::string& refiner) {
+            if (refiner == "none") {
+              options->refiner.reset();
+              return;
+            }
+#if defined(IGMPC_HAVE_IPOPT_REFINER)
+            options->refiner = ExperimentOptions::Refiner{
+                "ipopt", [] { return std::make_unique<IpoptGeolocationRefiner>(); }};
+#else
+            throw CommandFailure(2,
+                                 "igmpc experiment table2: --refine ipopt: this igmpc was built "
+                                 "without the Ipopt refiner (igmpc::refine)");
+#endif
+          },
+          "none: EETS alone (the default); ipopt: also every MPC row with its plans refined by "
+          "Ipopt (the paper's EETS + SQP), as rows \"N + ipopt\"")
+      ->check(CLI::IsMember({"none", "ipopt"}))
+      ->default_str("none");
+}
+
 void addExperimentCommand(CLI::App& app) {
   CLI::App* experiment = app.add_subcommand(
       "experiment",
@@ -152,9 +183,11 @@ void addExperimentCommand(CLI::App& app) {
   table2->jobs = cores;
   table2->horizons = {2, 3, 4, 5};
   table2->steps = {50, 500};
-  addTable(experiment, "table2",
-           "Table 2: geolocation, 2 UAVs, 3 targets, Nw = 3, Info at 50 and 500 steps", table2, 2,
-           runTable2);
+  addTable2Options(
+      addTable(experiment, "table2",
+               "Table 2: geolocation, 2 UAVs, 3 targets, Nw = 3, Info at 50 and 500 steps", table2,
+               2, runTable2),
+      table2);
 }
 
 const SubcommandRegistration kExperimentRegistration("experiment", addExperimentCommand);

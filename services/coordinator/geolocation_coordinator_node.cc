@@ -187,7 +187,7 @@ TeamStepOutput GeolocationCoordinatorNode::received(int step,
     team.detections.push_back(detection.observation);
     for (std::size_t i = 0; i < config_.uavs.size(); ++i) {
       if (config_.uavs[i].id == detection.observation.robot) {
-        team.views[detection.observation.robot.value] = {&planner.uavs[i].camera, detection.pose};
+        team.views[detection.observation.robot] = {&planner.uavs[i].camera, detection.pose};
       }
     }
   }

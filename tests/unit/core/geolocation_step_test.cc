@@ -60,7 +60,7 @@ struct Step {
   std::vector<std::vector<CameraObservation>> observations;
   std::vector<InformationContribution> contributions;
   std::vector<CameraObservation> detections;
-  std::map<int, RobotView> views;
+  std::map<RobotId, RobotView> views;
   TargetInitialisation initialisation;
 
   Step() {
@@ -76,7 +76,7 @@ struct Step {
       contributions.insert(contributions.end(), output.contributions.begin(),
                            output.contributions.end());
       detections.insert(detections.end(), output.detections.begin(), output.detections.end());
-      views[robot] = RobotView{&camera, poses[robot]};
+      views[RobotId(robot)] = RobotView{&camera, poses[robot]};
     }
   }
 };
@@ -154,8 +154,8 @@ TEST(FuseStep, EachContributionAndDetectionCountsExactlyOnce) {
 
 TEST(FuseStep, ADetectionFromARobotWithoutAViewIsRefused) {
   const Step step;
-  std::map<int, RobotView> views = step.views;
-  views.erase(0);
+  std::map<RobotId, RobotView> views = step.views;
+  views.erase(RobotId(0));
   EXPECT_THROW(
       fuseStep(step.belief, step.contributions, step.detections, views, step.initialisation),
       InvalidArgument);

@@ -44,19 +44,19 @@ GeolocationBelief InformationFilter::fuse(const GeolocationBelief& belief,
     Eigen::Matrix3d information = Eigen::Matrix3d::Zero();
     Eigen::Vector3d information_vector = Eigen::Vector3d::Zero();
   };
-  std::map<int, Sum> sums;
+  std::map<TargetId, Sum> sums;
   for (const InformationContribution& c : contributions) {
     if (!belief.contains(c.target)) {
       throw InvalidArgument("InformationFilter::fuse: contribution for unknown target " +
                             std::to_string(c.target.value));
     }
-    Sum& sum = sums[c.target.value];
+    Sum& sum = sums[c.target];
     sum.information += c.information;
     sum.information_vector += c.information_vector;
   }
   GeolocationBelief fused = belief;
   for (const auto& [id, sum] : sums) {
-    TargetBelief& target = fused.mutableAt(TargetId(id));
+    TargetBelief& target = fused.mutableAt(id);
     const Eigen::Vector3d information_vector =
         target.information * target.estimate + sum.information_vector;
     target.information += sum.information;

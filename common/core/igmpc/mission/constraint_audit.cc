@@ -59,13 +59,13 @@ std::vector<ViolationEvent> ConstraintAudit::audit(int step, const std::vector<U
   }
   // Which zones moved out of their previous disc (or appeared) since the last audited step.
   for (const NoGoZone& zone : region.zones()) {
-    const auto before = last_zones_.find(zone.feature.value);
+    const auto before = last_zones_.find(zone.feature);
     if (before == last_zones_.end() ? !last_zones_.empty()
                                     : (zone.centre - before->second.centre).norm() + zone.radius >
                                           before->second.radius + 1e-9) {
-      zone_moved_at_[zone.feature.value] = step;
+      zone_moved_at_[zone.feature] = step;
     }
-    last_zones_[zone.feature.value] = zone;
+    last_zones_[zone.feature] = zone;
   }
   const WorkingArea& area = region.area();
   auto clearOfZones = [&](const std::vector<Eigen::Vector2d>& points) {
@@ -97,7 +97,7 @@ std::vector<ViolationEvent> ConstraintAudit::audit(int step, const std::vector<U
     }
     // Zones the step starts inside of: the cause that put the UAV there.
     for (const NoGoZone& zone : region.zones()) {
-      const std::pair<std::size_t, int> key{i, zone.feature.value};
+      const std::pair<std::size_t, TargetId> key{i, zone.feature};
       const double start_distance = (points.front() - zone.centre).norm();
       if (!zone.contains(points.front())) {
         inside_because_.erase(key);
@@ -152,7 +152,7 @@ std::vector<ViolationEvent> ConstraintAudit::audit(int step, const std::vector<U
       // A step that ends inside a zone leaves the UAV there for this cause.
       for (const NoGoZone& zone : region.zones()) {
         if (!zone.contains(points.front()) && zone.contains(points.back())) {
-          inside_because_[{i, zone.feature.value}] = cause;
+          inside_because_[{i, zone.feature}] = cause;
         }
       }
     }

@@ -85,10 +85,10 @@ class ConstraintAudit {
   ViolationCounts counts_;
   std::vector<ViolationEvent> events_;
   int violating_steps_ = 0;
-  std::map<int, NoGoZone> last_zones_;  ///< By target id: the zones of the last audited step.
-  std::map<int, int> zone_moved_at_;    ///< By target id: the last step its zone moved out.
+  std::map<TargetId, NoGoZone> last_zones_;  ///< By target: the zones of the last audited step.
+  std::map<TargetId, int> zone_moved_at_;    ///< By target: the last step its zone moved out.
   /// (UAV, target) -> why the UAV is inside that zone, while it is.
-  std::map<std::pair<std::size_t, int>, ViolationCause> inside_because_;
+  std::map<std::pair<std::size_t, TargetId>, ViolationCause> inside_because_;
 };
 
 }  // namespace igmpc

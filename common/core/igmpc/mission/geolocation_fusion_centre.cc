@@ -39,7 +39,7 @@ TeamStepOutput GeolocationFusionCentre::teamOutput(
   for (std::size_t i = 0; i < config_.uavs.size(); ++i) {
     const RobotId id = config_.uavs[i].id;
     const BearingElevationCamera& camera = planner_.config().uavs[i].camera;
-    team.views[id.value] = {&camera, poses[i]};
+    team.views[id] = {&camera, poses[i]};
     std::vector<CameraObservation> own;
     for (const CameraObservation& observation : observations) {
       if (observation.robot == id) own.push_back(observation);

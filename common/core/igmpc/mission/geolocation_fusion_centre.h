@@ -33,7 +33,7 @@ struct GeolocationStepRecord {
 struct TeamStepOutput {
   std::vector<InformationContribution> contributions;  ///< Of every UAV, for known targets.
   std::vector<CameraObservation> detections;           ///< Of targets the belief does not hold.
-  std::map<int, RobotView> views;                      ///< Each UAV's camera and pose, by robot id.
+  std::map<RobotId, RobotView> views;                  ///< Each UAV's camera and pose, by robot id.
 };
 
 /// The one place a geolocation mission advances (issue 17): the central planner, the fused

@@ -26,7 +26,7 @@ RobotStepOutput robotStepOutput(const BearingElevationCamera& camera, const UavP
 GeolocationBelief fuseStep(const GeolocationBelief& belief,
                            const std::vector<InformationContribution>& contributions,
                            std::vector<CameraObservation> detections,
-                           const std::map<int, RobotView>& robots,
+                           const std::map<RobotId, RobotView>& robots,
                            const TargetInitialisation& initialisation) {
   std::sort(detections.begin(), detections.end(),
             [](const CameraObservation& a, const CameraObservation& b) {
@@ -35,7 +35,7 @@ GeolocationBelief fuseStep(const GeolocationBelief& belief,
   GeolocationBelief initialised = belief;
   std::vector<InformationContribution> all = contributions;
   for (const CameraObservation& detection : detections) {
-    const auto robot = robots.find(detection.robot.value);
+    const auto robot = robots.find(detection.robot);
     if (robot == robots.end() || robot->second.camera == nullptr) {
       throw InvalidArgument("fuseStep: detection from unknown robot " +
                             std::to_string(detection.robot.value));

@@ -35,7 +35,7 @@ struct RobotView {
 GeolocationBelief fuseStep(const GeolocationBelief& belief,
                            const std::vector<InformationContribution>& contributions,
                            std::vector<CameraObservation> detections,
-                           const std::map<int, RobotView>& robots,
+                           const std::map<RobotId, RobotView>& robots,
                            const TargetInitialisation& initialisation);
 
 }  // namespace igmpc

@@ -43,16 +43,26 @@ Scenario baseScenario(const ExperimentOptions& options) {
 struct TableRow {
   Strategy strategy;
   int horizon;
+  std::string refiner = "";  ///< The refiner of an MPC row's plans ("" = plain EETS).
   std::string label() const {
     if (strategy == Strategy::kFixed) return "0 (fixed ctrl)";
     if (strategy == Strategy::kGreedy) return "1 (greedy)";
-    return std::to_string(horizon);
+    return std::to_string(horizon) + (refiner.empty() ? "" : " + " + refiner);
+  }
+  /// The strategy column of results.csv: "mpc", or "mpc+ipopt" for a refined row.
+  std::string strategyLabel() const {
+    return strategyName(strategy) + (refiner.empty() ? "" : "+" + refiner);
   }
 };
 
-std::vector<TableRow> variantsFor(const std::vector<int>& horizons) {
+/// Fixed, greedy, MPC at each horizon, then (with a refiner) MPC at each horizon refined.
+std::vector<TableRow> variantsFor(const std::vector<int>& horizons,
+                                  const std::string& refiner = "") {
   std::vector<TableRow> variants{{Strategy::kFixed, 0}, {Strategy::kGreedy, 1}};
   for (int horizon : horizons) variants.push_back({Strategy::kMpc, horizon});
+  if (!refiner.empty()) {
+    for (int horizon : horizons) variants.push_back({Strategy::kMpc, horizon, refiner});
+  }
   return variants;
 }
 
@@ -104,7 +114,7 @@ void keepOptions(Options* options, std::size_t count, const std::string& what) {
 
 /// Index of `variant`'s rows; rows are labelled (..., strategy, horizon, trial).
 std::string variantKey(const TableRow& variant) {
-  return strategyName(variant.strategy) + "/" + std::to_string(variant.horizon);
+  return variant.strategyLabel() + "/" + std::to_string(variant.horizon);
 }
 
 void writeMarkdown(const std::string& path, const std::string& text) { writeTextFile(path, text); }
@@ -216,7 +226,8 @@ void runTable2(const ExperimentOptions& options) {
   std::vector<int> checkpoints = options.steps;
   std::sort(checkpoints.begin(), checkpoints.end());
   const int steps = checkpoints.back();
-  const std::vector<TableRow> variants = variantsFor(options.horizons);
+  const std::string refiner = options.refiner ? options.refiner->name : "";
+  const std::vector<TableRow> variants = variantsFor(options.horizons, refiner);
 
   std::vector<std::string> metrics;
   for (int checkpoint : checkpoints) metrics.push_back("info_at_" + std::to_string(checkpoint));
@@ -226,12 +237,13 @@ void runTable2(const ExperimentOptions& options) {
         "violations_estimate_jump", "area_violation_steps"}) {
     metrics.push_back(name);
   }
-  TrialRunner runner(options.out + "/results.csv", {"strategy", "horizon", "trial", "seed"},
-                     metrics, trialSettings(options, "table2", steps));
+  TrialRunner runner(
+      options.out + "/results.csv", {"strategy", "horizon", "trial", "seed"}, metrics,
+      trialSettings(options, "table2", steps, refiner.empty() ? "" : "refiner: " + refiner + "\n"));
   std::vector<TrialSpec> trials;
   for (const TableRow& variant : variants) {
     for (int trial = 0; trial < options.trials; ++trial) {
-      trials.push_back({{strategyName(variant.strategy), std::to_string(variant.horizon),
+      trials.push_back({{variant.strategyLabel(), std::to_string(variant.horizon),
                          std::to_string(trial), std::to_string(options.base_seed + trial)}});
     }
   }
@@ -239,15 +251,19 @@ void runTable2(const ExperimentOptions& options) {
       trials,
       [&](const TrialSpec& spec) {
         GeolocationMissionConfig config = *base;
-        config.planner.strategy = parseStrategy(spec.labels[0]);
+        const std::string& strategy = spec.labels[0];
+        const bool refined = strategy.find('+') != std::string::npos;
+        config.planner.strategy = parseStrategy(strategy.substr(0, strategy.find('+')));
         config.planner.horizon = std::max(1, std::stoi(spec.labels[1]));
-        config.planner.refine = false;
+        config.planner.refine = refined;
         config.steps = steps;
         config.seed = std::stoull(spec.labels[3]);
         for (GeolocationUavConfig& uav : config.uavs) {
           keepOptions(&uav.roll_options, 3, options.scenario);
         }
-        const MissionRecord record = runGeolocationMission(config);
+        const std::unique_ptr<GeolocationRefiner> plan_refiner =
+            refined ? options.refiner->make() : nullptr;
+        const MissionRecord record = runGeolocationMission(config, plan_refiner.get());
         if (spec.labels[2] == "0") {
           saveTrialRecord(options, spec.labels[0] + "-N" + spec.labels[1] + "-trial0", record);
         }
@@ -325,6 +341,8 @@ void runTable2(const ExperimentOptions& options) {
   std::vector<LineSeries> series;
   for (std::size_t c = 0; c < checkpoints.size(); ++c) {
     LineSeries line{"Loop " + std::to_string(checkpoints[c]), {}, true};
+    // The refined rows' line starts at greedy's ratio of 1.
+    LineSeries refined_line{line.name + " + " + refiner, {{1.0, 1.0}}, true};
     const double greedy_info = metricMean(greedy, c);
     for (const TableRow& variant : variants) {
       const double info = metricMean(variant, c);
@@ -344,9 +362,10 @@ void runTable2(const ExperimentOptions& options) {
                             meanWithError(metricValues(variant, c), "%.4f"), format("%.2f", ratio),
                             paper_info, paper_ratio, violationText(variant),
                             format("%.1f", metricMean(variant, checkpoints.size() + 3))});
-      line.points.emplace_back(variant.horizon, ratio);
+      (variant.refiner.empty() ? line : refined_line).points.emplace_back(variant.horizon, ratio);
     }
     series.push_back(line);
+    if (!refiner.empty()) series.push_back(refined_line);
   }
   // Section 4.2.1's check of the fixed path.
   const TableRow fixed{Strategy::kFixed, 0};
@@ -364,7 +383,7 @@ void runTable2(const ExperimentOptions& options) {
   std::vector<ReportFigure> figures{{"Ratio against N at each Loop", ratio_svg}};
   for (const TableRow& variant : variants) {
     const std::string name =
-        strategyName(variant.strategy) + "-N" + std::to_string(variant.horizon) + "-trial0";
+        variant.strategyLabel() + "-N" + std::to_string(variant.horizon) + "-trial0";
     const std::string path = options.out + "/runs/" + name + ".json";
     if (!std::filesystem::exists(path)) continue;
     const std::string svg = pathFigureSvg(readRunRecord(path));

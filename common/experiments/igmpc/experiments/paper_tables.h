@@ -2,11 +2,14 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "igmpc/experiments/trial_runner.h"
+#include "igmpc/planning/plan_refiner.h"
 
 namespace igmpc::experiments {
 
@@ -49,6 +52,14 @@ struct ExperimentOptions {
   InitialCovariance initial_covariance = InitialCovariance::kOneStepProcessNoise;  ///< table1.
   /// table1: the simulated robot's control noise over the level's (the filter's), >= 0.
   double simulated_noise_scale = 1.0;
+  /// table2: a refiner of MPC plans (the paper's EETS + SQP). When set, every MPC row is run
+  /// twice: plain EETS, and refined by a fresh refiner of `make` per trial, labelled
+  /// "mpc+NAME" in results.csv and "N + NAME" in the table.
+  struct Refiner {
+    std::string name;  ///< "ipopt": the label of the refined rows.
+    std::function<std::unique_ptr<GeolocationRefiner>()> make;
+  };
+  std::optional<Refiner> refiner;
   /// Told (done, total) each time a trial's row is durable (TrialRunner::run); may be empty.
   TrialRunner::Progress progress;
 };

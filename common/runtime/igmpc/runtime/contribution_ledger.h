@@ -56,8 +56,8 @@ class ContributionLedger {
     std::int64_t first = 0;
     std::int64_t end = 0;
   };
-  std::map<int, std::set<std::int64_t>> admitted_;  // robot -> numbers
-  std::map<int, std::map<int, Range>> reports_;     // robot -> step -> numbers
+  std::map<RobotId, std::set<std::int64_t>> admitted_;  // robot -> numbers
+  std::map<RobotId, std::map<int, Range>> reports_;     // robot -> step -> numbers
   std::int64_t duplicates_ = 0;
   std::int64_t gaps_ = 0;
 };

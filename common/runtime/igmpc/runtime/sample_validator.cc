@@ -30,8 +30,8 @@ bool finitePose(const UavPose& pose) {
 }  // namespace
 
 SampleValidator::SampleValidator(MissionIds ids) : steps_(ids.steps) {
-  for (RobotId robot : ids.robots) robots_.insert(robot.value);
-  for (TargetId target : ids.targets) targets_.insert(target.value);
+  for (RobotId robot : ids.robots) robots_.insert(robot);
+  for (TargetId target : ids.targets) targets_.insert(target);
 }
 
 void SampleValidator::setOldestStep(Topic topic, int step) {
@@ -92,11 +92,11 @@ std::optional<InvalidSample> SampleValidator::check(const Sample& sample) const 
                                 std::to_string(targets_.size()) + " (one per target), got " +
                                 std::to_string(camera->observations.size()));
       }
-      std::set<int> seen;
+      std::set<TargetId> seen;
       for (const CameraObservation& observation : camera->observations) {
         checkTarget(observation.target, "camera observation");
         requireFinite(allFinite(observation.measurement), "camera observation");
-        if (!seen.insert(observation.target.value).second) {
+        if (!seen.insert(observation.target).second) {
           throw InvalidSample(DropReason::kInconsistent,
                               "camera observations: target " +
                                   std::to_string(observation.target.value) + " measured twice");

@@ -42,8 +42,8 @@ class SampleValidator {
   /// check(), and on failure counts the reason in `drops` and logs a warning. True if usable.
   bool accept(const Sample& sample, DropCounters& drops) const;
 
-  bool knownRobot(RobotId robot) const { return robots_.contains(robot.value); }
-  bool knownTarget(TargetId target) const { return targets_.contains(target.value); }
+  bool knownRobot(RobotId robot) const { return robots_.contains(robot); }
+  bool knownTarget(TargetId target) const { return targets_.contains(target); }
 
  private:
   void checkStep(Topic topic, int step, const char* what) const;
@@ -52,8 +52,8 @@ class SampleValidator {
   /// A contribution's or detection's number must be one of its step (firstSequenceNumber).
   static void checkSequenceNumber(std::int64_t number, int step, const char* what);
 
-  std::set<int> robots_;
-  std::set<int> targets_;
+  std::set<RobotId> robots_;
+  std::set<TargetId> targets_;
   int steps_;
   std::array<int, kTopicCount> oldest_step_{};
 };
