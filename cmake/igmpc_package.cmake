@@ -47,7 +47,7 @@ set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_NAME igmpc-dev)
 set(CPACK_DEBIAN_DEVELOPMENT_PACKAGE_SECTION libdevel)
 set(CPACK_COMPONENT_DEVELOPMENT_DESCRIPTION
     "The static libraries of igmpc (igmpc::core, which needs Eigen alone, igmpc::report, \
-igmpc::scenario, igmpc::refine, igmpc::runtime, igmpc::dds and igmpc::nodes), their public headers and the \
-CMake package: find_package(igmpc 0.2 REQUIRED COMPONENTS core).")
+igmpc::scenario, igmpc::refine, igmpc::runtime, igmpc::dds and igmpc::nodes), their public \
+headers and the CMake package: find_package(igmpc 0.2 REQUIRED COMPONENTS core).")
 
 include(CPack)

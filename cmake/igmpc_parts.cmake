@@ -10,9 +10,10 @@
 #   (always)                 Eigen                                         igmpc::core, igmpc::report
 #   IGMPC_BUILD_SCENARIO     Protobuf (+ CLI11, spdlog for the command)    igmpc::scenario, igmpc
 #   IGMPC_BUILD_REFINER      Ipopt (pkg-config), spdlog                    igmpc::refine
-#   IGMPC_BUILD_RUNTIME      Fast DDS 2.9, fastcdr, fastddsgen,            igmpc::runtime, igmpc::dds,
-#                            nlohmann_json, CLI11, spdlog, the scenario    igmpc::nodes, igmpc-simulator,
-#                                                                          -agent, -coordinator
+#   IGMPC_BUILD_RUNTIME      Fast DDS 2.9, fastcdr, fastddsgen,            igmpc::runtime,
+#                            nlohmann_json, CLI11, spdlog, the scenario    igmpc::dds, igmpc::nodes,
+#                                                                          igmpc-simulator, -agent,
+#                                                                          -coordinator
 #   IGMPC_BUILD_TESTS        every part above, GoogleTest                  tests/
 #   IGMPC_BUILD_BENCH        the scenario part, Google Benchmark           bench/
 

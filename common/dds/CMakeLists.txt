@@ -34,7 +34,8 @@ target_link_libraries(igmpc_dds_types PUBLIC fastrtps fastcdr)
 
 # The QoS profiles built into every binary (used when no file is named).
 file(READ ${PROJECT_SOURCE_DIR}/deploy/fastdds_profiles.xml IGMPC_DDS_PROFILES_XML)
-configure_file(igmpc/dds/default_profiles.cc.in ${CMAKE_CURRENT_BINARY_DIR}/default_profiles.cc @ONLY)
+configure_file(igmpc/dds/default_profiles.cc.in ${CMAKE_CURRENT_BINARY_DIR}/default_profiles.cc
+               @ONLY)
 
 add_library(igmpc_dds
   igmpc/dds/datagram_fault_transport.cc

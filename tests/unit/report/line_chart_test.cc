@@ -83,6 +83,41 @@ TEST(LineChart, MissingPointsBreakTheLineInsteadOfJoiningAcrossTheGap) {
   EXPECT_EQ(countOccurrences(lines[0], "M"), 2);
 }
 
+TEST(LineChart, ErrorBarsSpanTheirPointsAndGrowTheAxis) {
+  LineChart chart = ratioChart();
+  chart.series[0].errors = {0.0, 0.3, 0.4, 2.0};  // the first point (greedy) has none
+  const std::string svg = lineChartSvg(chart);
+  EXPECT_EQ(report::testing::xmlWellFormednessError(svg), "");
+  EXPECT_EQ(countOccurrences(svg, "class=\"error-bar\""), 3);
+  // 4.26 + 2.0 is on the axis: without the bar the y ticks would stop at 4.5.
+  EXPECT_NE(svg.find(">6<"), std::string::npos);
+  chart.series[0].errors = {0.1};  // one for four points
+  EXPECT_THROW(lineChartSvg(chart), InvalidArgument);
+}
+
+TEST(LineChart, AMarkersOnlySeriesDrawsNoLineAndKeepsItsLegendMarker) {
+  LineChart chart = ratioChart();
+  chart.series.push_back({"paper", {{2, 1.88}, {5, 4.26}}, true, {}, false});
+  const std::string svg = lineChartSvg(chart);
+  EXPECT_EQ(countOccurrences(svg, "class=\"series\""), 3);
+  EXPECT_EQ(countOccurrences(svg, "class=\"series-line\""), 2);
+  EXPECT_NE(svg.find(">paper<"), std::string::npos);
+}
+
+TEST(LineChart, FromTheFifthSeriesOnLinesAreDashedSoSixteenDifferInBlackAndWhite) {
+  LineChart chart;
+  for (int i = 0; i < 8; ++i) {
+    chart.series.push_back({"s" + std::to_string(i), {{0, i}, {1, i + 1.0}}, true});
+  }
+  const std::string svg = lineChartSvg(chart);
+  const std::vector<std::string> lines =
+      report::testing::startTags(svg, "path", {"class=\"series-line\""});
+  ASSERT_EQ(lines.size(), 8u);
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(lines[i].find("stroke-dasharray"), std::string::npos);
+  for (int i = 4; i < 8; ++i)
+    EXPECT_NE(lines[i].find("stroke-dasharray=\"8 4\""), std::string::npos);
+}
+
 TEST(LineChart, EmptyChartSaysNoData) {
   const std::string svg = lineChartSvg(LineChart{});
   EXPECT_EQ(report::testing::xmlWellFormednessError(svg), "");

@@ -39,8 +39,8 @@ struct RefinementOutcome {
 };
 
 /// Continuous refinement of an EETS plan (Section 3.3.2), seeded by it. Implementations live
-/// outside the core (Ipopt: common/refine/igmpc/refine). The caller accepts the result only if its true
-/// objective, with every hard constraint, is at least as good as the seed's.
+/// outside the core (Ipopt: common/refine/igmpc/refine). The caller accepts the result only if
+/// its true objective, with every hard constraint, is at least as good as the seed's.
 class GeolocationRefiner {
  public:
   GeolocationRefiner() = default;

@@ -319,7 +319,8 @@ msg::RangeBearingObservations toMsg(const runtime::RangeBearingObservationsSampl
 }
 
 runtime::RangeBearingObservationsSample fromMsg(const msg::RangeBearingObservations& message) {
-  requireWithinBound(message.measurements().size(), wire::kMaxTargets, "range-bearing observations");
+  requireWithinBound(message.measurements().size(), wire::kMaxTargets,
+                     "range-bearing observations");
   runtime::RangeBearingObservationsSample sample;
   sample.robot = RobotId(message.robot());
   sample.step = message.step();

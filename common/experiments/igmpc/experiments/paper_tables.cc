@@ -77,19 +77,35 @@ double mean(const std::vector<double>& values) {
                         : std::accumulate(values.begin(), values.end(), 0.0) / values.size();
 }
 
-/// "MEAN ± SE" in `pattern`, SE the standard error of the mean (sample standard deviation over
-/// sqrt(n)); the mean alone for a single value.
-std::string meanWithError(const std::vector<double>& values, const char* pattern) {
+/// The standard error of the mean of `values`: sample standard deviation over sqrt(n); 0 for
+/// fewer than two values.
+double standardError(const std::vector<double>& values) {
+  if (values.size() < 2) return 0.0;
   const double average = mean(values);
-  if (values.size() < 2) return format(pattern, average);
   double squares = 0.0;
   for (double value : values) squares += (value - average) * (value - average);
-  const double error = std::sqrt(squares / (values.size() - 1) / values.size());
-  return format(pattern, average) + " ± " + format(pattern, error);
+  return std::sqrt(squares / (values.size() - 1) / values.size());
 }
 
-/// A table's ratio against the horizon, one series per column, with the greedy line at 1:
-/// `ratio` names the ratio on the axis ("R = Trc / Trc(greedy)"), `symbol` its letter.
+/// "MEAN ± SE" in `pattern` (standardError); the mean alone for a single value.
+std::string meanWithError(const std::vector<double>& values, const char* pattern) {
+  if (values.size() < 2) return format(pattern, mean(values));
+  return format(pattern, mean(values)) + " ± " + format(pattern, standardError(values));
+}
+
+/// The standard error of mean(a) / mean(b) to first order (the delta method), a and b taken as
+/// independent: the error bars of a ratio chart. 0 when b is the same sample as a (greedy's
+/// own ratio of 1).
+double ratioError(const std::vector<double>& a, const std::vector<double>& b) {
+  if (&a == &b || a == b) return 0.0;
+  const double ratio = mean(a) / mean(b);
+  const double relative_a = standardError(a) / mean(a), relative_b = standardError(b) / mean(b);
+  return std::abs(ratio) * std::sqrt(relative_a * relative_a + relative_b * relative_b);
+}
+
+/// A table's ratio against the horizon, one series per column with error bars (ratioError),
+/// the paper's values as markers alone, and the greedy line at 1: `ratio` names the ratio on the
+/// axis ("R = Trc / Trc(greedy)"), `symbol` its letter.
 LineChart ratioChart(const std::string& title, const std::string& symbol, const std::string& ratio,
                      std::vector<LineSeries> series) {
   LineChart chart;
@@ -342,8 +358,10 @@ void runTable2(const ExperimentOptions& options) {
   for (std::size_t c = 0; c < checkpoints.size(); ++c) {
     LineSeries line{"Loop " + std::to_string(checkpoints[c]), {}, true};
     // The refined rows' line starts at greedy's ratio of 1.
-    LineSeries refined_line{line.name + " + " + refiner, {{1.0, 1.0}}, true};
+    LineSeries refined_line{line.name + " + " + refiner, {{1.0, 1.0}}, true, {0.0}};
+    LineSeries paper_line{"paper, Loop " + std::to_string(checkpoints[c]), {}, true, {}, false};
     const double greedy_info = metricMean(greedy, c);
+    const std::vector<double> greedy_values = metricValues(greedy, c);
     for (const TableRow& variant : variants) {
       const double info = metricMean(variant, c);
       const double ratio = info / greedy_info;
@@ -352,9 +370,13 @@ void runTable2(const ExperimentOptions& options) {
         if (checkpoints[c] == 50) {
           paper_info = format("%.4f", it->second.info50);
           paper_ratio = format("%.2f", it->second.ratio50);
+          if (variant.refiner.empty())
+            paper_line.points.emplace_back(variant.horizon, it->second.ratio50);
         } else if (checkpoints[c] == 500) {
           paper_info = format("%.4f", it->second.info500);
           paper_ratio = format("%.2f", it->second.ratio500);
+          if (variant.refiner.empty())
+            paper_line.points.emplace_back(variant.horizon, it->second.ratio500);
         }
       }
       table.rows.push_back({variant.label(), std::to_string(checkpoints[c]),
@@ -362,10 +384,13 @@ void runTable2(const ExperimentOptions& options) {
                             meanWithError(metricValues(variant, c), "%.4f"), format("%.2f", ratio),
                             paper_info, paper_ratio, violationText(variant),
                             format("%.1f", metricMean(variant, checkpoints.size() + 3))});
-      (variant.refiner.empty() ? line : refined_line).points.emplace_back(variant.horizon, ratio);
+      LineSeries& own = variant.refiner.empty() ? line : refined_line;
+      own.points.emplace_back(variant.horizon, ratio);
+      own.errors.push_back(ratioError(metricValues(variant, c), greedy_values));
     }
     series.push_back(line);
     if (!refiner.empty()) series.push_back(refined_line);
+    if (!paper_line.points.empty()) series.push_back(paper_line);
   }
   // Section 4.2.1's check of the fixed path.
   const TableRow fixed{Strategy::kFixed, 0};
@@ -513,6 +538,11 @@ void runTable1(const ExperimentOptions& options) {
     for (const NoiseLevel& level : levels) {
       series->push_back({"noise " + noiseLevelName(level), {}, true});
     }
+    // The paper's R per level, as markers alone after the measured series.
+    std::vector<LineSeries> paper_series;
+    for (const NoiseLevel& level : levels) {
+      paper_series.push_back({"paper, noise " + noiseLevelName(level), {}, true, {}, false});
+    }
     for (const TableRow& variant : variants) {
       std::vector<std::string> row{variant.label()};
       // Counts, never a rounded mean: violating steps, and the trials that had any.
@@ -535,14 +565,21 @@ void runTable1(const ExperimentOptions& options) {
         if (paper != kPaperTable1.end() && paper_column) {
           paper_trc = " (" + format("%.4f", paper->second[*paper_column].first) + ")";
           paper_ratio = " (" + format("%.2f", paper->second[*paper_column].second) + ")";
+          paper_series[level].points.emplace_back(variant.horizon,
+                                                  paper->second[*paper_column].second);
         }
         row.push_back(meanWithError(cellValues(level, variant, column), "%.5f") + paper_trc);
         row.push_back(format("%.2f", ratio) + paper_ratio);
         (*series)[level].points.emplace_back(variant.horizon, ratio);
+        (*series)[level].errors.push_back(
+            ratioError(cellValues(level, variant, column), cellValues(level, greedy, column)));
       }
       row.push_back(format("%.0f", violating_steps) + " in " + std::to_string(trials_with_any) +
                     " of " + std::to_string(trials) + " trials");
       table.rows.push_back(row);
+    }
+    for (LineSeries& paper : paper_series) {
+      if (!paper.points.empty()) series->push_back(std::move(paper));
     }
     return table;
   };

@@ -109,10 +109,22 @@ std::string lineChartSvg(const LineChart& chart) {
   }
   std::vector<double> xs, ys;
   for (const LineSeries& series : chart.series) {
-    for (const auto& [x, y] : series.points) {
+    if (!series.errors.empty() && series.errors.size() != series.points.size()) {
+      throw InvalidArgument("lineChartSvg: series \"" + series.name + "\" has " +
+                            std::to_string(series.errors.size()) + " error bars for " +
+                            std::to_string(series.points.size()) + " points");
+    }
+    for (std::size_t p = 0; p < series.points.size(); ++p) {
+      const auto [x, y] = series.points[p];
       if (!std::isfinite(x) || !std::isfinite(y)) continue;
       xs.push_back(x);
       ys.push_back(y);
+      const double error = series.errors.empty() ? 0.0 : std::abs(series.errors[p]);
+      if (std::isfinite(error) && error > 0.0) {
+        ys.push_back(y + error);
+        // On a log axis a bar that would reach zero or below is drawn down to the axis.
+        if (chart.y_scale != AxisScale::kLog || y - error > 0.0) ys.push_back(y - error);
+      }
     }
   }
   const bool empty = xs.empty();
@@ -145,14 +157,18 @@ std::string lineChartSvg(const LineChart& chart) {
   const std::vector<std::string>& palette = report::seriesPalette();
   const MarkerShape shapes[] = {MarkerShape::kCircle, MarkerShape::kSquare, MarkerShape::kTriangle,
                                 MarkerShape::kDiamond};
+  // Series i: shape i mod 4 and dash (i / 4) mod 4, so 16 series differ without colour.
+  const char* const dashes[] = {"", "8 4", "2 3", "8 3 2 3"};
+  auto dashOf = [&](std::size_t i) { return std::string(dashes[(i / 4) % 4]); };
   std::vector<LegendEntry> legend;
   for (std::size_t i = 0; i < chart.series.size(); ++i) {
     LegendEntry entry;
     entry.label =
         chart.series[i].name.empty() ? "series " + std::to_string(i + 1) : chart.series[i].name;
     entry.colour = palette[i % palette.size()];
-    entry.line = true;
-    entry.marker = chart.series[i].markers &&
+    entry.line = chart.series[i].line;
+    entry.dash = dashOf(i);
+    entry.marker = (chart.series[i].markers || !chart.series[i].line) &&
                    chart.series[i].points.size() <= static_cast<std::size_t>(kMarkerLimit);
     entry.shape = shapes[i % 4];
     legend.push_back(entry);
@@ -224,9 +240,30 @@ std::string lineChartSvg(const LineChart& chart) {
       pieces.back().emplace_back(px(x), py(y));
     }
     svg.openGroup("class=\"series\"" + attribute("data-name", series.name));
-    svg.multiPath(pieces, "class=\"series-line\" fill=\"none\" stroke=\"" + colour +
-                              "\" stroke-width=\"2\" stroke-linejoin=\"round\"");
-    if (series.markers && series.points.size() <= static_cast<std::size_t>(kMarkerLimit)) {
+    if (series.line) {
+      const std::string dash = dashOf(i);
+      svg.multiPath(pieces, "class=\"series-line\" fill=\"none\" stroke=\"" + colour +
+                                "\" stroke-width=\"2\" stroke-linejoin=\"round\"" +
+                                (dash.empty() ? "" : " stroke-dasharray=\"" + dash + "\""));
+    }
+    for (std::size_t p = 0; p < series.errors.size(); ++p) {
+      const auto [x, y] = series.points[p];
+      const double error = std::abs(series.errors[p]);
+      if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(error) || error == 0.0) {
+        continue;
+      }
+      const double top = py(y + error);
+      const double bottom =
+          y - error > 0.0 || y_scale != AxisScale::kLog ? py(y - error) : plot_bottom;
+      const double cx = px(x);
+      svg.multiPath(
+          {{{cx, top}, {cx, bottom}},
+           {{cx - 4.0, top}, {cx + 4.0, top}},
+           {{cx - 4.0, bottom}, {cx + 4.0, bottom}}},
+          "class=\"error-bar\" fill=\"none\" stroke=\"" + colour + "\" stroke-width=\"1.4\"");
+    }
+    if ((series.markers || !series.line) &&
+        series.points.size() <= static_cast<std::size_t>(kMarkerLimit)) {
       for (const auto& piece : pieces) {
         for (const auto& [x, y] : piece) {
           report::drawMarker(svg, shapes[i % 4], x, y, 7.0, colour, true);

@@ -21,6 +21,10 @@ struct LineSeries {
   std::string name{};
   std::vector<std::pair<double, double>> points{};  ///< (x, y); non-finite points break the line.
   bool markers = true;  ///< Draw a marker at each point (off by itself above 60 points).
+  /// Per point, the half-length of its vertical error bar (y - e to y + e), in y units; empty:
+  /// no error bars, else one per point (a non-finite or zero one draws no bar).
+  std::vector<double> errors{};
+  bool line = true;  ///< Join the points; false: markers alone (reference values, for example).
 };
 
 /// A small generic chart: several named series, axis labels, a legend and an optional
@@ -39,7 +43,10 @@ struct LineChart {
 };
 
 /// The chart as standalone SVG (also valid inline in HTML). Each series is a group of class
-/// "series" holding one "series-line" path; the reference line has class "reference-line".
+/// "series" holding one "series-line" path (unless `line` is off) and one "error-bar" path per
+/// error bar; the reference line has class "reference-line". Series differ in colour, marker
+/// shape (four) and, from the fifth on, dash pattern, so that up to 16 stay apart in black and
+/// white.
 /// A chart without finite points says "no data". Throws InvalidArgument if a series has a
 /// non-positive value on a kLog axis or the size is below 240 x 180 px.
 std::string lineChartSvg(const LineChart& chart);
