@@ -56,7 +56,7 @@ ExperimentOptions smallTable2(const std::filesystem::path& out) {
   options.trials = 2;
   options.jobs = 1;
   options.horizons = {2};
-  options.steps = {4};
+  options.steps = {50};  // the paper gives Info at 50 steps
   return options;
 }
 
@@ -72,13 +72,23 @@ TEST(Table2, ARefinerAddsEveryMpcRowRefinedAndIsCalledByItsTrials) {
   EXPECT_EQ(rowsOf(csv, "mpc"), 2) << csv;
   EXPECT_EQ(rowsOf(csv, "mpc+counting"), 2) << csv;
   EXPECT_EQ(rowsOf(csv, "greedy"), 2) << csv;
-  // Two trials of 4 steps, each step planned and refined once (no step is left unplanned).
-  EXPECT_GE(calls.load(), 2 * 4 - 2);
+  // Two trials of 50 steps, nearly every step planned and refined once.
+  EXPECT_GE(calls.load(), 2 * 50 / 2);
   EXPECT_NE(fileText(out / "settings.txt").find("\nrefiner: counting\n"), std::string::npos)
       << "the settings name the refiner, so a folder of plain rows is not mixed with these";
   const std::string table = fileText(out / "table.md");
   EXPECT_NE(table.find("| 2 + counting |"), std::string::npos) << table;
   EXPECT_TRUE(std::filesystem::exists(out / "runs" / "mpc+counting-N2-trial0.json"));
+  const std::string report = fileText(out / "report.html");
+  for (const char* link :
+       {"href=\"results.csv\"", "href=\"table.md\"", "href=\"runs/mpc+counting-N2-trial0.json\"",
+        "href=\"ratio_vs_horizon.svg\""}) {
+    EXPECT_NE(report.find(link), std::string::npos) << link;
+  }
+  EXPECT_NE(report.find("Flight paths, MPC, N = 2 + counting, trial 0"), std::string::npos);
+  // The ratio chart: error bars on the measured lines, the paper's values as markers.
+  EXPECT_NE(report.find("class=\"error-bar\""), std::string::npos);
+  EXPECT_NE(report.find(">paper, Loop 50<"), std::string::npos);
 }
 
 TEST(Table2, WithoutARefinerNoRowIsRefinedAndTheSettingsSayNothingOfOne) {

@@ -110,6 +110,20 @@ TEST(ExperimentReport, ShowsParametersTablesAndFigures) {
   EXPECT_NE(html.find("Figure 1. A chart"), std::string::npos);
 }
 
+TEST(ExperimentReport, LinksTheFilesBesideItAndRefusesPathsOutOfItsFolder) {
+  const ReportExtras extras = someExtras();
+  const std::string html =
+      experimentReportHtml("Table 2", extras.parameters, extras.tables, extras.figures,
+                           {{"results.csv", "results.csv"}, {"a & b.json", "runs/a&b.json"}});
+  EXPECT_EQ(report::testing::xmlWellFormednessError(html), "");
+  EXPECT_NE(html.find("<a href=\"results.csv\">results.csv</a>"), std::string::npos);
+  EXPECT_NE(html.find("<a href=\"runs/a&amp;b.json\">a &amp; b.json</a>"), std::string::npos);
+  for (const char* outside : {"/etc/passwd", "javascript:alert(1)", "../secret", "a/../../b", ""}) {
+    EXPECT_THROW(experimentReportHtml("t", {}, {}, {}, {{"x", outside}}), InvalidArgument)
+        << outside;
+  }
+}
+
 class TextFileTest : public ::testing::Test {
  protected:
   void SetUp() override {

@@ -49,6 +49,13 @@ struct TableRow {
     if (strategy == Strategy::kGreedy) return "1 (greedy)";
     return std::to_string(horizon) + (refiner.empty() ? "" : " + " + refiner);
   }
+  /// What a figure caption calls the row: "fixed control (N = 0)", "greedy (N = 1)",
+  /// "MPC, N = 5" or "MPC, N = 5 + ipopt".
+  std::string caption() const {
+    if (strategy == Strategy::kFixed) return "fixed control (N = 0)";
+    if (strategy == Strategy::kGreedy) return "greedy (N = 1)";
+    return "MPC, N = " + std::to_string(horizon) + (refiner.empty() ? "" : " + " + refiner);
+  }
   /// The strategy column of results.csv: "mpc", or "mpc+ipopt" for a refined row.
   std::string strategyLabel() const {
     return strategyName(strategy) + (refiner.empty() ? "" : "+" + refiner);
@@ -126,6 +133,17 @@ void keepOptions(Options* options, std::size_t count, const std::string& what) {
                              " options, the table needs " + std::to_string(count));
   }
   options->resize(count);
+}
+
+/// The files every experiment folder holds beside report.html, then its figures' SVG files and
+/// the saved trial records `runs` (names without folder or extension).
+std::vector<ReportLink> experimentFiles(const std::vector<std::string>& figures,
+                                        const std::vector<std::string>& runs) {
+  std::vector<ReportLink> files{
+      {"results.csv", "results.csv"}, {"table.md", "table.md"}, {"settings.txt", "settings.txt"}};
+  for (const std::string& figure : figures) files.push_back({figure + ".svg", figure + ".svg"});
+  for (const std::string& run : runs) files.push_back({run + ".json", "runs/" + run + ".json"});
+  return files;
 }
 
 /// Index of `variant`'s rows; rows are labelled (..., strategy, horizon, trial).
@@ -405,7 +423,11 @@ void runTable2(const ExperimentOptions& options) {
       ratioChart("Table 2: Ratio against N", "Ratio", "Ratio = Info / Info(greedy)", series));
   writeTextFile(options.out + "/ratio_vs_horizon.svg", ratio_svg);
 
-  std::vector<ReportFigure> figures{{"Ratio against N at each Loop", ratio_svg}};
+  std::vector<ReportFigure> figures{
+      {"Ratio = Info / Info(greedy) against the horizon N at each Loop, with ± its standard "
+       "error and the paper's values",
+       ratio_svg}};
+  std::vector<std::string> figure_files{"ratio_vs_horizon"}, runs;
   for (const TableRow& variant : variants) {
     const std::string name =
         variant.strategyLabel() + "-N" + std::to_string(variant.horizon) + "-trial0";
@@ -413,7 +435,11 @@ void runTable2(const ExperimentOptions& options) {
     if (!std::filesystem::exists(path)) continue;
     const std::string svg = pathFigureSvg(readRunRecord(path));
     writeTextFile(options.out + "/paths-" + name + ".svg", svg);
-    figures.push_back({"Flight paths, " + variant.label() + ", trial 0 (Figure 3)", svg});
+    figures.push_back({"Flight paths, " + variant.caption() + ", trial 0 (seed " +
+                           std::to_string(options.base_seed) + ", Figure 3)",
+                       svg});
+    figure_files.push_back("paths-" + name);
+    runs.push_back(name);
   }
   const std::string markdown = "# Table 2 (geolocation)\n\nScenario: `" + options.scenario +
                                "`, trials " + std::to_string(options.trials) + ", seeds " +
@@ -425,9 +451,9 @@ void runTable2(const ExperimentOptions& options) {
                                     {"trials", std::to_string(options.trials)},
                                     {"base seed", std::to_string(options.base_seed)},
                                     {"fixed path check", check}};
-  writeTextFile(
-      options.out + "/report.html",
-      experimentReportHtml("Table 2: multi-robot geolocation", parameters, {table}, figures));
+  writeTextFile(options.out + "/report.html",
+                experimentReportHtml("Table 2: multi-robot geolocation", parameters, {table},
+                                     figures, experimentFiles(figure_files, runs)));
   std::printf("%s", markdown.c_str());
   std::printf("\nreport: %s/report.html\n", report::escapeForTerminal(options.out).c_str());
 }
@@ -597,8 +623,14 @@ void runTable1(const ExperimentOptions& options) {
   const std::string reference_ratio_svg = lineChartSvg(chart);
   writeTextFile(options.out + "/ratio_vs_horizon_truth_linearised.svg", reference_ratio_svg);
   std::vector<ReportFigure> figures{
-      {"R against N per noise level (EKF's P)", ratio_svg},
-      {"R against N per noise level (P linearised at the true state)", reference_ratio_svg}};
+      {"R = Trc / Trc(greedy) against the horizon N per noise level (the EKF's P), with ± its "
+       "standard error and the paper's values",
+       ratio_svg},
+      {"R against N per noise level (P linearised at the true state), with ± its standard error "
+       "and the paper's values",
+       reference_ratio_svg}};
+  std::vector<std::string> figure_files{"ratio_vs_horizon", "ratio_vs_horizon_truth_linearised"},
+      runs;
   for (const TableRow& variant : variants) {
     const std::string name = "noise0-" + strategyName(variant.strategy) + "-N" +
                              std::to_string(variant.horizon) + "-trial0";
@@ -606,8 +638,12 @@ void runTable1(const ExperimentOptions& options) {
     if (!std::filesystem::exists(path)) continue;
     const std::string svg = pathFigureSvg(readRunRecord(path));
     writeTextFile(options.out + "/paths-" + name + ".svg", svg);
-    figures.push_back(
-        {"Robot path, lowest noise, " + variant.label() + ", trial 0 (Figure 1)", svg});
+    figures.push_back({"Robot path, noise " + noiseLevelName(levels.front()) + ", " +
+                           variant.caption() + ", trial 0 (seed " +
+                           std::to_string(options.base_seed) + ", Figure 1)",
+                       svg});
+    figure_files.push_back("paths-" + name);
+    runs.push_back(name);
   }
   const std::string markdown = "# Table 1 (SPLAM)\n\nScenario: `" + options.scenario +
                                "`, trials " + std::to_string(options.trials) + ", steps " +
@@ -627,9 +663,10 @@ void runTable1(const ExperimentOptions& options) {
                                            : "the scenario's initial_pose_stddev at every level"},
       {"simulated control noise",
        format("%g", options.simulated_noise_scale) + " x the level's (the filter's)"}};
-  writeTextFile(options.out + "/report.html",
-                experimentReportHtml("Table 1: SPLAM under increasing process noise", parameters,
-                                     {table, reference_table}, figures));
+  writeTextFile(
+      options.out + "/report.html",
+      experimentReportHtml("Table 1: SPLAM under increasing process noise", parameters,
+                           {table, reference_table}, figures, experimentFiles(figure_files, runs)));
   std::printf("%s", markdown.c_str());
   std::printf("\nreport: %s/report.html\n", report::escapeForTerminal(options.out).c_str());
 }

@@ -73,6 +73,22 @@ void HtmlPage::heading(std::string_view heading) {
   body_ += "<h2 id=\"" + anchor(heading) + "\">" + escapeXml(heading) + "</h2>\n";
 }
 
+void HtmlPage::links(const std::vector<ReportLink>& links) {
+  if (links.empty()) return;
+  std::string paragraph = "<p class=\"files\">Files:";
+  for (std::size_t i = 0; i < links.size(); ++i) {
+    const std::string& path = links[i].path;
+    if (path.empty() || path.front() == '/' || path.find(':') != std::string::npos ||
+        path == ".." || path.rfind("../", 0) == 0 || path.find("/../") != std::string::npos) {
+      throw InvalidArgument("HtmlPage::links: \"" + path +
+                            "\" is not a relative path inside the report's folder");
+    }
+    paragraph += std::string(i == 0 ? " " : ", ") + "<a href=\"" + escapeXml(path) + "\">" +
+                 escapeXml(links[i].text) + "</a>";
+  }
+  body_ += paragraph + "</p>\n";
+}
+
 void HtmlPage::paragraphs(std::string_view text) {
   std::size_t start = 0;
   while (start < text.size()) {

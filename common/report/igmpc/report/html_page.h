@@ -3,6 +3,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "igmpc/report/report_content.h"
 
@@ -26,6 +27,9 @@ class HtmlPage {
   /// left-aligned (they are mixed text and numbers).
   void parameters(const ReportParameters& parameters, std::string_view caption,
                   int pairs_per_row = 1);
+  /// One paragraph of links to files beside the page ("Files: a, b"). Throws InvalidArgument for
+  /// a path that is not relative (absolute, with a scheme such as "javascript:", or with "..").
+  void links(const std::vector<ReportLink>& links);
   /// Throws InvalidArgument if figure.svg is not one <svg> element.
   void figure(const ReportFigure& figure);
 

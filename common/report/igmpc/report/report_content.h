@@ -22,6 +22,12 @@ struct ReportFigure {
   std::string svg{};
 };
 
+/// A file beside a report, linked from it: `text` shown, `path` relative to the report's folder.
+struct ReportLink {
+  std::string text{};
+  std::string path{};
+};
+
 /// (name, value) pairs shown as a two-column table, e.g. a scenario's parameters.
 using ReportParameters = std::vector<std::pair<std::string, std::string>>;
 
