@@ -122,6 +122,21 @@ class ChromiumReport : public ::testing::Test {
     EXPECT_EQ(countOccurrences(rendered, "class=\"estimated-path\""), estimated_paths) << name;
     EXPECT_EQ(countOccurrences(rendered, "class=\"uncertainty-ellipse\""), ellipses) << name;
     EXPECT_GT(ellipses, 0) << name;
+    // Axes in words with units; a geolocation figure's ellipses legible in their insets, each
+    // with a scale in metres (a 95% ellipse is a few pixels in the top view).
+    EXPECT_NE(rendered.find(record.mission == "geolocation" ? "x (east) [m]" : "x [m]"),
+              std::string::npos)
+        << name;
+    if (record.mission == "geolocation") {
+      const std::vector<std::string> insets =
+          report::testing::startTags(rendered, "ellipse", {"class=\"inset-ellipse\""});
+      EXPECT_EQ(static_cast<int>(insets.size()), ellipses) << name;
+      for (const std::string& inset : insets) {
+        EXPECT_GE(std::stod(report::testing::attributeOf(inset, "<ellipse", "rx")), 40.0)
+            << name << ": " << inset;
+      }
+      EXPECT_EQ(countOccurrences(rendered, "class=\"inset-scale-label\""), ellipses) << name;
+    }
     // Summary, targets and robots, then the caller's parameters and tables.
     EXPECT_EQ(countOccurrences(rendered, "<table"),
               3 + (extras.parameters.empty() ? 0 : 1) + static_cast<int>(extras.tables.size()))
@@ -183,12 +198,18 @@ TEST_F(ChromiumReport, SyntheticGeolocationPageRendersEveryPathAndEllipse) {
   chart.title = "Ratio against N";
   chart.x_label = "horizon N";
   chart.y_label = "Ratio";
-  chart.series = {{"50 steps", {{1, 1}, {2, 2.2}, {3, 3.1}, {4, 3.8}, {5, 4.26}}, true},
+  chart.series = {{"50 steps",
+                   {{1, 1}, {2, 2.2}, {3, 3.1}, {4, 3.8}, {5, 4.26}},
+                   true,
+                   {0.0, 0.2, 0.3, 0.3, 0.4}},
                   {"500 steps", {{1, 1}, {2, 1.1}, {3, 1.15}, {4, 1.2}, {5, 1.22}}, true}};
   chart.reference_y = 1.0;
   chart.reference_label = "Ratio = 1";
   extras.figures.push_back({"Ratio of MPC to greedy information against N", lineChartSvg(chart)});
   checkRendered("synthetic-geolocation", report::testing::geolocationRecord(), extras, 1);
+  // The ratio chart's error bars reach the browser: four (greedy's point has none).
+  const std::string rendered = readFile(directory_ / "synthetic-geolocation-dom.html");
+  EXPECT_EQ(countOccurrences(rendered, "class=\"error-bar\""), 4);
 }
 
 TEST_F(ChromiumReport, SyntheticSplamPageRendersTheEstimatedPath) {

@@ -83,6 +83,38 @@ TEST(PathFigure, EllipsesHaveTheCovarianceAxesAndRotationOnScreen) {
   EXPECT_GT(pixels_per_metre, 0.0);
 }
 
+TEST(PathFigure, EachTargetHasAnInsetWhereItsEllipseIsLegibleWithAScaleInMetres) {
+  const MissionRecord record = testing::geolocationRecord();
+  const std::string svg = pathFigureSvg(record);
+  EXPECT_EQ(countOccurrences(svg, "class=\"ellipse-inset\""), 3);
+  for (int t = 0; t < 3; ++t) {
+    const TargetTrack& target = record.targets[static_cast<std::size_t>(t)];
+    const UncertaintyEllipse expected = UncertaintyEllipse::fromCovariance(
+        {0.0, 0.0}, *horizontalCovariance(target, "information"));
+    const std::vector<std::string> tags = testing::startTags(
+        svg, "ellipse", {"class=\"inset-ellipse\"", "data-target=\"" + std::to_string(t) + "\""});
+    ASSERT_EQ(tags.size(), 1u) << t;
+    const double rx = std::stod(attributeOf(tags.front(), "<ellipse", "rx"));
+    const double ry = std::stod(attributeOf(tags.front(), "<ellipse", "ry"));
+    EXPECT_GE(rx, 40.0) << "target " << t << ": its inset ellipse is too small to read";
+    EXPECT_NEAR(rx / ry, expected.semi_major / expected.semi_minor, 0.01) << t;
+  }
+  // Every inset states its scale: a bar labelled in metres.
+  EXPECT_EQ(countOccurrences(svg, "class=\"inset-scale\""), 3);
+  const std::vector<std::string> labels =
+      testing::startTags(svg, "text", {"class=\"inset-scale-label\""});
+  ASSERT_EQ(labels.size(), 3u);
+  for (std::size_t i = 0; i < labels.size(); ++i) {
+    const std::size_t start = svg.find(labels[i]) + labels[i].size();
+    const std::string text = svg.substr(start, svg.find('<', start) - start);
+    EXPECT_EQ(text.substr(text.size() - 2), " m") << text;
+  }
+}
+
+TEST(PathFigure, ASplamMapHasNoInsets) {
+  EXPECT_EQ(countOccurrences(pathFigureSvg(testing::splamRecord()), "class=\"ellipse-inset\""), 0);
+}
+
 TEST(PathFigure, ViewContainsEveryPathPointTargetEstimateAndZone) {
   for (const MissionRecord& record : {testing::geolocationRecord(), testing::splamRecord()}) {
     const PathFigureView view = pathFigureView(record);

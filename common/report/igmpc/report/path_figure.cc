@@ -194,6 +194,81 @@ PathFigureView pathFigureView(const MissionRecord& record, const PathFigureLayou
 
 namespace {
 
+// Insets: one square per target with an ellipse, at the target's own scale, below the top view.
+constexpr double kInsetSize = 150.0;  // [px]
+constexpr double kInsetGap = 18.0;    // [px], also room for the inset's title
+constexpr std::size_t kMostInsets = 12;
+// The ellipse's semi-major axis spans this fraction of the inset's half-size.
+constexpr double kInsetEllipseFill = 0.6;
+
+struct TargetEllipse {
+  const TargetTrack* target;
+  UncertaintyEllipse ellipse;
+};
+
+std::vector<TargetEllipse> targetEllipses(const MissionRecord& record) {
+  std::vector<TargetEllipse> ellipses;
+  for (const TargetTrack& target : record.targets) {
+    const std::optional<std::vector<double>> estimate = finalEstimate(target);
+    if (!estimate || estimate->size() < 2 || target.final_matrix.empty()) continue;
+    const std::optional<Eigen::Matrix2d> covariance =
+        horizontalCovariance(target, record.matrix_kind);
+    if (!covariance) continue;
+    ellipses.push_back(
+        {&target, UncertaintyEllipse::fromCovariance(
+                      Eigen::Vector2d((*estimate)[0], (*estimate)[1]), *covariance)});
+  }
+  return ellipses;
+}
+
+// The longest 1, 2 or 5 x 10^k not above `limit` (> 0).
+double niceLengthBelow(double limit) {
+  const double decade = std::pow(10.0, std::floor(std::log10(limit)));
+  for (double factor : {5.0, 2.0, 1.0}) {
+    if (factor * decade <= limit) return factor * decade;
+  }
+  return decade;
+}
+
+// One inset at (left, top): the target's ellipse at its own scale, its estimate, its truth if it
+// falls inside, and a scale bar in metres.
+void drawEllipseInset(SvgWriter& svg, const MissionRecord& record, const TargetEllipse& item,
+                      double left, double top) {
+  const UncertaintyEllipse& ellipse = item.ellipse;
+  const double half = kInsetSize / 2.0;
+  const double scale = kInsetEllipseFill * half / std::max(ellipse.semi_major, 1e-9);  // px/m
+  const double cx = left + half, cy = top + half;
+  auto ix = [&](double x) { return cx + (x - ellipse.centre.x()) * scale; };
+  auto iy = [&](double y) { return cy - (y - ellipse.centre.y()) * scale; };
+  const std::string id = std::to_string(item.target->id.value);
+  svg.openGroup("class=\"ellipse-inset\"" + attribute("data-target", id));
+  svg.text(left, top - 5.0, targetPrefix(record) + id + ": 95% ellipse (x, y)", 10.5, "start");
+  svg.rect(left, top, kInsetSize, kInsetSize, "fill=\"#ffffff\" stroke=\"#333333\"");
+  svg.openClippedGroup(left, top, kInsetSize, kInsetSize);
+  svg.ellipse(cx, cy, ellipse.semi_major * scale, ellipse.semi_minor * scale,
+              -ellipse.angle * 180.0 / std::numbers::pi,
+              std::string("class=\"inset-ellipse\" fill=\"") + kEstimateColour +
+                  "\" fill-opacity=\"0.10\" stroke=\"" + kEstimateColour +
+                  "\" stroke-width=\"1.3\"" + attribute("data-target", id));
+  drawMarker(svg, MarkerShape::kCross, ix(item.target->truth[0]), iy(item.target->truth[1]), 9.0,
+             kTruthColour, true);
+  svg.circle(
+      cx, cy, 3.2,
+      std::string("fill=\"") + kEstimateColour + "\" stroke=\"#ffffff\" stroke-width=\"0.8\"");
+  svg.closeGroup();
+  // Scale bar, bottom left: a round length of at most a third of the inset.
+  const double length = niceLengthBelow(kInsetSize / 3.0 / scale);
+  const double bar_left = left + 8.0, bar_y = top + kInsetSize - 10.0;
+  svg.multiPath(
+      {{{bar_left, bar_y}, {bar_left + length * scale, bar_y}},
+       {{bar_left, bar_y - 4.0}, {bar_left, bar_y + 4.0}},
+       {{bar_left + length * scale, bar_y - 4.0}, {bar_left + length * scale, bar_y + 4.0}}},
+      "class=\"inset-scale\" fill=\"none\" stroke=\"#222222\" stroke-width=\"1.5\"");
+  svg.text(bar_left, bar_y - 6.0, formatNumber(length) + " m", 10.5, "start",
+           "class=\"inset-scale-label\"");
+  svg.closeGroup();
+}
+
 std::string renderPathFigure(const MissionRecord& record) {
   const PathFigureView framed = pathFigureView(record);
   const PlotBounds bounds{framed.min_x, framed.min_y, framed.max_x, framed.max_y};
@@ -288,7 +363,17 @@ std::string renderPathFigure(const MissionRecord& record) {
   const double plot_top = kTopMargin;
   const double legend_left = plot_left + view.width() + kLegendGap;
   const double width = legend_left + legendWidth(legend) + kRightMargin;
-  const double height = plot_top + std::max(view.height(), legendHeight(legend)) + kBottomMargin;
+  // Below the top view, where a 95% ellipse is a few pixels there, each target's at its own
+  // scale (geolocation; a SPLAM map's features are too many).
+  const std::vector<TargetEllipse> ellipses = targetEllipses(record);
+  const bool insets = geolocation && !ellipses.empty() && ellipses.size() <= kMostInsets;
+  const int per_row = std::max(1, static_cast<int>((width - plot_left - kRightMargin + kInsetGap) /
+                                                   (kInsetSize + kInsetGap)));
+  const int inset_rows = insets ? (static_cast<int>(ellipses.size()) + per_row - 1) / per_row : 0;
+  const double plot_height = std::max(view.height(), legendHeight(legend));
+  const double insets_top = plot_top + plot_height + kBottomMargin + kInsetGap;
+  const double height = plot_top + plot_height + kBottomMargin +
+                        inset_rows * (kInsetSize + kInsetGap + 6.0) + (insets ? 8.0 : 0.0);
   auto px = [&](double x) { return plot_left + view.pixelX(x); };
   auto py = [&](double y) { return plot_top + view.pixelY(y); };
 
@@ -338,14 +423,7 @@ std::string renderPathFigure(const MissionRecord& record) {
                    "\" fill-opacity=\"0.06\" stroke=\"" + kZoneColour + "\" stroke-width=\"1.6\"" +
                    attribute("data-target", std::to_string(zone.target.value)));
   }
-  for (const TargetTrack& target : record.targets) {
-    const std::optional<std::vector<double>> estimate = finalEstimate(target);
-    if (!estimate || estimate->size() < 2 || target.final_matrix.empty()) continue;
-    const std::optional<Eigen::Matrix2d> covariance =
-        horizontalCovariance(target, record.matrix_kind);
-    if (!covariance) continue;
-    const UncertaintyEllipse ellipse = UncertaintyEllipse::fromCovariance(
-        Eigen::Vector2d((*estimate)[0], (*estimate)[1]), *covariance);
+  for (const auto& [target, ellipse] : ellipses) {
     // Keep a hairline ellipse visible; clip absurd ones so the renderer is not asked for 1e12 px.
     const double limit = 50.0 * std::max(view.width(), view.height());
     svg.ellipse(px(ellipse.centre.x()), py(ellipse.centre.y()),
@@ -355,7 +433,7 @@ std::string renderPathFigure(const MissionRecord& record) {
                 std::string("class=\"uncertainty-ellipse\" fill=\"") + kEstimateColour +
                     "\" fill-opacity=\"0.10\" stroke=\"" + kEstimateColour +
                     "\" stroke-width=\"1.3\"" +
-                    attribute("data-target", std::to_string(target.id.value)));
+                    attribute("data-target", std::to_string(target->id.value)));
   }
 
   std::vector<PixelPath> true_paths;
@@ -462,6 +540,13 @@ std::string renderPathFigure(const MissionRecord& record) {
              14.0, "middle", "fill=\"#777777\"");
   }
   drawLegend(svg, legend, legend_left, plot_top);
+  if (insets) {
+    for (std::size_t i = 0; i < ellipses.size(); ++i) {
+      const int row = static_cast<int>(i) / per_row, column = static_cast<int>(i) % per_row;
+      drawEllipseInset(svg, record, ellipses[i], plot_left + column * (kInsetSize + kInsetGap),
+                       insets_top + row * (kInsetSize + kInsetGap + 6.0));
+    }
+  }
   return svg.finish();
 }
 
