@@ -4,7 +4,8 @@
 # builds into build/ (as deploy/test.sh does), then flies the paper's geolocation mission
 # (2 UAVs, 3 targets, MPC with N = 5, EETS refined by Ipopt) distributed over Fast DDS through
 # deploy/launch-local.sh: one simulator, one coordinator and one agent per UAV, each its own
-# process. Prints the summary table, then writes the figures and report.html of the run.
+# process. Writes the figures and report.html of the run beside its record, then prints the
+# summary table.
 # Usage: deploy/demo.sh [launch-local.sh flags, for example --steps 100 --seed 3 --mode realtime]
 #        deploy/demo.sh --help | --version
 set -euo pipefail
@@ -27,4 +28,3 @@ out="$root/runs/demo-geolocation-$(date +%Y%m%d-%H%M%S)"
 echo "demo: the paper's geolocation mission, distributed (simulator, coordinator, 2 agents)"
 "$root/deploy/launch-local.sh" scenarios/geolocation_paper.textproto --refine ipopt \
   --out "$out" "$@"
-build/bin/igmpc report "$out/run.json" --out "$out"

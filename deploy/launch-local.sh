@@ -2,7 +2,8 @@
 # SPDX-License-Identifier: Apache-2.0
 # Runs one mission distributed over Fast DDS on this host: the simulator, the coordinator
 # (geolocation only) and one agent per robot of the scenario, each a separate process. Waits for
-# the end, collects every log and output file into one run directory and prints a summary. On
+# the end, collects every log and output file into one run directory, writes the run's figures
+# and report.html there (`igmpc report`) and prints a summary. On
 # Ctrl-C (SIGINT) or SIGTERM it stops every process it started and removes the shared-memory
 # files Fast DDS leaves behind, so nothing of the run survives it. docs/runtime.md describes the
 # processes and topics.
@@ -256,12 +257,18 @@ done
 trap - INT TERM
 fastdds shm clean >/dev/null 2>&1
 
+# Every run directory with a record ends with its figures and report.html (as `igmpc report`).
+if [ -f "$out/run.json" ] && [ -x "$bin/igmpc" ]; then
+  "$bin/igmpc" report "$out/run.json" --out "$out" >"$out/report.log" 2>&1 ||
+    { echo "launch-local: igmpc report failed (see $out/report.log)" >&2; failed_report=1; }
+fi
+
 # A number from a JSON file written by the runtimes: json_number FILE KEY.
 json_number() {
   grep -o "\"$2\": *[-0-9.eE+]*" "$1" 2>/dev/null | head -n 1 | sed 's/.*: *//'
 }
 
-failed=0
+failed=${failed_report:-0}
 for i in "${!pids[@]}"; do [ "${statuses[$i]}" = 0 ] || failed=1; done
 if [ "$quiet" -eq 0 ]; then
   printf '%-14s %-6s %s\n' process exit summary
@@ -281,6 +288,7 @@ if [ "$quiet" -eq 0 ]; then
   if [ -f "$out/run.json" ]; then
     echo "final objective: $(grep -o '"final_objective_name": *"[^"]*"' "$out/run.json" | sed 's/.*: *//') = $(json_number "$out/run.json" final_objective_value)"
     echo "run record: $out/run.json"
+    [ -f "$out/report.html" ] && echo "report: $out/report.html"
   fi
   echo "logs: $out"
 fi

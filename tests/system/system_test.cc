@@ -30,6 +30,9 @@ TEST(DistributedLockstep, GeolocationRunEqualsInProcessRun) {
   ASSERT_EQ(launchLocal(scenario("geolocation_paper"), distributed, testDomain(), "--steps 20"), 0)
       << launchLog(distributed);
   expectSameRun(in_process, distributed);
+  // Every launch ends with the run's report beside its record.
+  EXPECT_TRUE(std::filesystem::exists(distributed + "/report.html")) << launchLog(distributed);
+  EXPECT_TRUE(std::filesystem::exists(distributed + "/paths.svg"));
   const json coordinator = readJson(distributed + "/coordinator.json");
   EXPECT_GT(coordinator["contributions_fused"].get<int>(), 0);
   EXPECT_EQ(coordinator["incomplete_fusions"].get<int>(), 0);
