@@ -271,6 +271,38 @@ TEST(LaunchLocal, InterruptLeavesNoProcessAndNoSharedMemoryFile) {
   EXPECT_NE(readText(dir + "/simulator.log").find("simulator:"), std::string::npos);
 }
 
+// A Fast DDS discovery server (docs/runtime.md, "Through a discovery server"): with
+// ROS_DISCOVERY_SERVER every process is a client of the server and discovers only through it.
+// Without the server the processes never meet; with it the mission equals the in-process run.
+TEST(DiscoveryServer, ProcessesMeetThroughTheServerAndOnlyThroughIt) {
+  const std::string in_process = freshRunDir("discovery-server-in-process");
+  const std::string alone = freshRunDir("discovery-server-absent");
+  const std::string served = freshRunDir("discovery-server-distributed");
+  ASSERT_EQ(runInProcess(scenario("geolocation_paper"), in_process, "--steps 6"), 0);
+  const std::string port = std::to_string(11811 + testDomain());
+  const std::string client = "ROS_DISCOVERY_SERVER=127.0.0.1:" + port + " ";
+  const std::string launch = sourceDir() + "/deploy/launch-local.sh " +
+                             scenario("geolocation_paper") + " --bin " + binDir() +
+                             " --steps 6 --domain " + std::to_string(testDomain());
+  // No server: launch-local stops the processes at its timeout (exit 124).
+  EXPECT_EQ(
+      run(client + launch + " --timeout 20 --out " + alone + " >" + alone + "/launch.log 2>&1"),
+      124)
+      << launchLog(alone);
+  EXPECT_EQ(readJson(alone + "/simulator.json")["steps_done"].get<int>(), 0) << launchLog(alone);
+
+  const std::string pid_file = served + "/server.pid";
+  ASSERT_EQ(run("fast-discovery-server -i 0 -l 127.0.0.1 -p " + port + " >" + served +
+                "/server.log 2>&1 & echo $! >" + pid_file),
+            0);
+  const int status =
+      run(client + launch + " --timeout 150 --out " + served + " >>" + served + "/launch.log 2>&1");
+  const std::string server_pid = readText(pid_file);
+  run("kill " + server_pid + " 2>/dev/null");
+  ASSERT_EQ(status, 0) << launchLog(served) << readText(served + "/server.log");
+  expectSameRun(in_process, served);
+}
+
 TEST(NetworkNamespaces, AgentsInTheirOwnNamespaceTalkOverTheVeth) {
   const std::string in_process = freshRunDir("netns-in-process");
   const std::string distributed = freshRunDir("netns-distributed");
