@@ -10,11 +10,7 @@
 #include "igmpc/mission/geolocation_step.h"
 #include "igmpc/report/text_file.h"
 #include "igmpc/runtime/contribution_ledger.h"
-#include "igmpc/runtime/heartbeat_sender.h"
-#include "igmpc/runtime/mission_identity.h"
 #include "igmpc/runtime/mission_ids.h"
-#include "igmpc/runtime/peak_memory.h"
-#include "igmpc/runtime/startup_rejoin.h"
 #include "igmpc/runtime/stop_signal.h"
 
 namespace igmpc::runtime {
@@ -59,6 +55,17 @@ std::string AgentNodeOptions::validate() const {
   return {};
 }
 
+runtime::NodeLifecycleOptions AgentNodeOptions::lifecycle(const std::string& scenario,
+                                                          runtime::WaitRules waits) const {
+  return {.identity = {runtime::Role::kAgent, robot},
+          .name = "agent " + std::to_string(robot.value),
+          .scenario = scenario,
+          .heartbeat_period_seconds = heartbeat_period_seconds,
+          .liveliness_timeout_seconds = liveliness_timeout_seconds,
+          .simulator_timeout_seconds = simulator_timeout_seconds,
+          .waits = std::move(waits)};
+}
+
 GeolocationAgentNode::GeolocationAgentNode(const GeolocationMissionConfig& config,
                                            runtime::Transport& transport, AgentNodeOptions options)
     : config_(config),
@@ -70,6 +77,10 @@ GeolocationAgentNode::GeolocationAgentNode(const GeolocationMissionConfig& confi
               (0x9e3779b97f4a7c15ULL * static_cast<std::uint64_t>(options.robot.value + 1))),
       endpoint_(transport, runtime::missionIds(config)),
       peers_(options.liveliness_timeout_seconds),
+      // Its waits go on when the simulator is gone: run() checks that between them.
+      lifecycle_(endpoint_, peers_,
+                 options.lifecycle(config.name, {.end_when_simulator_gone = false}),
+                 [this](const runtime::Sample& sample) { handle(sample); }),
       local_belief_(initialGeolocationBelief(config)) {
   if (const std::string error = options_.validate(); !error.empty()) {
     throw InvalidArgument("AgentNodeOptions: " + error);
@@ -78,24 +89,12 @@ GeolocationAgentNode::GeolocationAgentNode(const GeolocationMissionConfig& confi
 }
 
 bool GeolocationAgentNode::coordinatorLive() const {
-  return peers_.live(runtime::Role::kCoordinator, RobotId(-1), Clock::now(),
-                     options_.liveliness_timeout_seconds);
+  return lifecycle_.live({runtime::Role::kCoordinator});
 }
 
 void GeolocationAgentNode::handle(const runtime::Sample& sample) {
   const RobotId own = options_.robot;
-  if (const auto* heartbeat = std::get_if<runtime::HeartbeatSample>(&sample)) {
-    runtime::reportRival(peers_.record(*heartbeat, Clock::now()), *heartbeat,
-                         "agent " + std::to_string(own.value));
-    // Another live agent for this very robot: the first to be heard holds it (run() refuses
-    // to start while one does).
-    if (heartbeat->role == runtime::Role::kAgent && heartbeat->robot == own &&
-        heartbeat->instance != runtime::processInstance() &&
-        heartbeat->state != runtime::NodeState::kFinished &&
-        heartbeat->state != runtime::NodeState::kStopping && !rival_) {
-      rival_ = *heartbeat;
-    }
-  } else if (const auto* clock = std::get_if<runtime::StepClockSample>(&sample)) {
+  if (const auto* clock = std::get_if<runtime::StepClockSample>(&sample)) {
     clock_step_ = std::max(clock_step_, clock->step);
   } else if (const auto* pose = std::get_if<runtime::UavPoseSample>(&sample)) {
     if (pose->robot != own) return;
@@ -116,21 +115,6 @@ void GeolocationAgentNode::handle(const runtime::Sample& sample) {
     plans_[plan->step] = plan->rolls;
     latest_plan_step_ = std::max(latest_plan_step_, plan->step);
   }
-}
-
-void GeolocationAgentNode::drainInbox() {
-  while (auto sample = endpoint_.next(Clock::now())) handle(*sample);
-}
-
-template <typename Done>
-bool GeolocationAgentNode::waitFor(Done done, Clock::time_point until) {
-  while (!done()) {
-    if (runtime::stopRequested() || Clock::now() >= until) return false;
-    if (auto sample = endpoint_.next(std::min(until, Clock::now() + runtime::kPollPeriod))) {
-      handle(*sample);
-    }
-  }
-  return true;
 }
 
 Clock::time_point GeolocationAgentNode::planDeadline(Clock::time_point pose_arrival) const {
@@ -160,7 +144,7 @@ void GeolocationAgentNode::publishContributions(int step) {
   } else if (latest_plan_step_ >= step - 1) {
     until = std::min(until, arrival + durationOf(options_.liveliness_timeout_seconds));
   }
-  const bool have_estimate = waitFor([&] { return fused_.contains(step - 1); }, until);
+  const bool have_estimate = lifecycle_.waitFor([&] { return fused_.contains(step - 1); }, until);
   catching_up_ = false;
   if (have_estimate) {
     local_belief_ = fused_.at(step - 1);
@@ -232,7 +216,7 @@ int GeolocationAgentNode::catchUp(int k) {
       options_.robot.value, clock_step_ - k, clock_step_);
   ++report_.rejoins;
   report_.skipped_steps += clock_step_ - k;
-  waitFor(
+  lifecycle_.waitFor(
       [&] {
         for (int late = std::max(k, 1); late < clock_step_; ++late) {
           if (!poses_.contains(late) || !observations_.contains(late)) return false;
@@ -251,66 +235,30 @@ int GeolocationAgentNode::catchUp(int k) {
   return clock_step_;
 }
 
-AgentReport GeolocationAgentNode::run() {
-  started_ = Clock::now();
-  for (runtime::Topic topic :
-       {runtime::Topic::kStepClock, runtime::Topic::kUavPose, runtime::Topic::kCameraObservations,
-        runtime::Topic::kFusedEstimate, runtime::Topic::kPlan, runtime::Topic::kHeartbeat}) {
-    endpoint_.subscribe(topic);
-  }
-  for (runtime::Topic topic : {runtime::Topic::kContribution, runtime::Topic::kDetection,
-                               runtime::Topic::kStepReport, runtime::Topic::kCommand}) {
-    endpoint_.advertise(topic);
-  }
-  runtime::HeartbeatSender heartbeat(
-      endpoint_.transport(),
-      {runtime::Role::kAgent, options_.robot, 0, runtime::NodeState::kRunning, config_.name},
-      options_.heartbeat_period_seconds);
-  log()->info("agent {}: {} in {} mode", options_.robot.value, config_.name,
-              runtime::stepModeName(options_.mode));
-
-  // A finished simulator still heartbeats until its peers are done; only silence or a stop
-  // means it is gone.
-  auto simulatorGone = [&] {
-    return peers_.simulatorGone(started_, options_.simulator_timeout_seconds);
-  };
-
+void GeolocationAgentNode::join() {
   // Join at the simulator's current step: 0 on a fresh start (it waits for every agent to say it
   // hears the simulator and the coordinator: discovery of one pair can take seconds under packet
-  // loss), later after a restart (the clock is durable).
-  auto connected = [&] {
-    return peers_.seen(runtime::Role::kSimulator) && peers_.seen(runtime::Role::kCoordinator);
-  };
-  // Connected only after a claim window: a heartbeat of another live agent for this robot
-  // would be heard within it (every process's heartbeats come each period).
+  // loss), later after a restart (the clock is durable). Connected only after a claim window: a
+  // heartbeat of another live agent for this robot would be heard within it (every process's
+  // heartbeats come each period).
   const auto claim_window =
       durationOf(2.0 * options_.heartbeat_period_seconds) + runtime::kPollPeriod;
-  std::optional<Clock::time_point> connected_at;
-  auto clockStarted = [&] {
-    if (connected()) {
-      if (!connected_at) connected_at = Clock::now();
-      if (Clock::now() - *connected_at >= claim_window) heartbeat.markConnected();
-    }
-    return clock_step_ >= 0;
-  };
-  runtime::StartupRejoin rejoin(endpoint_.transport(), options_.rejoin_after_seconds);
-  const std::string name = "agent " + std::to_string(options_.robot.value);
-  while (!clockStarted() && !runtime::stopRequested() && !simulatorGone()) {
-    waitFor(clockStarted, Clock::now() + std::chrono::seconds(1));
-    if (clock_step_ < 0) rejoin.check(connected(), name);
-  }
+  runtime::StartupHandshake handshake(
+      lifecycle_, peers_,
+      {.needed = {{runtime::Role::kSimulator}, {runtime::Role::kCoordinator}},
+       .claim_window = claim_window,
+       .rejoin_after_seconds = options_.rejoin_after_seconds});
+  // A finished simulator still heartbeats until its peers are done; only silence or a stop
+  // means it is gone.
+  handshake.await([&] { return clock_step_ >= 0; }, Clock::time_point::max(),
+                  [&] { return lifecycle_.simulatorGone(); });
   // Nothing is published before the claim window has passed without a rival: two agents for one
   // robot would send two cameras' contributions under one robot's sequence numbers.
-  waitFor(
-      [&] {
-        clockStarted();
-        return rival_.has_value() || (connected_at && Clock::now() - *connected_at >= claim_window);
-      },
-      Clock::now() + durationOf(options_.startup_grace_seconds) + claim_window);
-  if (rival_) {
+  if (const auto& rival = handshake.claim(
+          Clock::now() + durationOf(options_.startup_grace_seconds) + claim_window)) {
     throw InvalidArgument("robot " + std::to_string(options_.robot.value) +
                           " is already flown by another live agent (heard at step " +
-                          std::to_string(rival_->step) +
+                          std::to_string(rival->step) +
                           "): refusing to start a second agent for one robot. Stop that one "
                           "first, or give this one the --robot it should fly");
   }
@@ -321,20 +269,64 @@ AgentReport GeolocationAgentNode::run() {
     log()->warn("agent {}: joining the mission at step {} (restarted?)", options_.robot.value,
                 report_.joined_at_step);
   }
+}
 
-  for (int k = report_.joined_at_step; k <= config_.steps && clock_step_ >= 0; ++k) {
-    // The data of step k, unless the simulator is past it: this process was hung or cut off, and
-    // the steps simulated without it are gone (after a rejoin their poses may be, too).
-    bool ready = false;
-    while (!ready && !runtime::stopRequested() && !simulatorGone()) {
-      drainInbox();
-      if (clock_step_ > k) k = catchUp(k);
-      ready = waitFor([&] { return haveStepData(k) || clock_step_ > k; },
-                      Clock::now() + std::chrono::seconds(1)) &&
-              haveStepData(k);
+bool GeolocationAgentNode::awaitStepData(int* k) {
+  // The data of step k, unless the simulator is past it: this process was hung or cut off, and
+  // the steps simulated without it are gone (after a rejoin their poses may be, too).
+  const auto catchUpIfBehind = [&] {
+    lifecycle_.drain();
+    if (clock_step_ > *k) *k = catchUp(*k);
+  };
+  while (lifecycle_.awaitStepData([&] { return haveStepData(*k) || clock_step_ > *k; },
+                                  catchUpIfBehind)) {
+    if (haveStepData(*k)) return true;
+  }
+  return false;
+}
+
+bool GeolocationAgentNode::awaitPlan(int k) {
+  const Clock::time_point arrival = pose_arrivals_.at(k);
+  while (!runtime::stopRequested()) {
+    // Re-evaluated while waiting: the coordinator may appear or vanish meanwhile.
+    const Clock::time_point deadline = planDeadline(arrival);
+    if (lifecycle_.waitFor([&] { return plans_.contains(k); },
+                           std::min(deadline, Clock::now() + std::chrono::milliseconds(200)))) {
+      return true;
     }
-    if (!ready) break;
-    heartbeat.update(k, runtime::NodeState::kRunning);
+    if (Clock::now() >= planDeadline(arrival)) return false;
+    // The simulator moved on (this process was hung): the step is gone, and its plan may
+    // have been lost meanwhile. The next step rejoins.
+    if (clock_step_ > k) return false;
+  }
+  return false;
+}
+
+void GeolocationAgentNode::command(int k, bool have_plan, AgentStepRecord* record) {
+  const double roll = have_plan ? plans_.at(k).front() : fallbackRoll(k, record);
+  record->roll = roll;
+  endpoint_.publish(runtime::CommandSample{options_.robot, k, roll, !have_plan});
+  // Forget what no later step needs.
+  plans_.erase(plans_.begin(), plans_.upper_bound(k));
+  if (fused_.size() > 4) fused_.erase(fused_.begin(), fused_.lower_bound(k - 2));
+  // Older poses and observations arrive as history after a restart; no later step needs them.
+  poses_.erase(poses_.begin(), poses_.lower_bound(k));
+  pose_arrivals_.erase(pose_arrivals_.begin(), pose_arrivals_.lower_bound(k));
+  observations_.erase(observations_.begin(), observations_.lower_bound(k));
+}
+
+AgentReport GeolocationAgentNode::run() {
+  lifecycle_.start(
+      {runtime::Topic::kStepClock, runtime::Topic::kUavPose, runtime::Topic::kCameraObservations,
+       runtime::Topic::kFusedEstimate, runtime::Topic::kPlan},
+      {runtime::Topic::kContribution, runtime::Topic::kDetection, runtime::Topic::kStepReport,
+       runtime::Topic::kCommand});
+  log()->info("agent {}: {} in {} mode", options_.robot.value, config_.name,
+              runtime::stepModeName(options_.mode));
+  join();
+  for (int k = report_.joined_at_step; k <= config_.steps && clock_step_ >= 0; ++k) {
+    if (!awaitStepData(&k)) break;
+    lifecycle_.step(k);
     report_.steps.push_back({});
     AgentStepRecord& record = report_.steps.back();
     record.step = k;
@@ -344,50 +336,20 @@ AgentReport GeolocationAgentNode::run() {
       report_.steps_done = k;
       break;
     }
-
-    // The plan of step k, or the fallback.
-    const Clock::time_point arrival = pose_arrivals_.at(k);
-    bool have_plan = false;
-    while (!runtime::stopRequested()) {
-      // Re-evaluated while waiting: the coordinator may appear or vanish meanwhile.
-      const Clock::time_point deadline = planDeadline(arrival);
-      if (waitFor([&] { return plans_.contains(k); },
-                  std::min(deadline, Clock::now() + std::chrono::milliseconds(200)))) {
-        have_plan = true;
-        break;
-      }
-      if (Clock::now() >= planDeadline(arrival)) break;
-      // The simulator moved on (this process was hung): the step is gone, and its plan may
-      // have been lost meanwhile. The next step rejoins.
-      if (clock_step_ > k) break;
-    }
+    // The plan of step k, or the fallback; none if the simulator moved on meanwhile.
+    const bool have_plan = awaitPlan(k);
     if (runtime::stopRequested()) break;
     finished_plans_before_ = k + 1;
-    if (!have_plan && clock_step_ > k) {
-      record.late = true;
-      report_.steps_done = k + 1;
-      continue;
-    }
-    const double roll = have_plan ? plans_.at(k).front() : fallbackRoll(k, &record);
-    record.roll = roll;
-    endpoint_.publish(runtime::CommandSample{options_.robot, k, roll, !have_plan});
-    // Forget what no later step needs.
-    plans_.erase(plans_.begin(), plans_.upper_bound(k));
-    if (fused_.size() > 4) fused_.erase(fused_.begin(), fused_.lower_bound(k - 2));
-    // Older poses and observations arrive as history after a restart; no later step needs them.
-    poses_.erase(poses_.begin(), poses_.lower_bound(k));
-    pose_arrivals_.erase(pose_arrivals_.begin(), pose_arrivals_.lower_bound(k));
-    observations_.erase(observations_.begin(), observations_.lower_bound(k));
+    record.late = !have_plan && clock_step_ > k;
+    if (!record.late) command(k, have_plan, &record);
     report_.steps_done = k + 1;
   }
-  report_.completed = report_.steps_done == config_.steps && !report_.steps.empty() &&
-                      report_.steps.back().step == config_.steps;
-  report_.stopped = runtime::stopRequested();
-  heartbeat.update(report_.steps_done, report_.completed ? runtime::NodeState::kFinished
-                                                         : runtime::NodeState::kStopping);
   // The coordinator must receive the last contributions before this writer goes away.
   // (A stopped agent does not wait long: its peers are stopping too.)
-  report_.finish(endpoint_, peers_, std::chrono::milliseconds(10000));
+  lifecycle_.end(report_,
+                 report_.steps_done == config_.steps && !report_.steps.empty() &&
+                     report_.steps.back().step == config_.steps,
+                 {.completed_flush = std::chrono::milliseconds(10000)});
   log()->info("agent {}: {} steps, {} on the fallback", options_.robot.value, report_.steps_done,
               report_.fallback_steps);
   return report_;

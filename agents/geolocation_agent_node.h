@@ -10,6 +10,7 @@
 #include "igmpc/mission/geolocation_mission.h"
 #include "igmpc/planning/geolocation_planner.h"
 #include "igmpc/runtime/node_endpoint.h"
+#include "igmpc/runtime/node_lifecycle.h"
 #include "igmpc/runtime/node_report.h"
 #include "igmpc/runtime/peer_table.h"
 #include "igmpc/runtime/step_mode.h"
@@ -39,6 +40,9 @@ struct AgentNodeOptions {
   double rejoin_after_seconds = 15.0;
 
   std::string validate() const;
+  /// The process skeleton's options for this agent (runtime::NodeLifecycle).
+  runtime::NodeLifecycleOptions lifecycle(const std::string& scenario,
+                                          runtime::WaitRules waits = {}) const;
 };
 
 /// One step of an agent, as its report lists it.
@@ -83,11 +87,18 @@ class GeolocationAgentNode {
 
  private:
   void handle(const runtime::Sample& sample);
-  /// Handles every sample already received, without waiting.
-  void drainInbox();
-  /// Handles samples until `done()` or `until`; false if it stopped for another reason.
-  template <typename Done>
-  bool waitFor(Done done, Clock::time_point until);
+  /// The start-up: waits for the simulator's clock, the peers and the claim window, and throws
+  /// InvalidArgument if another live agent flies this robot.
+  void join();
+  /// Waits for the pose (and observations) of step `*k`; catches up first when the simulator is
+  /// past it, moving `*k` on. False at a stop request or once the simulator is gone.
+  bool awaitStepData(int* k);
+  /// Waits for the coordinator's plan of step `k`: false at its deadline, at a stop request or
+  /// when the simulator moved past `k` meanwhile.
+  bool awaitPlan(int k);
+  /// Sends the command of step `k` (the plan's first roll, else the fallback's) and forgets
+  /// what no later step needs.
+  void command(int k, bool have_plan, AgentStepRecord* record);
   bool coordinatorLive() const;
   Clock::time_point planDeadline(Clock::time_point pose_arrival) const;
   void publishContributions(int step);
@@ -109,7 +120,7 @@ class GeolocationAgentNode {
   std::mt19937_64 random_;
   runtime::NodeEndpoint endpoint_;
   runtime::PeerTable peers_;
-  Clock::time_point started_;
+  runtime::NodeLifecycle lifecycle_;
   Clock::time_point joined_;  // when it heard the simulator's clock
 
   std::map<int, UavPose> poses_;
@@ -122,8 +133,6 @@ class GeolocationAgentNode {
   /// its own contributions of the step.
   GeolocationBelief local_belief_;
   int clock_step_ = -1;  // the simulator's latest step (-1: not heard yet)
-  /// The first heartbeat of another live agent for this robot (a second process started for it).
-  std::optional<runtime::HeartbeatSample> rival_;
   bool catching_up_ = false;
   int latest_plan_step_ = -1;  // the newest step a plan of the coordinator arrived for  // joined
                                // late or found behind: the next step must not wait long

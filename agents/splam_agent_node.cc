@@ -9,7 +9,6 @@
 #include "igmpc/logging.h"
 #include "igmpc/mission/splam_robot_step.h"
 #include "igmpc/planning/splam_prediction.h"
-#include "igmpc/runtime/heartbeat_sender.h"
 #include "igmpc/runtime/mission_ids.h"
 #include "igmpc/runtime/stop_signal.h"
 
@@ -19,7 +18,9 @@ SplamAgentNode::SplamAgentNode(const SplamMissionConfig& config, runtime::Transp
     : config_(config),
       options_(options),
       endpoint_(transport, runtime::missionIds(config)),
-      peers_(options.liveliness_timeout_seconds) {
+      peers_(options.liveliness_timeout_seconds),
+      lifecycle_(endpoint_, peers_, options.lifecycle(config.name),
+                 [this](const runtime::Sample& sample) { handle(sample); }) {
   if (const std::string error = options_.validate(); !error.empty()) {
     throw InvalidArgument("AgentNodeOptions: " + error);
   }
@@ -32,67 +33,38 @@ SplamAgentNode::SplamAgentNode(const SplamMissionConfig& config, runtime::Transp
 }
 
 void SplamAgentNode::handle(const runtime::Sample& sample) {
-  if (const auto* heartbeat = std::get_if<runtime::HeartbeatSample>(&sample)) {
-    runtime::reportRival(peers_.record(*heartbeat, Clock::now()), *heartbeat, "agent");
-  } else if (const auto* truth = std::get_if<runtime::PlanarPoseTruthSample>(&sample)) {
+  if (const auto* truth = std::get_if<runtime::PlanarPoseTruthSample>(&sample)) {
     if (truth->robot == config_.robot) truths_[truth->step] = truth->pose;
   } else if (const auto* ranges = std::get_if<runtime::RangeBearingObservationsSample>(&sample)) {
     if (ranges->robot == config_.robot) observations_[ranges->step] = ranges->observations;
   }
 }
 
-template <typename Done>
-bool SplamAgentNode::waitFor(Done done, Clock::time_point until) {
-  while (!done()) {
-    if (runtime::stopRequested() || Clock::now() >= until || simulatorGone()) return false;
-    if (auto sample = endpoint_.next(std::min(until, Clock::now() + runtime::kPollPeriod))) {
-      handle(*sample);
-    }
-  }
-  return true;
+bool SplamAgentNode::awaitStep(int step) {
+  endpoint_.validator().setOldestStep(runtime::Topic::kRangeBearingObservations, step);
+  endpoint_.validator().setOldestStep(runtime::Topic::kPlanarPoseTruth, step);
+  const auto arrived = [&] { return observations_.contains(step) && truths_.contains(step); };
+  // What already arrived is used even after a stop request.
+  return arrived() || lifecycle_.awaitStepData(arrived);
 }
 
-bool SplamAgentNode::simulatorGone() const {
-  return peers_.simulatorGone(started_, options_.simulator_timeout_seconds);
+void SplamAgentNode::forget(int step) {
+  observations_.erase(step);
+  truths_.erase(step);
 }
 
 AgentReport SplamAgentNode::run() {
-  started_ = Clock::now();
-  for (runtime::Topic topic :
-       {runtime::Topic::kPlanarPoseTruth, runtime::Topic::kRangeBearingObservations,
-        runtime::Topic::kHeartbeat}) {
-    endpoint_.subscribe(topic);
-  }
-  endpoint_.advertise(runtime::Topic::kUnicycleCommand);
-  runtime::HeartbeatSender heartbeat(
-      endpoint_.transport(),
-      {runtime::Role::kAgent, options_.robot, 0, runtime::NodeState::kRunning, config_.name},
-      options_.heartbeat_period_seconds);
-
+  lifecycle_.start({runtime::Topic::kPlanarPoseTruth, runtime::Topic::kRangeBearingObservations},
+                   {runtime::Topic::kUnicycleCommand});
   // The same step object as runSplamMission (igmpc run), fed from the simulator's topics.
   SplamRobotStep robot(config_);
-  // Waits for the observations and the true pose of `step`; false if they never came.
-  auto awaitStep = [&](int step) {
-    endpoint_.validator().setOldestStep(runtime::Topic::kRangeBearingObservations, step);
-    endpoint_.validator().setOldestStep(runtime::Topic::kPlanarPoseTruth, step);
-    auto arrived = [&] { return observations_.contains(step) && truths_.contains(step); };
-    while (!runtime::stopRequested() && !simulatorGone()) {
-      if (waitFor(arrived, Clock::now() + std::chrono::seconds(1))) break;
-    }
-    return arrived();
-  };
-  auto forget = [&](int step) {
-    observations_.erase(step);
-    truths_.erase(step);
-  };
-
   log()->info("agent {} (splam): {} in {} mode", options_.robot.value, config_.name,
               runtime::stepModeName(options_.mode));
   if (awaitStep(0)) {
     robot.start(observations_.at(0), truths_.at(0));
     forget(0);
     for (int k = 0; k < config_.steps; ++k) {
-      heartbeat.update(k, runtime::NodeState::kRunning);
+      lifecycle_.step(k);
       const double budget =
           runtime::planningBudgetSeconds(options_.mode, config_.planner.deadline_seconds,
                                          options_.real_time_plan_fraction, config_.step_seconds);
@@ -106,13 +78,10 @@ AgentReport SplamAgentNode::run() {
       report_.steps_done = k + 1;
     }
   }
-  report_.completed = report_.steps_done == config_.steps && !runtime::stopRequested();
+  lifecycle_.end(report_, report_.steps_done == config_.steps && !runtime::stopRequested(),
+                 {.completed_flush = std::chrono::milliseconds(5000)});
   // Stopped (SIGINT/SIGTERM): the steps done so far, marked interrupted.
-  if (report_.completed || runtime::stopRequested()) record_ = robot.finish();
-  report_.stopped = runtime::stopRequested();
-  heartbeat.update(report_.steps_done, report_.completed ? runtime::NodeState::kFinished
-                                                         : runtime::NodeState::kStopping);
-  report_.finish(endpoint_, peers_, std::chrono::milliseconds(5000));
+  if (report_.completed || report_.stopped) record_ = robot.finish();
   log()->info("agent {} (splam): {} of {} steps", options_.robot.value, report_.steps_done,
               config_.steps);
   return report_;

@@ -9,6 +9,7 @@
 #include "igmpc/mission/mission_record.h"
 #include "igmpc/mission/splam_mission.h"
 #include "igmpc/runtime/node_endpoint.h"
+#include "igmpc/runtime/node_lifecycle.h"
 #include "igmpc/runtime/peer_table.h"
 #include "igmpc/runtime/transport.h"
 
@@ -31,15 +32,15 @@ class SplamAgentNode {
 
  private:
   void handle(const runtime::Sample& sample);
-  template <typename Done>
-  bool waitFor(Done done, Clock::time_point until);
-  bool simulatorGone() const;
+  /// Waits for the observations and the true pose of `step`; false if they never came.
+  bool awaitStep(int step);
+  void forget(int step);
 
   const SplamMissionConfig& config_;
   AgentNodeOptions options_;
   runtime::NodeEndpoint endpoint_;
   runtime::PeerTable peers_;
-  Clock::time_point started_;
+  runtime::NodeLifecycle lifecycle_;
   std::map<int, PlanarPose> truths_;
   std::map<int, std::vector<RangeBearingObservation>> observations_;
   MissionRecord record_;

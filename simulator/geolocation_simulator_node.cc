@@ -8,10 +8,8 @@
 #include "igmpc/core/error.h"
 #include "igmpc/logging.h"
 #include "igmpc/report/text_file.h"
-#include "igmpc/runtime/heartbeat_sender.h"
 #include "igmpc/runtime/mission_ids.h"
-#include "igmpc/runtime/peak_memory.h"
-#include "igmpc/runtime/startup_rejoin.h"
+#include "igmpc/runtime/step_ticker.h"
 #include "igmpc/runtime/stop_signal.h"
 
 namespace igmpc::runtime {
@@ -36,6 +34,16 @@ std::string SimulatorNodeOptions::validate() const {
   return {};
 }
 
+runtime::NodeLifecycleOptions SimulatorNodeOptions::lifecycle(const std::string& scenario) const {
+  return {.identity = {runtime::Role::kSimulator},
+          .name = "simulator",
+          .scenario = scenario,
+          .first_state = runtime::NodeState::kStarting,
+          .heartbeat_period_seconds = heartbeat_period_seconds,
+          .liveliness_timeout_seconds = liveliness_timeout_seconds,
+          .waits = {.end_when_simulator_gone = false}};
+}
+
 GeolocationSimulatorNode::GeolocationSimulatorNode(const GeolocationMissionConfig& config,
                                                    runtime::Transport& transport,
                                                    SimulatorNodeOptions options)
@@ -43,34 +51,27 @@ GeolocationSimulatorNode::GeolocationSimulatorNode(const GeolocationMissionConfi
       options_(options),
       simulator_(geolocationSimulator(config)),
       endpoint_(transport, runtime::missionIds(config)),
-      peers_(options.liveliness_timeout_seconds) {
+      peers_(options.liveliness_timeout_seconds),
+      lifecycle_(endpoint_, peers_, options.lifecycle(config.name),
+                 [this](const runtime::Sample& sample) { handle(sample); }) {
   if (const std::string error = options_.validate(); !error.empty()) {
     throw InvalidArgument("SimulatorNodeOptions: " + error);
   }
 }
 
 bool GeolocationSimulatorNode::agentLive(RobotId robot) const {
-  return peers_.live(runtime::Role::kAgent, robot, Clock::now(),
-                     options_.liveliness_timeout_seconds);
+  return lifecycle_.live({runtime::Role::kAgent, robot});
 }
 
-void GeolocationSimulatorNode::handle(const runtime::Sample& sample, int current_step) {
-  if (const auto* heartbeat = std::get_if<runtime::HeartbeatSample>(&sample)) {
-    runtime::reportRival(peers_.record(*heartbeat, Clock::now()), *heartbeat, "simulator");
-  } else if (const auto* command = std::get_if<runtime::CommandSample>(&sample)) {
-    if (command->step < current_step) {
+void GeolocationSimulatorNode::handle(const runtime::Sample& sample) {
+  if (const auto* command = std::get_if<runtime::CommandSample>(&sample)) {
+    if (command->step < simulator_.step()) {
       ++report_.late_commands;
       log()->warn("command of robot {} for step {} arrived after that step was simulated",
                   command->robot.value, command->step);
       return;
     }
     commands_[command->step][command->robot.value] = *command;
-  }
-}
-
-void GeolocationSimulatorNode::pollOnce(Clock::time_point until, int current_step) {
-  if (auto sample = endpoint_.next(std::min(until, Clock::now() + runtime::kPollPeriod))) {
-    handle(*sample, current_step);
   }
 }
 
@@ -141,71 +142,44 @@ int GeolocationSimulatorNode::replayJournal(std::vector<CameraObservation>* obse
   return step;
 }
 
-SimulatorReport GeolocationSimulatorNode::run() {
-  endpoint_.subscribe(runtime::Topic::kCommand);
-  endpoint_.subscribe(runtime::Topic::kHeartbeat);
-  endpoint_.advertise(runtime::Topic::kStepClock);
-  endpoint_.advertise(runtime::Topic::kUavPose);
-  endpoint_.advertise(runtime::Topic::kCameraObservations);
-  runtime::HeartbeatSender heartbeat(
-      endpoint_.transport(),
-      {runtime::Role::kSimulator, RobotId(-1), 0, runtime::NodeState::kStarting, config_.name},
-      options_.heartbeat_period_seconds);
-
+void GeolocationSimulatorNode::awaitPeers() {
   // Wait for the peers, so the lockstep run does not start without them: each must be seen and,
   // with a coordinator, say it hears the peers it needs (the coordinator every agent, each agent
   // the coordinator), since discovery is per pair and under loss one pair can take seconds more.
-  const Clock::time_point startup_deadline =
-      Clock::now() + durationOf(options_.startup_timeout_seconds);
-  auto ready = [&](runtime::Role role, RobotId robot) {
-    return peers_.seen(role, robot) &&
-           (!options_.expect_coordinator || peers_.connected(role, robot));
-  };
-  // Every agent and (if expected) the coordinator passes `test`.
-  auto everyone = [&](const auto& test) {
-    for (const GeolocationUavConfig& uav : config_.uavs) {
-      if (!test(runtime::Role::kAgent, uav.id)) return false;
-    }
-    return !options_.expect_coordinator || test(runtime::Role::kCoordinator, RobotId(-1));
-  };
-  auto everyoneSeen = [&] { return everyone(ready); };
-  auto everyoneHeard = [&] {
-    return everyone([&](runtime::Role role, RobotId robot) { return peers_.seen(role, robot); });
-  };
-  runtime::StartupRejoin rejoin(endpoint_.transport(), options_.rejoin_after_seconds);
-  const Clock::time_point earliest_start = Clock::now() + durationOf(options_.start_delay_seconds);
-  while (!runtime::stopRequested() && (!everyoneSeen() || Clock::now() < earliest_start) &&
-         Clock::now() < std::max(startup_deadline, earliest_start)) {
-    pollOnce(std::min(everyoneSeen() ? earliest_start : startup_deadline,
-                      Clock::now() + std::chrono::seconds(1)),
-             0);
-    rejoin.check(everyoneHeard(), "simulator");
+  std::vector<runtime::PeerId> needed;
+  for (const GeolocationUavConfig& uav : config_.uavs) {
+    needed.push_back({runtime::Role::kAgent, uav.id});
   }
+  if (options_.expect_coordinator) needed.push_back({runtime::Role::kCoordinator});
+  runtime::StartupHandshake handshake(lifecycle_, peers_,
+                                      {.needed = needed,
+                                       .needs_connected = options_.expect_coordinator,
+                                       .rejoin_after_seconds = options_.rejoin_after_seconds});
+  handshake.awaitEveryone(durationOf(options_.start_delay_seconds),
+                          durationOf(options_.startup_timeout_seconds));
   for (const GeolocationUavConfig& uav : config_.uavs) {
     if (!peers_.seen(runtime::Role::kAgent, uav.id)) {
       log()->warn("simulator: agent {} did not appear; its UAV holds its roll", uav.id.value);
-    } else if (!ready(runtime::Role::kAgent, uav.id)) {
+    } else if (!handshake.ready({runtime::Role::kAgent, uav.id})) {
       log()->warn("simulator: agent {} does not hear the coordinator yet; starting anyway",
                   uav.id.value);
     }
   }
   if (options_.expect_coordinator && !peers_.seen(runtime::Role::kCoordinator)) {
     log()->warn("simulator: the coordinator did not appear; agents fly on their fallback");
-  } else if (options_.expect_coordinator && !ready(runtime::Role::kCoordinator, RobotId(-1))) {
+  } else if (options_.expect_coordinator && !handshake.ready({runtime::Role::kCoordinator})) {
     log()->warn("simulator: the coordinator does not hear every agent yet; starting anyway");
   }
+}
 
-  log()->info("simulator: {} in {} mode, {} UAVs, {} targets, {} steps", config_.name,
-              runtime::stepModeName(options_.mode), config_.uavs.size(), config_.targets.size(),
-              config_.steps);
+int GeolocationSimulatorNode::resume(std::vector<CameraObservation>* observations) {
   // A mission under way (its peers are past step 0): this simulator was restarted. It goes on
   // from its journal, or refuses: starting the world again at step 0 would mix two worlds.
   const int peer_step = peers_.furthestRunningStep(runtime::Role::kSimulator);
   int first_step = 0;
-  std::vector<CameraObservation> observations;
   if (!options_.journal_path.empty()) {
     journal_.emplace(options_.journal_path, "simulator", options_.mission_tag, peer_step > 0);
-    if (peer_step > 0) first_step = replayJournal(&observations);
+    if (peer_step > 0) first_step = replayJournal(observations);
   }
   if (peer_step > 0 && first_step == 0) {
     throw InvalidArgument(
@@ -223,85 +197,75 @@ SimulatorReport GeolocationSimulatorNode::run() {
         "journal, going on from step {}",
         first_step - 1, first_step);
   }
-  heartbeat.update(first_step, runtime::NodeState::kRunning);
-  const Clock::time_point start = Clock::now();
-  auto step_start = start;
+  return first_step;
+}
+
+std::vector<double> GeolocationSimulatorNode::rollsOf(int k) {
+  std::vector<double> rolls;
+  bool late = false;
+  for (std::size_t i = 0; i < config_.uavs.size(); ++i) {
+    const RobotId id = config_.uavs[i].id;
+    const auto step_commands = commands_.find(k);
+    if (step_commands != commands_.end() && step_commands->second.contains(id.value)) {
+      const runtime::CommandSample& command = step_commands->second.at(id.value);
+      rolls.push_back(command.roll);
+      report_.fallback_commands += command.fallback ? 1 : 0;
+    } else {
+      rolls.push_back(simulator_.poses()[i].roll);
+      ++report_.missing_commands;
+      late = late || agentLive(id);
+      log()->warn("simulator: no command of robot {} for step {}; holding roll {:.4f}", id.value, k,
+                  rolls.back());
+    }
+  }
+  report_.late_steps += late && options_.mode == runtime::StepMode::kRealTime ? 1 : 0;
+  commands_.erase(k);
+  if (journal_) {
+    journal_->append(k, nlohmann::json{{"rolls", rolls},
+                                       {"missing_commands", report_.missing_commands},
+                                       {"fallback_commands", report_.fallback_commands},
+                                       {"late_commands", report_.late_commands},
+                                       {"late_steps", report_.late_steps}}
+                            .dump());
+  }
+  return rolls;
+}
+
+SimulatorReport GeolocationSimulatorNode::run() {
+  lifecycle_.start(
+      {runtime::Topic::kCommand},
+      {runtime::Topic::kStepClock, runtime::Topic::kUavPose, runtime::Topic::kCameraObservations});
+  awaitPeers();
+  log()->info("simulator: {} in {} mode, {} UAVs, {} targets, {} steps", config_.name,
+              runtime::stepModeName(options_.mode), config_.uavs.size(), config_.targets.size(),
+              config_.steps);
+  std::vector<CameraObservation> observations;
+  const int first_step = resume(&observations);
+  lifecycle_.step(first_step);
+  runtime::StepTicker ticker(options_.mode, config_.step_seconds, first_step,
+                             options_.command_timeout_seconds);
   publishStep(observations, first_step == config_.steps);
   report_.steps_done = first_step;
   for (int k = first_step; k < config_.steps && !runtime::stopRequested(); ++k) {
-    const Clock::time_point tick =
-        options_.mode == runtime::StepMode::kLockstep
-            ? Clock::now() + durationOf(options_.command_timeout_seconds)
-            : start + durationOf((k + 1 - first_step) * config_.step_seconds);
-    while (!runtime::stopRequested() && Clock::now() < tick) {
-      if (options_.mode == runtime::StepMode::kLockstep && commandsComplete(k)) break;
-      pollOnce(tick, k);
-    }
+    lifecycle_.waitFor([&] { return ticker.lockstep() && commandsComplete(k); }, ticker.tick(k));
     if (runtime::stopRequested()) break;
-
-    std::vector<double> rolls;
-    bool late = false;
-    for (std::size_t i = 0; i < config_.uavs.size(); ++i) {
-      const RobotId id = config_.uavs[i].id;
-      const auto step_commands = commands_.find(k);
-      if (step_commands != commands_.end() && step_commands->second.contains(id.value)) {
-        const runtime::CommandSample& command = step_commands->second.at(id.value);
-        rolls.push_back(command.roll);
-        report_.fallback_commands += command.fallback ? 1 : 0;
-      } else {
-        rolls.push_back(simulator_.poses()[i].roll);
-        ++report_.missing_commands;
-        late = late || agentLive(id);
-        log()->warn("simulator: no command of robot {} for step {}; holding roll {:.4f}", id.value,
-                    k, rolls.back());
-      }
-    }
-    report_.late_steps += late && options_.mode == runtime::StepMode::kRealTime ? 1 : 0;
-    commands_.erase(k);
-    if (journal_) {
-      journal_->append(k, nlohmann::json{{"rolls", rolls},
-                                         {"missing_commands", report_.missing_commands},
-                                         {"fallback_commands", report_.fallback_commands},
-                                         {"late_commands", report_.late_commands},
-                                         {"late_steps", report_.late_steps}}
-                              .dump());
-    }
-
-    simulator_.advance(rolls);
+    simulator_.advance(rollsOf(k));
     observations = simulator_.observe();
     publishStep(observations, k + 1 == config_.steps);
-    const Clock::time_point now = Clock::now();
-    report_.step_wall_seconds.push_back(std::chrono::duration<double>(now - step_start).count());
-    step_start = now;
+    report_.step_wall_seconds.push_back(ticker.stepDone());
     report_.steps_done = k + 1;
-    heartbeat.update(k + 1, runtime::NodeState::kRunning);
+    lifecycle_.step(k + 1);
     log()->debug("simulator: step {} published", k + 1);
   }
-  report_.completed = report_.steps_done == config_.steps;
-  report_.stopped = runtime::stopRequested();
-  heartbeat.update(report_.steps_done, report_.completed ? runtime::NodeState::kFinished
-                                                         : runtime::NodeState::kStopping);
-
   // Keep the transient-local samples available until every peer is done with them.
-  if (report_.completed) {
-    const Clock::time_point finish_deadline =
-        Clock::now() + durationOf(options_.finish_timeout_seconds);
-    auto peersDone = [&] {
-      const Clock::time_point now = Clock::now();
-      if (peers_.live(runtime::Role::kCoordinator, RobotId(-1), now,
-                      options_.liveliness_timeout_seconds)) {
-        return false;
-      }
-      for (const GeolocationUavConfig& uav : config_.uavs) {
-        if (agentLive(uav.id)) return false;
-      }
-      return true;
-    };
-    while (!runtime::stopRequested() && !peersDone() && Clock::now() < finish_deadline) {
-      pollOnce(finish_deadline, config_.steps);
-    }
+  std::vector<runtime::PeerId> peers{{runtime::Role::kCoordinator}};
+  for (const GeolocationUavConfig& uav : config_.uavs) {
+    peers.push_back({runtime::Role::kAgent, uav.id});
   }
-  report_.finish(endpoint_, peers_, std::chrono::milliseconds(2000));
+  lifecycle_.end(report_, report_.steps_done == config_.steps,
+                 {.completed_flush = std::chrono::milliseconds(2000),
+                  .linger_for = peers,
+                  .linger_seconds = options_.finish_timeout_seconds});
   log()->info("simulator: {} of {} steps, {} missing commands, {} fallback commands",
               report_.steps_done, config_.steps, report_.missing_commands,
               report_.fallback_commands);

@@ -9,6 +9,7 @@
 
 #include "igmpc/mission/geolocation_mission.h"
 #include "igmpc/runtime/node_endpoint.h"
+#include "igmpc/runtime/node_lifecycle.h"
 #include "igmpc/runtime/node_report.h"
 #include "igmpc/runtime/peer_table.h"
 #include "igmpc/runtime/step_journal.h"
@@ -46,6 +47,9 @@ struct SimulatorNodeOptions {
 
   /// Empty if valid, else the first bad field and why.
   std::string validate() const;
+  /// The process skeleton's options for a simulator (runtime::NodeLifecycle): its waits do not
+  /// end on a gone simulator, it being the simulator.
+  runtime::NodeLifecycleOptions lifecycle(const std::string& scenario) const;
 };
 
 /// What the simulator did, written as simulator.json.
@@ -76,9 +80,16 @@ class GeolocationSimulatorNode {
   SimulatorReport run();
 
  private:
-  void handle(const runtime::Sample& sample, int current_step);
-  /// Handles at most one sample, waiting until `until` or one poll period at most.
-  void pollOnce(Clock::time_point until, int current_step);
+  /// Commands of steps already simulated (simulator_.step()) are late: counted, not used.
+  void handle(const runtime::Sample& sample);
+  /// The start-up: waits for every agent and (if expected) the coordinator, and the start
+  /// delay, then logs who is missing.
+  void awaitPeers();
+  /// The step to start at: 0, or after a restart into a mission under way the step its journal
+  /// replays the world to (with its `observations`). Throws InvalidArgument if it has none.
+  int resume(std::vector<CameraObservation>* observations);
+  /// The rolls of step `k`: each UAV's command, or its roll held (counted, logged); journaled.
+  std::vector<double> rollsOf(int k);
   bool commandsComplete(int step) const;
   bool agentLive(RobotId robot) const;
   void publishStep(const std::vector<CameraObservation>& observations, bool finished);
@@ -91,6 +102,7 @@ class GeolocationSimulatorNode {
   GeolocationSimulator simulator_;
   runtime::NodeEndpoint endpoint_;
   runtime::PeerTable peers_;
+  runtime::NodeLifecycle lifecycle_;
   std::map<int, std::map<int, runtime::CommandSample>> commands_;  // step -> robot -> command
   std::optional<runtime::StepJournal> journal_;
   SimulatorReport report_;

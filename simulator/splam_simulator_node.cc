@@ -6,8 +6,8 @@
 
 #include "igmpc/core/error.h"
 #include "igmpc/logging.h"
-#include "igmpc/runtime/heartbeat_sender.h"
 #include "igmpc/runtime/mission_ids.h"
+#include "igmpc/runtime/step_ticker.h"
 #include "igmpc/runtime/stop_signal.h"
 
 namespace igmpc::runtime {
@@ -17,33 +17,26 @@ SplamSimulatorNode::SplamSimulatorNode(const SplamMissionConfig& config,
       options_(options),
       simulator_(splamWorld(config)),  // runSplamMission's world
       endpoint_(transport, runtime::missionIds(config)),
-      peers_(options.liveliness_timeout_seconds) {
+      peers_(options.liveliness_timeout_seconds),
+      lifecycle_(endpoint_, peers_, options.lifecycle(config.name),
+                 [this](const runtime::Sample& sample) { handle(sample); }) {
   if (const std::string error = options_.validate(); !error.empty()) {
     throw InvalidArgument("SimulatorNodeOptions: " + error);
   }
 }
 
 bool SplamSimulatorNode::agentLive() const {
-  return peers_.live(runtime::Role::kAgent, config_.robot, Clock::now(),
-                     options_.liveliness_timeout_seconds);
+  return lifecycle_.live({runtime::Role::kAgent, config_.robot});
 }
 
-void SplamSimulatorNode::handle(const runtime::Sample& sample, int current_step) {
-  if (const auto* heartbeat = std::get_if<runtime::HeartbeatSample>(&sample)) {
-    runtime::reportRival(peers_.record(*heartbeat, Clock::now()), *heartbeat, "simulator");
-  } else if (const auto* command = std::get_if<runtime::UnicycleCommandSample>(&sample)) {
+void SplamSimulatorNode::handle(const runtime::Sample& sample) {
+  if (const auto* command = std::get_if<runtime::UnicycleCommandSample>(&sample)) {
     if (command->robot != config_.robot) return;
-    if (command->step < current_step) {
+    if (command->step < simulator_.step()) {
       ++report_.late_commands;
       return;
     }
     commands_[command->step] = command->control;
-  }
-}
-
-void SplamSimulatorNode::pollOnce(Clock::time_point until, int current_step) {
-  if (auto sample = endpoint_.next(std::min(until, Clock::now() + runtime::kPollPeriod))) {
-    handle(*sample, current_step);
   }
 }
 
@@ -58,24 +51,13 @@ void SplamSimulatorNode::publishStep(bool finished) {
   report_.poses.push_back({{pose(0), pose(1), pose(2)}});
 }
 
-SimulatorReport SplamSimulatorNode::run() {
-  endpoint_.subscribe(runtime::Topic::kUnicycleCommand);
-  endpoint_.subscribe(runtime::Topic::kHeartbeat);
-  endpoint_.advertise(runtime::Topic::kStepClock);
-  endpoint_.advertise(runtime::Topic::kPlanarPoseTruth);
-  endpoint_.advertise(runtime::Topic::kRangeBearingObservations);
-  runtime::HeartbeatSender heartbeat(
-      endpoint_.transport(),
-      {runtime::Role::kSimulator, RobotId(-1), 0, runtime::NodeState::kStarting, config_.name},
-      options_.heartbeat_period_seconds);
-  const Clock::time_point startup_deadline =
-      Clock::now() + durationOf(options_.startup_timeout_seconds);
-  const Clock::time_point earliest_start = Clock::now() + durationOf(options_.start_delay_seconds);
-  auto agentSeen = [&] { return peers_.seen(runtime::Role::kAgent, config_.robot); };
-  while (!runtime::stopRequested() && (!agentSeen() || Clock::now() < earliest_start) &&
-         Clock::now() < std::max(startup_deadline, earliest_start)) {
-    pollOnce(agentSeen() ? earliest_start : startup_deadline, 0);
-  }
+void SplamSimulatorNode::awaitAgent() {
+  // (The SPLAM simulator does not rejoin the domain at start-up.)
+  runtime::StartupHandshake handshake(
+      lifecycle_, peers_,
+      {.needed = {{runtime::Role::kAgent, config_.robot}}, .rejoin_after_seconds = 0.0});
+  handshake.awaitEveryone(durationOf(options_.start_delay_seconds),
+                          durationOf(options_.startup_timeout_seconds));
   if (!peers_.seen(runtime::Role::kAgent, config_.robot)) {
     log()->warn("simulator: the SPLAM agent did not appear; the robot repeats its control");
   }
@@ -88,58 +70,51 @@ SimulatorReport SplamSimulatorNode::run() {
                           "there, and starting the world again at step 0 would mix two worlds. "
                           "Start a new mission");
   }
+}
+
+UnicycleControl SplamSimulatorNode::controlOf(int k, const UnicycleControl& previous) {
+  UnicycleControl control = previous;
+  if (const auto command = commands_.find(k); command != commands_.end()) {
+    control = command->second;
+  } else {
+    ++report_.missing_commands;
+    report_.late_steps += options_.mode == runtime::StepMode::kRealTime && agentLive() ? 1 : 0;
+    log()->warn("simulator: no command for step {}; repeating the previous control", k);
+  }
+  commands_.erase(k);
+  return control;
+}
+
+SimulatorReport SplamSimulatorNode::run() {
+  lifecycle_.start({runtime::Topic::kUnicycleCommand},
+                   {runtime::Topic::kStepClock, runtime::Topic::kPlanarPoseTruth,
+                    runtime::Topic::kRangeBearingObservations});
+  awaitAgent();
   log()->info("simulator: {} (splam) in {} mode, {} features, {} steps", config_.name,
               runtime::stepModeName(options_.mode), config_.features.size(), config_.steps);
-  heartbeat.update(0, runtime::NodeState::kRunning);
-  const Clock::time_point start = Clock::now();
-  auto step_start = start;
+  lifecycle_.step(0);
+  runtime::StepTicker ticker(options_.mode, config_.step_seconds, 0,
+                             options_.command_timeout_seconds);
   UnicycleControl previous{config_.velocity, config_.turn_rate_options.empty()
                                                  ? 0.0
                                                  : config_.turn_rate_options.front()};
   publishStep(config_.steps == 0);
   for (int k = 0; k < config_.steps && !runtime::stopRequested(); ++k) {
-    const Clock::time_point tick = options_.mode == runtime::StepMode::kLockstep
-                                       ? Clock::now() + durationOf(options_.command_timeout_seconds)
-                                       : start + durationOf((k + 1) * config_.step_seconds);
-    while (!runtime::stopRequested() && Clock::now() < tick) {
-      if (options_.mode == runtime::StepMode::kLockstep &&
-          (commands_.contains(k) || !agentLive())) {
-        break;
-      }
-      pollOnce(tick, k);
-    }
+    lifecycle_.waitFor([&] { return ticker.lockstep() && (commands_.contains(k) || !agentLive()); },
+                       ticker.tick(k));
     if (runtime::stopRequested()) break;
-    UnicycleControl control = previous;
-    if (const auto command = commands_.find(k); command != commands_.end()) {
-      control = command->second;
-    } else {
-      ++report_.missing_commands;
-      report_.late_steps += options_.mode == runtime::StepMode::kRealTime && agentLive() ? 1 : 0;
-      log()->warn("simulator: no command for step {}; repeating the previous control", k);
-    }
-    commands_.erase(k);
-    previous = control;
-    simulator_.advance(control);
+    previous = controlOf(k, previous);
+    simulator_.advance(previous);
     publishStep(k + 1 == config_.steps);
     log()->debug("simulator: step {} published", k + 1);
-    const Clock::time_point now = Clock::now();
-    report_.step_wall_seconds.push_back(std::chrono::duration<double>(now - step_start).count());
-    step_start = now;
+    report_.step_wall_seconds.push_back(ticker.stepDone());
     report_.steps_done = k + 1;
-    heartbeat.update(k + 1, runtime::NodeState::kRunning);
+    lifecycle_.step(k + 1);
   }
-  report_.completed = report_.steps_done == config_.steps;
-  report_.stopped = runtime::stopRequested();
-  heartbeat.update(report_.steps_done, report_.completed ? runtime::NodeState::kFinished
-                                                         : runtime::NodeState::kStopping);
-  if (report_.completed) {
-    const Clock::time_point finish_deadline =
-        Clock::now() + durationOf(options_.finish_timeout_seconds);
-    while (!runtime::stopRequested() && agentLive() && Clock::now() < finish_deadline) {
-      pollOnce(finish_deadline, config_.steps);
-    }
-  }
-  report_.finish(endpoint_, peers_, std::chrono::milliseconds(2000));
+  lifecycle_.end(report_, report_.steps_done == config_.steps,
+                 {.completed_flush = std::chrono::milliseconds(2000),
+                  .linger_for = {{runtime::Role::kAgent, config_.robot}},
+                  .linger_seconds = options_.finish_timeout_seconds});
   return report_;
 }
 

@@ -6,6 +6,7 @@
 
 #include "igmpc/mission/splam_mission.h"
 #include "igmpc/runtime/node_endpoint.h"
+#include "igmpc/runtime/node_lifecycle.h"
 #include "igmpc/runtime/peer_table.h"
 #include "igmpc/runtime/transport.h"
 #include "simulator/geolocation_simulator_node.h"
@@ -25,8 +26,12 @@ class SplamSimulatorNode {
   SimulatorReport run();
 
  private:
-  void handle(const runtime::Sample& sample, int current_step);
-  void pollOnce(Clock::time_point until, int current_step);
+  void handle(const runtime::Sample& sample);
+  /// The start-up: waits for the agent (and the start delay); refuses to start into a mission
+  /// under way (InvalidArgument).
+  void awaitAgent();
+  /// The control of step `k`: the agent's command, or `previous` repeated (counted, logged).
+  UnicycleControl controlOf(int k, const UnicycleControl& previous);
   bool agentLive() const;
   void publishStep(bool finished);
 
@@ -35,6 +40,7 @@ class SplamSimulatorNode {
   SplamSimulator simulator_;
   runtime::NodeEndpoint endpoint_;
   runtime::PeerTable peers_;
+  runtime::NodeLifecycle lifecycle_;
   std::map<int, UnicycleControl> commands_;  // step -> control
   SimulatorReport report_;
 };

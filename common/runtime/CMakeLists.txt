@@ -2,8 +2,9 @@
 # igmpc::runtime: the middleware-free runtime the fleet's processes are written on (docs/
 # architecture.md): the samples and topics, the Transport interface and its in-process
 # implementation, inbox and endpoint, sample validation, the exactly-once contribution ledger,
-# peers and heartbeats, start-up rejoin, stop signals, step modes, step journals and the node
-# report. No Fast DDS header: the adapter (igmpc::dds) implements Transport on top of it.
+# peers and heartbeats, start-up rejoin, stop signals, step modes, step journals, the node
+# report and the node skeleton (node_lifecycle.h: wiring, heartbeat, waits, start-up handshake,
+# end). No Fast DDS header: the adapter (igmpc::dds) implements Transport on top of it.
 find_package(nlohmann_json 3 REQUIRED)
 add_library(igmpc_runtime
   igmpc/runtime/contribution_ledger.cc
@@ -14,6 +15,7 @@ add_library(igmpc_runtime
   igmpc/runtime/mission_identity.cc
   igmpc/runtime/mission_ids.cc
   igmpc/runtime/node_endpoint.cc
+  igmpc/runtime/node_lifecycle.cc
   igmpc/runtime/node_report.cc
   igmpc/runtime/peak_memory.cc
   igmpc/runtime/peer_table.cc
@@ -24,6 +26,7 @@ add_library(igmpc_runtime
   igmpc/runtime/startup_rejoin.cc
   igmpc/runtime/step_journal.cc
   igmpc/runtime/step_mode.cc
+  igmpc/runtime/step_ticker.cc
   igmpc/runtime/stop_signal.cc
 )
 add_library(igmpc::runtime ALIAS igmpc_runtime)

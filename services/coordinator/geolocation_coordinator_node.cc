@@ -11,10 +11,7 @@
 #include "igmpc/mission/geolocation_step.h"
 #include "igmpc/planning/geolocation_planner.h"
 #include "igmpc/report/text_file.h"
-#include "igmpc/runtime/heartbeat_sender.h"
 #include "igmpc/runtime/mission_ids.h"
-#include "igmpc/runtime/peak_memory.h"
-#include "igmpc/runtime/startup_rejoin.h"
 #include "igmpc/runtime/stop_signal.h"
 
 namespace igmpc::runtime {
@@ -52,16 +49,26 @@ GeolocationCoordinatorNode::GeolocationCoordinatorNode(const GeolocationMissionC
       options_(options),
       refiner_(refiner),
       endpoint_(transport, runtime::missionIds(config)),
-      peers_(options.liveliness_timeout_seconds) {
+      peers_(options.liveliness_timeout_seconds),
+      lifecycle_(endpoint_, peers_,
+                 {.identity = {runtime::Role::kCoordinator},
+                  .name = "coordinator",
+                  .scenario = config.name,
+                  .heartbeat_period_seconds = options.heartbeat_period_seconds,
+                  .liveliness_timeout_seconds = options.liveliness_timeout_seconds,
+                  .simulator_timeout_seconds = options.simulator_timeout_seconds,
+                  // What queued up meanwhile (during a long plan, say) first: judged on
+                  // heartbeats not yet handled, a live agent would look silent.
+                  .waits = {.drain = true,
+                            .after_poll = [this] { notePeerChanges(std::max(0, clock_step_)); }}},
+                 [this](const runtime::Sample& sample) { handle(sample); }) {
   if (const std::string error = options_.validate(); !error.empty()) {
     throw InvalidArgument("CoordinatorNodeOptions: " + error);
   }
 }
 
 void GeolocationCoordinatorNode::handle(const runtime::Sample& sample) {
-  if (const auto* heartbeat = std::get_if<runtime::HeartbeatSample>(&sample)) {
-    runtime::reportRival(peers_.record(*heartbeat, Clock::now()), *heartbeat, "coordinator");
-  } else if (const auto* clock = std::get_if<runtime::StepClockSample>(&sample)) {
+  if (const auto* clock = std::get_if<runtime::StepClockSample>(&sample)) {
     if (clock_step_ < 0) joined_ = Clock::now();
     clock_step_ = std::max(clock_step_, clock->step);
   } else if (const auto* pose = std::get_if<runtime::UavPoseSample>(&sample)) {
@@ -126,30 +133,6 @@ void GeolocationCoordinatorNode::notePeerChanges(int step) {
     }
     report_.peer_events.push_back(event);
   }
-}
-
-void GeolocationCoordinatorNode::drainInbox() {
-  while (auto sample = endpoint_.next(Clock::now())) handle(*sample);
-}
-
-template <typename Done>
-bool GeolocationCoordinatorNode::waitFor(Done done, Clock::time_point until) {
-  // What queued up meanwhile (during a long plan, say) first: judged on heartbeats not yet
-  // handled, a live agent would look silent.
-  drainInbox();
-  while (!done()) {
-    if (runtime::stopRequested() || Clock::now() >= until || simulatorGone()) return false;
-    if (auto sample = endpoint_.next(std::min(until, Clock::now() + runtime::kPollPeriod))) {
-      handle(*sample);
-      drainInbox();
-    }
-    notePeerChanges(std::max(0, clock_step_));
-  }
-  return true;
-}
-
-bool GeolocationCoordinatorNode::simulatorGone() const {
-  return peers_.simulatorGone(started_, options_.simulator_timeout_seconds);
 }
 
 bool GeolocationCoordinatorNode::agentAbsent(RobotId robot) const {
@@ -259,7 +242,7 @@ void GeolocationCoordinatorNode::rebuild(int step, GeolocationFusionCentre& cent
   // Every live agent's history reaches `step` once its report of `step` arrived (reports of one
   // writer arrive in order) and every report it sent is complete.
   const auto start = Clock::now();
-  const bool settled = waitFor(
+  const bool settled = lifecycle_.waitFor(
       [&] {
         for (const GeolocationUavConfig& uav : config_.uavs) {
           const bool caught_up =
@@ -342,27 +325,99 @@ void GeolocationCoordinatorNode::publishPlans(int step, const GeolocationPlannin
   }
 }
 
-CoordinatorReport GeolocationCoordinatorNode::run() {
-  started_ = Clock::now();
-  for (runtime::Topic topic :
-       {runtime::Topic::kStepClock, runtime::Topic::kUavPose, runtime::Topic::kCameraObservations,
-        runtime::Topic::kContribution, runtime::Topic::kDetection, runtime::Topic::kStepReport,
-        runtime::Topic::kHeartbeat}) {
-    endpoint_.subscribe(topic);
+std::optional<int> GeolocationCoordinatorNode::join(GeolocationFusionCentre& centre) {
+  // Connected (the simulator waits for it before step 0) once it hears the simulator and every
+  // agent.
+  std::vector<runtime::PeerId> needed{{runtime::Role::kSimulator}};
+  for (const GeolocationUavConfig& uav : config_.uavs) {
+    needed.push_back({runtime::Role::kAgent, uav.id});
   }
-  endpoint_.advertise(runtime::Topic::kFusedEstimate);
-  endpoint_.advertise(runtime::Topic::kPlan);
-  runtime::SampleValidator& validator = endpoint_.validator();
+  runtime::StartupHandshake handshake(lifecycle_, peers_,
+                                      {.needed = needed,
+                                       .claim_window = Clock::duration::zero(),
+                                       .rejoin_after_seconds = options_.rejoin_after_seconds});
+  // The simulator's clock says where the mission is: step 0 on a fresh start; later after a
+  // restart, when the belief is rebuilt from the agents' durable contributions.
+  int first_step = 0;
+  bool started = handshake.await([&] { return clock_step_ >= 0; });
+  if (started) {
+    first_step = clock_step_;
+    if (!options_.journal_path.empty()) {
+      journal_.emplace(options_.journal_path, options_.mission_tag, first_step > 0);
+    }
+    started =
+        lifecycle_.waitFor([&] { return stepObserved(first_step); }, Clock::time_point::max());
+    if (started && first_step > 0) rebuild(first_step, centre);
+    poses_.erase(poses_.begin(), poses_.lower_bound(first_step));
+    observations_.erase(observations_.begin(), observations_.lower_bound(first_step));
+  }
+  if (!started) {
+    log()->error("coordinator: no poses of step {} (simulator gone or stopped)", first_step);
+    return std::nullopt;
+  }
+  return first_step;
+}
+
+bool GeolocationCoordinatorNode::planAndFuse(int k, std::vector<UavPose>* poses,
+                                             GeolocationFusionCentre& centre) {
+  lifecycle_.step(k);
+  const double budget =
+      runtime::planningBudgetSeconds(options_.mode, config_.planner.deadline_seconds,
+                                     options_.real_time_plan_fraction, config_.step_seconds);
+  const GeolocationFusionCentre::PlannedStep planned =
+      centre.plan(*poses, budget, runtime::stopFlag());
+  publishPlans(k, planned.result, planned.controls);
+  const auto plans_published = Clock::now();
+  report_.planning_wall_seconds.push_back(planned.seconds);
+  if (options_.mode == runtime::StepMode::kRealTime && planned.seconds > budget) {
+    ++report_.late_plans;
+  }
+
+  // Step k + 1: the simulator's poses and observations, then every agent's contributions.
+  const int next = k + 1;
+  if (!lifecycle_.waitFor([&] { return stepObserved(next); }, Clock::time_point::max())) {
+    return false;
+  }
+  const Clock::time_point observed = Clock::now();
+  const Clock::time_point fusion_deadline =
+      options_.mode == runtime::StepMode::kLockstep
+          ? observed + durationOf(options_.contribution_timeout_seconds)
+          : observed + durationOf(options_.real_time_fusion_fraction * config_.step_seconds);
+  const bool complete =
+      lifecycle_.waitFor([&] { return contributionsComplete(next); }, fusion_deadline);
+  if (runtime::stopRequested()) return false;
+  report_.incomplete_fusions += complete ? 0 : 1;
+
+  const std::vector<UavPose> next_poses = *receivedPoses(next);
+  const GeolocationStepRecord record{k,          *poses,
+                                     next_poses, *receivedObservations(next),
+                                     true,       planningSummary(planned.result, planned.seconds),
+                                     budget};
+  advance(centre, record, received(next, centre.planner().config()));
+  endpoint_.publish(runtime::FusedEstimateSample{next, centre.belief()});
+  report_.loop_wall_seconds.push_back(secondsSince(plans_published));
+  report_.steps_done = next;
+
+  // The simulator's samples of a fused step are stale (an agent's late ones are not).
+  for (runtime::Topic topic : {runtime::Topic::kCameraObservations, runtime::Topic::kUavPose}) {
+    endpoint_.validator().setOldestStep(topic, next + 1);
+  }
+  poses_.erase(k);
+  observations_.erase(next);
+  *poses = next_poses;
+  return true;
+}
+
+CoordinatorReport GeolocationCoordinatorNode::run() {
+  lifecycle_.start(
+      {runtime::Topic::kStepClock, runtime::Topic::kUavPose, runtime::Topic::kCameraObservations,
+       runtime::Topic::kContribution, runtime::Topic::kDetection, runtime::Topic::kStepReport},
+      {runtime::Topic::kFusedEstimate, runtime::Topic::kPlan});
   // Contributions exist from step 1 on; anything older is a replay.
   for (runtime::Topic topic : {runtime::Topic::kContribution, runtime::Topic::kDetection,
                                runtime::Topic::kStepReport, runtime::Topic::kCameraObservations}) {
-    validator.setOldestStep(topic, 1);
+    endpoint_.validator().setOldestStep(topic, 1);
   }
-  runtime::HeartbeatSender heartbeat(
-      endpoint_.transport(),
-      {runtime::Role::kCoordinator, RobotId(-1), 0, runtime::NodeState::kRunning, config_.name},
-      options_.heartbeat_period_seconds);
-
   GeolocationFusionCentre centre(config_, refiner_);
   log()->info("coordinator: {} in {} mode, strategy {}{}", config_.name,
               runtime::stepModeName(options_.mode), strategyName(config_.planner.strategy),
@@ -370,102 +425,21 @@ CoordinatorReport GeolocationCoordinatorNode::run() {
   for (const std::string& warning : startInsideZoneWarnings(config_)) {
     log()->warn("coordinator: {}", warning);
   }
-
-  // The simulator's clock says where the mission is: step 0 on a fresh start; later after a
-  // restart, when the belief is rebuilt from the agents' durable contributions.
-  int first_step = 0;
-  // Connected (the simulator waits for it before step 0) once it hears the simulator and every
-  // agent.
-  auto connected = [&] {
-    bool everyone = peers_.seen(runtime::Role::kSimulator);
-    for (const GeolocationUavConfig& uav : config_.uavs) {
-      everyone = everyone && peers_.seen(runtime::Role::kAgent, uav.id);
-    }
-    return everyone;
-  };
-  auto clockStarted = [&] {
-    if (connected()) heartbeat.markConnected();
-    return clock_step_ >= 0;
-  };
-  runtime::StartupRejoin rejoin(endpoint_.transport(), options_.rejoin_after_seconds);
-  bool started = false;
-  while (!(started = waitFor(clockStarted, Clock::now() + std::chrono::seconds(1))) &&
-         !runtime::stopRequested()) {
-    rejoin.check(connected(), "coordinator");
-  }
-  if (started) {
-    first_step = clock_step_;
-    if (!options_.journal_path.empty()) {
-      journal_.emplace(options_.journal_path, options_.mission_tag, first_step > 0);
-    }
-    started = waitFor([&] { return stepObserved(first_step); }, Clock::time_point::max());
-    if (started && first_step > 0) rebuild(first_step, centre);
-    poses_.erase(poses_.begin(), poses_.lower_bound(first_step));
-    observations_.erase(observations_.begin(), observations_.lower_bound(first_step));
-  }
-  if (!started) {
-    report_.stopped = runtime::stopRequested();
-    log()->error("coordinator: no poses of step {} (simulator gone or stopped)", first_step);
-    report_.rival_processes = peers_.rivals();
-    report_.counts = endpoint_.counts();
-    report_.drops = endpoint_.drops();
+  const std::optional<int> first_step = join(centre);
+  if (!first_step) {
+    lifecycle_.end(report_, false, {});
     return report_;
   }
-  std::vector<UavPose> poses = *receivedPoses(first_step);  // stepObserved: all there
-  if (first_step == 0) centre.start(poses);  // after a restart, rebuild() recorded 0..first_step
-  endpoint_.publish(runtime::FusedEstimateSample{first_step, centre.belief()});
-
-  for (int k = first_step; k < config_.steps; ++k) {
-    heartbeat.update(k, runtime::NodeState::kRunning);
-    const double budget =
-        runtime::planningBudgetSeconds(options_.mode, config_.planner.deadline_seconds,
-                                       options_.real_time_plan_fraction, config_.step_seconds);
-    const GeolocationFusionCentre::PlannedStep planned =
-        centre.plan(poses, budget, runtime::stopFlag());
-    publishPlans(k, planned.result, planned.controls);
-    const auto plans_published = Clock::now();
-    report_.planning_wall_seconds.push_back(planned.seconds);
-    if (options_.mode == runtime::StepMode::kRealTime && planned.seconds > budget) {
-      ++report_.late_plans;
-    }
-
-    // Step k + 1: the simulator's poses and observations, then every agent's contributions.
-    const int next = k + 1;
-    if (!waitFor([&] { return stepObserved(next); }, Clock::time_point::max())) break;
-    const Clock::time_point observed = Clock::now();
-    const Clock::time_point fusion_deadline =
-        options_.mode == runtime::StepMode::kLockstep
-            ? observed + durationOf(options_.contribution_timeout_seconds)
-            : observed + durationOf(options_.real_time_fusion_fraction * config_.step_seconds);
-    const bool complete = waitFor([&] { return contributionsComplete(next); }, fusion_deadline);
-    if (runtime::stopRequested()) break;
-    report_.incomplete_fusions += complete ? 0 : 1;
-
-    const std::vector<UavPose> next_poses = *receivedPoses(next);
-    const GeolocationStepRecord record{k,          poses,
-                                       next_poses, *receivedObservations(next),
-                                       true,       planningSummary(planned.result, planned.seconds),
-                                       budget};
-    advance(centre, record, received(next, centre.planner().config()));
-    endpoint_.publish(runtime::FusedEstimateSample{next, centre.belief()});
-    report_.loop_wall_seconds.push_back(secondsSince(plans_published));
-    report_.steps_done = next;
-
-    // The simulator's samples of a fused step are stale (an agent's late ones are not).
-    for (runtime::Topic topic : {runtime::Topic::kCameraObservations, runtime::Topic::kUavPose}) {
-      validator.setOldestStep(topic, next + 1);
-    }
-    poses_.erase(k);
-    observations_.erase(next);
-    poses = next_poses;
+  std::vector<UavPose> poses = *receivedPoses(*first_step);  // stepObserved: all there
+  if (*first_step == 0) centre.start(poses);  // after a restart, rebuild() recorded 0..first_step
+  endpoint_.publish(runtime::FusedEstimateSample{*first_step, centre.belief()});
+  for (int k = *first_step; k < config_.steps; ++k) {
+    if (!planAndFuse(k, &poses, centre)) break;
   }
-  report_.completed = report_.steps_done == config_.steps;
-  report_.stopped = runtime::stopRequested();
+  lifecycle_.end(report_, report_.steps_done == config_.steps,
+                 {.completed_flush = std::chrono::milliseconds(5000)});
   // Stopped (SIGINT/SIGTERM): the steps fused so far, marked interrupted.
   if (report_.completed || report_.stopped) record_ = centre.finish();
-  heartbeat.update(report_.steps_done, report_.completed ? runtime::NodeState::kFinished
-                                                         : runtime::NodeState::kStopping);
-  report_.finish(endpoint_, peers_, std::chrono::milliseconds(5000));
   report_.duplicates = ledger_.duplicates();
   report_.gaps = ledger_.gaps();
   report_.drops.add(duplicates_);

@@ -14,6 +14,7 @@
 #include "igmpc/planning/plan_refiner.h"
 #include "igmpc/runtime/contribution_ledger.h"
 #include "igmpc/runtime/node_endpoint.h"
+#include "igmpc/runtime/node_lifecycle.h"
 #include "igmpc/runtime/node_report.h"
 #include "igmpc/runtime/peer_table.h"
 #include "igmpc/runtime/step_mode.h"
@@ -113,11 +114,15 @@ class GeolocationCoordinatorNode {
 
  private:
   void handle(const runtime::Sample& sample);
-  /// Handles every sample already received, without waiting.
-  void drainInbox();
-  template <typename Done>
-  bool waitFor(Done done, Clock::time_point until);
-  bool simulatorGone() const;
+  /// The start-up: waits for the simulator's clock and the poses of its step (the handshake
+  /// marks the coordinator connected once it hears the simulator and every agent), then opens
+  /// the journal and, after a restart, rebuilds the belief. The first step, or none if the
+  /// simulator went or a stop came first.
+  std::optional<int> join(GeolocationFusionCentre& centre);
+  /// Step `k`: plans from `*poses` and publishes the plans, waits for step k + 1's poses and
+  /// contributions, fuses and records it and publishes the fused estimate; `*poses` become
+  /// those of k + 1. False if the mission ends (stop request, simulator gone) before the fusion.
+  bool planAndFuse(int k, std::vector<UavPose>* poses, GeolocationFusionCentre& centre);
   bool agentAbsent(RobotId robot) const;
   bool stepObserved(int step) const;
   bool contributionsComplete(int step) const;
@@ -147,9 +152,9 @@ class GeolocationCoordinatorNode {
   GeolocationRefiner* refiner_;
   runtime::NodeEndpoint endpoint_;
   runtime::PeerTable peers_;
+  runtime::NodeLifecycle lifecycle_;
   runtime::ContributionLedger ledger_;
   runtime::DropCounters duplicates_;
-  Clock::time_point started_;
   Clock::time_point joined_;  // when the simulator's clock was first heard
 
   std::map<int, std::map<int, UavPose>> poses_;                                // step -> robot

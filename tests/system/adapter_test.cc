@@ -204,11 +204,11 @@ TEST(PeerTable, TheSimulatorIsGoneWhenNeverHeardSilentOrStoppingButNotWhenFinish
   const Clock::time_point now = Clock::now();
   EXPECT_FALSE(peers.simulatorGone(now, 60.0));  // not heard yet, but just joined
   EXPECT_TRUE(peers.simulatorGone(now - std::chrono::seconds(61), 60.0));
-  peers.record({Role::kSimulator, RobotId(-1), 5, NodeState::kFinished, "x"}, Clock::now());
+  peers.record({Role::kSimulator, std::nullopt, 5, NodeState::kFinished, "x"}, Clock::now());
   EXPECT_FALSE(peers.simulatorGone(now - std::chrono::seconds(61), 60.0));
   std::this_thread::sleep_for(std::chrono::milliseconds(5));
   EXPECT_TRUE(peers.simulatorGone(now, 1e-3));  // heard, then silent longer than the timeout
-  peers.record({Role::kSimulator, RobotId(-1), 5, NodeState::kStopping, "x"}, Clock::now());
+  peers.record({Role::kSimulator, std::nullopt, 5, NodeState::kStopping, "x"}, Clock::now());
   EXPECT_TRUE(peers.simulatorGone(now, 60.0));
 }
 
@@ -216,7 +216,7 @@ TEST(PeerTable, ConnectedIsWhatThePeersLastHeartbeatSaid) {
   PeerTable peers;
   const Clock::time_point now = Clock::now();
   EXPECT_FALSE(peers.connected(Role::kCoordinator));
-  HeartbeatSample heartbeat{Role::kCoordinator, RobotId(-1), 0, NodeState::kRunning, "x"};
+  HeartbeatSample heartbeat{Role::kCoordinator, std::nullopt, 0, NodeState::kRunning, "x"};
   peers.record(heartbeat, now);
   EXPECT_TRUE(peers.seen(Role::kCoordinator));
   EXPECT_FALSE(peers.connected(Role::kCoordinator));
@@ -377,6 +377,32 @@ TEST(FastDdsTransport, HeartbeatCarriesWhetherItsSenderIsConnected) {
   const auto received = std::get<HeartbeatSample>(heartbeats.samples().front());
   EXPECT_TRUE(received.connected);
   EXPECT_EQ(received.robot, RobotId(1));
+}
+
+TEST(FastDdsTransport, AHeartbeatWithoutARobotCrossesTheWireWithoutOne) {
+  FastDdsTransport transport(loopbackOptions());
+  Collector heartbeats;
+  transport.subscribe(Topic::kHeartbeat, heartbeats.handler());
+  const HeartbeatSample coordinator{Role::kCoordinator, std::nullopt, 2, NodeState::kRunning, "s"};
+  const HeartbeatSample agent{Role::kAgent, RobotId(0), 2, NodeState::kRunning, "s"};
+  for (int attempt = 0; attempt < 100 && heartbeats.samples().size() < 2; ++attempt) {
+    transport.publish(coordinator);
+    transport.publish(agent);
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  bool coordinator_arrived = false, agent_arrived = false;
+  for (const Sample& sample : heartbeats.samples()) {
+    const auto& received = std::get<HeartbeatSample>(sample);
+    if (received.role == Role::kCoordinator) {
+      coordinator_arrived = true;
+      EXPECT_FALSE(received.robot.has_value());
+    } else {
+      agent_arrived = true;
+      EXPECT_EQ(received.robot, RobotId(0));  // robot 0 is a robot, not "none"
+    }
+  }
+  EXPECT_TRUE(coordinator_arrived);
+  EXPECT_TRUE(agent_arrived);
 }
 
 TEST(FastDdsTransport, LoopbackCarriesEveryNumberExactly) {
@@ -564,7 +590,7 @@ TEST(PublisherPartition, EachSampleBelongsToTheOneProcessEntitledToSendIt) {
   EXPECT_EQ(publisherPartition(contribution), "robot-3");
   EXPECT_EQ(publisherPartition(CommandSample{RobotId(2), 0, 0.1, false}), "robot-2");
   EXPECT_EQ(publisherPartition(
-                HeartbeatSample{Role::kCoordinator, RobotId(-1), 0, NodeState::kRunning, "s"}),
+                HeartbeatSample{Role::kCoordinator, std::nullopt, 0, NodeState::kRunning, "s"}),
             "coordinator");
   EXPECT_EQ(
       publisherPartition(HeartbeatSample{Role::kAgent, RobotId(4), 0, NodeState::kRunning, "s"}),

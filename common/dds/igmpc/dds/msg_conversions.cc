@@ -9,6 +9,9 @@
 namespace igmpc::dds {
 namespace {
 
+// The robot of a heartbeat that has none (the simulator's, the coordinator's) on the wire.
+constexpr std::int32_t kNoRobotOnTheWire = -1;
+
 void requireAtMost(std::size_t size, std::size_t bound, const char* what) {
   if (size > bound) {
     throw InvalidArgument(std::string("toMsg: ") + what + ": at most " + std::to_string(bound) +
@@ -263,7 +266,7 @@ msg::Heartbeat toMsg(const runtime::HeartbeatSample& sample) {
   requireAtMost(sample.scenario.size(), wire::kMaxNameLength, "heartbeat scenario name");
   msg::Heartbeat message;
   message.role(static_cast<msg::Role>(sample.role));
-  message.robot(sample.robot.value);
+  message.robot(sample.robot ? sample.robot->value : kNoRobotOnTheWire);
   message.step(sample.step);
   message.state(static_cast<msg::NodeState>(sample.state));
   message.scenario(sample.scenario);
@@ -279,7 +282,7 @@ runtime::HeartbeatSample fromMsg(const msg::Heartbeat& message) {
   }
   runtime::HeartbeatSample sample;
   sample.role = static_cast<runtime::Role>(message.role());
-  sample.robot = RobotId(message.robot());
+  if (message.robot() != kNoRobotOnTheWire) sample.robot = RobotId(message.robot());
   sample.step = message.step();
   sample.state = static_cast<runtime::NodeState>(message.state());
   sample.scenario = message.scenario().to_string();

@@ -21,8 +21,8 @@ double PeerTable::silentFor(const Peer& peer, Clock::time_point now) {
 }
 
 HeartbeatClaim PeerTable::record(const HeartbeatSample& heartbeat, Clock::time_point now) {
-  const auto [peer, first] = peers_.try_emplace(
-      {static_cast<int>(heartbeat.role), heartbeat.robot.value}, Peer{now, heartbeat});
+  const auto [peer, first] =
+      peers_.try_emplace({heartbeat.role, heartbeat.robot}, Peer{now, heartbeat});
   if (first) return HeartbeatClaim::kAccepted;
   if (peer->second.heartbeat.instance != heartbeat.instance &&
       live(heartbeat.role, heartbeat.robot, now, liveliness_timeout_seconds_)) {
@@ -33,39 +33,40 @@ HeartbeatClaim PeerTable::record(const HeartbeatSample& heartbeat, Clock::time_p
   return HeartbeatClaim::kAccepted;
 }
 
-bool PeerTable::seen(Role role, RobotId robot) const {
-  return peers_.contains({static_cast<int>(role), robot.value});
+bool PeerTable::seen(Role role, std::optional<RobotId> robot) const {
+  return peers_.contains(PeerId{role, robot});
 }
 
-bool PeerTable::heardWithin(Role role, RobotId robot, Clock::time_point now,
+bool PeerTable::heardWithin(Role role, std::optional<RobotId> robot, Clock::time_point now,
                             double timeout_seconds) const {
-  const auto peer = peers_.find({static_cast<int>(role), robot.value});
+  const auto peer = peers_.find(PeerId{role, robot});
   if (peer == peers_.end()) return false;
   return silentFor(peer->second, now) <= timeout_seconds;
 }
 
-bool PeerTable::live(Role role, RobotId robot, Clock::time_point now,
+bool PeerTable::live(Role role, std::optional<RobotId> robot, Clock::time_point now,
                      double timeout_seconds) const {
-  const auto peer = peers_.find({static_cast<int>(role), robot.value});
+  const auto peer = peers_.find(PeerId{role, robot});
   if (peer == peers_.end()) return false;
   const NodeState state = peer->second.heartbeat.state;
   if (state == NodeState::kFinished || state == NodeState::kStopping) return false;
   return silentFor(peer->second, now) <= timeout_seconds;
 }
 
-std::optional<NodeState> PeerTable::state(Role role, RobotId robot) const {
-  const auto peer = peers_.find({static_cast<int>(role), robot.value});
+std::optional<NodeState> PeerTable::state(Role role, std::optional<RobotId> robot) const {
+  const auto peer = peers_.find(PeerId{role, robot});
   if (peer == peers_.end()) return std::nullopt;
   return peer->second.heartbeat.state;
 }
 
-bool PeerTable::connected(Role role, RobotId robot) const {
-  const auto peer = peers_.find({static_cast<int>(role), robot.value});
+bool PeerTable::connected(Role role, std::optional<RobotId> robot) const {
+  const auto peer = peers_.find(PeerId{role, robot});
   return peer != peers_.end() && peer->second.heartbeat.connected;
 }
 
-std::optional<Clock::time_point> PeerTable::lastHeard(Role role, RobotId robot) const {
-  const auto peer = peers_.find({static_cast<int>(role), robot.value});
+std::optional<Clock::time_point> PeerTable::lastHeard(Role role,
+                                                      std::optional<RobotId> robot) const {
+  const auto peer = peers_.find(PeerId{role, robot});
   if (peer == peers_.end()) return std::nullopt;
   return peer->second.last_seen;
 }
@@ -84,7 +85,7 @@ bool PeerTable::simulatorGone(Clock::time_point joined, double timeout_seconds) 
   const Clock::time_point now = Clock::now();
   if (!seen(Role::kSimulator)) return now - joined > durationOf(timeout_seconds);
   return state(Role::kSimulator) == NodeState::kStopping ||
-         !heardWithin(Role::kSimulator, RobotId(-1), now, timeout_seconds);
+         !heardWithin(Role::kSimulator, std::nullopt, now, timeout_seconds);
 }
 
 void reportRival(HeartbeatClaim claim, const HeartbeatSample& heartbeat,
@@ -94,8 +95,8 @@ void reportRival(HeartbeatClaim claim, const HeartbeatSample& heartbeat,
       "{}: a second live {}{} (instance {:016x}) while another process holds it: its heartbeats "
       "are ignored. Two processes for one {} corrupt a mission: stop the one started last",
       receiver, roleName(heartbeat.role),
-      heartbeat.robot.value >= 0 ? " for robot " + std::to_string(heartbeat.robot.value) : "",
-      heartbeat.instance, heartbeat.robot.value >= 0 ? "robot" : "role");
+      heartbeat.robot ? " for robot " + std::to_string(heartbeat.robot->value) : "",
+      heartbeat.instance, heartbeat.robot ? "robot" : "role");
 }
 
 std::string checkLivenessTimings(double heartbeat_period_seconds,

@@ -7,7 +7,7 @@
 #include <set>
 #include <string>
 #include <string_view>
-#include <utility>
+#include <tuple>
 
 #include "igmpc/core/clock.h"
 #include "igmpc/runtime/samples.h"
@@ -21,6 +21,17 @@ enum class HeartbeatClaim {
   /// second agent started for one robot. kNewRival the first time that instance is heard.
   kNewRival,
   kRival,
+};
+
+/// A process of a mission as its heartbeats name it: its role and, for an agent, its robot.
+struct PeerId {
+  Role role = Role::kAgent;
+  std::optional<RobotId> robot{};  ///< None for the simulator and the coordinator.
+
+  /// By role, then robot (none first): PeerTable's order.
+  friend bool operator<(const PeerId& a, const PeerId& b) {
+    return std::tie(a.role, a.robot) < std::tie(b.role, b.robot);
+  }
 };
 
 /// Empty if a process may use these timings, else the first bad one and why: the liveliness
@@ -45,15 +56,20 @@ class PeerTable {
   /// Instances ignored so far because another live process held their role and robot.
   int rivals() const { return static_cast<int>(rivals_.size()); }
 
-  bool seen(Role role, RobotId robot = RobotId(-1)) const;
+  /// Heard from at all. A peer is named by its role and, for an agent, its robot (none for the
+  /// simulator and the coordinator), as in PeerId.
+  bool seen(Role role, std::optional<RobotId> robot = std::nullopt) const;
   /// Heard from within `timeout_seconds` before `now`, whatever its state.
-  bool heardWithin(Role role, RobotId robot, Clock::time_point now, double timeout_seconds) const;
+  bool heardWithin(Role role, std::optional<RobotId> robot, Clock::time_point now,
+                   double timeout_seconds) const;
   /// Heard from within `timeout_seconds` before `now`, and not finished or stopping.
-  bool live(Role role, RobotId robot, Clock::time_point now, double timeout_seconds) const;
-  std::optional<NodeState> state(Role role, RobotId robot = RobotId(-1)) const;
+  bool live(Role role, std::optional<RobotId> robot, Clock::time_point now,
+            double timeout_seconds) const;
+  std::optional<NodeState> state(Role role, std::optional<RobotId> robot = std::nullopt) const;
   /// Its last heartbeat said it hears every peer it needs (HeartbeatSample::connected).
-  bool connected(Role role, RobotId robot = RobotId(-1)) const;
-  std::optional<Clock::time_point> lastHeard(Role role, RobotId robot = RobotId(-1)) const;
+  bool connected(Role role, std::optional<RobotId> robot = std::nullopt) const;
+  std::optional<Clock::time_point> lastHeard(Role role,
+                                             std::optional<RobotId> robot = std::nullopt) const;
   /// The furthest step any peer not of role `except` says, in its last heartbeat, that it is
   /// running; 0 if none is running. > 0 when a process starts into a mission under way.
   int furthestRunningStep(Role except) const;
@@ -70,7 +86,7 @@ class PeerTable {
   // Seconds `peer` has been silent at `now`, not counting time this process was stalled.
   static double silentFor(const Peer& peer, Clock::time_point now);
   double liveliness_timeout_seconds_;
-  std::map<std::pair<int, int>, Peer> peers_;
+  std::map<PeerId, Peer> peers_;
   std::set<std::uint64_t> rivals_;
 };
 

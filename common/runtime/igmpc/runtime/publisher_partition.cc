@@ -70,9 +70,10 @@ std::string publisherPartition(const Sample& sample) {
             case Role::kCoordinator:
               return kCoordinatorPartition;
             case Role::kAgent:
-              return robotPartition(value.robot);
+              break;
           }
-          return robotPartition(value.robot);
+          // An agent without a robot names no partition any process writes in.
+          return value.robot ? robotPartition(*value.robot) : std::string("robot-none");
         } else if constexpr (std::is_same_v<SampleType, FusedEstimateSample> ||
                              std::is_same_v<SampleType, PlanSample>) {
           return kCoordinatorPartition;

@@ -160,7 +160,12 @@ std::optional<InvalidSample> SampleValidator::check(const Sample& sample) const 
       requireFinite(std::isfinite(command->roll), "command");
       checkStep(topic, command->step, "command");
     } else if (const auto* heartbeat = std::get_if<HeartbeatSample>(&sample)) {
-      if (heartbeat->role == Role::kAgent) checkRobot(heartbeat->robot, "heartbeat");
+      if (heartbeat->role == Role::kAgent) {
+        if (!heartbeat->robot) {
+          throw InvalidSample(DropReason::kUnknownId, "heartbeat: an agent without a robot id");
+        }
+        checkRobot(*heartbeat->robot, "heartbeat");
+      }
     } else if (const auto* truth = std::get_if<PlanarPoseTruthSample>(&sample)) {
       checkRobot(truth->robot, "pose truth");
       checkStep(topic, truth->step, "pose truth");

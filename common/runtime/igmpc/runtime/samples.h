@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -123,7 +124,9 @@ std::string_view nodeStateName(NodeState state);
 /// Liveness and progress of one process.
 struct HeartbeatSample {
   Role role = Role::kAgent;
-  RobotId robot;  ///< The agent's robot; -1 for the simulator and the coordinator.
+  /// The agent's robot; none for the simulator and the coordinator (-1 on the wire:
+  /// msg_conversions.cc).
+  std::optional<RobotId> robot;
   int step = 0;
   NodeState state = NodeState::kStarting;
   std::string scenario;
