@@ -257,10 +257,13 @@ done
 trap - INT TERM
 fastdds shm clean >/dev/null 2>&1
 
-# Every run directory with a record ends with its figures and report.html (as `igmpc report`).
+# Every run directory with a record ends with its figures and report.html (as `igmpc report`;
+# a record with missing steps, after a restart without the journal, is reported with its gaps
+# marked). The report is an extra: if it fails, the launch says so and its status stays the
+# mission's.
 if [ -f "$out/run.json" ] && [ -x "$bin/igmpc" ]; then
-  "$bin/igmpc" report "$out/run.json" --out "$out" >"$out/report.log" 2>&1 ||
-    { echo "launch-local: igmpc report failed (see $out/report.log)" >&2; failed_report=1; }
+  "$bin/igmpc" report --allow-gaps "$out/run.json" --out "$out" >"$out/report.log" 2>&1 ||
+    echo "launch-local: igmpc report failed, no report.html (see $out/report.log)" >&2
 fi
 
 # A number from a JSON file written by the runtimes: json_number FILE KEY.
@@ -268,7 +271,7 @@ json_number() {
   grep -o "\"$2\": *[-0-9.eE+]*" "$1" 2>/dev/null | head -n 1 | sed 's/.*: *//'
 }
 
-failed=${failed_report:-0}
+failed=0
 for i in "${!pids[@]}"; do [ "${statuses[$i]}" = 0 ] || failed=1; done
 if [ "$quiet" -eq 0 ]; then
   printf '%-14s %-6s %s\n' process exit summary

@@ -109,8 +109,10 @@ class GeolocationCoordinatorNode {
   /// Runs the mission to its end or until runtime::stopRequested().
   CoordinatorReport run();
 
-  /// The run record: complete if run() reported `completed`, marked interrupted if `stopped`.
-  const MissionRecord& record() const { return record_; }
+  /// The run record: complete if run() reported `completed`, marked interrupted if `stopped`;
+  /// none if the mission never started here (no poses of its first step came), so that no
+  /// record of zero steps stands for a mission that was never flown.
+  const std::optional<MissionRecord>& record() const { return record_; }
 
  private:
   void handle(const runtime::Sample& sample);
@@ -163,7 +165,7 @@ class GeolocationCoordinatorNode {
   std::map<int, std::vector<runtime::DetectionSample>> detections_;            // step
   std::map<int, bool> absent_;  // robot -> absent when last looked
   int clock_step_ = -1;         // the simulator's latest step (-1: not heard yet)
-  MissionRecord record_;
+  std::optional<MissionRecord> record_;
   CoordinatorReport report_;
   std::optional<CoordinatorJournal> journal_;
 };

@@ -68,11 +68,13 @@ int main(int argc, char** argv) {
     if (!flags.out.empty()) {
       const std::filesystem::path out(flags.out);
       runtime::writeCoordinatorReport(report, out / "coordinator.json");
-      if (report.completed || report.stopped) {  // stopped: marked interrupted
-        MissionRecord record = node.record();
+      if (node.record() && (report.completed || report.stopped)) {  // stopped: interrupted
+        MissionRecord record = *node.record();
         record.provenance = provenance;
         writeRunRecord(record, out / "run.json");
         log()->info("coordinator: wrote {}", (out / "run.json").string());
+      } else if (!node.record()) {
+        log()->warn("coordinator: the mission never started here; no run.json");
       }
     }
     return report.completed ? 0 : 3;

@@ -112,7 +112,7 @@ GeolocationRun runDistributed(const GeolocationMissionConfig& config, bool with_
     threads.emplace_back([&, i] { run.agents[i] = agents[i]->run(); });
   }
   for (std::thread& thread : threads) thread.join();
-  run.record = coordinator.record();
+  if (coordinator.record()) run.record = *coordinator.record();
   return run;
 }
 

@@ -290,6 +290,8 @@ TEST(DiscoveryServer, ProcessesMeetThroughTheServerAndOnlyThroughIt) {
       124)
       << launchLog(alone);
   EXPECT_EQ(readJson(alone + "/simulator.json")["steps_done"].get<int>(), 0) << launchLog(alone);
+  // ... and no record of zero steps stands for the mission that was never flown.
+  EXPECT_FALSE(std::filesystem::exists(alone + "/run.json"));
 
   const std::string pid_file = served + "/server.pid";
   ASSERT_EQ(run("fast-discovery-server -i 0 -l 127.0.0.1 -p " + port + " >" + served +
