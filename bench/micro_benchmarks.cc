@@ -11,10 +11,10 @@
 #include <random>
 #include <vector>
 
+#include "igmpc/bench/workloads.h"
 #include "igmpc/core/symmetric_eigen3.h"
 #include "igmpc/estimation/information_filter.h"
 #include "igmpc/planning/exhaustive_tree_search.h"
-#include "workloads.h"
 
 #ifndef IGMPC_SCENARIO_DIRECTORY
 #define IGMPC_SCENARIO_DIRECTORY "scenarios"

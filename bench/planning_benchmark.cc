@@ -23,10 +23,10 @@
 #include <thread>
 #include <vector>
 
+#include "igmpc/bench/sample_statistics.h"
+#include "igmpc/bench/workloads.h"
 #include "igmpc/planning/exhaustive_tree_search.h"
 #include "igmpc/report/text_file.h"
-#include "sample_statistics.h"
-#include "workloads.h"
 
 #ifndef IGMPC_SCENARIO_DIRECTORY
 #define IGMPC_SCENARIO_DIRECTORY "scenarios"

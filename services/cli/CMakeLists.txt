@@ -3,7 +3,6 @@
 # itself with the SubcommandRegistry; list new command files here.
 add_executable(igmpc
   bench_command.cc
-  bench_report.cc
   experiment_command.cc
   main.cc
   progress_line.cc
@@ -13,11 +12,8 @@ add_executable(igmpc
   subcommand_registry.cc
 )
 target_include_directories(igmpc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-# `igmpc bench` measures the workloads of bench/ (defined here if bench/ is not built).
-include(${PROJECT_SOURCE_DIR}/bench/workloads.cmake)
-target_link_libraries(igmpc PRIVATE igmpc::core igmpc_experiments igmpc::scenario igmpc::report
-                      igmpc::logging CLI11::CLI11
-                      igmpc_bench_workloads igmpc_build_info igmpc_warnings)
+target_link_libraries(igmpc PRIVATE igmpc::core igmpc_experiments igmpc::bench igmpc::scenario
+                      igmpc::report igmpc::logging CLI11::CLI11 igmpc_build_info igmpc_warnings)
 # --refine ipopt needs the refiner layer; without it the flag fails with a clear error.
 if(TARGET igmpc::refine AND
    EXISTS ${PROJECT_SOURCE_DIR}/common/igmpc/refine/ipopt_geolocation_refiner.h)

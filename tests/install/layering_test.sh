@@ -16,6 +16,7 @@ rules=(
   "build_info|$core"
   "scenario|$core report"
   "experiments|$core report scenario build_info"
+  "bench|$core report scenario"
   "refine|$core"
   "dds|$core report"
   "runtime|$core dds report"
@@ -31,6 +32,8 @@ check() {  # check FOLDER ALLOWED...: the includes of FOLDER's own files (not it
   local folder=$1; shift
   local allowed=" $folder ${folder%%/*} $* "
   local file line target
+  # A layer with a folder of its own: common/<layer>/igmpc/<layer> (as common/bench).
+  [ -d "$folder" ] || folder=../$folder/igmpc/$folder
   while IFS=: read -r file line target; do
     [[ $allowed == *" $target "* ]] && continue
     local exception

@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "deadline_sweep.h"
+#include "igmpc/bench/deadline_sweep.h"
 
 #include <chrono>
 #include <random>
 #include <stdexcept>
 
+#include "igmpc/bench/workloads.h"
 #include "igmpc/mission/objective_schedule.h"
 #include "igmpc/planning/geolocation_planner.h"
-#include "workloads.h"
 
 namespace igmpc::bench {
 

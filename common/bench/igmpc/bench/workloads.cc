@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "workloads.h"
+#include "igmpc/bench/workloads.h"
 
 #include <map>
 #include <stdexcept>

@@ -2,18 +2,18 @@
 #pragma once
 
 // Whether planners answer by their deadline: closed-loop missions planned with a deadline at
-// every step, the wall time of each planning call against it. No I/O: `igmpc bench`
-// (services/cli/bench_command.cc) prints and writes it (docs/performance.md, "Deadlines").
+// every step, the wall time of each planning call against it. No I/O: bench_report.h writes it
+// for `igmpc bench` (docs/performance.md, "Deadlines").
 
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "igmpc/bench/planning_sweep.h"
 #include "igmpc/mission/geolocation_mission.h"
 #include "igmpc/planning/plan.h"
 #include "igmpc/planning/plan_refiner.h"
 #include "igmpc/planning/strategy.h"
-#include "planning_sweep.h"
 
 namespace igmpc::bench {
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "planning_sweep.h"
+#include "igmpc/bench/planning_sweep.h"
 
 #include <algorithm>
 #include <chrono>
@@ -34,10 +34,10 @@ TreeSearchOptions treeOptions(Variant variant, int horizon, int max_doublings) {
   options.max_doublings = max_doublings;
   options.branch_and_bound =
       variant == Variant::kBranchAndBound || variant == Variant::kBranchAndBoundTwoThreads;
-  options.threads = variant == Variant::kExhaustiveTreeTwoThreads ||
-                            variant == Variant::kBranchAndBoundTwoThreads
-                        ? 2
-                        : 1;
+  options.threads =
+      variant == Variant::kExhaustiveTreeTwoThreads || variant == Variant::kBranchAndBoundTwoThreads
+          ? 2
+          : 1;
   return options;
 }
 
@@ -96,8 +96,8 @@ std::vector<VariantRun> runSteps(Mission& mission, const std::vector<Variant>& v
     for (VariantRun& run : runs) {
       if (slow(run.variant) && step >= options.slow_steps) continue;
       const Clock::time_point start = Clock::now();
-      const Plan<Control> plan = planWith(run.variant, problem, horizon, max_doublings,
-                                          executed ? &*executed : nullptr);
+      const Plan<Control> plan =
+          planWith(run.variant, problem, horizon, max_doublings, executed ? &*executed : nullptr);
       StepSample sample;
       sample.step = step;
       sample.milliseconds = millisecondsSince(start);
@@ -120,12 +120,18 @@ std::vector<VariantRun> runSteps(Mission& mission, const std::vector<Variant>& v
 
 std::string variantName(Variant variant) {
   switch (variant) {
-    case Variant::kNaiveRollouts: return "naive rollouts";
-    case Variant::kExhaustiveTree: return "exhaustive tree";
-    case Variant::kExhaustiveTreeTwoThreads: return "exhaustive tree (2 threads)";
-    case Variant::kBranchAndBound: return "branch and bound";
-    case Variant::kBranchAndBoundTwoThreads: return "branch and bound (2 threads)";
-    case Variant::kCoordinateDescent: return "coordinate descent";
+    case Variant::kNaiveRollouts:
+      return "naive rollouts";
+    case Variant::kExhaustiveTree:
+      return "exhaustive tree";
+    case Variant::kExhaustiveTreeTwoThreads:
+      return "exhaustive tree (2 threads)";
+    case Variant::kBranchAndBound:
+      return "branch and bound";
+    case Variant::kBranchAndBoundTwoThreads:
+      return "branch and bound (2 threads)";
+    case Variant::kCoordinateDescent:
+      return "coordinate descent";
   }
   return "unknown";
 }
@@ -141,9 +147,8 @@ Measurement measureGeolocation(const GeolocationMissionConfig& config, const Swe
                           static_cast<int>(config.targets.size()),
                           sequenceCount(mission.problem(), horizon)};
   measurement.load_before = loadAverage();
-  measurement.runs =
-      runSteps(mission, variantsFor(measurement.workload.sequences, options, true), horizon,
-               config.planner.max_doublings, options, progress);
+  measurement.runs = runSteps(mission, variantsFor(measurement.workload.sequences, options, true),
+                              horizon, config.planner.max_doublings, options, progress);
   measurement.load_after = loadAverage();
   return measurement;
 }
@@ -156,9 +161,8 @@ Measurement measureSplam(const SplamMissionConfig& config, int horizon, int warm
   measurement.workload = {"splam", 1, horizon, mission.mappedFeatures(),
                           sequenceCount(mission.problem(), horizon)};
   measurement.load_before = loadAverage();
-  measurement.runs =
-      runSteps(mission, variantsFor(measurement.workload.sequences, options, false), horizon,
-               config.planner.max_doublings, options, progress);
+  measurement.runs = runSteps(mission, variantsFor(measurement.workload.sequences, options, false),
+                              horizon, config.planner.max_doublings, options, progress);
   measurement.load_after = loadAverage();
   return measurement;
 }
@@ -185,8 +189,8 @@ std::vector<AnytimeStep> measureAnytime(const GeolocationMissionConfig& config,
     sample.long_milliseconds = millisecondsSince(start);
     const Objective log_det(Measure::kLogDeterminant, MatrixKind::kInformation);
     auto logDetAfter = [&](const Plan<double>& plan) {
-      return log_det.value(std::span<const Eigen::Matrix3d>(
-          problem.rollout(plan.controls)->information));
+      return log_det.value(
+          std::span<const Eigen::Matrix3d>(problem.rollout(plan.controls)->information));
     };
     sample.root_log_det =
         log_det.value(std::span<const Eigen::Matrix3d>(problem.root().information));
@@ -209,8 +213,7 @@ std::vector<AnytimePoint> anytimeProfile(const GeolocationMissionConfig& config,
   options.max_doublings = config.planner.max_doublings;
   const CoordinateDescentPlanner planner(options);
   const Objective log_det(Measure::kLogDeterminant, MatrixKind::kInformation);
-  const double root =
-      log_det.value(std::span<const Eigen::Matrix3d>(problem.root().information));
+  const double root = log_det.value(std::span<const Eigen::Matrix3d>(problem.root().information));
   std::vector<AnytimePoint> points;
   for (double deadline : deadlines) {
     AnytimePoint point;

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "sample_statistics.h"
+#include "igmpc/bench/sample_statistics.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,9 +7,9 @@
 namespace igmpc::bench {
 
 double median(std::vector<double> values) {
-  values.erase(std::remove_if(values.begin(), values.end(),
-                              [](double v) { return !std::isfinite(v); }),
-               values.end());
+  values.erase(
+      std::remove_if(values.begin(), values.end(), [](double v) { return !std::isfinite(v); }),
+      values.end());
   if (values.empty()) return std::nan("");
   std::sort(values.begin(), values.end());
   const std::size_t middle = values.size() / 2;
@@ -17,9 +17,9 @@ double median(std::vector<double> values) {
 }
 
 double quantile(std::vector<double> values, double q) {
-  values.erase(std::remove_if(values.begin(), values.end(),
-                              [](double v) { return !std::isfinite(v); }),
-               values.end());
+  values.erase(
+      std::remove_if(values.begin(), values.end(), [](double v) { return !std::isfinite(v); }),
+      values.end());
   if (values.empty()) return std::nan("");
   std::sort(values.begin(), values.end());
   const double rank = std::ceil(q * static_cast<double>(values.size())) - 1.0;

@@ -3,30 +3,29 @@
 
 // Planning time per step of every planner variant, measured side by side on closed-loop missions:
 // at every step each variant is given the same problem, one after the other, so the ratios hold
-// on a busy machine. No I/O: `igmpc bench` (services/cli/bench_command.cc) prints and writes it.
+// on a busy machine. No I/O: bench_report.h writes it for `igmpc bench`.
 
 #include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
 
-#include "sample_statistics.h"
-
+#include "igmpc/bench/sample_statistics.h"
+#include "igmpc/bench/workloads.h"
 #include "igmpc/mission/geolocation_mission.h"
 #include "igmpc/planning/coordinate_descent_planner.h"
 #include "igmpc/planning/plan.h"
-#include "workloads.h"
 
 namespace igmpc::bench {
 
 /// The planners compared.
 enum class Variant {
-  kNaiveRollouts,            ///< Every joint sequence rolled out from the root on its own.
-  kExhaustiveTree,           ///< The plain EETS (search tables, no pruning), one thread.
+  kNaiveRollouts,   ///< Every joint sequence rolled out from the root on its own.
+  kExhaustiveTree,  ///< The plain EETS (search tables, no pruning), one thread.
   kExhaustiveTreeTwoThreads,
-  kBranchAndBound,           ///< The EETS with branch and bound (the default planner).
+  kBranchAndBound,  ///< The EETS with branch and bound (the default planner).
   kBranchAndBoundTwoThreads,
-  kCoordinateDescent,        ///< CoordinateDescentPlanner, no deadline (not exact).
+  kCoordinateDescent,  ///< CoordinateDescentPlanner, no deadline (not exact).
 };
 
 std::string variantName(Variant variant);
@@ -35,7 +34,7 @@ bool isExact(Variant variant);
 
 /// One planning call.
 struct StepSample {
-  int step = 0;  ///< Mission step (0-based).
+  int step = 0;               ///< Mission step (0-based).
   double milliseconds = 0.0;  ///< Wall clock of the call.
   std::int64_t nodes = 0;     ///< Nodes expanded (single steps for the naive rollouts).
   double score = 0.0;         ///< The plan's predicted objective (-infinity without a plan).
@@ -65,8 +64,8 @@ struct Measurement {
 };
 
 struct SweepOptions {
-  int steps = 10;       ///< Mission steps measured; the mission follows branch and bound's plan.
-  int slow_steps = 4;   ///< The first steps, on which the naive rollouts and plain trees also run.
+  int steps = 10;      ///< Mission steps measured; the mission follows branch and bound's plan.
+  int slow_steps = 4;  ///< The first steps, on which the naive rollouts and plain trees also run.
   double max_naive_sequences = 59049.0;  ///< Naive rollouts only up to this many sequences.
   double max_tree_sequences = 1.5e7;     ///< Plain trees only up to this many sequences.
 };
