@@ -24,6 +24,7 @@ rules=(
   "build_info|$core"
   "scenario|$core report"
   "experiments|$core report scenario build_info"
+  "bench|$core report scenario"
   "refine|$core"
   "runtime|$core report"
   "dds|$core runtime report"

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "igmpc/core/angles.h"
+#include "igmpc/core/error.h"
 
 namespace igmpc {
 namespace {
