@@ -25,6 +25,7 @@ add_library(igmpc_core
   igmpc/models/unicycle_model.cc
   igmpc/objectives/objective.cc
   igmpc/planning/coordinate_descent_planner.cc
+  igmpc/planning/exhaustive_tree_search.cc
   igmpc/planning/geolocation_planner.cc
   igmpc/planning/geolocation_prediction.cc
   igmpc/planning/geolocation_safe_manoeuvre.cc

@@ -13,6 +13,7 @@
 
 #include "igmpc/core/angles.h"
 #include "igmpc/planning/exhaustive_tree_search.h"
+#include "igmpc/planning/exhaustive_tree_search_impl.h"
 #include "igmpc/planning/geolocation_planner.h"
 #include "igmpc/planning/plan.h"
 #include "planning_test_instances.h"
