@@ -25,6 +25,7 @@ add_library(igmpc_core
   core/igmpc/models/unicycle_model.cc
   core/igmpc/objectives/objective.cc
   core/igmpc/planning/coordinate_descent_planner.cc
+  core/igmpc/planning/exhaustive_tree_search.cc
   core/igmpc/planning/geolocation_planner.cc
   core/igmpc/planning/geolocation_prediction.cc
   core/igmpc/planning/geolocation_safe_manoeuvre.cc
