@@ -16,10 +16,10 @@ namespace igmpc {
 /// and observed nothing. Among equally good plans, this keeps the previous step's plan shifted
 /// by one step (its last control held once more) if it is feasible, viable and scores at least
 /// as well as `best` (and, for a problem with a tie-break, no worse on it when the scores are
-/// equal); the optimum is unchanged, only which of the optimal plans is flown. Applies
-/// to plans of single-step decisions of the same length (no doubling in either); others are left.
-/// `Problem` is a tree-search problem with rollout(), viable() and score() (GeolocationPrediction,
-/// SplamPrediction).
+/// equal, and with a long-term reward, no worse on it when both are equal); the optimum is
+/// unchanged, only which of the optimal plans is flown. Applies to plans of single-step decisions
+/// of the same length (no doubling in either); others are left. `Problem` is a tree-search problem
+/// with rollout(), viable() and score() (GeolocationPrediction, SplamPrediction).
 template <typename Problem>
 void keepCommittedPlanOnTies(const Problem& problem,
                              const Plan<typename Problem::Control>& previous,
@@ -36,17 +36,30 @@ void keepCommittedPlanOnTies(const Problem& problem,
   const double score = problem.score(*node);
   if (score < best->score) return;
   double tie_break_score = best->tie_break_score;
+  bool tie_break_equal = true;  // equal on the tie-break (none: every plan ties on it)
   if constexpr (HasTieBreak<Problem>) {
     // With a tie-break the plans are ranked lexicographically: the committed plan must not
     // lose on it either.
     if (problem.hasTieBreak()) {
       tie_break_score = problem.tieBreakScore(*node);
       if (score == best->score && tie_break_score < best->tie_break_score) return;
+      tie_break_equal = tie_break_score == best->tie_break_score;
+    }
+  }
+  double long_term_reward = best->long_term_reward;
+  if constexpr (HasLongTermReward<Problem>) {
+    // Nor, where both objectives tie, on the long-term reward, which ranks third.
+    if (problem.hasLongTermReward()) {
+      long_term_reward = problem.longTermReward(*node);
+      if (score == best->score && tie_break_equal && long_term_reward < best->long_term_reward) {
+        return;
+      }
     }
   }
   best->controls = std::move(shifted);
   best->score = score;
   best->tie_break_score = tie_break_score;
+  best->long_term_reward = long_term_reward;
   if (previous.options.size() == previous.controls.size()) {
     best->options.assign(previous.options.begin() + 1, previous.options.end());
     best->options.push_back(previous.options.back());

@@ -96,6 +96,28 @@ concept HasTieBreakBound = HasTieBreak<Problem> && HasSearchTables<Problem> &&
   { tables.tieBreakUpperBound(node, depth, sequences) } -> std::convertible_to<double>;
 };
 
+/// A problem with a heuristic long-term reward (Section 5.4): a value of a plan's end state
+/// beyond the horizon, ranked after the score and the tie-break, lexicographically:
+/// `bool hasLongTermReward()` (false: none) and `double longTermReward(const Node&)` (higher is
+/// better). Among full plans equal on the score and the tie-break score (==, no tolerance) the
+/// higher reward wins; neither is ever traded for it, and it does not count as a gain for the
+/// doubling rule (it is no information). With search tables it may also give
+/// `double SearchTables::longTermRewardUpperBound(const Node&, int depth, std::span<const int>)`:
+/// at least the reward of every full-depth leaf below the node (without one, no subtree is
+/// pruned on the reward).
+template <typename Problem>
+concept HasLongTermReward = requires(const Problem& problem, const typename Problem::Node& node) {
+  { problem.hasLongTermReward() } -> std::convertible_to<bool>;
+  { problem.longTermReward(node) } -> std::convertible_to<double>;
+};
+
+template <typename Problem>
+concept HasLongTermRewardBound = HasLongTermReward<Problem> && HasSearchTables<Problem> &&
+    requires(const typename Problem::SearchTables& tables, const typename Problem::Node& node,
+             std::span<const int> sequences, int depth) {
+  { tables.longTermRewardUpperBound(node, depth, sequences) } -> std::convertible_to<double>;
+};
+
 namespace tree_search_detail {
 
 struct NoTables {};
@@ -111,27 +133,32 @@ struct TablesOf<Problem> {
 };
 
 /// A node reached by the search: deeper beats shallower (a full plan beats a prefix), then a
-/// higher score, then a higher tie-break score (0 for all without a tie-break, and for
-/// prefixes), then the earlier path in enumeration order (robot 0's option varies slowest).
-/// This is a strict total order on the leaves, so any visiting order finds the same best.
+/// higher score, then a higher tie-break score, then a higher long-term reward (each 0 for all
+/// without one, and for prefixes), then the earlier path in enumeration order (robot 0's option
+/// varies slowest). This is a strict total order on the leaves, so any visiting order finds the
+/// same best.
 struct Candidate {
   int depth = -1;
   double score = -std::numeric_limits<double>::infinity();
-  double tie = -std::numeric_limits<double>::infinity();  ///< Tie-break score.
-  std::vector<int> path;  ///< Joint option index per decision.
+  double tie = -std::numeric_limits<double>::infinity();     ///< Tie-break score.
+  double reward = -std::numeric_limits<double>::infinity();  ///< Long-term reward.
+  std::vector<int> path;                                     ///< Joint option index per decision.
 
-  bool beatenBy(int other_depth, double other_score, double other_tie,
+  bool beatenBy(int other_depth, double other_score, double other_tie, double other_reward,
                 std::span<const int> other_path) const {
     if (other_depth != depth) return other_depth > depth;
     if (other_score != score) return other_score > score;
     if (other_tie != tie) return other_tie > tie;
+    if (other_reward != reward) return other_reward > reward;
     return std::lexicographical_compare(other_path.begin(), other_path.end(), path.begin(),
                                         path.end());
   }
-  void assign(int new_depth, double new_score, double new_tie, std::span<const int> new_path) {
+  void assign(int new_depth, double new_score, double new_tie, double new_reward,
+              std::span<const int> new_path) {
     depth = new_depth;
     score = new_score;
     tie = new_tie;
+    reward = new_reward;
     path.assign(new_path.begin(), new_path.end());
   }
 };
@@ -153,6 +180,12 @@ struct Candidate {
 /// the root lexicographically (a higher score, or an equal score and a higher tie-break score),
 /// so the horizon is doubled only when no leaf gains on either objective.
 ///
+/// Long-term reward (problems with HasLongTermReward and hasLongTermReward()): ranked third,
+/// among plans equal on the score and the tie-break score. The plan is still optimal for the
+/// pair, and the doubling rule ignores the reward: the horizon doubles when no leaf gains
+/// information, as without it, and the reward then ranks the plans of the longest horizon
+/// searched.
+///
 /// Deadline: every phase looks at the clock (building the search tables, the greedy seed, every
 /// `deadline_check_interval` nodes and after every viability check), and no horizon doubling
 /// starts once it has passed. At the deadline the plan is the incumbent, which is always within
@@ -164,8 +197,9 @@ struct Candidate {
 /// Branch and bound (for problems with search tables, on by default) returns the same plan: an
 /// incumbent is seeded by a greedy rollout, children are visited best bound first, and a subtree
 /// is skipped only when its upper bound is below the incumbent's score, or equal to it with a
-/// tie-break bound below the incumbent's tie-break score, or equal to both with every leaf later
-/// in enumeration order than the incumbent. With more than one thread the subtrees
+/// tie-break bound below the incumbent's tie-break score, or equal to both with a reward bound
+/// below the incumbent's reward, or equal to all three with every leaf later in enumeration
+/// order than the incumbent. With more than one thread the subtrees
 /// below the first levels are shared out and the incumbent is shared; the plan is the same.
 ///
 /// `Problem` provides: `using Node; using Control;`, `int robotCount()`,
@@ -257,6 +291,7 @@ class ExhaustiveTreeSearch {
     std::vector<int> option_counts;
     const Deadline* deadline = nullptr;
     bool tie_break = false;  ///< The problem breaks ties of the score (HasTieBreak).
+    bool reward = false;     ///< The problem ranks ties by a long-term reward.
     int decisions = 1;
     int hold = 1;
     int check_interval = 256;
@@ -318,6 +353,7 @@ class ExhaustiveTreeSearch {
         int chosen = -1;
         double chosen_score = 0.0;
         double chosen_tie = 0.0;
+        double chosen_reward = 0.0;
         for (int j = 0; j < joints; ++j) {
           if (!tick()) return;
           if (!expandChild(*parent, depth, j, &leaf_)) continue;
@@ -328,10 +364,14 @@ class ExhaustiveTreeSearch {
             continue;
           }
           const double tie = tieOf(leaf_);
-          if (chosen < 0 || score > chosen_score || (score == chosen_score && tie > chosen_tie)) {
+          const double reward = rewardOf(leaf_);
+          if (chosen < 0 || score > chosen_score ||
+              (score == chosen_score &&
+               (tie > chosen_tie || (tie == chosen_tie && reward > chosen_reward)))) {
             chosen = j;
             chosen_score = score;
             chosen_tie = tie;
+            chosen_reward = reward;
           }
         }
         if (last || chosen < 0) return;
@@ -349,6 +389,7 @@ class ExhaustiveTreeSearch {
       std::vector<int> sequences;
       double bound = std::numeric_limits<double>::infinity();
       double tie_bound = std::numeric_limits<double>::infinity();
+      double reward_bound = std::numeric_limits<double>::infinity();
     };
     std::vector<Task> expandFrontier(const std::vector<Task>& frontier, int depth) {
       std::vector<Task> next;
@@ -368,7 +409,7 @@ class ExhaustiveTreeSearch {
           }
           considerPrefix(depth + 1, leaf_);
           Task child{
-              leaf_, std::vector<int>(path_.begin(), path_.begin() + depth + 1), {}, 0.0, 0.0};
+              leaf_, std::vector<int>(path_.begin(), path_.begin() + depth + 1), {}, 0.0, 0.0, 0.0};
           if (shared_.tables != nullptr) {
             const std::span<const int> sequences = sequenceAt(depth + 1);
             child.sequences.assign(sequences.begin(), sequences.end());
@@ -376,6 +417,7 @@ class ExhaustiveTreeSearch {
               if constexpr (kHasTables) {
                 child.bound = shared_.tables->upperBound(leaf_, depth + 1, sequences);
                 child.tie_bound = tieBound(leaf_, depth + 1, sequences);
+                child.reward_bound = rewardBound(leaf_, depth + 1, sequences);
               }
             }
           }
@@ -385,13 +427,15 @@ class ExhaustiveTreeSearch {
       return next;
     }
 
-    /// True if nothing below a node at `depth` with path path_[0..depth), `bound` and
-    /// `tie_bound` can beat the incumbent (lexicographically: score, tie-break, path).
-    bool prunable(double bound, double tie_bound, int depth) {
+    /// True if nothing below a node at `depth` with path path_[0..depth), `bound`, `tie_bound`
+    /// and `reward_bound` can beat the incumbent (lexicographically: score, tie-break, reward,
+    /// path).
+    bool prunable(double bound, double tie_bound, double reward_bound, int depth) {
       refreshIncumbent();
       if (incumbent_.depth != shared_.decisions) return false;
       if (bound != incumbent_.score) return bound < incumbent_.score;
       if (tie_bound != incumbent_.tie) return tie_bound < incumbent_.tie;
+      if (reward_bound != incumbent_.reward) return reward_bound < incumbent_.reward;
       return std::lexicographical_compare(incumbent_.path.begin(), incumbent_.path.begin() + depth,
                                           path_.begin(), path_.begin() + depth);
     }
@@ -402,6 +446,7 @@ class ExhaustiveTreeSearch {
     struct Entry {
       double bound;
       double tie_bound;
+      double reward_bound;
       int joint;
     };
 
@@ -418,6 +463,23 @@ class ExhaustiveTreeSearch {
       if (!shared_.tie_break) return 0.0;
       if constexpr (HasTieBreakBound<Problem>) {
         return shared_.tables->tieBreakUpperBound(node, depth, sequences);
+      }
+      return std::numeric_limits<double>::infinity();
+    }
+
+    /// The long-term reward of `node`; 0 without one (every plan ties on it).
+    double rewardOf(const Node& node) const {
+      if constexpr (HasLongTermReward<Problem>) {
+        if (shared_.reward) return shared_.problem->longTermReward(node);
+      }
+      return 0.0;
+    }
+
+    /// At least the long-term reward of every leaf below `node`; 0 without one.
+    double rewardBound(const Node& node, int depth, std::span<const int> sequences) const {
+      if (!shared_.reward) return 0.0;
+      if constexpr (HasLongTermRewardBound<Problem>) {
+        return shared_.tables->longTermRewardUpperBound(node, depth, sequences);
       }
       return std::numeric_limits<double>::infinity();
     }
@@ -485,15 +547,18 @@ class ExhaustiveTreeSearch {
         if constexpr (kHasTables) {
           const std::span<const int> sequences = sequenceAt(depth + 1);
           entries.push_back({shared_.tables->upperBound(child, depth + 1, sequences),
-                             tieBound(child, depth + 1, sequences), j});
+                             tieBound(child, depth + 1, sequences),
+                             rewardBound(child, depth + 1, sequences), j});
         }
       }
       std::stable_sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
-        return a.bound > b.bound || (a.bound == b.bound && a.tie_bound > b.tie_bound);
+        if (a.bound != b.bound) return a.bound > b.bound;
+        if (a.tie_bound != b.tie_bound) return a.tie_bound > b.tie_bound;
+        return a.reward_bound > b.reward_bound;
       });
       for (const Entry& entry : entries) {
         path_[depth] = entry.joint;
-        if (prunable(entry.bound, entry.tie_bound, depth + 1)) {
+        if (prunable(entry.bound, entry.tie_bound, entry.reward_bound, depth + 1)) {
           if (entry.bound < incumbent_.score) return;  // the rest are bounded lower still
           continue;
         }
@@ -519,13 +584,13 @@ class ExhaustiveTreeSearch {
     }
 
     /// Prefixes matter only while no full-depth plan exists (the infeasible case); they are
-    /// ranked on the score alone (tie-break 0).
+    /// ranked on the score alone (tie-break and reward 0).
     void considerPrefix(int depth, const Node& node) {
       if (incumbent_.depth == shared_.decisions) return;
       const double score = shared_.problem->score(node);
       const std::span<const int> path(path_.data(), depth);
-      if (best_prefix_.beatenBy(depth, score, 0.0, path)) {
-        best_prefix_.assign(depth, score, 0.0, path);
+      if (best_prefix_.beatenBy(depth, score, 0.0, 0.0, path)) {
+        best_prefix_.assign(depth, score, 0.0, 0.0, path);
       }
     }
 
@@ -541,15 +606,21 @@ class ExhaustiveTreeSearch {
           (shared_.tie_break && score == shared_.root_score && tie > shared_.root_tie)) {
         any_gain_ = true;
       }
+      // The reward only where it can decide: at or above the incumbent on (score, tie-break).
+      // A leaf below it there is beaten before the reward is read.
+      const double reward = shared_.reward && (score > incumbent_.score ||
+                                               (score == incumbent_.score && tie >= incumbent_.tie))
+                                ? rewardOf(leaf)
+                                : 0.0;
       const int depth = shared_.decisions;
-      if (!incumbent_.beatenBy(depth, score, tie, path_)) return;
+      if (!incumbent_.beatenBy(depth, score, tie, reward, path_)) return;
       const bool viable = shared_.problem->viable(leaf);
       // A viability check costs far more than a node: look at the clock after each.
       if (shared_.deadline->passed()) shared_.timed_out.store(true, std::memory_order_relaxed);
       if (!viable) return;
       std::lock_guard<std::mutex> lock(shared_.mutex);
-      if (shared_.incumbent.beatenBy(depth, score, tie, path_)) {
-        shared_.incumbent.assign(depth, score, tie, path_);
+      if (shared_.incumbent.beatenBy(depth, score, tie, reward, path_)) {
+        shared_.incumbent.assign(depth, score, tie, reward, path_);
         shared_.incumbent_version.fetch_add(1, std::memory_order_release);
       }
       incumbent_ = shared_.incumbent;
@@ -650,6 +721,7 @@ class ExhaustiveTreeSearch {
       shared.tie_break = problem.hasTieBreak();
       if (shared.tie_break) shared.root_tie = problem.tieBreakScore(problem.root());
     }
+    if constexpr (HasLongTermReward<Problem>) shared.reward = problem.hasLongTermReward();
 
     std::vector<std::unique_ptr<Worker>> workers;
     workers.push_back(std::make_unique<Worker>(shared));
@@ -664,6 +736,7 @@ class ExhaustiveTreeSearch {
       std::vector<Task> tasks{{problem.root(),
                                {},
                                std::vector<int>(option_counts_.size(), 0),
+                               std::numeric_limits<double>::infinity(),
                                std::numeric_limits<double>::infinity(),
                                std::numeric_limits<double>::infinity()}};
       for (int depth = 0; depth < split && !shared.timed_out; ++depth) {
@@ -681,7 +754,7 @@ class ExhaustiveTreeSearch {
         const Task& task = tasks[index];
         if (shared.branch_and_bound) {
           std::copy(task.path.begin(), task.path.end(), worker.path().begin());
-          if (worker.prunable(task.bound, task.tie_bound, split)) return true;
+          if (worker.prunable(task.bound, task.tie_bound, task.reward_bound, split)) return true;
         }
         worker.searchBelow(task.node, split, task.path, task.sequences);
         return true;
@@ -740,7 +813,7 @@ class ExhaustiveTreeSearch {
       // At the deadline only a viable full-horizon incumbent is a plan: a prefix is kept only
       // when the whole tree was searched and none exists (kInfeasible).
       if (!shared.timed_out && prefix.depth >= 0 &&
-          best.beatenBy(prefix.depth, prefix.score, prefix.tie, prefix.path)) {
+          best.beatenBy(prefix.depth, prefix.score, prefix.tie, prefix.reward, prefix.path)) {
         best = prefix;
       }
     }
@@ -748,6 +821,7 @@ class ExhaustiveTreeSearch {
     // Prefixes carry no tie-break score (they are ranked on the score alone).
     const bool full_tie_break = shared.tie_break && best.depth == options_.decisions;
     if (full_tie_break) plan.tie_break_score = best.tie;
+    if (shared.reward && best.depth == options_.decisions) plan.long_term_reward = best.reward;
     plan.gains_information =
         best.depth >= 1 &&
         (best.score > shared.root_score ||

@@ -235,6 +235,11 @@ GeolocationPlanningResult GeolocationPlanner::plan(
       hasPlateaus(objective)) {
     problem.setPlateauTieBreak(true);
   }
+  // Likewise the long-term reward: a third rank of the exact search's plans.
+  if (config_.settings.long_term_reward.enabled && strategy == Strategy::kMpc &&
+      search == TeamSearch::kExact) {
+    problem.setLongTermReward(config_.settings.long_term_reward.discount);
+  }
   GeolocationPlanningResult result;
   if ((strategy == Strategy::kMpc || strategy == Strategy::kGreedy) &&
       search == TeamSearch::kCoordinateDescent) {

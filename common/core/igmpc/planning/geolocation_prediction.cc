@@ -158,6 +158,71 @@ void GeolocationPrediction::setPlateauTieBreak(bool enabled) {
   }
 }
 
+void GeolocationPrediction::setLongTermReward(std::optional<double> discount) {
+  reward_discount_.reset();
+  reward_priorities_.clear();
+  view_radii_.clear();
+  if (!discount) return;
+  if (!(*discount > 0.0 && *discount < 1.0)) {
+    throw InvalidArgument(
+        "GeolocationPrediction::setLongTermReward: discount must be in (0, 1), got " +
+        std::to_string(*discount));
+  }
+  reward_discount_ = discount;
+  // g_j = min_k m_k / m_j: the weakest targets 1, the others by how much better known they are.
+  std::vector<double> smallest;
+  for (const Eigen::Matrix3d& information : root_.information) {
+    smallest.push_back(symmetricEigenvalues3(information)(0));
+  }
+  const double weakest =
+      smallest.empty() ? 0.0 : *std::min_element(smallest.begin(), smallest.end());
+  for (double own : smallest) {
+    reward_priorities_.push_back(own <= weakest ? 1.0 : std::max(weakest, 0.0) / own);
+  }
+  // The disc from which each UAV's camera can see each target: its widest roll option plus the
+  // half field of view off the vertical, as canObserveWithin.
+  for (std::size_t i = 0; i < uavs_.size(); ++i) {
+    double widest_roll = 0.0;
+    for (double roll : uavs_[i].roll_options) widest_roll = std::max(widest_roll, std::abs(roll));
+    const double cone = widest_roll + uavs_[i].camera.parameters().half_field_of_view;
+    for (const Eigen::Vector3d& estimate : estimates_) {
+      const double height = root_.poses[i].altitude - estimate.z();
+      if (!(cone < 0.5 * kPi - 1e-6)) {
+        view_radii_.push_back(kInfinity);  // the view can reach the horizon
+      } else if (!(height > 0.0)) {
+        view_radii_.push_back(-1.0);  // a camera looking down never sees level or above
+      } else {
+        view_radii_.push_back(height * std::tan(cone));
+      }
+    }
+  }
+}
+
+double GeolocationPrediction::longTermViewTerm(int uav, const UavPose& pose, int target) const {
+  if (!reward_discount_) return 0.0;
+  const double radius = view_radii_[static_cast<std::size_t>(uav) * estimates_.size() + target];
+  if (radius < 0.0) return 0.0;
+  if (!std::isfinite(radius)) return 1.0;
+  const Eigen::Vector3d& estimate = estimates_[target];
+  const double distance = std::hypot(pose.x - estimate.x(), pose.y - estimate.y()) - radius;
+  if (!(distance > 0.0)) return 1.0;
+  return std::pow(*reward_discount_, distance / reach_[uav]);  // reach_: the step length
+}
+
+double GeolocationPrediction::longTermReward(const Node& node) const {
+  if (!reward_discount_) return 0.0;
+  // The same arithmetic, in the same order, as SearchTables::longTermRewardUpperBound.
+  double total = 0.0;
+  for (int j = 0; j < targetCount(); ++j) {
+    double best = 0.0;
+    for (int i = 0; i < robotCount(); ++i) {
+      best = std::max(best, longTermViewTerm(i, node.poses[i], j));
+    }
+    total += reward_priorities_[j] * best;
+  }
+  return total;
+}
+
 double GeolocationPrediction::blockValue(const Node& node, int target) const {
   if (node.eigenvalues.size() == node.information.size()) {
     return objective_.measure() == Measure::kMinEigenvalue ? node.eigenvalues[target](0)
@@ -491,7 +556,8 @@ GeolocationPrediction::SearchTables GeolocationPrediction::searchTables(
   for (const PlanningUav& uav : uavs_) {
     double level = 1.0;
     for (int depth = 0; depth <= decisions; ++depth) {
-      entries += level * (1.0 + targets);
+      // The reward's terms, if any, take one number per node and target more.
+      entries += level * (1.0 + targets * (reward_discount_ ? 2.0 : 1.0));
       level *= static_cast<double>(uav.roll_options.size());
     }
   }
@@ -592,6 +658,31 @@ GeolocationPrediction::SearchTables GeolocationPrediction::searchTables(
         }
       }
     }
+    if (reward_discount_) {
+      // The largest view term of any full-depth leaf below each node, from the leaves up.
+      tree.reward_terms.assign(static_cast<std::size_t>(total) * targets, 0.0);
+      for (int s = tree.level_offsets[decisions]; s < total; ++s) {
+        if (!tree.alive[s]) continue;
+        for (int j = 0; j < targets; ++j) {
+          tree.reward_terms[static_cast<std::size_t>(s) * targets + j] =
+              longTermViewTerm(uav, tree.edges[s].pose, j);
+        }
+      }
+      for (int depth = decisions - 1; depth >= 0; --depth) {
+        const int parents = tree.level_offsets[depth + 1] - tree.level_offsets[depth];
+        for (int s = 0; s < parents; ++s) {
+          const int node = tree.level_offsets[depth] + s;
+          double* terms = tree.reward_terms.data() + static_cast<std::ptrdiff_t>(node) * targets;
+          for (int c = 0; c < tree.option_count; ++c) {
+            const int next = tree.level_offsets[depth + 1] + s * tree.option_count + c;
+            if (!tree.alive[next]) continue;
+            const double* below =
+                tree.reward_terms.data() + static_cast<std::ptrdiff_t>(next) * targets;
+            for (int j = 0; j < targets; ++j) terms[j] = std::max(terms[j], below[j]);
+          }
+        }
+      }
+    }
     tables.robots_.push_back(std::move(tree));
   }
   tables.problem_ = this;
@@ -667,6 +758,37 @@ double GeolocationPrediction::SearchTables::tieBreakUpperBound(
     if (bound == -kInfinity) return -kInfinity;  // no full-depth leaf below
     if (!(bound > 0.0)) return kInfinity;        // no finite bound: no pruning
     total += std::log(bound);
+  }
+  return total;
+}
+
+double GeolocationPrediction::SearchTables::longTermRewardUpperBound(
+    const Node& /*node*/, int depth, std::span<const int> sequences) const {
+  // The bound depends on the UAVs' own subtrees alone, not on the information.
+  if (!problem_->reward_discount_) return 0.0;
+  const std::size_t uavs = robots_.size();
+  const int targets = problem_->targetCount();
+  std::array<const double*, 64> terms_small;
+  std::vector<const double*> terms_large;
+  const double** terms = terms_small.data();
+  if (uavs > terms_small.size()) {
+    terms_large.resize(uavs);
+    terms = terms_large.data();
+  }
+  for (std::size_t i = 0; i < uavs; ++i) {
+    const RobotTree& tree = robots_[i];
+    if (tree.reward_terms.empty()) return kInfinity;  // built before the reward was set
+    const int index = tree.level_offsets[depth] + sequences[i];
+    if (!tree.alive[index]) return -kInfinity;  // this UAV cannot complete the horizon
+    terms[i] = tree.reward_terms.data() + static_cast<std::ptrdiff_t>(index) * targets;
+  }
+  // longTermReward's arithmetic over the largest terms: each sum and max is monotone in its
+  // arguments, so this is at least the reward of every leaf below, and equal at full depth.
+  double total = 0.0;
+  for (int j = 0; j < targets; ++j) {
+    double best = 0.0;
+    for (std::size_t i = 0; i < uavs; ++i) best = std::max(best, terms[i][j]);
+    total += problem_->reward_priorities_[j] * best;
   }
   return total;
 }

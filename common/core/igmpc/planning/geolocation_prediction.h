@@ -66,6 +66,14 @@ class GeolocationPrediction {
     /// At least the tie-break score (setPlateauTieBreak) of every full-depth leaf below `node`:
     /// the sum of the logs of upperBound of each plateau target's block alone; 0 without one.
     double tieBreakUpperBound(const Node& node, int depth, std::span<const int> sequences) const;
+    /// At least the long-term reward (setLongTermReward) of every full-depth leaf below `node`
+    /// (-infinity if there is none): sum_j g_j max_i of the largest view term
+    /// gamma^(d_ij / L_i) of UAV i's own full-depth leaves below its node, which the tables
+    /// hold. Each UAV's term depends on its own end pose alone, so this is at least the reward
+    /// of every joint leaf, and equals it at full depth. 0 without a reward; +infinity (no
+    /// pruning) if the tables were built before the reward was set.
+    double longTermRewardUpperBound(const Node& node, int depth,
+                                    std::span<const int> sequences) const;
 
    private:
     friend class GeolocationPrediction;
@@ -98,6 +106,9 @@ class GeolocationPrediction {
       /// Per node and target: (sum of largest eigenvalues, sum of traces) of the increments of
       /// the best continuation for each, 2 * targets numbers per node.
       std::vector<double> gains;
+      /// With a long-term reward, per node and target: the largest view term of any full-depth
+      /// leaf below it (longTermViewTerm), targets numbers per node; else empty.
+      std::vector<double> reward_terms;
     };
 
     const GeolocationPrediction* problem_ = nullptr;
@@ -186,6 +197,29 @@ class GeolocationPrediction {
   const std::vector<int>& tieBreakTargets() const { return tie_break_targets_; }
   /// The tie-break score of `node`; 0 without a tie-break.
   double tieBreakScore(const Node& node) const;
+
+  /// Adds the heuristic long-term reward (Section 5.4; HasLongTermReward in
+  /// exhaustive_tree_search.h; docs/models.md "A long-term reward") with discount `discount`
+  /// per step, in (0, 1), else InvalidArgument; nullopt removes it. The reward of a node is
+  ///   R = sum_j g_j max_i gamma^(d_ij / L_i),
+  /// d_ij the horizontal distance [m] from UAV i's pose to the nearest point from which its
+  /// camera can see target j's held estimate at its widest roll option (0 inside; the term is 0
+  /// for a target level with or above the UAV), L_i its step length [m], so d_ij / L_i is the
+  /// steps to a view; g_j = min_k m_k / m_j (1 for the weakest targets), m_j the smallest
+  /// eigenvalue of target j's information at the root. Plans equal on the objective and the
+  /// tie-break are ranked by it.
+  void setLongTermReward(std::optional<double> discount);
+  /// True if a long-term reward is set (setLongTermReward).
+  bool hasLongTermReward() const { return reward_discount_.has_value(); }
+  /// The reward's discount per step gamma; nullopt without a reward.
+  std::optional<double> longTermRewardDiscount() const { return reward_discount_; }
+  /// The reward's per-target priorities g_j (empty without a reward), in belief order.
+  const std::vector<double>& longTermRewardPriorities() const { return reward_priorities_; }
+  /// The long-term reward R of `node` (setLongTermReward), in [0, sum_j g_j]; 0 without one.
+  double longTermReward(const Node& node) const;
+  /// UAV `uav`'s view term gamma^(d / L) for target `target` from `pose` (setLongTermReward);
+  /// 0 without a reward.
+  double longTermViewTerm(int uav, const UavPose& pose, int target) const;
   /// The objective's measure of the node's information, blockdiag(I_j) (eq. 26).
   double value(const Node& node) const;
   /// The observations predicted along the path to `node`.
@@ -293,8 +327,13 @@ class GeolocationPrediction {
   SafeRegion safe_region_;
   Objective objective_;
   bool tie_break_ = false;
-  std::vector<int> tie_break_targets_;  ///< The plateau's targets (setPlateauTieBreak).
-  std::vector<int> all_targets_;        ///< 0, 1, ..., targetCount() - 1.
+  std::vector<int> tie_break_targets_;     ///< The plateau's targets (setPlateauTieBreak).
+  std::optional<double> reward_discount_;  ///< gamma of the long-term reward, if set.
+  std::vector<double> reward_priorities_;  ///< g_j of the long-term reward, per target.
+  /// Per UAV and target (targetCount() per UAV): the radius [m] of the disc round the estimate
+  /// from which the UAV's camera can see it (infinity: from anywhere; -1: from nowhere).
+  std::vector<double> view_radii_;
+  std::vector<int> all_targets_;  ///< 0, 1, ..., targetCount() - 1.
   double step_seconds_;
   int arc_samples_;
   Node root_;

@@ -66,6 +66,10 @@ struct Plan {
   /// The problem's tie-break score of the plan (HasTieBreak in exhaustive_tree_search.h), which
   /// ranks plans of equal score; -infinity when the search had no tie-break.
   double tie_break_score = -std::numeric_limits<double>::infinity();
+  /// The problem's long-term reward of the plan's end state (HasLongTermReward in
+  /// exhaustive_tree_search.h), which ranks plans equal on score and tie-break score;
+  /// -infinity when the search had none.
+  double long_term_reward = -std::numeric_limits<double>::infinity();
   bool gains_information = false;  ///< Some observation is predicted along the plan.
   PlannerStatus status = PlannerStatus::kInfeasible;  ///< How the search that found it ended.
   std::int64_t nodes_expanded = 0;                    ///< Search nodes expanded to find it.

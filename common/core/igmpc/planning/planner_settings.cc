@@ -56,6 +56,11 @@ std::string PlannerSettings::validate() const {
   if (threads < 1 || threads > 256) {
     return "threads: must be in [1, 256], got " + std::to_string(threads);
   }
+  if (long_term_reward.enabled &&
+      !(long_term_reward.discount > 0.0 && long_term_reward.discount < 1.0)) {
+    return "long_term_reward.discount: must be in (0, 1), got " +
+           std::to_string(long_term_reward.discount);
+  }
   return {};
 }
 

@@ -35,6 +35,15 @@ std::string teamSearchName(TeamSearch team_search);
 /// Parses "exact", "coordinate_descent" or "auto"; throws InvalidArgument otherwise.
 TeamSearch parseTeamSearch(const std::string& text);
 
+/// The heuristic long-term reward of the exact geolocation MPC (Section 5.4;
+/// GeolocationPrediction::setLongTermReward; docs/models.md "A long-term reward"): plans equal
+/// on the objective and the plateau tie-break are ranked by how soon, discounted, the team's
+/// end poses could see each target, the weakest targets first. Off by default.
+struct LongTermRewardSettings {
+  bool enabled = false;   ///< Rank ties by the reward (mpc with the exact team search only).
+  double discount = 0.9;  ///< gamma per step to a view, in (0, 1).
+};
+
 /// Planner settings shared by both missions.
 struct PlannerSettings {
   Strategy strategy = Strategy::kMpc;  ///< How each step is planned.
@@ -51,6 +60,8 @@ struct PlannerSettings {
   /// "Breaking ties on plateaus"). The plan stays optimal for the objective. False: the objective
   /// alone, which on a plateau doubles the horizon to the maximum and flies straight.
   bool tie_break = true;
+  /// The heuristic long-term reward (geolocation, exact mpc); off by default.
+  LongTermRewardSettings long_term_reward;
 
   /// Empty if valid, else the first bad field and why.
   std::string validate() const;

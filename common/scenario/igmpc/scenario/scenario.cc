@@ -373,6 +373,20 @@ class ScenarioReader {
       settings.threads = integerInRange(path + ".threads", file.threads(), 1, 256);
     }
     if (file.has_tie_break()) settings.tie_break = file.tie_break();
+    if (file.has_long_term_reward()) {
+      const std::string at = path + ".long_term_reward";
+      // Only the geolocation (the refinable mission's) exact search ranks by it.
+      if (!refinable) fail(at, "must be absent (only geolocation plans have a long-term reward)");
+      if (settings.team_search == TeamSearch::kCoordinateDescent) {
+        fail(at, "needs team_search exact or auto (coordinate descent does not rank by it)",
+             quoted(file.team_search()));
+      }
+      settings.long_term_reward.enabled = true;
+      if (file.long_term_reward().has_discount()) {
+        settings.long_term_reward.discount =
+            inRange(at + ".discount", file.long_term_reward().discount(), 0.0, 1.0);
+      }
+    }
     // The core's own validator stays the authority on what it accepts.
     if (const std::string problem = settings.validate(); !problem.empty()) {
       throw ScenarioError(source_ + ": " + path + "." + problem);
