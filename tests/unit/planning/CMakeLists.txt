@@ -11,6 +11,7 @@ add_executable(igmpc_planning_tests
   geolocation_prediction_test.cc
   parallel_tree_search_test.cc
   geolocation_planner_test.cc
+  long_term_reward_test.cc
   safe_manoeuvre_test.cc
   splam_prediction_test.cc
   symmetric_eigen3_test.cc

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
 #include <random>
 
 #include "igmpc/core/angles.h"
@@ -303,6 +304,61 @@ TEST(CommittedPlan, NeverLowersThePlannedObjective) {
     kept += flown.controls != fresh.controls ? 1 : 0;
   }
   EXPECT_GT(kept, 0) << "some random plans tie with the optimum and are kept";
+}
+
+TEST(CommittedPlan, WithALongTermRewardTheKeptPlanMustNotLoseOnIt) {
+  // A target 5 km north of a UAV heading east: no plan sees it, every plan ties on the
+  // objective, and the reward ranks the ties: the plan turns left, towards it. A previous plan
+  // that turns right would tie on the objective but lose on the reward: it is not kept; one that
+  // turns left as the optimum does is.
+  GeolocationPlannerConfig config = oneUavConfig();
+  config.settings.horizon = 4;
+  config.settings.max_doublings = 0;
+  config.settings.long_term_reward.enabled = true;
+  const GeolocationPlanner planner(config);
+  const UavPose pose{0.0, 0.0, 400.0, 0.0, 0.0};
+  const GeolocationBelief belief = targetAt({0.0, 5000.0});
+  const Plan<double> fresh = planOf(planner, pose, belief, nullptr);
+  ASSERT_EQ(fresh.horizonSteps(), 4);
+  const double level = config.uavs[0].roll_options[0];
+  const double right = config.uavs[0].roll_options[1];
+  const double left = config.uavs[0].roll_options[2];
+  EXPECT_EQ(fresh.controls.front()[0], left);
+  EXPECT_GT(fresh.long_term_reward, 0.0);
+
+  Plan<double> away;
+  away.controls = {{level}, {right}, {right}, {right}};
+  away.options = {{0}, {1}, {1}, {1}};
+  const Plan<double> not_kept = planOf(planner, pose, belief, &away);
+  EXPECT_EQ(not_kept.controls, fresh.controls);
+  EXPECT_EQ(not_kept.long_term_reward, fresh.long_term_reward);
+
+  Plan<double> towards;
+  towards.controls = {{level}, fresh.controls[0], fresh.controls[1], fresh.controls[2]};
+  towards.options = {{0}, fresh.options[0], fresh.options[1], fresh.options[2]};
+  const Plan<double> kept = planOf(planner, pose, belief, &towards);
+  EXPECT_EQ(kept.score, fresh.score);
+  EXPECT_GE(kept.long_term_reward, fresh.long_term_reward);
+}
+
+TEST(LongTermRewardPlanner, OnlyTheExactMpcRanksByIt) {
+  // With the option on, the exact mpc's plan carries its reward; greedy (the paper's baseline)
+  // and the option off plan without one.
+  GeolocationPlannerConfig config = oneUavConfig();
+  config.settings.horizon = 3;
+  config.settings.max_doublings = 0;
+  const UavPose pose{0.0, 0.0, 400.0, 0.0, 0.0};
+  const GeolocationBelief belief = targetAt({0.0, 5000.0});
+  EXPECT_EQ(planOf(GeolocationPlanner(config), pose, belief, nullptr).long_term_reward,
+            -std::numeric_limits<double>::infinity());
+  config.settings.long_term_reward.enabled = true;
+  config.settings.long_term_reward.discount = 0.8;
+  EXPECT_GT(planOf(GeolocationPlanner(config), pose, belief, nullptr).long_term_reward, 0.0);
+  config.settings.strategy = Strategy::kGreedy;
+  EXPECT_EQ(planOf(GeolocationPlanner(config), pose, belief, nullptr).long_term_reward,
+            -std::numeric_limits<double>::infinity());
+  config.settings.long_term_reward.discount = 1.0;
+  EXPECT_THROW(GeolocationPlanner{config}, InvalidArgument);
 }
 
 }  // namespace

@@ -127,7 +127,8 @@ inline TreeSearchOptions searchOptions(int decisions, int max_doublings, bool br
 /// Every sequence rolled out on its own, with the search's doubling, viability and tie rules: an
 /// independent reference for horizon doubling (infeasible searches return an empty plan). With a
 /// problem's tie-break (HasTieBreak), plans and the doubling rule are lexicographic on (score,
-/// tie-break score).
+/// tie-break score); with a long-term reward (HasLongTermReward), plans are ranked by it third,
+/// and the doubling rule ignores it.
 template <typename Problem>
 Plan<typename Problem::Control> bruteForceWithDoubling(const Problem& problem, int decisions,
                                                        int max_doublings) {
@@ -152,6 +153,14 @@ Plan<typename Problem::Control> bruteForceWithDoubling(const Problem& problem, i
   };
   if constexpr (HasTieBreak<Problem>) tie_break = problem.hasTieBreak();
   const double root_tie = tieOf(problem.root());
+  bool reward = false;
+  auto rewardOf = [&](const typename Problem::Node& node) {
+    if constexpr (HasLongTermReward<Problem>) {
+      if (problem.hasLongTermReward()) return problem.longTermReward(node);
+    }
+    return 0.0;
+  };
+  if constexpr (HasLongTermReward<Problem>) reward = problem.hasLongTermReward();
   Plan<Control> plan;
   for (int doubling = 0, hold = 1; doubling <= max_doublings; ++doubling, hold *= 2) {
     plan = Plan<Control>();
@@ -168,13 +177,17 @@ Plan<typename Problem::Control> bruteForceWithDoubling(const Problem& problem, i
       if (node) {
         const double score = problem.score(*node);
         const double tie = tieOf(*node);
+        const double value = rewardOf(*node);
         any_gain = any_gain || score > root_score || (score == root_score && tie > root_tie);
-        const bool better =
-            !found || score > plan.score || (score == plan.score && tie > plan.tie_break_score);
+        const bool better = !found || score > plan.score ||
+                            (score == plan.score &&
+                             (tie > plan.tie_break_score ||
+                              (tie == plan.tie_break_score && value > plan.long_term_reward)));
         if (better && problem.viable(*node)) {
           found = true;
           plan.score = score;
           plan.tie_break_score = tie;
+          plan.long_term_reward = value;
           plan.controls = controls;
         }
       }
@@ -187,6 +200,7 @@ Plan<typename Problem::Control> bruteForceWithDoubling(const Problem& problem, i
         found &&
         (plan.score > root_score || (plan.score == root_score && plan.tie_break_score > root_tie));
     if (!tie_break) plan.tie_break_score = -std::numeric_limits<double>::infinity();
+    if (!reward) plan.long_term_reward = -std::numeric_limits<double>::infinity();
     if (plan.gains_information || any_gain) break;
   }
   return plan;
@@ -204,6 +218,7 @@ void expectSameAsBruteForce(const Plan<Control>& brute, const Plan<Control>& pla
   EXPECT_EQ(plan.controls, brute.controls);
   EXPECT_EQ(plan.score, brute.score);
   EXPECT_EQ(plan.tie_break_score, brute.tie_break_score);
+  EXPECT_EQ(plan.long_term_reward, brute.long_term_reward);
   EXPECT_EQ(plan.gains_information, brute.gains_information);
 }
 
@@ -223,6 +238,7 @@ void expectSamePlan(const Plan<Control>& expected, const Plan<Control>& actual) 
   }
   if (expected.status != PlannerStatus::kInfeasible) {
     EXPECT_EQ(expected.tie_break_score, actual.tie_break_score);
+    EXPECT_EQ(expected.long_term_reward, actual.long_term_reward);
   }
 }
 

@@ -194,6 +194,36 @@ TEST(Scenario, TeamSearchAndTieBreakDefaultToAutoAndOnAndCanBeSet) {
             "or auto, got \"clever\"");
 }
 
+TEST(Scenario, LongTermRewardIsOffByDefaultAndOnWhenPresent) {
+  const auto planner = [](const std::string& text) {
+    return std::get<GeolocationMissionConfig>(parseScenario(text, "test.textproto").mission)
+        .planner;
+  };
+  const auto with = [](const std::string& block) {
+    return replaced(kGeolocation, "  area {", "  planner { " + block + " }\n  area {");
+  };
+  EXPECT_FALSE(planner(kGeolocation).long_term_reward.enabled);
+  const PlannerSettings defaults = planner(with("long_term_reward {}"));
+  EXPECT_TRUE(defaults.long_term_reward.enabled);
+  EXPECT_EQ(defaults.long_term_reward.discount, LongTermRewardSettings{}.discount);
+  const PlannerSettings set = planner(with("long_term_reward { discount: 0.75 }"));
+  EXPECT_TRUE(set.long_term_reward.enabled);
+  EXPECT_EQ(set.long_term_reward.discount, 0.75);
+  EXPECT_EQ(errorOf(with("long_term_reward { discount: 1 }")),
+            "test.textproto: geolocation.planner.long_term_reward.discount: must be in (0, 1), "
+            "got 1");
+  EXPECT_EQ(errorOf(with("long_term_reward { discount: 0 }")),
+            "test.textproto: geolocation.planner.long_term_reward.discount: must be in (0, 1), "
+            "got 0");
+  EXPECT_EQ(errorOf(with("long_term_reward { weight: 2 }")).find("test.textproto:"), 0u);
+  EXPECT_EQ(errorOf(with("team_search: \"coordinate_descent\" long_term_reward {}")),
+            "test.textproto: geolocation.planner.long_term_reward: needs team_search exact or "
+            "auto (coordinate descent does not rank by it), got \"coordinate_descent\"");
+  EXPECT_EQ(errorOf(replaced(kSplam, "  area {", "  planner { long_term_reward {} }\n  area {")),
+            "test.textproto: splam.planner.long_term_reward: must be absent (only geolocation "
+            "plans have a long-term reward)");
+}
+
 TEST(Scenario, ObjectiveScheduleKeepsItsPhasesInOrder) {
   const Scenario scenario = parseScenario(
       replaced(kGeolocation, "  area {",

@@ -179,8 +179,8 @@ void GeolocationPrediction::setLongTermReward(std::optional<double> discount) {
   for (double own : smallest) {
     reward_priorities_.push_back(own <= weakest ? 1.0 : std::max(weakest, 0.0) / own);
   }
-  // The disc from which each UAV's camera can see each target: its widest roll option plus the
-  // half field of view off the vertical, as canObserveWithin.
+  // The ring round each target from which each UAV, banked at its widest roll option with the
+  // target abeam, has it on its optical axis: radius h tan(widest roll).
   for (std::size_t i = 0; i < uavs_.size(); ++i) {
     double widest_roll = 0.0;
     for (double roll : uavs_[i].roll_options) widest_roll = std::max(widest_roll, std::abs(roll));
@@ -188,11 +188,11 @@ void GeolocationPrediction::setLongTermReward(std::optional<double> discount) {
     for (const Eigen::Vector3d& estimate : estimates_) {
       const double height = root_.poses[i].altitude - estimate.z();
       if (!(cone < 0.5 * kPi - 1e-6)) {
-        view_radii_.push_back(kInfinity);  // the view can reach the horizon
+        view_radii_.push_back(kInfinity);  // the view can reach the horizon: seen from anywhere
       } else if (!(height > 0.0)) {
         view_radii_.push_back(-1.0);  // a camera looking down never sees level or above
       } else {
-        view_radii_.push_back(height * std::tan(cone));
+        view_radii_.push_back(height * std::tan(widest_roll));
       }
     }
   }
@@ -204,7 +204,8 @@ double GeolocationPrediction::longTermViewTerm(int uav, const UavPose& pose, int
   if (radius < 0.0) return 0.0;
   if (!std::isfinite(radius)) return 1.0;
   const Eigen::Vector3d& estimate = estimates_[target];
-  const double distance = std::hypot(pose.x - estimate.x(), pose.y - estimate.y()) - radius;
+  const double distance =
+      std::abs(std::hypot(pose.x - estimate.x(), pose.y - estimate.y()) - radius);
   if (!(distance > 0.0)) return 1.0;
   return std::pow(*reward_discount_, distance / reach_[uav]);  // reach_: the step length
 }

@@ -202,12 +202,14 @@ class GeolocationPrediction {
   /// exhaustive_tree_search.h; docs/models.md "A long-term reward") with discount `discount`
   /// per step, in (0, 1), else InvalidArgument; nullopt removes it. The reward of a node is
   ///   R = sum_j g_j max_i gamma^(d_ij / L_i),
-  /// d_ij the horizontal distance [m] from UAV i's pose to the nearest point from which its
-  /// camera can see target j's held estimate at its widest roll option (0 inside; the term is 0
-  /// for a target level with or above the UAV), L_i its step length [m], so d_ij / L_i is the
-  /// steps to a view; g_j = min_k m_k / m_j (1 for the weakest targets), m_j the smallest
-  /// eigenvalue of target j's information at the root. Plans equal on the objective and the
-  /// tie-break are ranked by it.
+  /// d_ij = | rho_ij - h_ij tan(phi_i) | the horizontal distance [m] from UAV i's pose to the
+  /// ring round target j's held estimate from which the UAV, banked at its widest roll option
+  /// phi_i with the target abeam, has it on its optical axis (rho_ij the horizontal distance
+  /// to the estimate, h_ij the height above it; the term is 0 for a target level with or above
+  /// the UAV, 1 if the view reaches the horizon), L_i its step length [m], so d_ij / L_i is the
+  /// steps of flight to the ring; g_j = min_k m_k / m_j (1 for the weakest targets), m_j the
+  /// smallest eigenvalue of target j's information at the root. Plans equal on the objective
+  /// and the tie-break are ranked by it.
   void setLongTermReward(std::optional<double> discount);
   /// True if a long-term reward is set (setLongTermReward).
   bool hasLongTermReward() const { return reward_discount_.has_value(); }
@@ -330,8 +332,8 @@ class GeolocationPrediction {
   std::vector<int> tie_break_targets_;     ///< The plateau's targets (setPlateauTieBreak).
   std::optional<double> reward_discount_;  ///< gamma of the long-term reward, if set.
   std::vector<double> reward_priorities_;  ///< g_j of the long-term reward, per target.
-  /// Per UAV and target (targetCount() per UAV): the radius [m] of the disc round the estimate
-  /// from which the UAV's camera can see it (infinity: from anywhere; -1: from nowhere).
+  /// Per UAV and target (targetCount() per UAV): the radius [m] of the reward's ring round the
+  /// estimate, h tan(widest roll) (infinity: seen from anywhere; -1: from nowhere).
   std::vector<double> view_radii_;
   std::vector<int> all_targets_;  ///< 0, 1, ..., targetCount() - 1.
   double step_seconds_;
