@@ -10,9 +10,13 @@ strategy on seeds 1-3 and kept if it never violates a constraint; pairs of kept 
 together see all three targets are valid layouts. A random sample of them is flown with fixed,
 greedy and MPC N = 3, 5 (seeds 1-3, 50 steps) and the summary printed.
 
+With --long-term-reward G, MPC N = 3, 5 are also flown with the heuristic long-term reward of
+discount G (planner.long_term_reward, docs/models.md "A long-term reward").
+
 Usage: docs/studies/fixed_path_layouts.py [--bin build/bin/igmpc] [--layouts 20] [--sample-seed 0]
-                                          [--max-doublings D] [--work /tmp/igmpc-layouts]
-About 4 minutes on 2 cores. docs/results.md quotes its output.
+                                          [--max-doublings D] [--long-term-reward G]
+                                          [--work /tmp/igmpc-layouts]
+About 4 minutes on 2 cores (6 with --long-term-reward). docs/results.md quotes its output.
 """
 import argparse, json, math, os, random, re, statistics, subprocess, sys
 from concurrent.futures import ThreadPoolExecutor
@@ -39,6 +43,10 @@ def with_poses(base, robots):
 
 def fly(args, text, strategy, seed, horizon, tag):
     out = os.path.join(args.work, tag, '%s-%s-%d' % (strategy, horizon, seed))
+    if strategy == 'mpc+reward':  # MPC with the long-term reward
+        strategy = 'mpc'
+        text = text.replace('  planner {\n', '  planner {\n    long_term_reward { discount: %g }\n'
+                            % args.long_term_reward, 1)
     os.makedirs(out, exist_ok=True)
     path = os.path.join(out, 'scenario.textproto')
     with open(path, 'w') as f:
@@ -84,6 +92,7 @@ def main():
     parser.add_argument('--layouts', type=int, default=20)
     parser.add_argument('--sample-seed', type=int, default=0)
     parser.add_argument('--max-doublings', type=int)
+    parser.add_argument('--long-term-reward', type=float, metavar='G')
     parser.add_argument('--work', default='/tmp/igmpc-layouts')
     args = parser.parse_args()
     with open(args.scenario) as f:
@@ -100,6 +109,8 @@ def main():
     random.seed(args.sample_seed)
     sample = random.sample(layouts, min(args.layouts, len(layouts)))
     variants = [('fixed', 0), ('greedy', 1), ('mpc', 3), ('mpc', 5)]
+    if args.long_term_reward is not None:
+        variants += [('mpc+reward', 3), ('mpc+reward', 5)]
     rows = []
     for index, (a, b) in enumerate(sample):
         text = with_poses(base, [a[1], b[1]])
@@ -118,6 +129,11 @@ def main():
     print('MPC N=5 > greedy in %d of %d layouts, median ratio %.2f'
           % (sum(r[mpc5][0] > r[greedy][0] for r in rows), len(rows),
              statistics.median(r[mpc5][0] / r[greedy][0] for r in rows)))
+    for horizon in (3, 5) if args.long_term_reward is not None else ():
+        plain, reward = ('mpc', horizon), ('mpc+reward', horizon)
+        print('MPC N=%d + reward > MPC N=%d in %d of %d layouts, median ratio %.2f'
+              % (horizon, horizon, sum(r[reward][0] > r[plain][0] for r in rows), len(rows),
+                 statistics.median(r[reward][0] / r[plain][0] for r in rows)))
     for variant in variants:
         print('mean min eig at 50 steps, %s N=%d: %.4f, violations %d' % (
             variant[0], variant[1], statistics.mean(r[variant][0] for r in rows),

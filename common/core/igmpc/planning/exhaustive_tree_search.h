@@ -111,6 +111,9 @@ concept HasLongTermReward = requires(const Problem& problem, const typename Prob
   { problem.longTermReward(node) } -> std::convertible_to<double>;
 };
 
+/// A problem with a long-term reward whose search tables bound it below a node
+/// (`SearchTables::longTermRewardUpperBound`, see HasLongTermReward), so branch and bound can
+/// prune on it.
 template <typename Problem>
 concept HasLongTermRewardBound = HasLongTermReward<Problem> && HasSearchTables<Problem> &&
     requires(const typename Problem::SearchTables& tables, const typename Problem::Node& node,
