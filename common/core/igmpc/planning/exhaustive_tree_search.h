@@ -95,6 +95,31 @@ concept HasTieBreakBound = HasTieBreak<Problem> && HasSearchTables<Problem> &&
   { tables.tieBreakUpperBound(node, depth, sequences) } -> std::convertible_to<double>;
 };
 
+/// A problem with a heuristic long-term reward (Section 5.4): a value of a plan's end state
+/// beyond the horizon, ranked after the score and the tie-break, lexicographically:
+/// `bool hasLongTermReward()` (false: none) and `double longTermReward(const Node&)` (higher is
+/// better). Among full plans equal on the score and the tie-break score (==, no tolerance) the
+/// higher reward wins; neither is ever traded for it, and it does not count as a gain for the
+/// doubling rule (it is no information). With search tables it may also give
+/// `double SearchTables::longTermRewardUpperBound(const Node&, int depth, std::span<const int>)`:
+/// at least the reward of every full-depth leaf below the node (without one, no subtree is
+/// pruned on the reward).
+template <typename Problem>
+concept HasLongTermReward = requires(const Problem& problem, const typename Problem::Node& node) {
+  { problem.hasLongTermReward() } -> std::convertible_to<bool>;
+  { problem.longTermReward(node) } -> std::convertible_to<double>;
+};
+
+/// A problem with a long-term reward whose search tables bound it below a node
+/// (`SearchTables::longTermRewardUpperBound`, see HasLongTermReward), so branch and bound can
+/// prune on it.
+template <typename Problem>
+concept HasLongTermRewardBound = HasLongTermReward<Problem> && HasSearchTables<Problem> &&
+    requires(const typename Problem::SearchTables& tables, const typename Problem::Node& node,
+             std::span<const int> sequences, int depth) {
+  { tables.longTermRewardUpperBound(node, depth, sequences) } -> std::convertible_to<double>;
+};
+
 namespace tree_search_detail {
 struct Candidate;
 }  // namespace tree_search_detail
@@ -114,6 +139,12 @@ struct Candidate;
 /// the root lexicographically (a higher score, or an equal score and a higher tie-break score),
 /// so the horizon is doubled only when no leaf gains on either objective.
 ///
+/// Long-term reward (problems with HasLongTermReward and hasLongTermReward()): ranked third,
+/// among plans equal on the score and the tie-break score. The plan is still optimal for the
+/// pair, and the doubling rule ignores the reward: the horizon doubles when no leaf gains
+/// information, as without it, and the reward then ranks the plans of the longest horizon
+/// searched.
+///
 /// Deadline: every phase looks at the clock (building the search tables, the greedy seed, every
 /// `deadline_check_interval` nodes and after every viability check), and no horizon doubling
 /// starts once it has passed. At the deadline the plan is the incumbent, which is always within
@@ -125,8 +156,9 @@ struct Candidate;
 /// Branch and bound (for problems with search tables, on by default) returns the same plan: an
 /// incumbent is seeded by a greedy rollout, children are visited best bound first, and a subtree
 /// is skipped only when its upper bound is below the incumbent's score, or equal to it with a
-/// tie-break bound below the incumbent's tie-break score, or equal to both with every leaf later
-/// in enumeration order than the incumbent. With more than one thread the subtrees
+/// tie-break bound below the incumbent's tie-break score, or equal to both with a reward bound
+/// below the incumbent's reward, or equal to all three with every leaf later in enumeration
+/// order than the incumbent. With more than one thread the subtrees
 /// below the first levels are shared out and the incumbent is shared; the plan is the same.
 ///
 /// `Problem` provides: `using Node; using Control;`, `int robotCount()`,
