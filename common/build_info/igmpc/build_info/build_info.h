@@ -11,7 +11,7 @@ namespace igmpc {
 struct BuildInfo {
   std::string_view version;     ///< project(igmpc VERSION ...), "MAJOR.MINOR.PATCH".
   std::string_view commit;      ///< Full git commit of the source tree, or "unknown".
-  std::string_view tree;        ///< "clean", "dirty" (tracked files differ from commit) or "unknown".
+  std::string_view tree;        ///< "clean", "dirty" (tracked files differ) or "unknown".
   std::string_view build_type;  ///< CMAKE_BUILD_TYPE ("Release", "Debug", ...) or "none".
 };
 

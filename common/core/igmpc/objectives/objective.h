@@ -14,11 +14,11 @@ enum class MatrixKind { kCovariance, kInformation };
 
 /// What a measure of uncertainty computes (Section 2.3).
 enum class Measure {
-  kTrace,            ///< trace (eq. 19).
-  kTracePerRow,      ///< trace / rows: the Trc figure of Table 1.
-  kMinEigenvalue,    ///< smallest eigenvalue (eq. 20 on information).
-  kMaxEigenvalue,    ///< largest eigenvalue.
-  kLogDeterminant,   ///< log det.
+  kTrace,           ///< trace (eq. 19).
+  kTracePerRow,     ///< trace / rows: the Trc figure of Table 1.
+  kMinEigenvalue,   ///< smallest eigenvalue (eq. 20 on information).
+  kMaxEigenvalue,   ///< largest eigenvalue.
+  kLogDeterminant,  ///< log det.
 };
 
 /// A scalar measure of a covariance or information matrix, given as diagonal blocks (a full

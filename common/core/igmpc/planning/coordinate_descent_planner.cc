@@ -15,9 +15,9 @@
 namespace igmpc {
 namespace {
 
-using Sequence = std::vector<int>;                  ///< One robot's option index per decision.
+using Sequence = std::vector<int>;                 ///< One robot's option index per decision.
 using Information = std::vector<Eigen::Matrix3d>;  ///< Per target, in belief order.
-using Block = std::vector<int>;                     ///< Robots searched jointly, ascending.
+using Block = std::vector<int>;                    ///< Robots searched jointly, ascending.
 
 /// Time kept in hand at the deadline beyond the measured cost of assembling the plan: at least
 /// kMinimumMargin [s], or this fraction of the whole budget if larger. It covers the clock checks
@@ -43,8 +43,8 @@ GeolocationPrediction blockProblem(const GeolocationPrediction& joint, const Blo
     poses.push_back(joint.root().poses[robot]);
   }
   return GeolocationPrediction(std::move(uavs), std::move(poses),
-                               GeolocationBelief(std::move(targets)), joint.safeRegion(),
-                               objective, joint.stepSeconds(), joint.arcSamples());
+                               GeolocationBelief(std::move(targets)), joint.safeRegion(), objective,
+                               joint.stepSeconds(), joint.arcSamples());
 }
 
 /// Every block of `size` robots out of `robots`, in lexicographic order.
@@ -66,8 +66,7 @@ std::vector<Block> blocksOf(int robots, int size) {
 /// One coordinate-descent search at one decision hold.
 class Descent {
  public:
-  Descent(const GeolocationPrediction& joint, const CoordinateDescentOptions& options,
-          int doubling)
+  Descent(const GeolocationPrediction& joint, const CoordinateDescentOptions& options, int doubling)
       : joint_(joint),
         options_(options),
         doubling_(doubling),
@@ -393,10 +392,14 @@ std::string CoordinateDescentOptions::validate() const {
 
 std::string coordinateDescentStatusName(CoordinateDescentStatus status) {
   switch (status) {
-    case CoordinateDescentStatus::kConverged: return "converged";
-    case CoordinateDescentStatus::kDeadline: return "deadline";
-    case CoordinateDescentStatus::kRoundLimit: return "round_limit";
-    case CoordinateDescentStatus::kInfeasible: return "infeasible";
+    case CoordinateDescentStatus::kConverged:
+      return "converged";
+    case CoordinateDescentStatus::kDeadline:
+      return "deadline";
+    case CoordinateDescentStatus::kRoundLimit:
+      return "round_limit";
+    case CoordinateDescentStatus::kInfeasible:
+      return "infeasible";
   }
   return "unknown";
 }
@@ -416,11 +419,10 @@ CoordinateDescentResult CoordinateDescentPlanner::solve(const GeolocationPredict
   result.plan.status = PlannerStatus::kInfeasible;
   std::int64_t nodes = 0;
   const double budget = deadline.secondsLeft();  // infinite without a deadline
-  double seed_seconds = 0.0;  ///< What the last hold's seed cost.
+  double seed_seconds = 0.0;                     ///< What the last hold's seed cost.
   for (int doubling = 0; doubling <= options_.max_doublings; ++doubling) {
     const int hold = 1 << doubling;
-    if (doubling < options_.max_doublings &&
-        !problem.canObserveWithin(options_.decisions * hold)) {
+    if (doubling < options_.max_doublings && !problem.canObserveWithin(options_.decisions * hold)) {
       continue;  // nothing can be gained at this hold: it would be doubled anyway
     }
     if (!result.plan.empty() && deadline.secondsLeft() < 2.0 * seed_seconds) {
