@@ -2,8 +2,8 @@
 # SPDX-License-Identifier: Apache-2.0
 # Each target exports only its own include folder (common/NAME), so the compiler itself keeps a
 # file to its layer: with the include path a target gives its users, the headers of that target
-# and of the targets it links are found, and the headers of any other layer are not ("No such
-# file"; any other compiler error fails the test).
+# and of the targets it links are found, and the headers of any other layer are not (GCC's
+# "No such file" or Clang's "file not found"; any other compiler error fails the test).
 # Usage: include_folders_test.sh CXX WORK_DIR TARGET "INCLUDE_DIRS;..." visible:HEADER... hidden:HEADER...
 set -uo pipefail
 cxx=${1:?usage: include_folders_test.sh CXX WORK_DIR TARGET INCLUDE_DIRS CASES...}
@@ -26,7 +26,7 @@ for case in "$@"; do
   elif [ "$kind" = visible ]; then
     echo "include_folders: $target's users cannot include $header:"; echo "$output" | head -5
     failed=1
-  elif ! grep -q "$header: No such file" <<<"$output"; then
+  elif ! grep -qE "$header: No such file|'$header' file not found" <<<"$output"; then
     echo "include_folders: $header failed for another reason than not being found:"
     echo "$output" | head -5
     failed=1
