@@ -110,8 +110,8 @@ class GeolocationCoordinatorNode {
   CoordinatorReport run();
 
   /// The run record: complete if run() reported `completed`, marked interrupted if `stopped`;
-  /// none if the mission never started here (no poses of its first step came), so that no
-  /// record of zero steps stands for a mission that was never flown.
+  /// none otherwise, and none if the mission never started here (no poses of its first step
+  /// came), so that no record of zero steps stands for a mission that was never flown.
   const std::optional<MissionRecord>& record() const { return record_; }
 
  private:

@@ -68,13 +68,15 @@ int main(int argc, char** argv) {
     if (!flags.out.empty()) {
       const std::filesystem::path out(flags.out);
       runtime::writeCoordinatorReport(report, out / "coordinator.json");
-      if (node.record() && (report.completed || report.stopped)) {  // stopped: interrupted
+      if (node.record()) {  // completed, or stopped: marked interrupted
         MissionRecord record = *node.record();
         record.provenance = provenance;
         writeRunRecord(record, out / "run.json");
         log()->info("coordinator: wrote {}", (out / "run.json").string());
-      } else if (!node.record()) {
-        log()->warn("coordinator: the mission never started here; no run.json");
+      } else {
+        log()->warn("coordinator: no run.json: {}",
+                    report.stopped ? "stopped before the mission started here"
+                                   : "the mission ended here before its last step");
       }
     }
     return report.completed ? 0 : 3;

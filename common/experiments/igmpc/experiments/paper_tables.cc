@@ -104,7 +104,7 @@ std::string meanWithError(const std::vector<double>& values, const char* pattern
 /// independent: the error bars of a ratio chart. 0 when b is the same sample as a (greedy's
 /// own ratio of 1).
 double ratioError(const std::vector<double>& a, const std::vector<double>& b) {
-  if (&a == &b || a == b) return 0.0;
+  if (a == b) return 0.0;
   const double ratio = mean(a) / mean(b);
   const double relative_a = standardError(a) / mean(a), relative_b = standardError(b) / mean(b);
   return std::abs(ratio) * std::sqrt(relative_a * relative_a + relative_b * relative_b);
@@ -378,8 +378,8 @@ void runTable2(const ExperimentOptions& options) {
     // The refined rows' line starts at greedy's ratio of 1.
     LineSeries refined_line{line.name + " + " + refiner, {{1.0, 1.0}}, true, {0.0}};
     LineSeries paper_line{"paper, Loop " + std::to_string(checkpoints[c]), {}, true, {}, false};
-    const double greedy_info = metricMean(greedy, c);
     const std::vector<double> greedy_values = metricValues(greedy, c);
+    const double greedy_info = mean(greedy_values);
     for (const TableRow& variant : variants) {
       const double info = metricMean(variant, c);
       const double ratio = info / greedy_info;

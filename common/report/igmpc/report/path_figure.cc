@@ -230,6 +230,17 @@ double niceLengthBelow(double limit) {
   return decade;
 }
 
+// A target's 95% ellipse at (cx, cy) [px], semi-axes (rx, ry) [px], in the estimate's colour;
+// `css_class` "uncertainty-ellipse" (top view) or "inset-ellipse".
+void drawTargetEllipse(SvgWriter& svg, const char* css_class, const TargetEllipse& item, double cx,
+                       double cy, double rx, double ry) {
+  svg.ellipse(cx, cy, rx, ry, -item.ellipse.angle * 180.0 / std::numbers::pi,
+              std::string("class=\"") + css_class + "\" fill=\"" + kEstimateColour +
+                  "\" fill-opacity=\"0.10\" stroke=\"" + kEstimateColour +
+                  "\" stroke-width=\"1.3\"" +
+                  attribute("data-target", std::to_string(item.target->id.value)));
+}
+
 // One inset at (left, top): the target's ellipse at its own scale, its estimate, its truth if it
 // falls inside, and a scale bar in metres.
 void drawEllipseInset(SvgWriter& svg, const MissionRecord& record, const TargetEllipse& item,
@@ -245,11 +256,8 @@ void drawEllipseInset(SvgWriter& svg, const MissionRecord& record, const TargetE
   svg.text(left, top - 5.0, targetPrefix(record) + id + ": 95% ellipse (x, y)", 10.5, "start");
   svg.rect(left, top, kInsetSize, kInsetSize, "fill=\"#ffffff\" stroke=\"#333333\"");
   svg.openClippedGroup(left, top, kInsetSize, kInsetSize);
-  svg.ellipse(cx, cy, ellipse.semi_major * scale, ellipse.semi_minor * scale,
-              -ellipse.angle * 180.0 / std::numbers::pi,
-              std::string("class=\"inset-ellipse\" fill=\"") + kEstimateColour +
-                  "\" fill-opacity=\"0.10\" stroke=\"" + kEstimateColour +
-                  "\" stroke-width=\"1.3\"" + attribute("data-target", id));
+  drawTargetEllipse(svg, "inset-ellipse", item, cx, cy, ellipse.semi_major * scale,
+                    ellipse.semi_minor * scale);
   drawMarker(svg, MarkerShape::kCross, ix(item.target->truth[0]), iy(item.target->truth[1]), 9.0,
              kTruthColour, true);
   svg.circle(
@@ -423,17 +431,14 @@ std::string renderPathFigure(const MissionRecord& record) {
                    "\" fill-opacity=\"0.06\" stroke=\"" + kZoneColour + "\" stroke-width=\"1.6\"" +
                    attribute("data-target", std::to_string(zone.target.value)));
   }
-  for (const auto& [target, ellipse] : ellipses) {
+  for (const TargetEllipse& item : ellipses) {
     // Keep a hairline ellipse visible; clip absurd ones so the renderer is not asked for 1e12 px.
     const double limit = 50.0 * std::max(view.width(), view.height());
-    svg.ellipse(px(ellipse.centre.x()), py(ellipse.centre.y()),
-                std::min(std::max(view.pixels(ellipse.semi_major), 0.5), limit),
-                std::min(std::max(view.pixels(ellipse.semi_minor), 0.5), limit),
-                -ellipse.angle * 180.0 / std::numbers::pi,
-                std::string("class=\"uncertainty-ellipse\" fill=\"") + kEstimateColour +
-                    "\" fill-opacity=\"0.10\" stroke=\"" + kEstimateColour +
-                    "\" stroke-width=\"1.3\"" +
-                    attribute("data-target", std::to_string(target->id.value)));
+    const UncertaintyEllipse& ellipse = item.ellipse;
+    drawTargetEllipse(svg, "uncertainty-ellipse", item, px(ellipse.centre.x()),
+                      py(ellipse.centre.y()),
+                      std::min(std::max(view.pixels(ellipse.semi_major), 0.5), limit),
+                      std::min(std::max(view.pixels(ellipse.semi_minor), 0.5), limit));
   }
 
   std::vector<PixelPath> true_paths;
