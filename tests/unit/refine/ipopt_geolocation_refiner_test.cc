@@ -71,6 +71,16 @@ ConstructedInstance constructedInstance() {
   return instance;
 }
 
+/// Options that let Ipopt cross the constructed instance's plateau: no roll sequence near the
+/// seed sees the target, so the true objective stays at the prior's for about 20 iterations
+/// while the soft weight's slope turns the rolls, and the default stall rule ends each solve
+/// before that (DefaultStallRuleGivesUpOnTheConstructedPlateau).
+IpoptRefinerOptions plateauCrossingOptions() {
+  IpoptRefinerOptions options;
+  options.stall_iterations = 0;
+  return options;
+}
+
 GeolocationPrediction predictionOf(const ConstructedInstance& instance,
                                    const Objective& objective) {
   const GeolocationPlanner planner(instance.config);
@@ -94,7 +104,8 @@ Plan<double> eetsPlanOf(const Instance& instance, std::uint64_t seed) {
 // (one block takes about 40 s under the sanitizers).
 class IpoptGeolocationRefinerOnRandomInstances : public ::testing::TestWithParam<int> {};
 
-TEST_P(IpoptGeolocationRefinerOnRandomInstances, NeverYieldsLessThanTheSeedAndKeepsEveryHardConstraint) {
+TEST_P(IpoptGeolocationRefinerOnRandomInstances,
+       NeverYieldsLessThanTheSeedAndKeepsEveryHardConstraint) {
   IpoptGeolocationRefiner refiner;
   int tried = 0;
   int accepted = 0;
@@ -134,9 +145,48 @@ TEST_P(IpoptGeolocationRefinerOnRandomInstances, NeverYieldsLessThanTheSeedAndKe
 INSTANTIATE_TEST_SUITE_P(SeedBlocks, IpoptGeolocationRefinerOnRandomInstances,
                          ::testing::Values(0, 1, 2));
 
+// The stall rule ends a solve after stall_iterations iterations without a better plan or
+// surrogate: a refinement that finds nothing better says it stalled and runs fewer iterations
+// than the same refinement without the rule; one that finds something keeps a plan that beats
+// the seed by the exact rollout. Off (the default), no solve is said to stall.
+TEST(IpoptGeolocationRefiner, StallRuleEndsSolvesThatFindNothingBetter) {
+  IpoptRefinerOptions stalling;
+  stalling.stall_iterations = 3;
+  const IpoptRefinerOptions patient = plateauCrossingOptions();
+  int unimproved = 0;
+  int improved = 0;
+  for (std::uint64_t seed = 0; seed < 30 && (unimproved < 3 || improved < 3); ++seed) {
+    const testing::RefinementInstance instance =
+        testing::randomRefinementInstance(3000 + seed, 3 + static_cast<int>(seed % 3));
+    const Plan<double> seed_plan = eetsPlanOf(instance, seed);
+    if (seed_plan.empty()) continue;
+    const GeolocationPlanner planner(instance.config);
+    const GeolocationPrediction problem(instance.config.uavs, instance.poses, instance.belief,
+                                        planner.safeRegion(instance.belief), kMinEigenvalue,
+                                        instance.config.step_seconds, instance.config.arc_samples);
+    const RefinementOutcome quick =
+        IpoptGeolocationRefiner(stalling).refine(problem, seed_plan, Deadline::never());
+    const RefinementOutcome slow =
+        IpoptGeolocationRefiner(patient).refine(problem, seed_plan, Deadline::never());
+    EXPECT_EQ(slow.solver_status.find("stalled"), std::string::npos) << slow.solver_status;
+    EXPECT_LE(quick.iterations, slow.iterations) << "seed " << seed;
+    if (quick.status == RefinementStatus::kNoImprovement) {
+      ++unimproved;
+      EXPECT_NE(quick.solver_status.find("stalled"), std::string::npos) << quick.solver_status;
+      EXPECT_LT(quick.iterations, slow.iterations) << "seed " << seed;
+    } else if (quick.status == RefinementStatus::kImproved) {
+      ++improved;
+      ASSERT_TRUE(quick.controls.has_value());
+      EXPECT_GT(checkedScore(problem, *quick.controls), seed_plan.score) << "seed " << seed;
+    }
+  }
+  EXPECT_GE(unimproved, 3);
+  EXPECT_GE(improved, 1);
+}
+
 TEST(IpoptGeolocationRefiner, ContinuousRollSeesATargetTheDiscreteOptionsMiss) {
   const ConstructedInstance instance = constructedInstance();
-  IpoptGeolocationRefiner refiner;
+  IpoptGeolocationRefiner refiner(plateauCrossingOptions());
   const GeolocationPlanner planner(instance.config, &refiner);
   std::mt19937_64 random(1);
   const GeolocationPlanningResult result =
@@ -157,13 +207,30 @@ TEST(IpoptGeolocationRefiner, ContinuousRollSeesATargetTheDiscreteOptionsMiss) {
   EXPECT_GT(largest, degreesToRadians(20.0) + 1e-3);
 }
 
+// What the default stall rule costs, stated so that a change of the rule shows here and in
+// docs/refinement.md ("Speed"): on the constructed plateau it finds nothing better, in fewer
+// iterations than the refinement without it needs to find the view
+// (ContinuousRollSeesATargetTheDiscreteOptionsMiss).
+TEST(IpoptGeolocationRefiner, DefaultStallRuleGivesUpOnTheConstructedPlateau) {
+  const ConstructedInstance instance = constructedInstance();
+  const GeolocationPrediction problem = predictionOf(instance, kMinEigenvalue);
+  const Plan<double> seed = eetsPlanOf(instance, 1);
+  const RefinementOutcome outcome =
+      IpoptGeolocationRefiner().refine(problem, seed, Deadline::never());
+  EXPECT_EQ(outcome.status, RefinementStatus::kNoImprovement) << outcome.solver_status;
+  const RefinementOutcome crossing =
+      IpoptGeolocationRefiner(plateauCrossingOptions()).refine(problem, seed, Deadline::never());
+  EXPECT_EQ(crossing.status, RefinementStatus::kImproved) << crossing.solver_status;
+  EXPECT_LT(outcome.iterations, crossing.iterations);
+}
+
 TEST(IpoptGeolocationRefiner, FieldOfViewMarginRanksPlansByTheNarrowedCone) {
   // With a 2 degree margin the refiner must still beat the seed's exact objective and must see
   // the target inside the narrowed cone too (without a margin the refined plan here only grazes
   // the cone's edge, and its narrowed-cone objective stays at the prior's).
   const ConstructedInstance instance = constructedInstance();
   const GeolocationPrediction problem = predictionOf(instance, kMinEigenvalue);
-  IpoptRefinerOptions options;
+  IpoptRefinerOptions options = plateauCrossingOptions();
   options.nlp.field_of_view_margin = degreesToRadians(2.0);
   IpoptGeolocationRefiner refiner(options);
   Plan<double> seed;
@@ -219,7 +286,7 @@ TEST(IpoptGeolocationRefiner, TinyDeadlineKeepsTheSeedPlanAndSaysSo) {
   const ConstructedInstance instance = constructedInstance();
   const Plan<double> eets = eetsPlanOf(instance, 1);
   ASSERT_EQ(eets.status, PlannerStatus::kExactSolution);
-  IpoptGeolocationRefiner refiner;
+  IpoptGeolocationRefiner refiner(plateauCrossingOptions());
   const RefinementOutcome outcome =
       refiner.refine(predictionOf(instance, kMinEigenvalue), eets, Deadline::in(1e-4));
   EXPECT_EQ(outcome.status, RefinementStatus::kDeadline) << outcome.solver_status;
@@ -264,7 +331,7 @@ TEST(IpoptGeolocationRefiner, SkipsWithoutASolveWhenTheTargetIsOutOfReach) {
   // The constructed target, whose view the refinement wins, moved out of reach (2 km away), or
   // 100 m abeam, hidden inside a zone wider than the camera's footprint at the bank limit (80 tan
   // 45 deg = 80 m): no plan can beat the seed, so no solve runs.
-  IpoptGeolocationRefiner refiner;
+  IpoptGeolocationRefiner refiner(plateauCrossingOptions());
   Plan<double> seed;
   seed.controls.assign(3, std::vector<double>{0.0});
   ConstructedInstance far = constructedInstance();
@@ -321,14 +388,14 @@ TEST(IpoptGeolocationRefiner, ConcurrentRefinementsAreSerialisedAndAgree) {
   const GeolocationPrediction problem = predictionOf(instance, kMinEigenvalue);
   Plan<double> seed;
   seed.controls.assign(3, std::vector<double>{0.0});
-  IpoptGeolocationRefiner alone;
+  IpoptGeolocationRefiner alone(plateauCrossingOptions());
   const RefinementOutcome expected = alone.refine(problem, seed, Deadline::never());
   ASSERT_TRUE(expected.controls.has_value());
   std::vector<RefinementOutcome> outcomes(4);
   std::vector<std::thread> threads;
   for (std::size_t k = 0; k < outcomes.size(); ++k) {
     threads.emplace_back([&, k] {
-      IpoptGeolocationRefiner refiner;
+      IpoptGeolocationRefiner refiner(plateauCrossingOptions());
       outcomes[k] = refiner.refine(problem, seed, Deadline::never());
     });
   }
@@ -351,6 +418,12 @@ TEST(IpoptGeolocationRefiner, InvalidOptionsNameTheField) {
   options = {};
   options.continuation_softness = {0.01, 2.0};
   EXPECT_NE(options.validate().find("continuation_softness[1]"), std::string::npos);
+  options = {};
+  options.barrier_strategy = "probing";
+  EXPECT_NE(options.validate().find("barrier_strategy"), std::string::npos);
+  options = {};
+  options.stall_iterations = -1;
+  EXPECT_NE(options.validate().find("stall_iterations"), std::string::npos);
   options = {};
   options.max_seconds = 0.0;
   try {

@@ -4,6 +4,12 @@
 // and, when a scenario file is given and the scenario loader is built, over a whole mission.
 //
 //   igmpc_refine_measure [instances=50] [scenario.textproto [mission_seeds=0]]
+//   igmpc_refine_measure speed [instances=150] [scenario.textproto [mission_seeds=5 [label]]]
+//
+// The second form compares the options that trade gain for time (docs/refinement.md, "Speed"):
+// the barrier strategy and the stall rule, on the random instances and, per variant, on whole
+// missions of seeds 1..S (final objective and refinement time per step); `label` keeps only the
+// variants whose label contains it.
 //
 // Not a test: it asserts nothing and prints a table to stdout.
 
@@ -111,7 +117,13 @@ double quantile(std::vector<double> values, double q) {
 void summarise(const char* label, const RecordingRefiner& recorder) {
   int improved = 0;
   std::vector<double> relative;
+  double log_ratio = 0.0;
+  int positive = 0;
   for (std::size_t k = 0; k < recorder.seconds.size(); ++k) {
+    if (recorder.seed_scores[k] > 0.0) {
+      log_ratio += std::log(recorder.refined_scores[k] / recorder.seed_scores[k]);
+      ++positive;
+    }
     const double gain = recorder.refined_scores[k] - recorder.seed_scores[k];
     if (gain > 0.0) {
       ++improved;
@@ -132,6 +144,8 @@ void summarise(const char* label, const RecordingRefiner& recorder) {
       "", improved, count, count == 0 ? 0.0 : 100.0 * improved / count,
       100.0 * quantile(relative, 0.5), 100.0 * mean(relative), 100.0 * quantile(relative, 1.0),
       count == 0 ? 0.0 : 100.0 * mean(relative) * improved / count);
+  std::printf("%-28s geometric mean of refined / seed over all tried: %.4f\n", "",
+              positive == 0 ? 1.0 : std::exp(log_ratio / positive));
 }
 
 void randomInstances(int count, const igmpc::IpoptRefinerOptions& options, const char* label) {
@@ -151,7 +165,78 @@ void randomInstances(int count, const igmpc::IpoptRefinerOptions& options, const
 
 }  // namespace
 
+namespace {
+
+struct SpeedVariant {
+  const char* label;
+  const char* barrier_strategy;
+  int stall_iterations;
+};
+
+constexpr SpeedVariant kSpeedVariants[] = {
+    {"default (adaptive, no stall)", "adaptive", 0},
+    {"monotone", "monotone", 0},
+    {"stall 6", "adaptive", 6},
+    {"stall 8", "adaptive", 8},
+    {"stall 12", "adaptive", 12},
+    {"monotone, stall 8", "monotone", 8},
+};
+
+/// The `speed` form of the tool.
+int measureSpeed(int argc, char** argv) {
+  const int count = argc > 2 ? std::atoi(argv[2]) : 150;
+  std::printf("Random instances (2 UAVs, 3 targets, N = 3..5, seeds 1000..%d)\n", 1000 + count - 1);
+  const std::string only = argc > 5 ? argv[5] : "";
+  for (const SpeedVariant& speed : kSpeedVariants) {
+    if (std::string(speed.label).find(only) == std::string::npos) continue;
+    igmpc::IpoptRefinerOptions options;
+    options.barrier_strategy = speed.barrier_strategy;
+    options.stall_iterations = speed.stall_iterations;
+    randomInstances(count, options, speed.label);
+  }
+#ifdef IGMPC_REFINE_MEASURE_SCENARIO
+  if (argc > 3) {
+    const int seeds = argc > 4 ? std::atoi(argv[4]) : 5;
+    const igmpc::Scenario scenario = igmpc::loadScenario(argv[3]);
+    const auto base = std::get<igmpc::GeolocationMissionConfig>(scenario.mission);
+    std::printf(
+        "\nMission %s as shipped (%d steps), seeds 1..%d: final %s per seed; median CPU "
+        "per refinement and median planning wall time per step\n",
+        argv[3], base.steps, seeds, "min eig");
+    for (const SpeedVariant& speed : kSpeedVariants) {
+      if (std::string(speed.label).find(only) == std::string::npos) continue;
+      igmpc::IpoptRefinerOptions options;
+      options.barrier_strategy = speed.barrier_strategy;
+      options.stall_iterations = speed.stall_iterations;
+      std::printf("%-28s", speed.label);
+      double log_total = 0.0;
+      std::vector<double> cpu, wall;
+      for (int seed = 1; seed <= seeds; ++seed) {
+        auto config = base;
+        config.seed = static_cast<std::uint64_t>(seed);
+        config.planner.strategy = igmpc::Strategy::kMpc;
+        config.planner.refine = true;
+        igmpc::IpoptGeolocationRefiner refiner(options);
+        RecordingRefiner recorder(&refiner);
+        const igmpc::MissionRecord record = igmpc::runGeolocationMission(config, &recorder);
+        std::printf(" %.4f", record.final_objective_value);
+        log_total += std::log(record.final_objective_value);
+        cpu.insert(cpu.end(), recorder.cpu_seconds.begin(), recorder.cpu_seconds.end());
+        wall.insert(wall.end(), record.planning_seconds.begin(), record.planning_seconds.end());
+      }
+      std::printf(" | geometric mean %.4f | refinement CPU p50 %.1f ms | step wall p50 %.1f ms\n",
+                  std::exp(log_total / seeds), 1e3 * quantile(cpu, 0.5), 1e3 * quantile(wall, 0.5));
+      std::fflush(stdout);
+    }
+  }
+#endif
+  return 0;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  if (argc > 1 && std::string(argv[1]) == "speed") return measureSpeed(argc, argv);
   const int count = argc > 1 ? std::atoi(argv[1]) : 50;
   const igmpc::IpoptRefinerOptions options;
   std::printf("Random instances (2 UAVs, 3 targets, N = 3..5, seeds 1000..%d)\n", 1000 + count - 1);

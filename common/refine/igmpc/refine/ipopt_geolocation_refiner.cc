@@ -106,7 +106,11 @@ std::string IpoptRefinerOptions::validate() const {
   if (!(tolerance > 0.0 && tolerance < 1.0)) return "tolerance must be in (0, 1)";
   if (memory < 1) return "memory must be >= 1";
   if (!(bound_push > 0.0 && bound_push <= 0.5)) return "bound_push must be in (0, 0.5]";
+  if (barrier_strategy != "monotone" && barrier_strategy != "adaptive") {
+    return "barrier_strategy must be \"monotone\" or \"adaptive\"";
+  }
   if (!(initial_barrier > 0.0)) return "initial_barrier must be > 0";
+  if (stall_iterations < 0) return "stall_iterations must be >= 0";
   if (mumps_memory_percent < 0) return "mumps_memory_percent must be >= 0";
   if (!(max_jacobian_entries >= 1.0)) return "max_jacobian_entries must be >= 1";
   if (!(setup_seconds_per_jacobian_entry >= 0.0 &&
@@ -222,11 +226,13 @@ RefinementOutcome IpoptGeolocationRefiner::refine(const GeolocationPrediction& p
       outcome.status = RefinementStatus::kFailed;
       break;
     }
-    Ipopt::SmartPtr<RefinementTnlp> tnlp =
-        new RefinementTnlp(*nlp, judge, solves, seed_score, best_score, longest_gap);
+    Ipopt::SmartPtr<RefinementTnlp> tnlp = new RefinementTnlp(
+        *nlp, judge, solves, seed_score, best_score, longest_gap, options_.stall_iterations);
     const Ipopt::ApplicationReturnStatus returned =
         application->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(tnlp)));
-    status = statusName(returned);
+    status = tnlp->stalled() ? "stalled: no better plan in " +
+                                   std::to_string(options_.stall_iterations) + " iterations"
+                             : statusName(returned);
     longest_gap = tnlp->longestGap();
     if (entries >= kSetupModelEntries) {
       setup_seconds_per_entry_ = std::max(

@@ -40,6 +40,12 @@ struct DeadlineReached {};
 /// work measured: on a shared machine one stretch can take twice as long as any before it.
 constexpr double kStretchSafety = 2.0;
 
+/// The stall rule's notion of progress of the smooth surrogate: Ipopt's objective (-s / c_s, of
+/// order -1) at an iterate whose constraint violation is at most kFeasibleIterate, lower than
+/// the best such so far by kSurrogateProgress (relative).
+constexpr double kFeasibleIterate = 1e-6;
+constexpr double kSurrogateProgress = 1e-3;
+
 /// An Ipopt application set up as docs/refinement.md says (never reads ./ipopt.opt, prints
 /// nothing), with `max_cpu_seconds` as its CPU limit; null if Ipopt would not initialise.
 inline Ipopt::SmartPtr<Ipopt::IpoptApplication> refinementApplication(
@@ -57,6 +63,7 @@ inline Ipopt::SmartPtr<Ipopt::IpoptApplication> refinementApplication(
   ipopt_options->SetNumericValue("tol", options.tolerance);
   ipopt_options->SetNumericValue("bound_push", options.bound_push);
   ipopt_options->SetNumericValue("bound_frac", options.bound_push);
+  ipopt_options->SetStringValue("mu_strategy", options.barrier_strategy);
   ipopt_options->SetNumericValue("mu_init", options.initial_barrier);
   ipopt_options->SetIntegerValue("mumps_mem_percent", options.mumps_memory_percent);
   if (application->Initialize("") != Ipopt::Solve_Succeeded) return nullptr;
@@ -131,15 +138,17 @@ class PlanJudge {
 class RefinementTnlp final : public Ipopt::TNLP {
  public:
   /// `longest_gap`: the longest stretch of Ipopt's own work measured before (an earlier solve
-  /// of the same refinement). `nlp`, `judge` and `deadline` are held by reference and must
-  /// outlive the adapter.
+  /// of the same refinement). `stall_iterations`: end the solve after that many iterations in a
+  /// row without a better plan (0: never). `nlp`, `judge` and `deadline` are held by reference
+  /// and must outlive the adapter.
   RefinementTnlp(const GeolocationRefinementNlp& nlp, const PlanJudge& judge,
                  const Deadline& deadline, const PlanScore& seed, const PlanScore& best,
-                 Clock::duration longest_gap)
+                 Clock::duration longest_gap, int stall_iterations = 0)
       : nlp_(nlp),
         judge_(judge),
         deadline_(deadline),
         seed_(seed),
+        stall_iterations_(stall_iterations),
         longest_gap_(longest_gap),
         best_(best) {}
 
@@ -229,14 +238,25 @@ class RefinementTnlp final : public Ipopt::TNLP {
     if (!deadline_.passed()) judge(final_point_);
   }
 
-  bool intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index, Ipopt::Number, Ipopt::Number,
+  bool intermediate_callback(Ipopt::AlgorithmMode, Ipopt::Index iteration, Ipopt::Number objective,
+                             Ipopt::Number primal_infeasibility, Ipopt::Number, Ipopt::Number,
                              Ipopt::Number, Ipopt::Number, Ipopt::Number, Ipopt::Number,
-                             Ipopt::Number, Ipopt::Number, Ipopt::Index, const Ipopt::IpoptData*,
+                             Ipopt::Index, const Ipopt::IpoptData*,
                              Ipopt::IpoptCalculatedQuantities*) override {
     // Once per iteration; stopping here is as prompt as a throw (User_Requested_Stop).
     recordGap(Clock::now());
     last_call_ = Clock::now();
-    return !checkTime();
+    iteration_ = iteration;
+    if (checkTime()) return false;
+    // Progress of the smooth surrogate at a feasible iterate counts too: on a plateau of the
+    // true objective (a target no option sees yet) only the surrogate's slope leads anywhere.
+    if (primal_infeasibility <= kFeasibleIterate &&
+        objective < best_surrogate_ - kSurrogateProgress * std::max(1.0, -best_surrogate_)) {
+      best_surrogate_ = objective;
+      better_iteration_ = iteration_;
+    }
+    stalled_ = stall_iterations_ > 0 && iteration_ - better_iteration_ >= stall_iterations_;
+    return !stalled_;
   }
 
   const Eigen::VectorXd& finalPoint() const { return final_point_; }
@@ -250,6 +270,8 @@ class RefinementTnlp final : public Ipopt::TNLP {
   int lateCalls() const { return late_calls_; }
   /// True if the deadline (or the time it leaves) ended the solve.
   bool outOfTime() const { return out_of_time_; }
+  /// True if the stall rule ended the solve: stall_iterations iterations without a better plan.
+  bool stalled() const { return stalled_; }
   Clock::duration longestGap() const { return longest_gap_; }
 
  private:
@@ -315,6 +337,7 @@ class RefinementTnlp final : public Ipopt::TNLP {
         score && score->exact > seed_.exact && *score > best_) {
       best_ = *score;
       best_controls_ = controls;
+      better_iteration_ = iteration_;
     }
   }
 
@@ -322,6 +345,12 @@ class RefinementTnlp final : public Ipopt::TNLP {
   const PlanJudge& judge_;
   const Deadline& deadline_;
   const PlanScore seed_;
+  const int stall_iterations_;
+  int iteration_ = 0;         ///< Ipopt's iteration count at the last intermediate callback.
+  int better_iteration_ = 0;  ///< The last iteration that improved the best plan or surrogate.
+  /// The lowest objective of Ipopt (-s / c_s) at a feasible iterate so far.
+  double best_surrogate_ = std::numeric_limits<double>::infinity();
+  bool stalled_ = false;
   Eigen::VectorXd point_, final_point_;
   Eigen::VectorXd constraints_;
   Eigen::MatrixXd jacobian_;
