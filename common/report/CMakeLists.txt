@@ -4,6 +4,7 @@
 add_library(igmpc_report
   igmpc/report/axis_ticks.cc
   igmpc/report/experiment_report.cc
+  igmpc/report/flown_arc.cc
   igmpc/report/html_page.cc
   igmpc/report/line_chart.cc
   igmpc/report/markdown_table.cc

@@ -1,11 +1,12 @@
 # SPDX-License-Identifier: Apache-2.0
 # Unit tests of igmpc::report: geometry, escaping, well-formed SVG/HTML and their content.
-add_library(igmpc_report_test_support STATIC test_records.cc xml_checker.cc)
+add_library(igmpc_report_test_support STATIC svg_path_data.cc test_records.cc xml_checker.cc)
 target_include_directories(igmpc_report_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(igmpc_report_test_support PUBLIC igmpc::core PRIVATE igmpc_warnings)
 
 if(IGMPC_UNIT_TESTS)
   add_executable(igmpc_report_tests
+    flown_arc_test.cc
     geometry_test.cc
     line_chart_test.cc
     path_figure_test.cc

@@ -8,7 +8,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -24,6 +26,7 @@
 #include "igmpc/report/run_report.h"
 #include "igmpc/report/target_uncertainty.h"
 #include "igmpc/report/text_file.h"
+#include "svg_path_data.h"
 #include "test_records.h"
 #include "xml_checker.h"
 
@@ -55,6 +58,25 @@ std::string join(std::initializer_list<std::string_view> parts) {
 }
 
 std::string quoted(const fs::path& path) { return join({"'", path.string(), "'"}); }
+
+// A script the test adds to a page: the rendered boxes of the path figure's step labels.
+constexpr std::string_view kStepLabelProbe = R"(<script>
+window.addEventListener('load', () => {
+  const figure = document.querySelector('svg.path-figure');
+  const boxes = [...(figure ? figure.querySelectorAll('text.step-label') : [])].map(
+      (label) => label.getBBox());
+  // No less-than sign or ampersand here: the page must stay well-formed XML for xmllint.
+  const apart = (p, q) => p.x >= q.x + q.width || q.x >= p.x + p.width ||
+      p.y >= q.y + q.height || q.y >= p.y + p.height;
+  let overlaps = 0;
+  boxes.forEach((p, a) => boxes.slice(a + 1).forEach((q) => { if (!apart(p, q)) ++overlaps; }));
+  const result = document.createElement('p');
+  result.id = 'step-label-probe';
+  result.textContent = 'labels ' + boxes.length + ' overlaps ' + overlaps;
+  document.body.appendChild(result);
+});
+</script>
+)";
 
 class ChromiumReport : public ::testing::Test {
  protected:
@@ -89,7 +111,10 @@ class ChromiumReport : public ::testing::Test {
   void checkRendered(const std::string& name, const MissionRecord& record,
                      const ReportExtras& extras, int extra_figures) {
     const fs::path page = directory_ / (name + ".html");
-    const std::string html = runReportHtml(record, extras);
+    std::string html = runReportHtml(record, extras);
+    // After layout, the browser measures the step labels it drew: how many, and how many pairs
+    // overlap (their boxes intersect), written into the DOM that --dump-dom prints.
+    html.insert(html.rfind("</body>"), kStepLabelProbe);
     writeTextFile(page.string(), html);
     writeTextFile((directory_ / (name + "-paths.svg")).string(), pathFigureSvg(record));
 
@@ -136,7 +161,31 @@ class ChromiumReport : public ::testing::Test {
             << name << ": " << inset;
       }
       EXPECT_EQ(countOccurrences(rendered, "class=\"inset-scale-label\""), ellipses) << name;
+      // Each UAV's steps are arcs (a step at zero roll is a line), one per step, as the browser
+      // parsed them.
+      for (const std::string& path :
+           report::testing::startTags(rendered, "path", {"class=\"robot-path\""})) {
+        const std::vector<report::testing::PathCommand> commands =
+            report::testing::pathCommands(report::testing::attributeOf(path, "<path", "d"));
+        ASSERT_FALSE(commands.empty()) << name;
+        EXPECT_EQ(commands.size(), static_cast<std::size_t>(record.steps) + 1) << name;
+        const auto arcs = std::count_if(commands.begin(), commands.end(),
+                                        [](const auto& c) { return c.command == 'A'; });
+        EXPECT_GE(arcs, record.steps / 3) << name << ": " << path.substr(0, 200);
+      }
     }
+    // Step ticks the browser laid out, none overlapping another.
+    const std::string probe = "<p id=\"step-label-probe\">";
+    const std::size_t at = rendered.find(probe);
+    ASSERT_NE(at, std::string::npos) << name;
+    int labels = -1, overlaps = -1;
+    ASSERT_EQ(std::sscanf(rendered.c_str() + at + probe.size(), "labels %d overlaps %d", &labels,
+                          &overlaps),
+              2)
+        << rendered.substr(at, 80);
+    EXPECT_GE(labels, 3) << name;
+    EXPECT_EQ(labels, countOccurrences(rendered, "class=\"step-label\""));
+    EXPECT_EQ(overlaps, 0) << name;
     // Summary, targets and robots, then the caller's parameters and tables.
     EXPECT_EQ(countOccurrences(rendered, "<table"),
               3 + (extras.parameters.empty() ? 0 : 1) + static_cast<int>(extras.tables.size()))

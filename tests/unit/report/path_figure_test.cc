@@ -10,6 +10,7 @@
 #include "igmpc/report/plot_bounds.h"
 #include "igmpc/report/target_uncertainty.h"
 #include "igmpc/report/uncertainty_ellipse.h"
+#include "svg_path_data.h"
 #include "test_records.h"
 #include "xml_checker.h"
 
@@ -108,6 +109,98 @@ TEST(PathFigure, EachTargetHasAnInsetWhereItsEllipseIsLegibleWithAScaleInMetres)
     const std::size_t start = svg.find(labels[i]) + labels[i].size();
     const std::string text = svg.substr(start, svg.find('<', start) - start);
     EXPECT_EQ(text.substr(text.size() - 2), " m") << text;
+  }
+}
+
+// Pixels per metre of the top view, from target 0's ellipse.
+double topViewScale(const MissionRecord& record, const std::string& svg) {
+  const UncertaintyEllipse ellipse = UncertaintyEllipse::fromCovariance(
+      {0.0, 0.0}, *horizontalCovariance(record.targets[0], "information"));
+  const std::vector<std::string> tags =
+      testing::startTags(svg, "ellipse", {"class=\"uncertainty-ellipse\"", "data-target=\"0\""});
+  return tags.empty() ? 0.0
+                      : std::stod(attributeOf(tags.front(), "<ellipse", "rx")) / ellipse.semi_major;
+}
+
+TEST(PathFigure, EachGeolocationStepIsDrawnAsTheArcFlownThroughBothRecordedPoses) {
+  const MissionRecord record = testing::geolocationRecord();
+  const std::string svg = pathFigureSvg(record);
+  const double scale = topViewScale(record, svg);
+  ASSERT_GT(scale, 0.0);
+  const double radii[2] = {160.0, 120.0};  // the circles the test record's UAVs fly [m]
+  for (int i = 0; i < 2; ++i) {
+    const RobotTrack& robot = record.robots[static_cast<std::size_t>(i)];
+    const std::vector<testing::PathCommand> commands =
+        testing::pathCommands(attributeOf(svg,
+                                          "class=\"robot-path\" fill=\"none\" stroke=\"" +
+                                              std::string(i == 0 ? "#0072B2" : "#D55E00"),
+                                          "d"));
+    ASSERT_EQ(commands.size(), robot.poses.size()) << i;  // M, then one arc per step
+    ASSERT_EQ(commands[0].command, 'M');
+    const double x0 = commands[0].numbers[0], y0 = commands[0].numbers[1];
+    for (std::size_t k = 1; k < commands.size(); ++k) {
+      const testing::PathCommand& arc = commands[k];
+      ASSERT_EQ(arc.command, 'A') << i << " step " << k;
+      ASSERT_EQ(arc.numbers.size(), 7u);
+      EXPECT_NEAR(arc.numbers[0] / scale, radii[i], 0.05) << i << " step " << k;
+      // Robot 0 circles counter-clockwise (sweep flag 0 on screen), robot 1 clockwise.
+      EXPECT_EQ(arc.numbers[4], i == 0 ? 0.0 : 1.0) << i << " step " << k;
+      // It ends on the recorded pose (y up in the world, down on screen); the scale read back
+      // from a rounded ellipse is good to about 1e-4.
+      const double dx = (robot.poses[k][0] - robot.poses[0][0]) * scale;
+      const double dy = -(robot.poses[k][1] - robot.poses[0][1]) * scale;
+      EXPECT_NEAR(arc.numbers[5] - x0, dx, 0.01 + 2e-4 * std::abs(dx)) << i << " step " << k;
+      EXPECT_NEAR(arc.numbers[6] - y0, dy, 0.01 + 2e-4 * std::abs(dy)) << i << " step " << k;
+    }
+  }
+}
+
+TEST(PathFigure, ASplamRobotsStepsAreStraightAsItsModelMovesThem) {
+  const std::string svg = pathFigureSvg(testing::splamRecord());
+  const std::vector<testing::PathCommand> commands =
+      testing::pathCommands(attributeOf(svg, "class=\"robot-path\"", "d"));
+  ASSERT_EQ(commands.size(), testing::splamRecord().robots[0].poses.size());
+  for (std::size_t k = 1; k < commands.size(); ++k) EXPECT_EQ(commands[k].command, 'L') << k;
+}
+
+TEST(PathFigure, StepTickIntervalGivesAtMostEightRoundTicks) {
+  EXPECT_EQ(pathStepTickInterval(1), 1);
+  EXPECT_EQ(pathStepTickInterval(8), 1);
+  EXPECT_EQ(pathStepTickInterval(9), 2);
+  EXPECT_EQ(pathStepTickInterval(40), 5);
+  EXPECT_EQ(pathStepTickInterval(50), 10);
+  EXPECT_EQ(pathStepTickInterval(500), 100);
+  EXPECT_EQ(pathStepTickInterval(1000000), 200000);
+}
+
+TEST(PathFigure, PathsCarryStepTicksLabelledWithTheirStepThatNeverTouch) {
+  const MissionRecord record = testing::geolocationRecord();  // 60 steps: a tick every 10
+  const std::string svg = pathFigureSvg(record);
+  EXPECT_NE(svg.find("step ticks every 10 (0-60)"), std::string::npos);
+  const std::vector<std::string> labels = testing::startTags(svg, "text", {"class=\"step-label\""});
+  EXPECT_EQ(countOccurrences(svg, "class=\"step-tick\""), static_cast<int>(labels.size()));
+  int per_robot[2] = {0, 0};
+  std::vector<std::pair<double, double>> places;
+  for (const std::string& label : labels) {
+    const std::size_t start = svg.find(label) + label.size();
+    const std::string text = svg.substr(start, svg.find('<', start) - start);
+    EXPECT_EQ(text, attributeOf(label, "<text", "data-step"));
+    EXPECT_EQ(std::stoi(text) % 10, 0) << text;
+    ++per_robot[std::stoi(attributeOf(label, "<text", "data-robot"))];
+    places.emplace_back(std::stod(attributeOf(label, "<text", "x")),
+                        std::stod(attributeOf(label, "<text", "y")));
+  }
+  // Robot 0 flies a 160 m circle in 60 steps of 30 m (about 1.8 turns), so some of its labels
+  // would fall on earlier ones and are left out; robot 1 has room for more.
+  EXPECT_GE(per_robot[0], 3);
+  EXPECT_GE(per_robot[1], 3);
+  EXPECT_LE(per_robot[0] + per_robot[1], 12);
+  for (std::size_t a = 0; a < places.size(); ++a) {
+    for (std::size_t b = a + 1; b < places.size(); ++b) {
+      EXPECT_GE(std::hypot(places[a].first - places[b].first, places[a].second - places[b].second),
+                15.9)
+          << a << " " << b;
+    }
   }
 }
 

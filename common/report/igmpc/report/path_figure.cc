@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <optional>
 #include <utility>
@@ -10,6 +11,7 @@
 
 #include "igmpc/core/error.h"
 #include "igmpc/report/axis_ticks.h"
+#include "igmpc/report/flown_arc.h"
 #include "igmpc/report/number_format.h"
 #include "igmpc/report/plot_bounds.h"
 #include "igmpc/report/svg_writer.h"
@@ -160,6 +162,16 @@ std::string targetPrefix(const MissionRecord& record) { return isGeolocation(rec
 
 }  // namespace
 
+int pathStepTickInterval(int steps) {
+  constexpr int kMostTicks = 8;
+  for (int decade = 1;; decade *= 10) {
+    for (int factor : {1, 2, 5}) {
+      if (static_cast<long long>(factor) * decade * kMostTicks >= steps) return factor * decade;
+    }
+    if (decade > 100'000'000) return 1'000'000'000;
+  }
+}
+
 PathFigureView pathFigureView(const MissionRecord& record, const PathFigureLayout& layout) {
   const PlotBounds core = coreBounds(record);
   const double core_size = std::max({core.width(), core.height(), layout.minimum_margin});
@@ -277,6 +289,113 @@ void drawEllipseInset(SvgWriter& svg, const MissionRecord& record, const TargetE
   svg.closeGroup();
 }
 
+// Sub-points of each flown arc that the arrowheads are placed along.
+constexpr int kArcSamples = 8;
+// An arc bulging less than this from its chord [px] is drawn as a line.
+constexpr double kStraightSagitta = 0.05;
+constexpr double kStepTickHalfLength = 5.0;  // [px]
+constexpr double kStepLabelOffset = 12.0;    // [px] from the path, beside the tick
+constexpr double kStepLabelSpacing = 16.0;   // [px]: closer labels (a loiter) are left out
+
+// A robot's true path as drawn: the <path>'s pieces, and points along it for the arrowheads.
+struct DrawnPath {
+  std::vector<PathSegment> segments;
+  PixelPath samples;
+};
+
+// Geolocation: each step's flown arc (FlownArc), through every recorded pose. SPLAM: straight
+// lines, as its model flies them (UnicycleModel moves along the heading held over the step).
+DrawnPath drawnTruePath(const MissionRecord& record, const RobotTrack& robot,
+                        const EqualAspectView& view, double left, double top) {
+  auto pixel = [&](const Eigen::Vector2d& point) {
+    return std::pair{left + view.pixelX(point.x()), top + view.pixelY(point.y())};
+  };
+  DrawnPath drawn;
+  auto moveTo = [&](const Eigen::Vector2d& point) {
+    const auto [x, y] = pixel(point);
+    drawn.segments.push_back({.x = x, .y = y, .move = true});
+    drawn.samples.emplace_back(x, y);
+  };
+  const std::vector<FlownArc> arcs =
+      isGeolocation(record) ? flownArcs(robot.poses) : std::vector<FlownArc>{};
+  if (arcs.empty()) {
+    for (const auto& [x, y] : planarPoints(robot.poses, robot.id, "true")) {
+      const auto [pixel_x, pixel_y] = pixel(Eigen::Vector2d(x, y));
+      drawn.segments.push_back({.x = pixel_x, .y = pixel_y, .move = drawn.segments.empty()});
+      drawn.samples.emplace_back(pixel_x, pixel_y);
+    }
+    return drawn;
+  }
+  const FlownArc* previous = nullptr;
+  for (const FlownArc& arc : arcs) {
+    if (previous == nullptr || previous->end != arc.start) moveTo(arc.start);  // a gap
+    previous = &arc;
+    const auto [x, y] = pixel(arc.end);
+    const double radius = view.pixels(arc.radius());
+    const bool curved = std::isfinite(radius) &&
+                        radius * (1.0 - std::cos(std::abs(arc.swept) / 2.0)) >= kStraightSagitta;
+    drawn.segments.push_back(
+        {.x = x,
+         .y = y,
+         .radius = curved ? radius : std::numeric_limits<double>::infinity(),
+         // Screen y points down: a left (counter-clockwise) turn in the world
+         // is counter-clockwise on screen too, SVG's sweep flag 0.
+         .clockwise = arc.swept<0.0, .large_arc = std::abs(arc.swept)> std::numbers::pi});
+    for (int j = 1; j <= kArcSamples; ++j) {
+      drawn.samples.push_back(pixel(arc.pointAt(static_cast<double>(j) / kArcSamples)));
+    }
+  }
+  return drawn;
+}
+
+// Index of the heading in a pose: (x, y, altitude, heading, roll) or (x, y, heading).
+std::size_t headingIndex(const MissionRecord& record) { return isGeolocation(record) ? 3 : 2; }
+
+// Step ticks across every robot's true path, each labelled with its step, every
+// pathStepTickInterval() steps; a label that would touch one already placed (where a robot loiters
+// or the paths cross) is left out with its tick.
+void drawStepTicks(SvgWriter& svg, const MissionRecord& record, const EqualAspectView& view,
+                   double left, double top) {
+  const int interval = pathStepTickInterval(record.steps);
+  const std::size_t heading = headingIndex(record);
+  std::vector<std::pair<double, double>> placed;
+  svg.openGroup("class=\"step-ticks\" stroke-linejoin=\"round\" paint-order=\"stroke\"" +
+                attribute("data-interval", std::to_string(interval)));
+  for (std::size_t i = 0; i < record.robots.size(); ++i) {
+    const RobotTrack& robot = record.robots[i];
+    const std::string& colour = robotPalette()[i % robotPalette().size()];
+    const auto every = static_cast<std::size_t>(interval);
+    for (std::size_t k = every; k < robot.poses.size(); k += every) {
+      const std::vector<double>& pose = robot.poses[k];
+      if (pose.size() <= heading || !std::isfinite(pose[0]) || !std::isfinite(pose[1]) ||
+          !std::isfinite(pose[heading])) {
+        continue;
+      }
+      const double x = left + view.pixelX(pose[0]), y = top + view.pixelY(pose[1]);
+      // The path's direction on screen is (cos h, -sin h); its left normal there (sin h, cos h)
+      // points to the robot's right in the world, where the label goes.
+      const double normal_x = std::sin(pose[heading]), normal_y = std::cos(pose[heading]);
+      const double label_x = x + kStepLabelOffset * normal_x;
+      const double label_y = y + kStepLabelOffset * normal_y;
+      if (std::any_of(placed.begin(), placed.end(), [&](const auto& other) {
+            return std::hypot(other.first - label_x, other.second - label_y) < kStepLabelSpacing;
+          })) {
+        continue;
+      }
+      placed.emplace_back(label_x, label_y);
+      const std::string data = attribute("data-robot", std::to_string(robot.id.value)) +
+                               attribute("data-step", std::to_string(k));
+      svg.line(x - kStepTickHalfLength * normal_x, y - kStepTickHalfLength * normal_y,
+               x + kStepTickHalfLength * normal_x, y + kStepTickHalfLength * normal_y,
+               "class=\"step-tick\" stroke=\"" + colour + "\" stroke-width=\"1.6\"" + data);
+      svg.text(label_x, label_y + 3.5, std::to_string(k), 9.5, "middle",
+               "class=\"step-label\" fill=\"" + colour +
+                   "\" stroke=\"#ffffff\" stroke-width=\"2.5\"" + data);
+    }
+  }
+  svg.closeGroup();
+}
+
 std::string renderPathFigure(const MissionRecord& record) {
   const PathFigureView framed = pathFigureView(record);
   const PlotBounds bounds{framed.min_x, framed.min_y, framed.max_x, framed.max_y};
@@ -312,6 +431,17 @@ std::string renderPathFigure(const MissionRecord& record) {
     start.shape = MarkerShape::kCircle;
     start.filled = false;
     legend.push_back(start);
+  }
+  const bool ticks = record.steps >= 2 && !record.robots.empty();
+  if (ticks) {
+    const int interval = pathStepTickInterval(record.steps);
+    LegendEntry tick;
+    tick.label = "step ticks every " + std::to_string(interval) + " (0-" +
+                 std::to_string(record.steps) + ")";
+    tick.colour = "#333333";
+    tick.line = true;
+    tick.tick = true;
+    legend.push_back(tick);
   }
   int detected = 0, with_ellipse = 0;
   for (const TargetTrack& target : record.targets) {
@@ -455,15 +585,14 @@ std::string renderPathFigure(const MissionRecord& record) {
                               "stroke-opacity=\"0.85\" stroke-linejoin=\"round\"" +
                               attribute("data-robot", std::to_string(robot.id.value)));
     }
-    PixelPath path;
-    for (const auto& [x, y] : planarPoints(robot.poses, robot.id, "true")) {
-      path.emplace_back(px(x), py(y));
-    }
-    svg.path(path, "class=\"robot-path\" fill=\"none\" stroke=\"" + colour +
-                       "\" stroke-width=\"2\" stroke-linejoin=\"round\" stroke-linecap=\"round\"" +
-                       attribute("data-robot", std::to_string(robot.id.value)));
-    true_paths.push_back(std::move(path));
+    DrawnPath path = drawnTruePath(record, robot, view, plot_left, plot_top);
+    svg.arcPath(path.segments,
+                "class=\"robot-path\" fill=\"none\" stroke=\"" + colour +
+                    "\" stroke-width=\"2\" stroke-linejoin=\"round\" stroke-linecap=\"round\"" +
+                    attribute("data-robot", std::to_string(robot.id.value)));
+    true_paths.push_back(std::move(path.samples));
   }
+  if (ticks) drawStepTicks(svg, record, view, plot_left, plot_top);
   for (std::size_t i = 0; i < true_paths.size(); ++i) {
     const PixelPath& path = true_paths[i];
     const std::string& colour = robotPalette()[i % robotPalette().size()];

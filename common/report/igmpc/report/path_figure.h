@@ -29,17 +29,24 @@ struct PathFigureView {
 };
 PathFigureView pathFigureView(const MissionRecord& record, const PathFigureLayout& layout = {});
 
+/// Steps between two step ticks on the paths of a mission of `steps` steps: the smallest 1, 2 or
+/// 5 x 10^n that gives at most 8 ticks.
+int pathStepTickInterval(int steps);
+
 }  // namespace igmpc::report
 
 namespace igmpc {
 
 /// The top view of a mission as the paper's Figures 1 and 3: each robot's true path in its own
-/// colour (start circled, arrowheads along the direction of travel), SPLAM's estimated path
+/// colour (start circled, arrowheads along the direction of travel, a tick labelled with the step
+/// every pathStepTickInterval() steps; a geolocation UAV's steps drawn as the arcs it flew,
+/// FlownArc), SPLAM's estimated path
 /// dashed beside it, true target or feature positions (x), final estimates (dot) with the 95%
 /// ellipse of their horizontal marginal (geolocation: the top-left 2 x 2 block of the inverse of
 /// the 3 x 3 information), the initial (dashed) and final (solid) no-go zones and the working
 /// area. Equal aspect ratio, ticks in metres, legend and a title naming scenario, strategy and N.
-/// SVG elements carry classes for tools and tests: one "robot-path" per robot, one
+/// SVG elements carry classes for tools and tests: one "robot-path" per robot, "step-tick" and
+/// "step-label" (with data-robot and data-step), one
 /// "estimated-path" per robot with estimated poses, one "uncertainty-ellipse" per target with a
 /// positive-definite final matrix. Throws InvalidArgument on malformed poses, truths or matrices.
 std::string pathFigureSvg(const MissionRecord& record);

@@ -120,6 +120,24 @@ void SvgWriter::multiPath(const std::vector<std::vector<std::pair<double, double
   append(body_, {"\" ", attributes, "/>\n"});
 }
 
+void SvgWriter::arcPath(const std::vector<PathSegment>& segments, std::string_view attributes) {
+  body_ += "<path d=\"";
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    const PathSegment& segment = segments[i];
+    if (i > 0) body_ += " ";
+    if (segment.move || i == 0) {
+      append(body_, {"M", svgNumber(segment.x), " ", svgNumber(segment.y)});
+    } else if (std::isfinite(segment.radius) && segment.radius > 0.0) {
+      append(body_, {"A", svgNumber(segment.radius), " ", svgNumber(segment.radius), " 0 ",
+                     segment.large_arc ? "1 " : "0 ", segment.clockwise ? "1 " : "0 ",
+                     svgNumber(segment.x), " ", svgNumber(segment.y)});
+    } else {
+      append(body_, {"L", svgNumber(segment.x), " ", svgNumber(segment.y)});
+    }
+  }
+  append(body_, {"\" ", attributes, "/>\n"});
+}
+
 void SvgWriter::polygon(const std::vector<std::pair<double, double>>& vertices,
                         std::string_view attributes) {
   append(body_, {"<polygon points=\"", points(vertices), "\" ", attributes, "/>\n"});
@@ -261,6 +279,10 @@ void drawLegend(SvgWriter& svg, const std::vector<LegendEntry>& entries, double 
     if (entry.box) {
       svg.rect(symbol_centre - 6.5, row_centre - 6.5, 13.0, 13.0,
                "fill=\"none\" stroke=\"" + entry.colour + "\" stroke-width=\"2\"" + dash);
+    }
+    if (entry.tick) {
+      svg.line(symbol_centre, row_centre - 5.0, symbol_centre, row_centre + 5.0,
+               "stroke=\"" + entry.colour + "\" stroke-width=\"1.5\"");
     }
     if (entry.marker)
       drawMarker(svg, entry.shape, symbol_centre, row_centre, 8.0, entry.colour, entry.filled);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 
+#include <limits>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -23,6 +24,17 @@ std::string attribute(std::string_view name, std::string_view value);
 /// `attributes` arguments are fixed presentation attributes written by this layer (use
 /// attribute() for anything that comes from data). Element ids are made unique per figure
 /// content, so several figures can share one HTML page.
+/// One piece of SvgWriter::arcPath(), in pixels: a move to (x, y) that starts a sub-path, or a
+/// line or circular arc from the current point to (x, y).
+struct PathSegment {
+  double x = 0.0, y = 0.0;  ///< The end point [px].
+  bool move = false;        ///< Start a new sub-path at (x, y) (the first segment must).
+  /// Radius of the arc [px]; not finite (the default) draws a straight line.
+  double radius = std::numeric_limits<double>::infinity();
+  bool clockwise = false;  ///< The arc turns clockwise on screen (SVG's sweep flag).
+  bool large_arc = false;  ///< The arc spans more than half its circle.
+};
+
 class SvgWriter {
  public:
   /// Starts a figure of width x height pixels with a white background; `css_class` names the
@@ -40,6 +52,8 @@ class SvgWriter {
   /// Several polylines in one <path> (a line broken where data is missing).
   void multiPath(const std::vector<std::vector<std::pair<double, double>>>& polylines,
                  std::string_view attributes);
+  /// A <path> of lines and circular arcs ("M x y A r r 0 large sweep x y L x y ...").
+  void arcPath(const std::vector<PathSegment>& segments, std::string_view attributes);
   void polygon(const std::vector<std::pair<double, double>>& points, std::string_view attributes);
   /// `text` (escaped) at (x, y); anchor is "start", "middle" or "end".
   void text(double x, double y, std::string_view text, double font_size, std::string_view anchor,
@@ -83,6 +97,7 @@ struct LegendEntry {
   bool ellipse = false;  ///< Draw a small tilted ellipse outline (uncertainty).
   bool circle = false;   ///< Draw a circle outline (zone).
   bool box = false;      ///< Draw a square outline (area).
+  bool tick = false;     ///< Draw a short tick across the line sample (a time mark on a path).
 };
 
 /// Height [px] drawLegend() needs for `entries`.
