@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 #include <variant>
+#include <vector>
 
 #include "igmpc/mission/geolocation_mission.h"
 #include "igmpc/mission/splam_mission.h"
@@ -89,6 +90,50 @@ INSTANTIATE_TEST_SUITE_P(
       name = name.substr(0, name.find('.')) + "_" + strategyName(info.param.strategy);
       return name;
     });
+
+TEST(Mission, GeolocationRecordsTheZonesOfThreeIntermediateStepsAsTheyShrink) {
+  EXPECT_EQ(intermediateZoneSteps(50), (std::vector<int>{13, 25, 38}));
+  EXPECT_EQ(intermediateZoneSteps(4), (std::vector<int>{1, 2, 3}));
+  EXPECT_EQ(intermediateZoneSteps(2), (std::vector<int>{1}));
+  EXPECT_TRUE(intermediateZoneSteps(1).empty());
+  ScenarioOverrides overrides;
+  overrides.steps = 20;
+  overrides.horizon = 2;
+  const Scenario scenario = applyOverrides(shipped("geolocation_paper.textproto"), overrides);
+  const MissionRecord record = runScenario(scenario);
+  ASSERT_EQ(record.intermediate_zones.size(), 3u);
+  std::vector<const std::vector<ZoneRecord>*> in_order{&record.initial_zones};
+  for (std::size_t i = 0; i < 3; ++i) {
+    const ZonesAtStep& at_step = record.intermediate_zones[i];
+    EXPECT_EQ(at_step.step, intermediateZoneSteps(20)[i]);
+    in_order.push_back(&at_step.zones);
+    // The zones of a step surround the estimates of that step.
+    for (const ZoneRecord& zone : at_step.zones) {
+      const TargetTrack& target = record.targets.at(static_cast<std::size_t>(zone.target.value));
+      const std::vector<double>& estimate =
+          target.estimates.at(static_cast<std::size_t>(at_step.step));
+      ASSERT_FALSE(estimate.empty()) << "target " << zone.target.value;
+      EXPECT_EQ(zone.centre_x, estimate[0]);
+      EXPECT_EQ(zone.centre_y, estimate[1]);
+    }
+  }
+  in_order.push_back(&record.final_zones);
+  // Information only grows, so each target's zone never grows from one snapshot to the next.
+  for (std::size_t i = 1; i < in_order.size(); ++i) {
+    for (const ZoneRecord& zone : *in_order[i]) {
+      for (const ZoneRecord& before : *in_order[i - 1]) {
+        if (before.target == zone.target) {
+          EXPECT_LE(zone.radius, before.radius + 1e-9) << i;
+        }
+      }
+    }
+  }
+  EXPECT_LT(record.final_zones.front().radius, record.initial_zones.front().radius);
+  // SPLAM keeps none.
+  overrides.steps = 10;
+  EXPECT_TRUE(runScenario(applyOverrides(shipped("splam_paper.textproto"), overrides))
+                  .intermediate_zones.empty());
+}
 
 TEST(Mission, ObjectiveScheduleSwitchesTheObjectiveMidMission) {
   Scenario scenario = shipped("geolocation_paper.textproto");

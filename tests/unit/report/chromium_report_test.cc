@@ -147,6 +147,17 @@ class ChromiumReport : public ::testing::Test {
     EXPECT_EQ(countOccurrences(rendered, "class=\"estimated-path\""), estimated_paths) << name;
     EXPECT_EQ(countOccurrences(rendered, "class=\"uncertainty-ellipse\""), ellipses) << name;
     EXPECT_GT(ellipses, 0) << name;
+    // The zones as they shrank: every intermediate zone of the record.
+    std::size_t intermediate = 0;
+    for (const ZonesAtStep& at_step : record.intermediate_zones) {
+      intermediate += at_step.zones.size();
+    }
+    EXPECT_EQ(countOccurrences(rendered, "class=\"zone-intermediate\""),
+              static_cast<int>(intermediate))
+        << name;
+    if (record.mission == "geolocation") {
+      EXPECT_GT(intermediate, 0u) << name;
+    }
     // Axes in words with units; a geolocation figure's ellipses legible in their insets, each
     // with a scale in metres (a 95% ellipse is a few pixels in the top view).
     EXPECT_NE(rendered.find(record.mission == "geolocation" ? "x (east) [m]" : "x [m]"),

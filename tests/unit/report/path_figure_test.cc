@@ -36,6 +36,7 @@ TEST(PathFigure, GeolocationFigureIsWellFormedWithOnePathPerRobotAndOneEllipsePe
   EXPECT_EQ(countOccurrences(svg, "class=\"target-truth\""), 4);
   EXPECT_EQ(countOccurrences(svg, "class=\"zone-initial\""), 3);
   EXPECT_EQ(countOccurrences(svg, "class=\"zone-final\""), 3);
+  EXPECT_EQ(countOccurrences(svg, "class=\"zone-intermediate\""), 9);
   EXPECT_EQ(countOccurrences(svg, "class=\"path-start\""), 2);
   EXPECT_GE(countOccurrences(svg, "class=\"direction-arrow\""), 4);
   EXPECT_EQ(countOccurrences(svg, "class=\"working-area\""), 1);
@@ -204,6 +205,39 @@ TEST(PathFigure, PathsCarryStepTicksLabelledWithTheirStepThatNeverTouch) {
   }
 }
 
+TEST(PathFigure, ZonesAreDrawnAsTheyShrankLighterBetweenTheInitialAndFinalOnes) {
+  const MissionRecord record = testing::geolocationRecord();
+  const std::string svg = pathFigureSvg(record);
+  EXPECT_NE(svg.find("zones at steps 15, 30, 45"), std::string::npos);
+  const double scale = topViewScale(record, svg);
+  const std::string initial = attributeOf(svg, "class=\"zone-initial\"", "stroke-dasharray");
+  const std::string final_dash = attributeOf(svg, "class=\"zone-final\"", "stroke-dasharray");
+  for (const ZonesAtStep& at_step : record.intermediate_zones) {
+    for (const ZoneRecord& zone : at_step.zones) {
+      const std::vector<std::string> tags =
+          testing::startTags(svg, "circle",
+                             {"class=\"zone-intermediate\"",
+                              "data-target=\"" + std::to_string(zone.target.value) + "\"",
+                              "data-step=\"" + std::to_string(at_step.step) + "\""});
+      ASSERT_EQ(tags.size(), 1u) << at_step.step << " " << zone.target.value;
+      EXPECT_NEAR(std::stod(attributeOf(tags[0], "<circle", "r")) / scale, zone.radius, 0.05);
+      // Lighter than the others, and dotted: distinct from both in black and white.
+      EXPECT_LT(std::stod(attributeOf(tags[0], "<circle", "stroke-opacity")), 1.0);
+      const std::string dash = attributeOf(tags[0], "<circle", "stroke-dasharray");
+      EXPECT_NE(dash, "");
+      EXPECT_NE(dash, initial);
+      EXPECT_NE(dash, final_dash);
+    }
+  }
+  // A record without them (version 3 or older, or SPLAM) draws none and lists none.
+  MissionRecord old = record;
+  old.intermediate_zones.clear();
+  const std::string old_svg = pathFigureSvg(old);
+  EXPECT_EQ(countOccurrences(old_svg, "zone-intermediate"), 0);
+  EXPECT_EQ(old_svg.find("zones at steps"), std::string::npos);
+  EXPECT_EQ(testing::xmlWellFormednessError(old_svg), "");
+}
+
 TEST(PathFigure, ASplamMapHasNoInsets) {
   EXPECT_EQ(countOccurrences(pathFigureSvg(testing::splamRecord()), "class=\"ellipse-inset\""), 0);
 }
@@ -223,7 +257,9 @@ TEST(PathFigure, ViewContainsEveryPathPointTargetEstimateAndZone) {
         EXPECT_TRUE(viewContains(view, (*estimate)[0], (*estimate)[1]));
       }
     }
-    for (const auto* zones : {&record.initial_zones, &record.final_zones}) {
+    std::vector<const std::vector<ZoneRecord>*> all{&record.initial_zones, &record.final_zones};
+    for (const ZonesAtStep& at_step : record.intermediate_zones) all.push_back(&at_step.zones);
+    for (const auto* zones : all) {
       for (const ZoneRecord& zone : *zones) {
         EXPECT_TRUE(viewContains(view, zone.centre_x - zone.radius, zone.centre_y - zone.radius));
         EXPECT_TRUE(viewContains(view, zone.centre_x + zone.radius, zone.centre_y + zone.radius));

@@ -125,6 +125,15 @@ MissionRecord geolocationRecord() {
     record.initial_zones.push_back({TargetId(t), truths[t][0] + 8.0, truths[t][1] - 5.0, 69.0});
     record.final_zones.push_back({TargetId(t), truths[t][0] + 1.0, truths[t][1] - 1.0, 32.0});
   }
+  // The zones at steps 15, 30 and 45, between the initial (69 m) and the final (32 m) ones.
+  for (int i = 1; i <= 3; ++i) {
+    ZonesAtStep at_step{15 * i, {}};
+    for (int t = 0; t < 3; ++t) {
+      at_step.zones.push_back(
+          {TargetId(t), truths[t][0] + 8.0 - 1.75 * i, truths[t][1] - 5.0 + i, 69.0 - 9.0 * i});
+    }
+    record.intermediate_zones.push_back(at_step);
+  }
   for (int k = 0; k <= record.steps; ++k) {
     record.objective_names.push_back(record.final_objective_name);
     record.objective_values.push_back(0.0025 * std::pow(1.15, k));

@@ -9,7 +9,8 @@
 namespace igmpc::report::testing {
 
 /// Two UAVs circling for 60 steps over four targets: three detected (information matrices with
-/// horizontal and vertical correlation), one never detected; zones shrink; a finite area.
+/// horizontal and vertical correlation), one never detected; zones shrink (initial, at steps 15,
+/// 30 and 45, final); a finite area.
 MissionRecord geolocationRecord();
 
 /// One robot wandering for 200 steps in a 20 m box with its drifting estimated path; twenty

@@ -76,6 +76,7 @@ MissionRecord awkwardRecord() {
   record.observations.push_back({2, RobotId(8), TargetId(0), {123.456, 1e-17}});
   record.initial_zones.push_back({TargetId(0), 1.5, -2.5, 47.0 + 1.0 / 3.0});
   record.final_zones.push_back({TargetId(0), 1.25, -2.75, 10.000000000000002});
+  record.intermediate_zones.push_back({1, {{TargetId(0), 1.375, -2.625, 20.0 + 1.0 / 7.0}}});
   return record;
 }
 
@@ -158,6 +159,11 @@ void expectSameRecord(const MissionRecord& actual, const MissionRecord& expected
   };
   expectSameZones(actual.initial_zones, expected.initial_zones);
   expectSameZones(actual.final_zones, expected.final_zones);
+  ASSERT_EQ(actual.intermediate_zones.size(), expected.intermediate_zones.size());
+  for (std::size_t i = 0; i < actual.intermediate_zones.size(); ++i) {
+    EXPECT_EQ(actual.intermediate_zones[i].step, expected.intermediate_zones[i].step);
+    expectSameZones(actual.intermediate_zones[i].zones, expected.intermediate_zones[i].zones);
+  }
 }
 
 TEST(RunRecordJson, RoundTripIsExactForAwkwardDoubles) {
@@ -182,6 +188,20 @@ TEST(RunRecordJson, RoundTripIsExactForARealMission) {
   const MissionRecord back = runRecordFromJson(json, "test");
   expectSameRecord(back, record);
   EXPECT_EQ(runRecordToJson(back), json);
+}
+
+TEST(RunRecordJson, AVersion3RecordWithoutIntermediateZonesStillReads) {
+  MissionRecord record = awkwardRecord();
+  std::string json = runRecordToJson(record);
+  const std::size_t field = json.find(",\"intermediate_zones\":[");
+  ASSERT_NE(field, std::string::npos) << json;
+  json.erase(field, json.find("]}]", field) + 3 - field);  // the whole list of one snapshot
+  ASSERT_EQ(json.find("intermediate_zones"), std::string::npos) << json;
+  const std::size_t version = json.find("\"version\":4");
+  ASSERT_NE(version, std::string::npos) << json;
+  json.replace(version, 11, "\"version\":3");
+  record.intermediate_zones.clear();
+  expectSameRecord(runRecordFromJson(json, "old"), record);
 }
 
 TEST(RunRecordJson, UsesSnakeCaseNamesAndPrintsEveryField) {
@@ -261,12 +281,12 @@ TEST(RunRecordJson, BadJsonNamesTheSource) {
         << error.what();
   }
   try {
-    runRecordFromJson("{\"version\":4}", "runs/x/run.json");
+    runRecordFromJson("{\"version\":5}", "runs/x/run.json");
     FAIL() << "another version was accepted";
   } catch (const std::runtime_error& error) {
     EXPECT_STREQ(error.what(),
-                 "runs/x/run.json: version: must be 1 to 3 (the run.json formats this igmpc "
-                 "reads), got 4");
+                 "runs/x/run.json: version: must be 1 to 4 (the run.json formats this igmpc "
+                 "reads), got 5");
   }
   // Version 1 (no violation causes) is still read.
   EXPECT_EQ(runRecordFromJson("{\"version\":1}", "old").violations.avoidable, 0);

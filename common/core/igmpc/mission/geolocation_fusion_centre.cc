@@ -66,6 +66,7 @@ void GeolocationFusionCentre::advance(const GeolocationStepRecord& record,
     recorder_.recordUnplanned(record.step);
   }
   recorder_.recordConstraints(record.step, record.poses, applied, region);
+  recorder_.recordZones(record.step, region);
   recorder_.recordDeadline(record.budget_seconds, record.planning.seconds);
   recorder_.recordControls(applied);
   recorder_.recordObservations(record.observations);

@@ -78,7 +78,8 @@ class GeolocationFusionCentre {
                             const std::vector<CameraObservation>& observations) const;
 
   /// Step k -> k + 1: fuses `team` into the belief and records the step (`record`, audited
-  /// against the zones of the belief of step k) and the state of step k + 1.
+  /// against the zones of the belief of step k, which are also kept when k is one of
+  /// intermediateZoneSteps()) and the state of step k + 1.
   void advance(const GeolocationStepRecord& record, const TeamStepOutput& team);
 
   /// The final matrices, objective and zones; before step T (a stopped mission) the record is

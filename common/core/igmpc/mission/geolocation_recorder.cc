@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "igmpc/mission/geolocation_recorder.h"
 
+#include <algorithm>
+
 #include "igmpc/mission/geolocation_mission.h"
 
 namespace igmpc {
@@ -30,7 +32,8 @@ GeolocationRecorder::GeolocationRecorder(const GeolocationMissionConfig& config)
           config.name, "geolocation", config.planner,
           config.uavs.empty() ? 0 : static_cast<int>(config.uavs[0].roll_options.size()),
           config.seed, config.steps, config.step_seconds, "information", config.area)),
-      audit_(auditOf(config)) {
+      audit_(auditOf(config)),
+      zone_steps_(intermediateZoneSteps(config.steps)) {
   for (const GeolocationUavConfig& uav : config.uavs)
     record_.robots.push_back({uav.id, {}, {}, {}});
   for (const GeolocationTargetConfig& target : config.targets) {
@@ -117,6 +120,11 @@ void GeolocationRecorder::recordObservations(const std::vector<CameraObservation
 
 void GeolocationRecorder::recordInitialZones(const SafeRegion& region) {
   record_.initial_zones = zoneRecords(region);
+}
+
+void GeolocationRecorder::recordZones(int step, const SafeRegion& region) {
+  if (std::find(zone_steps_.begin(), zone_steps_.end(), step) == zone_steps_.end()) return;
+  record_.intermediate_zones.push_back({step, zoneRecords(region)});
 }
 
 MissionRecord GeolocationRecorder::finish(const GeolocationBelief& belief,

@@ -62,6 +62,9 @@ class GeolocationRecorder {
   void recordObservations(const std::vector<CameraObservation>& observations);
   /// The zones of `region` as the initial zones (step 0).
   void recordInitialZones(const SafeRegion& region);
+  /// The zones of `region`, those step `step` was planned with, if `step` is one of
+  /// intermediateZoneSteps(the mission's steps) (MissionRecord::intermediate_zones).
+  void recordZones(int step, const SafeRegion& region);
 
   /// Final matrices, final objective and zones; the recorder should not be used afterwards.
   MissionRecord finish(const GeolocationBelief& belief, const SafeRegion& final_region);
@@ -70,6 +73,7 @@ class GeolocationRecorder {
   const GeolocationMissionConfig& config_;
   MissionRecord record_;
   ConstraintAudit audit_;
+  std::vector<int> zone_steps_;  // intermediateZoneSteps(config.steps)
 };
 
 }  // namespace igmpc

@@ -2,6 +2,7 @@
 #include "igmpc/mission/mission_record.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace igmpc {
@@ -33,6 +34,18 @@ void markInterrupted(int steps_done, MissionRecord* record) {
   record->planned_steps = record->steps;
   record->steps = steps_done;
   record->interrupted = true;
+}
+
+std::vector<int> intermediateZoneSteps(int steps) {
+  std::vector<int> chosen;
+  for (int i = 1; i <= kIntermediateZoneSnapshots; ++i) {
+    const int step = static_cast<int>(
+        std::lround(static_cast<double>(i) * steps / (kIntermediateZoneSnapshots + 1)));
+    if (step > 0 && step < steps && (chosen.empty() || step > chosen.back())) {
+      chosen.push_back(step);
+    }
+  }
+  return chosen;
 }
 
 std::vector<ZoneRecord> zoneRecords(const SafeRegion& region) {

@@ -52,6 +52,21 @@ struct ZoneRecord {
   ///@}
 };
 
+/// The no-go zones in force at one step: those the step was planned with (the paper's zones of
+/// the belief after the update of that step).
+struct ZonesAtStep {
+  int step = 0;                   ///< The step k, 0 < k < T.
+  std::vector<ZoneRecord> zones;  ///< One per target then estimated.
+};
+
+/// How many intermediate zone snapshots a geolocation record keeps (intermediateZoneSteps).
+inline constexpr int kIntermediateZoneSnapshots = 3;
+
+/// The steps between 0 and `steps` at which a geolocation record keeps its intermediate zones:
+/// round(i * steps / 4) for i = 1..kIntermediateZoneSnapshots, the ones strictly between 0 and
+/// `steps` and without repeats (none for fewer than 2 steps), in increasing order.
+std::vector<int> intermediateZoneSteps(int steps);
+
 /// Everything a mission produced, written as run.json by the I/O layer (docs/run-record.md).
 struct MissionRecord {
   std::string scenario;  ///< The scenario's name.
@@ -110,6 +125,9 @@ struct MissionRecord {
   std::vector<ObservationRecord> observations;  ///< Every measurement, in the order made.
   std::vector<ZoneRecord> initial_zones;        ///< The no-go zones at step 0.
   std::vector<ZoneRecord> final_zones;          ///< The no-go zones at the end.
+  /// Geolocation: the zones at intermediateZoneSteps(planned steps), the ones the mission reached;
+  /// empty for SPLAM and in records of version 3 or older.
+  std::vector<ZonesAtStep> intermediate_zones;
   /// Set by the program that writes the record; empty from the library alone.
   RecordProvenance provenance;
   /// The mission was stopped (SIGINT/SIGTERM) before its end: the record holds the `steps` done

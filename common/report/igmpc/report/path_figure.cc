@@ -32,6 +32,7 @@ const std::vector<std::string>& robotPalette() {
 }
 constexpr const char* kEstimateColour = "#6A3D9A";
 constexpr const char* kZoneColour = "#009E73";
+constexpr const char* kIntermediateZoneDash = "1.5 3";
 constexpr const char* kAreaColour = "#555555";
 constexpr const char* kTruthColour = "#000000";
 
@@ -176,7 +177,9 @@ PathFigureView pathFigureView(const MissionRecord& record, const PathFigureLayou
   const PlotBounds core = coreBounds(record);
   const double core_size = std::max({core.width(), core.height(), layout.minimum_margin});
   PlotBounds bounds = core;
-  for (const auto* zones : {&record.initial_zones, &record.final_zones}) {
+  std::vector<const std::vector<ZoneRecord>*> all_zones{&record.initial_zones, &record.final_zones};
+  for (const ZonesAtStep& at_step : record.intermediate_zones) all_zones.push_back(&at_step.zones);
+  for (const auto* zones : all_zones) {
     for (const ZoneRecord& zone : *zones) {
       if (2.0 * zone.radius <= layout.zone_size_factor * core_size || core.empty()) {
         bounds.includeDisc(zone.centre_x, zone.centre_y, zone.radius);
@@ -482,6 +485,17 @@ std::string renderPathFigure(const MissionRecord& record) {
     zone.dash = "5 4";
     legend.push_back(zone);
   }
+  if (!record.intermediate_zones.empty()) {
+    LegendEntry zone;
+    zone.label = "zones at steps";
+    for (std::size_t i = 0; i < record.intermediate_zones.size(); ++i) {
+      zone.label += (i == 0 ? " " : ", ") + std::to_string(record.intermediate_zones[i].step);
+    }
+    zone.colour = kZoneColour;
+    zone.circle = true;
+    zone.dash = kIntermediateZoneDash;
+    legend.push_back(zone);
+  }
   if (!record.final_zones.empty()) {
     LegendEntry zone;
     zone.label = "final no-go zone";
@@ -554,6 +568,17 @@ std::string renderPathFigure(const MissionRecord& record) {
                std::string("class=\"zone-initial\" fill=\"none\" stroke=\"") + kZoneColour +
                    "\" stroke-width=\"1.4\" stroke-dasharray=\"6 4\"" +
                    attribute("data-target", std::to_string(zone.target.value)));
+  }
+  // The zones as they shrank, between the initial and the final ones: lighter, thin and dotted.
+  for (const ZonesAtStep& at_step : record.intermediate_zones) {
+    for (const ZoneRecord& zone : at_step.zones) {
+      svg.circle(px(zone.centre_x), py(zone.centre_y), view.pixels(zone.radius),
+                 std::string("class=\"zone-intermediate\" fill=\"none\" stroke=\"") + kZoneColour +
+                     "\" stroke-opacity=\"0.55\" stroke-width=\"1.1\"" + " stroke-dasharray=\"" +
+                     kIntermediateZoneDash + "\"" +
+                     attribute("data-target", std::to_string(zone.target.value)) +
+                     attribute("data-step", std::to_string(at_step.step)));
+    }
   }
   for (const ZoneRecord& zone : record.final_zones) {
     svg.circle(px(zone.centre_x), py(zone.centre_y), view.pixels(zone.radius),

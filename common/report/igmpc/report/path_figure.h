@@ -20,9 +20,9 @@ struct PathFigureLayout {
 };
 
 /// The world box [m] the top view of `record` shows: every robot's true and estimated path, each
-/// target's truth and final estimate, the no-go zones (initial and final) and, if it is finite
-/// and not much larger than the rest, the working area, with a margin. Widened along one axis
-/// when the plot keeps its aspect ratio.
+/// target's truth and final estimate, the no-go zones (initial, intermediate and final) and, if it
+/// is finite and not much larger than the rest, the working area, with a margin. Widened along one
+/// axis when the plot keeps its aspect ratio.
 struct PathFigureView {
   double min_x = 0.0, min_y = 0.0, max_x = 0.0, max_y = 0.0;
   bool shows_area = false;
@@ -43,7 +43,8 @@ namespace igmpc {
 /// FlownArc), SPLAM's estimated path
 /// dashed beside it, true target or feature positions (x), final estimates (dot) with the 95%
 /// ellipse of their horizontal marginal (geolocation: the top-left 2 x 2 block of the inverse of
-/// the 3 x 3 information), the initial (dashed) and final (solid) no-go zones and the working
+/// the 3 x 3 information), the initial (dashed), intermediate (lighter, dotted: run.json's
+/// `intermediate_zones`, when it has them) and final (solid) no-go zones and the working
 /// area. Equal aspect ratio, ticks in metres, legend and a title naming scenario, strategy and N.
 /// SVG elements carry classes for tools and tests: one "robot-path" per robot, "step-tick" and
 /// "step-label" (with data-robot and data-step), one

@@ -23,7 +23,7 @@ namespace pb = igmpc::proto;
 
 /// The run.json format this code writes (RunRecord.version); it reads this one and versions 1
 /// (no violation causes: they read as zero) and 2 (no gaps).
-constexpr int kRunRecordVersion = 3;
+constexpr int kRunRecordVersion = 4;
 constexpr int kOldestReadableVersion = 1;
 
 /// Width shared by every row of `rows`, which must be non-empty and equal; 0 if there are none.
@@ -154,6 +154,11 @@ void requireSoundNumbers(const MissionRecord& record) {
   };
   zones("initial_zones", record.initial_zones);
   zones("final_zones", record.final_zones);
+  for (std::size_t i = 0; i < record.intermediate_zones.size(); ++i) {
+    zones("intermediate_zones[" + std::to_string(i) + "] (step " +
+              std::to_string(record.intermediate_zones[i].step) + ").zones",
+          record.intermediate_zones[i].zones);
+  }
   if (!check.problem().empty()) {
     throw std::runtime_error("run record of " + record.scenario + ": " + check.problem() +
                              "; not written (the computation broke down: see the ranges in "
@@ -317,6 +322,11 @@ pb::RunRecord toMessage(const MissionRecord& record, bool include_timing) {
   for (const ZoneRecord& zone : record.initial_zones)
     *message.add_initial_zones() = zoneMessage(zone);
   for (const ZoneRecord& zone : record.final_zones) *message.add_final_zones() = zoneMessage(zone);
+  for (const ZonesAtStep& at_step : record.intermediate_zones) {
+    pb::ZonesAtStep& zones = *message.add_intermediate_zones();
+    zones.set_step(at_step.step);
+    for (const ZoneRecord& zone : at_step.zones) *zones.add_zones() = zoneMessage(zone);
+  }
   return message;
 }
 
@@ -446,6 +456,11 @@ MissionRecord fromMessage(const pb::RunRecord& message, const std::string& sourc
   for (const pb::Zone& zone : message.initial_zones())
     record.initial_zones.push_back(zoneRecord(zone));
   for (const pb::Zone& zone : message.final_zones()) record.final_zones.push_back(zoneRecord(zone));
+  for (const pb::ZonesAtStep& zones : message.intermediate_zones()) {
+    ZonesAtStep& at_step = record.intermediate_zones.emplace_back();
+    at_step.step = zones.step();
+    for (const pb::Zone& zone : zones.zones()) at_step.zones.push_back(zoneRecord(zone));
+  }
   return record;
 }
 
