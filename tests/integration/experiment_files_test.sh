@@ -92,8 +92,10 @@ full-disk)
     || { cat "$work/full.log"; fail "a full disk: $done_logged trials logged done, expected 1-59"; }
   # Exactly the trials logged as done reached the file, each whole.
   check_rows "$out/results.csv" $((60 + done_logged))
-  # Space freed (or the limit gone): the same command finishes.
+  # Space freed (or the limit gone): the same command finishes. The tmpfs grows to the size the
+  # other cases use, since every trial's top view (trials/) needs more than its 64 KiB.
   rm -f "$work/mnt/filler"
+  [ "$can_mount" = 1 ] && mount -o remount,size=16m "$work/mnt"
   experiment "$out" 40 >"$work/resume.log" 2>&1 || { cat "$work/resume.log"; fail "resume after freeing space"; }
   grep -q "$((60 + done_logged)) of 120 trials already in" "$work/resume.log" \
     || { cat "$work/resume.log"; fail "the resume did not reuse the rows written"; }

@@ -91,6 +91,36 @@ TEST(Table2, ARefinerAddsEveryMpcRowRefinedAndIsCalledByItsTrials) {
   EXPECT_NE(report.find(">paper, Loop 50<"), std::string::npos);
 }
 
+TEST(Table2, TheFiguresOfEveryTrialAreReachableFromTheReport) {
+  const std::filesystem::path out = test_support::freshDirectory("table2_trials");
+  const ExperimentOptions options = smallTable2(out);
+  runTable2(options);
+  EXPECT_NE(fileText(out / "report.html").find("href=\"trials.html\""), std::string::npos);
+  const std::string index = fileText(out / "trials.html");
+  EXPECT_NE(index.find("Flight paths of every trial (Figure 3)"), std::string::npos) << index;
+  EXPECT_NE(index.find("trial 1, seed 2"), std::string::npos) << index;
+  for (const char* variant : {"fixed-N0", "greedy-N1", "mpc-N2"}) {
+    for (int trial = 0; trial < options.trials; ++trial) {
+      const std::string path =
+          "trials/paths-" + std::string(variant) + "-trial" + std::to_string(trial) + ".svg";
+      EXPECT_NE(index.find("<a href=\"" + path + "\">paths</a>"), std::string::npos) << path;
+      // Each trial's own top view: its seed in the subtitle.
+      const std::string svg = fileText(out / path);
+      EXPECT_EQ(svg.rfind("<svg ", 0), 0u) << path;
+      EXPECT_NE(svg.find("seed " + std::to_string(options.base_seed + trial) + "<"),
+                std::string::npos)
+          << path;
+    }
+  }
+  EXPECT_NE(index.find("MPC, N = 2"), std::string::npos);
+  // A trial reused from results.csv whose figure is gone is said to be so, not linked.
+  std::filesystem::remove(out / "trials" / "paths-mpc-N2-trial1.svg");
+  runTable2(options);
+  const std::string again = fileText(out / "trials.html");
+  EXPECT_EQ(again.find("paths-mpc-N2-trial1.svg"), std::string::npos);
+  EXPECT_NE(again.find("not drawn"), std::string::npos);
+}
+
 TEST(Table2, WithoutARefinerNoRowIsRefinedAndTheSettingsSayNothingOfOne) {
   const std::filesystem::path out = test_support::freshDirectory("table2_plain");
   runTable2(smallTable2(out));

@@ -124,6 +124,27 @@ TEST(ExperimentReport, LinksTheFilesBesideItAndRefusesPathsOutOfItsFolder) {
   }
 }
 
+TEST(ExperimentReport, TableCellsWithAPathAreLinksAndBadLinksAreRefused) {
+  ReportTable index{"Every trial",
+                    {"variant", "trial 0"},
+                    {{"N = 2", "paths"}, {"N = 3", "-"}},
+                    {{"", "trials/paths-mpc-N2-trial0.svg"}, {}}};
+  const std::string html = experimentReportHtml("Table 2", {}, {index}, {});
+  EXPECT_EQ(report::testing::xmlWellFormednessError(html), "");
+  EXPECT_NE(html.find("<td><a href=\"trials/paths-mpc-N2-trial0.svg\">paths</a></td>"),
+            std::string::npos)
+      << html;
+  EXPECT_EQ(countOccurrences(html, "<a href="), 1);  // cells without a path stay text
+  for (const char* outside : {"/etc/passwd", "javascript:alert(1)", "../secret"}) {
+    ReportTable bad = index;
+    bad.links[0][1] = outside;
+    EXPECT_THROW(experimentReportHtml("t", {}, {bad}, {}), InvalidArgument) << outside;
+  }
+  ReportTable ragged = index;
+  ragged.links.pop_back();  // links for one row of two
+  EXPECT_THROW(experimentReportHtml("t", {}, {ragged}, {}), InvalidArgument);
+}
+
 class TextFileTest : public ::testing::Test {
  protected:
   void SetUp() override {

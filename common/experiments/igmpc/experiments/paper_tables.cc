@@ -139,8 +139,10 @@ void keepOptions(Options* options, std::size_t count, const std::string& what) {
 /// the saved trial records `runs` (names without folder or extension).
 std::vector<ReportLink> experimentFiles(const std::vector<std::string>& figures,
                                         const std::vector<std::string>& runs) {
-  std::vector<ReportLink> files{
-      {"results.csv", "results.csv"}, {"table.md", "table.md"}, {"settings.txt", "settings.txt"}};
+  std::vector<ReportLink> files{{"results.csv", "results.csv"},
+                                {"table.md", "table.md"},
+                                {"settings.txt", "settings.txt"},
+                                {"every trial's paths (trials.html)", "trials.html"}};
   for (const std::string& figure : figures) files.push_back({figure + ".svg", figure + ".svg"});
   for (const std::string& run : runs) files.push_back({run + ".json", "runs/" + run + ".json"});
   return files;
@@ -213,6 +215,71 @@ void saveTrialRecord(const ExperimentOptions& options, const std::string& name,
                      const MissionRecord& record) {
   std::filesystem::create_directories(options.out + "/runs");
   writeRunRecord(record, options.out + "/runs/" + name + ".json");
+}
+
+/// Where the top view of trial `name` (e.g. "mpc-N3-trial4") goes, relative to the
+/// experiment's folder.
+std::string trialFigurePath(const std::string& name) { return "trials/paths-" + name + ".svg"; }
+
+/// Writes the top view of every trial as it finishes, before its row is durable. A figure is an
+/// aid, the row the result: a figure that cannot be written (a full disk) is logged and left out
+/// (trials.html says "not drawn"), and the trial counts; the row's own write then reports the
+/// disk. writeTextFile is atomic, so no half figure is left.
+void saveTrialFigure(const ExperimentOptions& options, const std::string& name,
+                     const MissionRecord& record) {
+  try {
+    writeTextFile(options.out + "/" + trialFigurePath(name), pathFigureSvg(record));
+  } catch (const std::runtime_error& error) {
+    log()->warn("{}; trials.html will say it was not drawn", error.what());
+  }
+}
+
+/// One row of trials.html: what the caption calls the variant and the name its trials' files
+/// start with (their names end "-trial<t>").
+struct TrialFigureRow {
+  std::string caption;
+  std::string name;
+};
+
+/// trials.html: one row per variant, one column per trial (its seed), each cell a link to that
+/// trial's top view (saveTrialFigure), so the figures of every trial are reachable from
+/// report.html, not only trial 0's.
+void writeTrialIndex(const ExperimentOptions& options, const std::string& title,
+                     const std::string& figure, const std::vector<TrialFigureRow>& rows) {
+  ReportTable index;
+  index.caption = "Flight paths of every trial (" + figure +
+                  "): one row per variant, one column per trial and its seed; each link opens "
+                  "that trial's top view (SVG)";
+  index.header = {"variant"};
+  for (int trial = 0; trial < options.trials; ++trial) {
+    index.header.push_back("trial " + std::to_string(trial) + ", seed " +
+                           std::to_string(options.base_seed + trial));
+  }
+  int missing = 0;
+  for (const TrialFigureRow& row : rows) {
+    std::vector<std::string> cells{row.caption}, links{""};
+    for (int trial = 0; trial < options.trials; ++trial) {
+      const std::string path = trialFigurePath(row.name + "-trial" + std::to_string(trial));
+      const bool drawn = std::filesystem::exists(options.out + "/" + path);
+      missing += drawn ? 0 : 1;
+      cells.push_back(drawn ? "paths" : "not drawn");
+      links.push_back(drawn ? path : "");
+    }
+    index.rows.push_back(std::move(cells));
+    index.links.push_back(std::move(links));
+  }
+  const ReportParameters parameters{
+      {"scenario", options.scenario},
+      {"trials", std::to_string(options.trials) + " per variant, seeds " +
+                     std::to_string(options.base_seed) + ".." +
+                     std::to_string(options.base_seed + options.trials - 1)},
+      {"figures not drawn",
+       std::to_string(missing) +
+           (missing == 0 ? std::string()
+                         : " (trials reused from a results.csv written before trials/ existed)")}};
+  writeTextFile(options.out + "/trials.html",
+                experimentReportHtml(title + ": every trial's flight paths", parameters, {index},
+                                     {}, {{"report.html", "report.html"}}));
 }
 
 }  // namespace
@@ -298,9 +365,9 @@ void runTable2(const ExperimentOptions& options) {
         const std::unique_ptr<GeolocationRefiner> plan_refiner =
             refined ? options.refiner->make() : nullptr;
         const MissionRecord record = runGeolocationMission(config, plan_refiner.get());
-        if (spec.labels[2] == "0") {
-          saveTrialRecord(options, spec.labels[0] + "-N" + spec.labels[1] + "-trial0", record);
-        }
+        const std::string name = spec.labels[0] + "-N" + spec.labels[1] + "-trial" + spec.labels[2];
+        saveTrialFigure(options, name, record);
+        if (spec.labels[2] == "0") saveTrialRecord(options, name, record);
         std::vector<double> values;
         for (int checkpoint : checkpoints) values.push_back(record.objective_values.at(checkpoint));
         int observed = 0;
@@ -441,6 +508,12 @@ void runTable2(const ExperimentOptions& options) {
     figure_files.push_back("paths-" + name);
     runs.push_back(name);
   }
+  std::vector<TrialFigureRow> trial_rows;
+  for (const TableRow& variant : variants) {
+    trial_rows.push_back(
+        {variant.caption(), variant.strategyLabel() + "-N" + std::to_string(variant.horizon)});
+  }
+  writeTrialIndex(options, "Table 2", "Figure 3", trial_rows);
   const std::string markdown = "# Table 2 (geolocation)\n\nScenario: `" + options.scenario +
                                "`, trials " + std::to_string(options.trials) + ", seeds " +
                                std::to_string(options.base_seed) + ".." +
@@ -513,12 +586,10 @@ void runTable1(const ExperimentOptions& options) {
         config.seed = std::stoull(spec.labels[4]);
         keepOptions(&config.turn_rate_options, 3, options.scenario);
         const MissionRecord record = runSplamMission(config);
-        if (spec.labels[3] == "0") {
-          saveTrialRecord(options,
-                          "noise" + std::to_string(level) + "-" + spec.labels[1] + "-N" +
-                              spec.labels[2] + "-trial0",
-                          record);
-        }
+        const std::string name = "noise" + std::to_string(level) + "-" + spec.labels[1] + "-N" +
+                                 spec.labels[2] + "-trial" + spec.labels[3];
+        saveTrialFigure(options, name, record);
+        if (spec.labels[3] == "0") saveTrialRecord(options, name, record);
         int mapped = 0;
         for (const TargetTrack& target : record.targets) mapped += !target.final_matrix.empty();
         const auto& seconds = record.planning_seconds;
@@ -645,6 +716,15 @@ void runTable1(const ExperimentOptions& options) {
     figure_files.push_back("paths-" + name);
     runs.push_back(name);
   }
+  std::vector<TrialFigureRow> trial_rows;
+  for (std::size_t level = 0; level < levels.size(); ++level) {
+    for (const TableRow& variant : variants) {
+      trial_rows.push_back({"noise " + noiseLevelName(levels[level]) + ", " + variant.caption(),
+                            "noise" + std::to_string(level) + "-" + strategyName(variant.strategy) +
+                                "-N" + std::to_string(variant.horizon)});
+    }
+  }
+  writeTrialIndex(options, "Table 1", "Figure 1", trial_rows);
   const std::string markdown = "# Table 1 (SPLAM)\n\nScenario: `" + options.scenario +
                                "`, trials " + std::to_string(options.trials) + ", steps " +
                                std::to_string(steps) + "\n\n" + markdownTable(table) + "\n" +

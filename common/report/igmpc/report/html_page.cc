@@ -62,6 +62,19 @@ bool numeric(std::string_view cell) {
   return digit;
 }
 
+/// Throws InvalidArgument unless `path` is relative and stays inside the report's folder.
+void checkRelativePath(const std::string& path, std::string_view where) {
+  if (path.empty() || path.front() == '/' || path.find(':') != std::string::npos || path == ".." ||
+      path.rfind("../", 0) == 0 || path.find("/../") != std::string::npos) {
+    throw InvalidArgument(std::string(where) + ": \"" + path +
+                          "\" is not a relative path inside the report's folder");
+  }
+}
+
+std::string linkMarkup(const std::string& path, std::string_view text) {
+  return "<a href=\"" + escapeXml(path) + "\">" + escapeXml(text) + "</a>";
+}
+
 }  // namespace
 
 HtmlPage::HtmlPage(std::string_view title, std::string_view subtitle) : title_(title) {
@@ -77,14 +90,8 @@ void HtmlPage::links(const std::vector<ReportLink>& links) {
   if (links.empty()) return;
   std::string paragraph = "<p class=\"files\">Files:";
   for (std::size_t i = 0; i < links.size(); ++i) {
-    const std::string& path = links[i].path;
-    if (path.empty() || path.front() == '/' || path.find(':') != std::string::npos ||
-        path == ".." || path.rfind("../", 0) == 0 || path.find("/../") != std::string::npos) {
-      throw InvalidArgument("HtmlPage::links: \"" + path +
-                            "\" is not a relative path inside the report's folder");
-    }
-    paragraph += std::string(i == 0 ? " " : ", ") + "<a href=\"" + escapeXml(path) + "\">" +
-                 escapeXml(links[i].text) + "</a>";
+    checkRelativePath(links[i].path, "HtmlPage::links");
+    paragraph += std::string(i == 0 ? " " : ", ") + linkMarkup(links[i].path, links[i].text);
   }
   body_ += paragraph + "</p>\n";
 }
@@ -110,6 +117,21 @@ void HtmlPage::table(const ReportTable& table, std::string_view css_class) {
                             std::to_string(table.header.size()) + " (one per header column)");
     }
   }
+  if (!table.links.empty() && table.links.size() != table.rows.size()) {
+    throw InvalidArgument("report table \"" + table.caption + "\": links for " +
+                          std::to_string(table.links.size()) + " rows; expected " +
+                          std::to_string(table.rows.size()) + " (one list per row) or none");
+  }
+  // The link of cell (r, c), "" for none.
+  auto linkOf = [&](std::size_t r, std::size_t c) -> std::string {
+    if (table.links.empty() || c >= table.links[r].size()) return "";
+    return table.links[r][c];
+  };
+  for (std::size_t r = 0; r < table.links.size(); ++r) {  // before anything is written
+    for (const std::string& path : table.links[r]) {
+      if (!path.empty()) checkRelativePath(path, "report table \"" + table.caption + "\"");
+    }
+  }
   body_ += "<table class=\"" + escapeXml(css_class) + "\">\n";
   if (!table.caption.empty()) body_ += "<caption>" + escapeXml(table.caption) + "</caption>\n";
   if (!table.header.empty()) {
@@ -118,10 +140,13 @@ void HtmlPage::table(const ReportTable& table, std::string_view css_class) {
     body_ += "</tr></thead>\n";
   }
   body_ += "<tbody>\n";
-  for (const std::vector<std::string>& row : table.rows) {
+  for (std::size_t r = 0; r < table.rows.size(); ++r) {
     body_ += "<tr>";
-    for (const std::string& cell : row) {
-      body_ += (numeric(cell) ? "<td class=\"number\">" : "<td>") + escapeXml(cell) + "</td>";
+    for (std::size_t c = 0; c < table.rows[r].size(); ++c) {
+      const std::string& cell = table.rows[r][c];
+      const std::string link = linkOf(r, c);
+      body_ += (numeric(cell) ? "<td class=\"number\">" : "<td>") +
+               (link.empty() ? escapeXml(cell) : linkMarkup(link, cell)) + "</td>";
     }
     body_ += "</tr>\n";
   }

@@ -21,7 +21,9 @@ class HtmlPage {
   void heading(std::string_view heading);
   /// Paragraphs of plain text, split at blank lines.
   void paragraphs(std::string_view text);
-  /// Throws InvalidArgument if a row's cell count differs from the header's (names the caption).
+  /// Cells with a path in `table.links` are links. Throws InvalidArgument if a row's cell count
+  /// differs from the header's, if `links` has another number of rows, or for a link that is not
+  /// a relative path inside the report's folder (names the caption).
   void table(const ReportTable& table, std::string_view css_class = "data");
   /// (name, value) pairs as a table of `pairs_per_row` name/value column pairs, values
   /// left-aligned (they are mixed text and numbers).

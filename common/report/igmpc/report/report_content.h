@@ -13,6 +13,9 @@ struct ReportTable {
   std::string caption{};
   std::vector<std::string> header{};
   std::vector<std::vector<std::string>> rows{};
+  /// Optional links, shaped like `rows`: a non-empty path (relative to the report's folder, as
+  /// ReportLink's) makes its cell a link to that file. Empty: no links.
+  std::vector<std::vector<std::string>> links{};
 };
 
 /// A figure for a report: `svg` is a complete <svg> element (e.g. from lineChartSvg()),
