@@ -37,7 +37,7 @@
 #   --simulator-arg A, --coordinator-arg A, --agent-arg A
 #                        one extra argument for those processes (repeatable)
 #   --log-level L        trace, debug, info (default), warn, error
-#   --quiet              no summary table
+#   --quiet              no summary table (and, in real time, no line per step on stderr)
 # Exit status: 0 when every process finished its mission, 124 on --timeout, 130 on Ctrl-C,
 # otherwise 1.
 set -uo pipefail
@@ -169,6 +169,7 @@ coordinator_prefix=("${core_prefix[@]}")
 
 pids=()
 names=()
+progress_pid=""  # the real-time progress lines' follower
 is_external() {
   local name
   for name in "${external[@]}"; do [ "$name" = "$1" ] && return 0; done
@@ -214,6 +215,13 @@ start_process simulator "${core_prefix[@]}" "$bin/igmpc-simulator" "${common[@]}
 if [ "$kind" = geolocation ] && [ "$coordinator" -eq 1 ]; then
   start_process coordinator "${coordinator_prefix[@]}" "$bin/igmpc-coordinator" "${common[@]}" \
     "${coordinator_args[@]}"
+  # Real time: the coordinator's line per step (step, objective, fallbacks, late plans) on the
+  # terminal as it comes, rather than silence until the end. tail ends with the coordinator.
+  if [ "$mode" = realtime ] && [ "$quiet" -eq 0 ] && ! is_external coordinator; then
+    tail -n +1 -s 0.5 -f --pid="${pids[-1]}" "$out/coordinator.log" 2>/dev/null |
+      grep --line-buffered -E 'coordinator: step [0-9]+ of [0-9]+:' >&2 &
+    progress_pid=$!
+  fi
 fi
 for robot in $robots; do
   start_process "agent-$robot" "${agent_prefix[@]}" "$bin/igmpc-agent" "${common[@]}" \
@@ -255,6 +263,7 @@ while :; do
   sleep 0.2
 done
 trap - INT TERM
+[ -z "$progress_pid" ] || wait "$progress_pid" 2>/dev/null
 fastdds shm clean >/dev/null 2>&1
 
 # Every run directory with a record ends with its figures and report.html (as `igmpc report`;

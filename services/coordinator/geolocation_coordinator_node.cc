@@ -395,6 +395,17 @@ bool GeolocationCoordinatorNode::planAndFuse(int k, std::vector<UavPose>* poses,
                                      budget};
   advance(centre, record, received(next, centre.planner().config()));
   endpoint_.publish(runtime::FusedEstimateSample{next, centre.belief()});
+  bool off_plan = false;
+  for (std::size_t i = 0; i < next_poses.size() && i < planned.controls.size(); ++i) {
+    off_plan = off_plan || next_poses[i].roll != planned.controls[i];
+  }
+  report_.off_plan_steps += off_plan ? 1 : 0;
+  // One line per step on the terminal, in both modes (numbers as run.json holds them).
+  const MissionRecord& so_far = centre.recorder().record();
+  log()->info(
+      "coordinator: step {} of {}: {} = {:.6g}, fallback (off-plan) steps {}, late plans {}", next,
+      config_.steps, so_far.objective_names.back(), so_far.objective_values.back(),
+      report_.off_plan_steps, report_.late_plans);
   report_.loop_wall_seconds.push_back(secondsSince(plans_published));
   report_.steps_done = next;
 
@@ -455,6 +466,7 @@ void writeCoordinatorReport(const CoordinatorReport& report, const std::string& 
   json["steps_fused"] = report.steps_done;
   json["incomplete_fusions"] = report.incomplete_fusions;
   json["late_plans"] = report.late_plans;
+  json["off_plan_steps"] = report.off_plan_steps;
   json["contributions_fused"] = report.contributions_fused;
   json["detections_fused"] = report.detections_fused;
   json["duplicates"] = report.duplicates;

@@ -70,6 +70,10 @@ struct CoordinatorReport : NodeReport {
   int incomplete_fusions = 0;
   /// Real time: plans that took longer than the planning budget.
   int late_plans = 0;
+  /// Steps at which some UAV did not fly the first roll of the coordinator's plan (its agent
+  /// flew its own fallback, or the simulator held the roll of a command it did not get in time).
+  /// A fallback that chose the plan's roll anyway is not counted.
+  int off_plan_steps = 0;
   std::int64_t contributions_fused = 0;
   std::int64_t detections_fused = 0;
   std::int64_t duplicates = 0;  ///< Contributions or detections already fused: ignored.

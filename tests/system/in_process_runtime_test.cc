@@ -2,10 +2,15 @@
 // The distributed runtimes over the in-process transport: the lockstep protocol itself, without
 // Fast DDS, against the in-process mission (runGeolocationMission, runSplamMission).
 #include <gtest/gtest.h>
+#include <spdlog/sinks/ostream_sink.h>
 
 #include <cctype>
 #include <chrono>
 #include <cstdlib>
+#include <memory>
+#include <numeric>
+#include <regex>
+#include <sstream>
 #include <thread>
 
 #include "agents/geolocation_agent_node.h"
@@ -134,6 +139,42 @@ TEST(InProcessRuntime, LockstepGeolocationRecordEqualsInProcessMission) {
   EXPECT_GT(run.coordinator.contributions_fused, 0);
   // Bit for bit: the same arithmetic in the same order, only split across nodes.
   EXPECT_EQ(runRecordToJson(run.record, false), runRecordToJson(expected, false));
+}
+
+TEST(InProcessRuntime, CoordinatorLogsOneLineAStepWithTheRecordsObjective) {
+  const GeolocationMissionConfig config = paperGeolocation(12);
+  // Everything logged at info and above while the mission runs, into `logged`.
+  std::ostringstream logged;
+  const auto sink = std::make_shared<spdlog::sinks::ostream_sink_mt>(logged);
+  const spdlog::level::level_enum level = log()->level();
+  log()->set_level(spdlog::level::info);
+  log()->sinks().push_back(sink);
+  const GeolocationRun run = runDistributed(config, true);
+  log()->sinks().pop_back();
+  log()->set_level(level);
+  ASSERT_TRUE(run.coordinator.completed);
+
+  static const std::regex line(
+      "coordinator: step ([0-9]+) of 12: (\\S+) = (\\S+), fallback \\(off-plan\\) steps "
+      "([0-9]+), late plans ([0-9]+)");
+  const std::string text = logged.str();
+  std::vector<int> steps;
+  for (auto match = std::sregex_iterator(text.begin(), text.end(), line);
+       match != std::sregex_iterator(); ++match) {
+    const int step = std::stoi((*match)[1]);
+    steps.push_back(step);
+    ASSERT_LE(step, run.record.steps);
+    const std::size_t k = static_cast<std::size_t>(step);
+    // The objective of the belief after the step's update, as run.json holds it.
+    EXPECT_EQ((*match)[2], run.record.objective_names[k]) << step;
+    EXPECT_EQ((*match)[3], fmt::format("{:.6g}", run.record.objective_values[k])) << step;
+    EXPECT_EQ((*match)[4], "0") << step;  // lockstep: every UAV flew the plan
+    EXPECT_EQ((*match)[5], "0") << step;
+  }
+  std::vector<int> expected(12);
+  std::iota(expected.begin(), expected.end(), 1);
+  EXPECT_EQ(steps, expected) << text;
+  EXPECT_EQ(run.coordinator.off_plan_steps, 0);
 }
 
 TEST(InProcessRuntime, DuplicatedContributionsAreFusedOnce) {

@@ -108,6 +108,15 @@ TEST(DistributedRealTime, MissionCompletesWithLateStepCounters) {
   EXPECT_TRUE(simulator.contains("late_steps"));
   EXPECT_TRUE(readJson(dir + "/coordinator.json").contains("late_plans"));
   EXPECT_EQ(readJson(dir + "/run.json")["steps"].get<int>(), 4);
+  // The terminal (launch.log) showed the coordinator's line of every step as it came.
+  const std::string terminal = launchLog(dir);
+  for (int step = 1; step <= 4; ++step) {
+    EXPECT_NE(terminal.find("coordinator: step " + std::to_string(step) + " of 4: "),
+              std::string::npos)
+        << step << "\n"
+        << terminal;
+  }
+  EXPECT_NE(terminal.find("fallback (off-plan) steps"), std::string::npos) << terminal;
 }
 
 TEST(FaultInjection, BadContributionsAreCountedAndNotFused) {

@@ -66,6 +66,9 @@ class GeolocationRecorder {
   /// intermediateZoneSteps(the mission's steps) (MissionRecord::intermediate_zones).
   void recordZones(int step, const SafeRegion& region);
 
+  /// The record so far (per-step lists up to the last step recorded), e.g. for a progress line.
+  const MissionRecord& record() const { return record_; }
+
   /// Final matrices, final objective and zones; the recorder should not be used afterwards.
   MissionRecord finish(const GeolocationBelief& belief, const SafeRegion& final_region);
 
