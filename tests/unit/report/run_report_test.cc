@@ -51,6 +51,20 @@ TEST(RunReport, PageIsSelfContainedWellFormedAndHasTheFiguresAndTables) {
   }
 }
 
+TEST(RunReport, TopViewCaptionNamesTheArcsTheStepTicksAndTheIntermediateZones) {
+  const std::string html = runReportHtml(report::testing::geolocationRecord());
+  EXPECT_NE(html.find("Paths seen from above, each step the arc the UAV flew, ticked and "
+                      "numbered every 10 steps."),
+            std::string::npos)
+      << html;
+  EXPECT_NE(html.find("lighter dotted circles the zones at the steps the legend names"),
+            std::string::npos);
+  const std::string splam = runReportHtml(report::testing::splamRecord());
+  EXPECT_NE(splam.find("Paths seen from above, ticked and numbered every 50 steps."),
+            std::string::npos);
+  EXPECT_EQ(splam.find("lighter dotted"), std::string::npos);
+}
+
 TEST(RunReport, FigureIdsAreUniqueOnThePage) {
   const std::string html = runReportHtml(report::testing::splamRecord(), someExtras());
   std::set<std::string> ids;

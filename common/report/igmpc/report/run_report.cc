@@ -177,10 +177,19 @@ std::string runReportHtml(const MissionRecord& record, const ReportExtras& extra
   page.heading("Summary");
   page.parameters(summaryRows(record), "", 2);
   page.heading("Top view");
-  page.figure({std::string("Paths seen from above. Crosses are true ") +
-                   (record.mission == "geolocation" ? "targets" : "features") +
+  const bool geolocation = record.mission == "geolocation";
+  page.figure({std::string("Paths seen from above") +
+                   (geolocation ? ", each step the arc the UAV flew" : "") +
+                   (record.steps >= 2 && !record.robots.empty()
+                        ? ", ticked and numbered every " +
+                              std::to_string(report::pathStepTickInterval(record.steps)) + " steps"
+                        : std::string()) +
+                   ". Crosses are true " + (geolocation ? "targets" : "features") +
                    ", dots final estimates with their 95% horizontal uncertainty ellipses; "
-                   "dashed circles are the initial no-go zones, solid circles the final ones." +
+                   "dashed circles are the initial no-go zones, solid circles the final ones" +
+                   (record.intermediate_zones.empty()
+                        ? std::string(".")
+                        : ", lighter dotted circles the zones at the steps the legend names.") +
                    (record.mission == "splam" ? " Dashed paths are the filter's estimates." : ""),
                pathFigureSvg(record)});
   page.heading("Objective");
