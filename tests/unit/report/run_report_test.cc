@@ -51,6 +51,20 @@ TEST(RunReport, PageIsSelfContainedWellFormedAndHasTheFiguresAndTables) {
   }
 }
 
+TEST(RunReport, TopViewCaptionNamesTheArcsTheStepTicksAndTheIntermediateZones) {
+  const std::string html = runReportHtml(report::testing::geolocationRecord());
+  EXPECT_NE(html.find("Paths seen from above, each step the arc the UAV flew, ticked and "
+                      "numbered every 10 steps."),
+            std::string::npos)
+      << html;
+  EXPECT_NE(html.find("lighter dotted circles the zones at the steps the legend names"),
+            std::string::npos);
+  const std::string splam = runReportHtml(report::testing::splamRecord());
+  EXPECT_NE(splam.find("Paths seen from above, ticked and numbered every 50 steps."),
+            std::string::npos);
+  EXPECT_EQ(splam.find("lighter dotted"), std::string::npos);
+}
+
 TEST(RunReport, FigureIdsAreUniqueOnThePage) {
   const std::string html = runReportHtml(report::testing::splamRecord(), someExtras());
   std::set<std::string> ids;
@@ -122,6 +136,27 @@ TEST(ExperimentReport, LinksTheFilesBesideItAndRefusesPathsOutOfItsFolder) {
     EXPECT_THROW(experimentReportHtml("t", {}, {}, {}, {{"x", outside}}), InvalidArgument)
         << outside;
   }
+}
+
+TEST(ExperimentReport, TableCellsWithAPathAreLinksAndBadLinksAreRefused) {
+  ReportTable index{"Every trial",
+                    {"variant", "trial 0"},
+                    {{"N = 2", "paths"}, {"N = 3", "-"}},
+                    {{"", "trials/paths-mpc-N2-trial0.svg"}, {}}};
+  const std::string html = experimentReportHtml("Table 2", {}, {index}, {});
+  EXPECT_EQ(report::testing::xmlWellFormednessError(html), "");
+  EXPECT_NE(html.find("<td><a href=\"trials/paths-mpc-N2-trial0.svg\">paths</a></td>"),
+            std::string::npos)
+      << html;
+  EXPECT_EQ(countOccurrences(html, "<a href="), 1);  // cells without a path stay text
+  for (const char* outside : {"/etc/passwd", "javascript:alert(1)", "../secret"}) {
+    ReportTable bad = index;
+    bad.links[0][1] = outside;
+    EXPECT_THROW(experimentReportHtml("t", {}, {bad}, {}), InvalidArgument) << outside;
+  }
+  ReportTable ragged = index;
+  ragged.links.pop_back();  // links for one row of two
+  EXPECT_THROW(experimentReportHtml("t", {}, {ragged}, {}), InvalidArgument);
 }
 
 class TextFileTest : public ::testing::Test {
