@@ -14,14 +14,6 @@ set(IGMPC_DDS_GENERATED
   ${IGMPC_DDS_GENERATED_DIR}/igmpc.cxx
   ${IGMPC_DDS_GENERATED_DIR}/igmpcPubSubTypes.h
   ${IGMPC_DDS_GENERATED_DIR}/igmpcPubSubTypes.cxx)
-# The type descriptions generic DDS tools decode our samples with (registered once per process by
-# FastDdsTransport, announced by every writer), generated apart: with -typeobject fastddsgen 2.3
-# also makes every sample's constructor register every description again, which doubled the
-# step time of an 8-UAV mission (docs/runtime.md); only igmpcTypeObject.cxx is used from there.
-set(IGMPC_DDS_TYPE_OBJECT_DIR ${IGMPC_DDS_GENERATED_DIR}/typeobject)
-set(IGMPC_DDS_TYPE_OBJECTS
-  ${IGMPC_DDS_TYPE_OBJECT_DIR}/igmpcTypeObject.h
-  ${IGMPC_DDS_TYPE_OBJECT_DIR}/igmpcTypeObject.cxx)
 # -replace: without it fastddsgen silently keeps stale files and exits 0.
 add_custom_command(
   OUTPUT ${IGMPC_DDS_GENERATED}
@@ -31,21 +23,11 @@ add_custom_command(
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   COMMENT "fastddsgen idl/igmpc.idl"
   VERBATIM)
-add_custom_command(
-  OUTPUT ${IGMPC_DDS_TYPE_OBJECTS}
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${IGMPC_DDS_TYPE_OBJECT_DIR}
-  COMMAND ${FASTDDSGEN} -replace -typeobject -d ${IGMPC_DDS_TYPE_OBJECT_DIR} ${IGMPC_IDL}
-          > fastddsgen-typeobject.log
-  DEPENDS ${IGMPC_IDL}
-  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-  COMMENT "fastddsgen -typeobject idl/igmpc.idl"
-  VERBATIM)
 
 # Generated code is not ours to fix: compiled without igmpc_warnings (so without -Werror).
 add_library(igmpc_dds_types STATIC
   ${IGMPC_DDS_GENERATED_DIR}/igmpc.cxx
-  ${IGMPC_DDS_GENERATED_DIR}/igmpcPubSubTypes.cxx
-  ${IGMPC_DDS_TYPE_OBJECT_DIR}/igmpcTypeObject.cxx)
+  ${IGMPC_DDS_GENERATED_DIR}/igmpcPubSubTypes.cxx)
 set_target_properties(igmpc_dds_types PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(igmpc_dds_types PUBLIC $<BUILD_INTERFACE:${IGMPC_DDS_GENERATED_DIR}>)
 target_link_libraries(igmpc_dds_types PUBLIC fastrtps fastcdr)
@@ -62,7 +44,6 @@ add_library(igmpc_dds
   igmpc/dds/fastdds_transport.cc
   igmpc/dds/msg_conversions.cc
   igmpc/dds/robot_content_filter.cc
-  igmpc/dds/wire_type_objects.cc
   ${CMAKE_CURRENT_BINARY_DIR}/default_profiles.cc
 )
 add_library(igmpc::dds ALIAS igmpc_dds)
@@ -70,8 +51,6 @@ add_library(igmpc::dds ALIAS igmpc_dds)
 # namespace and are members of FastDdsTransport::Impl, which GCC reports (-Wsubobject-linkage)
 # once the file is included into a unity source.
 set_source_files_properties(igmpc/dds/fastdds_transport.cc PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
-# The generated type objects' operators clash with Eigen's in one translation unit.
-set_source_files_properties(igmpc/dds/wire_type_objects.cc PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_include_directories(igmpc_dds PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 # Fast DDS and the generated types stay PRIVATE: no other target can include them.
 target_link_libraries(igmpc_dds

@@ -21,20 +21,13 @@ add_executable(igmpc_runtime_tests
   node_lifecycle_test.cc
   step_journal_test.cc
 )
-target_compile_definitions(igmpc_runtime_tests PRIVATE IGMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                           IGMPC_DYNAMIC_TYPE_PROBE="$<TARGET_FILE:igmpc_dynamic_type_probe>")
+target_compile_definitions(igmpc_runtime_tests PRIVATE IGMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(igmpc_runtime_tests PRIVATE
   igmpc_simulator_node igmpc_agent_node igmpc_coordinator_node igmpc::dds igmpc_fault_injection
   igmpc::scenario
   igmpc_test_domain GTest::gtest_main igmpc_warnings)
 gtest_discover_tests(igmpc_runtime_tests DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS runtime TIMEOUT 300)
-
-# Test tool: a participant without igmpc's types that decodes a topic's samples through the type
-# discovery announces, as generic DDS tools do (links Fast DDS only).
-add_executable(igmpc_dynamic_type_probe dynamic_type_probe.cc)
-target_link_libraries(igmpc_dynamic_type_probe PRIVATE fastrtps igmpc_warnings)
-add_dependencies(igmpc_runtime_tests igmpc_dynamic_type_probe)
 
 # Test tool: publishes malformed contributions on the real topic (links only the adapter).
 add_executable(igmpc-fault-injector fault_injector_main.cc)

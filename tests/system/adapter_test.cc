@@ -4,9 +4,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <atomic>
 #include <chrono>
-#include <cstdio>
 #include <limits>
 #include <mutex>
 #include <set>
@@ -606,37 +604,6 @@ TEST(FastDdsTransport, ARobotFilterDeliversOnlyThatRobotsSamples) {
   EXPECT_EQ(std::get<CommandSample>(local_own.samples().front()).robot, RobotId(2));
   EXPECT_THROW(local.subscribe(Topic::kFusedEstimate, onlyRobot(RobotId(0)), local_all.handler()),
                InvalidArgument);
-}
-
-// Generic DDS tools (Fast DDS Monitor, record and replay, dynamic-type subscribers) decode
-// samples from the type object every writer announces (fastddsgen -typeobject): a process built
-// without igmpc's types reads a plan of ours with the values it was sent.
-TEST(GenericTools, AParticipantWithoutOurTypesDecodesOurSamples) {
-  FastDdsTransport transport(loopbackOptions());
-  transport.advertise(Topic::kPlan);
-  std::atomic<bool> done{false};
-  std::thread publisher([&] {
-    while (!done) {
-      transport.publish(PlanSample{RobotId(1), 3, {0.25}});
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    }
-  });
-  const std::string command = std::string(IGMPC_DYNAMIC_TYPE_PROBE) + " " +
-                              std::to_string(test::testDomain()) +
-                              " igmpc/geolocation/plan 20 2>&1";
-  std::string output;
-  int status = -1;
-  if (FILE* probe = popen(command.c_str(), "r")) {
-    char line[256];
-    while (std::fgets(line, sizeof line, probe) != nullptr) output += line;
-    status = pclose(probe);
-  }
-  done = true;
-  publisher.join();
-  EXPECT_EQ(status, 0) << output;
-  EXPECT_NE(output.find("type = igmpc::msg::Plan"), std::string::npos) << output;
-  EXPECT_NE(output.find("robot = 1\n"), std::string::npos) << output;
-  EXPECT_NE(output.find("step = 3\n"), std::string::npos) << output;
 }
 
 TEST(FastDdsTransport, RejoinedParticipantKeepsItsWritersAndSubscriptions) {

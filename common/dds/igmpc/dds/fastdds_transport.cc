@@ -37,7 +37,6 @@
 #include "igmpc/dds/fastdds_factory.h"
 #include "igmpc/dds/msg_conversions.h"
 #include "igmpc/dds/robot_content_filter.h"
-#include "igmpc/dds/wire_type_objects.h"
 #include "igmpc/dds/wire_types.h"
 #include "igmpc/logging.h"
 #include "igmpc/report/text_escaping.h"
@@ -496,7 +495,6 @@ struct FastDdsTransport::Impl {
 
 FastDdsTransport::FastDdsTransport(const FastDdsOptions& options)
     : impl_(std::make_unique<Impl>()) {
-  registerWireTypeObjects();  // before any topic: generic DDS tools learn the types from them
   if (const std::string error = options.validate(); !error.empty()) {
     throw InvalidArgument("FastDdsOptions: " + error);
   }

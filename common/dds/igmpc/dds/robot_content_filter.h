@@ -16,8 +16,8 @@ namespace igmpc::dds {
 /// whose first member is `long robot` (idl/igmpc.idl: poses, camera observations,
 /// contributions, detections, step reports, plans, commands, the SPLAM topics). It reads those
 /// four bytes of the serialised sample, so a writer evaluates it for each matched reader without
-/// deserialising anything (Fast DDS's SQL filter, DDSSQL, needs the type objects and builds a
-/// dynamic sample per evaluation).
+/// deserialising anything (Fast DDS's SQL filter, DDSSQL, needs type objects, which igmpc does
+/// not generate: docs/runtime.md, "Generic DDS tools and type objects").
 inline constexpr const char* kRobotFilterClass = "IGMPC_ROBOT";
 
 /// The robot of a serialised sample of such a type: the 32-bit integer after the 4-byte CDR
