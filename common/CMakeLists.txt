@@ -61,6 +61,7 @@ endif()
 #                    peers, heartbeats, rejoin, stop signal, step mode, journals, node reports.
 #   igmpc::dds       the Fast DDS adapter (generated types, conversions, the Fast DDS transport).
 #   igmpc::runtime_cli  the command-line flags every runtime process shares.
+#   igmpc::viewer    the mission as a read-only observer sees it: view, replay, JSON, Foxglove.
 # Each folder common/NAME holds one target whose headers are common/NAME/igmpc/...; a target
 # exports only its own folder, so a file sees only the headers of the targets it links.
 # Each optional layer is built when its part is on (cmake/igmpc_parts.cmake).
@@ -76,6 +77,7 @@ endif()
 if(IGMPC_BUILD_RUNTIME)
   add_subdirectory(runtime)
   add_subdirectory(dds)
+  add_subdirectory(viewer)
   if(IGMPC_BUILD_SCENARIO)
     add_subdirectory(runtime_cli)
   endif()

@@ -18,8 +18,8 @@ add_subdirectory(unit/planning)
 # libraries, which keep the build type's flags, and -O0 halves their compile time (measured:
 # information_filter_test.cc 41 s -> 18 s sanitized, fault_test.cc 16 s -> 8 s Release).
 add_compile_options(-O0)
-foreach(area unit/core unit/scenario unit/experiments unit/bench unit/refine unit/report integration
-             system)
+foreach(area unit/core unit/scenario unit/experiments unit/bench unit/refine unit/report unit/viewer
+             integration system)
   add_subdirectory(${area})
 endforeach()
 
@@ -29,6 +29,7 @@ endforeach()
 add_custom_target(igmpc_in_process_tests)
 foreach(target igmpc_core_tests igmpc_planning_tests igmpc_refine_tests igmpc_report_tests
                igmpc_scenario_tests igmpc_experiments_tests igmpc_bench_tests igmpc_runtime_tests
+               igmpc_viewer_tests
                scenario_loader_fuzzer dds_sample_fuzzer
                igmpc_scenario_fuzz_seeds igmpc_dds_fuzz_seeds)
   if(TARGET ${target})

@@ -29,6 +29,7 @@ rules=(
   "runtime|$core report"
   "dds|$core runtime report"
   "runtime_cli|$core runtime dds report scenario build_info"
+  "viewer|$core runtime"
 )
 # Known exceptions ("folder/file:included folder"), each with its reason. None today.
 exceptions=()
