@@ -22,6 +22,8 @@ option(IGMPC_BUILD_SCENARIO
 option(IGMPC_BUILD_REFINER "igmpc::refine (Ipopt): continuous refinement of plans" ON)
 option(IGMPC_BUILD_RUNTIME
        "igmpc::dds and igmpc::runtime (Fast DDS, fastddsgen): the fleet's processes" ON)
+option(IGMPC_BUILD_VIEWER
+       "igmpc-viewer (Boost.Beast, header-only): the live web and Foxglove view of a fleet" ON)
 option(IGMPC_BUILD_TESTS "Build the test suite (needs every part and GoogleTest)" ON)
 option(IGMPC_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)
 option(IGMPC_REQUIRE_ALL_PARTS "Fail the configure if a part would be off for a missing dependency"

@@ -121,7 +121,7 @@ if(TARGET igmpc_dds)
 endif()
 
 # --- binaries, shipped data, documents -----------------------------------------------------------
-foreach(binary igmpc igmpc-simulator igmpc-agent igmpc-coordinator)
+foreach(binary igmpc igmpc-simulator igmpc-agent igmpc-coordinator igmpc-viewer)
   if(TARGET ${binary})
     install(TARGETS ${binary} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT applications)
   endif()

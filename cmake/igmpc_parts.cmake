@@ -14,6 +14,7 @@
 #                            nlohmann_json, CLI11, spdlog, the scenario    igmpc::dds, igmpc::nodes,
 #                                                                          igmpc-simulator, -agent,
 #                                                                          -coordinator
+#   IGMPC_BUILD_VIEWER       the runtime part, Boost.Beast (headers)       igmpc-viewer
 #   IGMPC_BUILD_TESTS        every part above, GoogleTest                  tests/
 #   IGMPC_BUILD_BENCH        the scenario part, Google Benchmark           bench/
 
@@ -99,10 +100,21 @@ if(IGMPC_BUILD_RUNTIME)
   endif()
 endif()
 
+if(IGMPC_BUILD_VIEWER)
+  # Header-only: Boost.Beast and Boost.Asio (Debian: libboost-dev).
+  find_package(Boost 1.74 QUIET)
+  set(runtime_part_FOUND ${IGMPC_BUILD_RUNTIME})
+  igmpc_missing(missing Boost runtime_part)
+  if(missing)
+    string(REPLACE "runtime_part" "the runtime part (IGMPC_BUILD_RUNTIME)" missing "${missing}")
+    igmpc_part_off(IGMPC_BUILD_VIEWER "not found: ${missing} (Debian: libboost-dev)")
+  endif()
+endif()
+
 if(IGMPC_BUILD_TESTS)
   find_package(GTest QUIET)
   set(missing "")
-  foreach(part SCENARIO REFINER RUNTIME)
+  foreach(part SCENARIO REFINER RUNTIME VIEWER)
     if(NOT IGMPC_BUILD_${part})
       list(APPEND missing IGMPC_BUILD_${part})
     endif()

@@ -17,6 +17,7 @@ PACKAGES=(
   chromium libxml2-utils doxygen
   iproute2 procps
   docker-compose nlohmann-json3-dev nftables openssl
+  libboost-dev nodejs
   clang libclang-rt-14-dev
 )
 
@@ -26,6 +27,9 @@ for package in "${PACKAGES[@]}"; do
     missing+=("$package")
   fi
 done
+# The viewer's Foxglove test runs the npm client (tests/viewer): Debian's npm, unless the nodejs
+# installed brings its own (NodeSource's does; Debian's npm would conflict with it).
+command -v npm >/dev/null 2>&1 || missing+=(npm)
 [ ${#missing[@]} -eq 0 ] && exit 0
 
 if [ "$(id -u)" -ne 0 ]; then

@@ -1,0 +1,22 @@
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+
+#include "igmpc/mission/geolocation_mission.h"
+#include "igmpc/runtime/transport.h"
+#include "services/viewer/viewer_server.h"
+
+namespace igmpc::viewer {
+
+struct LiveViewerOptions {
+  /// End once the simulator's clock says the mission finished and its last step is published
+  /// (tests, launch-local.sh); otherwise serve until SIGINT or SIGTERM.
+  bool exit_when_finished = false;
+};
+
+/// Watches the mission `config` on `transport` read-only (ViewerSubscription) and serves its
+/// view through `server` until a stop signal (or the end, with exit_when_finished). Returns the
+/// exit code: 0.
+int runLiveViewer(const GeolocationMissionConfig& config, runtime::Transport& transport,
+                  ViewerServer& server, const LiveViewerOptions& options);
+
+}  // namespace igmpc::viewer
