@@ -36,6 +36,11 @@
 #   --agent-netns NS     run the agents inside network namespace NS
 #   --simulator-arg A, --coordinator-arg A, --agent-arg A
 #                        one extra argument for those processes (repeatable)
+#   --view               geolocation: also start igmpc-viewer (read-only: the live web page and
+#                        Foxglove on one port, docs/viewer.md) and print its URL; the simulator
+#                        then waits 1 s (--start-delay) so the viewer hears the first step. The
+#                        viewer ends with the mission
+#   --view-port P        the viewer's TCP port (default 8765)
 #   --log-level L        trace, debug, info (default), warn, error
 #   --quiet              no summary table (and, in real time, no line per step on stderr)
 # Exit status: 0 when every process finished its mission, 124 on --timeout, 130 on Ctrl-C,
@@ -69,6 +74,9 @@ simulator_args=()
 coordinator_args=()
 agent_args=()
 external=()
+view=0
+view_port=8765
+viewer_pid=""
 
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -92,6 +100,8 @@ while [ $# -gt 0 ]; do
     --simulator-arg) simulator_args+=("$2"); shift 2 ;;
     --coordinator-arg) coordinator_args+=("$2"); shift 2 ;;
     --agent-arg) agent_args+=("$2"); shift 2 ;;
+    --view) view=1; shift ;;
+    --view-port) view_port="$2"; shift 2 ;;
     --log-level) log_level="$2"; shift 2 ;;
     --quiet) quiet=1; shift ;;
     -*) echo "launch-local: unknown flag $1 (see --help)" >&2; exit 2 ;;
@@ -191,7 +201,7 @@ stop_all() {  # SIGTERM to everything still running, SIGKILL after 10 s, then cl
   local signal_status=$1
   stopping=1
   trap '' INT TERM
-  for pid in "${pids[@]}"; do kill -TERM "$pid" 2>/dev/null; done
+  for pid in "${pids[@]}" $viewer_pid; do kill -TERM "$pid" 2>/dev/null; done
   local waited=0
   while [ $waited -lt 100 ]; do
     local alive=0
@@ -199,7 +209,7 @@ stop_all() {  # SIGTERM to everything still running, SIGKILL after 10 s, then cl
     [ $alive -eq 0 ] && break
     sleep 0.1; waited=$((waited + 1))
   done
-  for pid in "${pids[@]}"; do kill -KILL "$pid" 2>/dev/null; done
+  for pid in "${pids[@]}" $viewer_pid; do kill -KILL "$pid" 2>/dev/null; done
   wait 2>/dev/null
   fastdds shm clean >/dev/null 2>&1
   echo "launch-local: stopped; logs in $out" >&2
@@ -210,6 +220,28 @@ trap 'stop_all 143' TERM
 
 coordinator_flags=()
 [ "$coordinator" -eq 1 ] || coordinator_flags=(--no-coordinator)
+if [ "$view" -eq 1 ]; then
+  if [ "$kind" != geolocation ]; then
+    echo "launch-local: --view shows geolocation missions only; $name is $kind" >&2
+    exit 2
+  fi
+  [ -x "$bin/igmpc-viewer" ] || { echo "launch-local: $bin/igmpc-viewer missing: build first" >&2; exit 2; }
+  "${core_prefix[@]}" "$bin/igmpc-viewer" "${common[@]}" --port "$view_port" --exit-when-done \
+    >"$out/viewer.log" 2>&1 &
+  viewer_pid=$!
+  url=""
+  for _ in $(seq 1 100); do  # its first line, once it listens
+    url=$(grep -o -m 1 'http://[^ ]*' "$out/viewer.log" 2>/dev/null) && break
+    kill -0 "$viewer_pid" 2>/dev/null || break
+    sleep 0.1
+  done
+  if [ -z "$url" ]; then
+    echo "launch-local: the viewer did not start (see $out/viewer.log)" >&2
+    stop_all 1
+  fi
+  echo "launch-local: viewer at $url" >&2
+  simulator_args=(--start-delay 1 "${simulator_args[@]}")
+fi
 start_process simulator "${core_prefix[@]}" "$bin/igmpc-simulator" "${common[@]}" \
   "${coordinator_flags[@]}" "${simulator_args[@]}"
 if [ "$kind" = geolocation ] && [ "$coordinator" -eq 1 ]; then
@@ -264,6 +296,11 @@ while :; do
 done
 trap - INT TERM
 [ -z "$progress_pid" ] || wait "$progress_pid" 2>/dev/null
+if [ -n "$viewer_pid" ]; then  # it ends by itself after the last step; not if the mission failed
+  for _ in $(seq 1 30); do kill -0 "$viewer_pid" 2>/dev/null || break; sleep 0.1; done
+  kill -TERM "$viewer_pid" 2>/dev/null
+  wait "$viewer_pid" 2>/dev/null
+fi
 fastdds shm clean >/dev/null 2>&1
 
 # Every run directory with a record ends with its figures and report.html (as `igmpc report`;
