@@ -18,6 +18,8 @@ add_subdirectory(unit/planning)
 # libraries, which keep the build type's flags, and -O0 halves their compile time (measured:
 # information_filter_test.cc 41 s -> 18 s sanitized, fault_test.cc 16 s -> 8 s Release).
 add_compile_options(-O0)
+# The viewer's npm Foxglove client (before system/, whose viewer tests run it).
+add_subdirectory(viewer)
 foreach(area unit/core unit/scenario unit/experiments unit/bench unit/refine unit/report unit/viewer
              integration system)
   add_subdirectory(${area})

@@ -80,3 +80,13 @@ igmpc_process_tests(igmpc_fault_tests fault SOURCES fault_test.cc datagram_fault
          Faults.PartitionedAgentFliesItsFallbackAndItsContributionsAreFusedAfterHealing
          Faults.AgentRestartSoakLeavesSharedMemoryAndMemoryFlat)
 igmpc_process_tests(igmpc_security_tests security SOURCES security_test.cc)
+
+# igmpc-viewer attached to real missions: the npm Foxglove client (tests/viewer) receives every
+# step of a lockstep run, which equals the run without a viewer; headless Chromium watches the
+# page of a real-time launch-local.sh --view advance. Label "system".
+if(TARGET igmpc-viewer AND TARGET igmpc_viewer_foxglove_client)
+  igmpc_process_tests(igmpc_viewer_system_tests system SOURCES viewer_test.cc)
+  add_dependencies(igmpc_viewer_system_tests igmpc-viewer igmpc_viewer_foxglove_client)
+  target_compile_definitions(igmpc_viewer_system_tests PRIVATE
+    IGMPC_NODE="${IGMPC_NODE}" IGMPC_VIEWER_FOXGLOVE_CLIENT="${IGMPC_VIEWER_FOXGLOVE_CLIENT}")
+endif()
