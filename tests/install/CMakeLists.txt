@@ -37,7 +37,7 @@ add_test(NAME Version.EveryBinaryAndScriptPrintsVersionCommitTreeAndBuildType
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/version_test.sh ${PROJECT_SOURCE_DIR}
                  ${PROJECT_VERSION} "${CMAKE_BUILD_TYPE}" $<TARGET_FILE:igmpc>
                  $<TARGET_FILE:igmpc-simulator> $<TARGET_FILE:igmpc-agent>
-                 $<TARGET_FILE:igmpc-coordinator>)
+                 $<TARGET_FILE:igmpc-coordinator> $<TARGET_FILE:igmpc-viewer>)
 set_tests_properties(Version.EveryBinaryAndScriptPrintsVersionCommitTreeAndBuildType PROPERTIES
                      TIMEOUT 60)
 

@@ -37,6 +37,9 @@ expect 2 "--robot is required" "$bin/igmpc-agent" "$scenario"
 expect 2 "scenario is required" "$bin/igmpc-simulator"
 expect 2 "--no-such-flag" "$bin/igmpc-coordinator" "$scenario" --no-such-flag
 expect 0 "--robot" "$bin/igmpc-agent" --help
+expect 2 "give the mission's SCENARIO file, or --replay run.json" "$bin/igmpc-viewer"
+expect 2 "--replay: File does not exist" "$bin/igmpc-viewer" --replay /no/such/run.json
+expect 0 "--speed" "$bin/igmpc-viewer" --help
 # The fault-injection flags are not part of the everyday --help; --help-faults shows them.
 for process in igmpc-agent igmpc-coordinator igmpc-simulator; do
   expect 0 "--help-faults" "$bin/$process" --help
