@@ -34,8 +34,10 @@ int main(int argc, char** argv) {
                  "Replay: steps per step length (1: the mission's pace, 10: ten times faster)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  app.add_option("--wait-for-client", replay_options.wait_for_client_seconds,
-                 "Replay: wait up to this long for a first client before the first step [s]")
+  app.add_option(
+         "--wait-for-client", replay_options.wait_for_client_seconds,
+         "Replay: wait up to this long for a first page or subscribed Foxglove client before "
+         "the first step [s]")
       ->check(CLI::NonNegativeNumber);
   bool exit_when_done = false;
   app.add_flag("--exit-when-done", exit_when_done,

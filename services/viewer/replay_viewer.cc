@@ -25,7 +25,7 @@ int runReplayViewer(const RunReplay& replay, ViewerServer& server,
   MissionView view(replay.layout());
   ViewPublisher publisher(view, server);
   const Clock::time_point wait_end = Clock::now() + durationOf(options.wait_for_client_seconds);
-  while (server.clients() == 0 && Clock::now() < wait_end && !runtime::stopRequested()) {
+  while (server.listeners() == 0 && Clock::now() < wait_end && !runtime::stopRequested()) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
   log()->info("viewer: replaying {} ({} steps) at {}x", replay.layout().scenario,

@@ -34,6 +34,7 @@ struct Hub {
   Message snapshot = std::make_shared<const std::string>("{\"type\":\"waiting\"}");
   std::set<std::shared_ptr<WebSocketSession>> sessions;
   std::atomic<int> clients{0};
+  std::atomic<int> listeners{0};  // pages, and Foxglove clients with a subscription
 };
 
 /// One WebSocket client: a page (updates of the snapshot) or a Foxglove client.
@@ -72,6 +73,7 @@ class WebSocketSession : public std::enable_shared_from_this<WebSocketSession> {
     if (closed_) return;
     closed_ = true;
     if (hub_.sessions.erase(shared_from_this()) > 0) --hub_.clients;
+    setListening(false);
     beast::error_code ignored;
     beast::get_lowest_layer(ws_).socket().close(ignored);
   }
@@ -95,8 +97,15 @@ class WebSocketSession : public std::enable_shared_from_this<WebSocketSession> {
       send(std::make_shared<const std::string>(foxgloveAdvertise()), false);
     } else {
       send(hub_.snapshot, false);
+      setListening(true);
     }
     read();
+  }
+
+  void setListening(bool listening) {
+    if (listening == listening_) return;
+    listening_ = listening;
+    hub_.listeners += listening ? 1 : -1;
   }
 
   void read() {
@@ -116,6 +125,7 @@ class WebSocketSession : public std::enable_shared_from_this<WebSocketSession> {
         log()->warn("viewer: {}", reply);
         send(std::make_shared<const std::string>(foxgloveStatus(1, reply)), false);
       }
+      setListening(subscriptions_.size() > 0);
     }
     buffer_.consume(buffer_.size());
     read();
@@ -143,6 +153,7 @@ class WebSocketSession : public std::enable_shared_from_this<WebSocketSession> {
   std::deque<Queued> queue_;
   FoxgloveSubscriptions subscriptions_;
   bool closed_ = false;
+  bool listening_ = false;
 };
 
 /// One HTTP request: a page file, the snapshot, or the upgrade to a WebSocket session.
@@ -283,5 +294,7 @@ void ViewerServer::publishFoxglove(FoxgloveChannel channel, std::string payload,
 }
 
 int ViewerServer::clients() const { return impl_->hub.clients.load(); }
+
+int ViewerServer::listeners() const { return impl_->hub.listeners.load(); }
 
 }  // namespace igmpc::viewer

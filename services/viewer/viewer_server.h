@@ -43,6 +43,8 @@ class ViewerServer {
   void publishFoxglove(FoxgloveChannel channel, std::string payload, std::uint64_t timestamp_ns);
   /// Pages and Foxglove clients connected now.
   int clients() const;
+  /// Of those, the ones that receive updates: pages, and Foxglove clients with a subscription.
+  int listeners() const;
 
  private:
   struct Impl;

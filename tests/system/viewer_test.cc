@@ -84,6 +84,29 @@ TEST(Viewer, FoxgloveClientReceivesEveryStepOfALockstepRunThatEqualsTheRunWithou
   expectSameRun(in_process, distributed);
 }
 
+TEST(Viewer, ReplayOfARunJsonServesEveryStepAtTheGivenSpeed) {
+  const std::string dir = freshRunDir("viewer-replay");
+  ASSERT_EQ(runInProcess(scenario("geolocation_paper"), dir, "--steps 20"), 0);
+  const std::string port = std::to_string(viewerPort());
+  // 20 steps of 1.5 s at 10x: 3 s from the first listener's subscription on.
+  ChildProcess viewer(binDir() + "/igmpc-viewer --replay " + dir + "/run.json --speed 10 --port " +
+                          port + " --wait-for-client 60 --exit-when-done",
+                      dir + "/viewer.log");
+  ASSERT_TRUE(waitUntil([&] { return logContains(dir + "/viewer.log", "http://"); },
+                        std::chrono::seconds(20)))
+      << readText(dir + "/viewer.log");
+  const auto start = std::chrono::steady_clock::now();
+  ChildProcess client(std::string(IGMPC_NODE) + " " + IGMPC_VIEWER_FOXGLOVE_CLIENT +
+                          " ws://127.0.0.1:" + port + " 20 2 60",
+                      dir + "/foxglove-client.log");
+  EXPECT_EQ(client.wait(std::chrono::seconds(60)), 0) << readText(dir + "/foxglove-client.log");
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_GE(seconds, 2.9) << "faster than 10x";
+  EXPECT_LT(seconds, 20.0) << "far slower than 10x";
+  EXPECT_EQ(viewer.wait(std::chrono::seconds(30)), 0) << readText(dir + "/viewer.log");
+}
+
 TEST(Viewer, PageOfARealTimeMissionShowsTheStepAndTheUavsAdvance) {
   const std::string dir = freshRunDir("viewer-realtime");
   const std::string port = std::to_string(viewerPort());
