@@ -151,7 +151,7 @@ else()
 endif()
 
 set(parts "core, report")
-foreach(part LOGGING SCENARIO REFINER RUNTIME COMMAND TESTS BENCH)
+foreach(part LOGGING SCENARIO REFINER RUNTIME COMMAND VIEWER TESTS BENCH)
   if(IGMPC_BUILD_${part})
     string(TOLOWER ${part} name)
     string(APPEND parts ", ${name}")

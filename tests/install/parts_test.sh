@@ -11,7 +11,7 @@ rm -rf "$work"
 mkdir -p "$work"
 fail() { echo "parts_test: FAIL: $*" >&2; exit 1; }
 hidden=()
-for package in Protobuf PkgConfig fastrtps fastcdr spdlog CLI11 nlohmann_json GTest benchmark; do
+for package in Protobuf PkgConfig fastrtps fastcdr spdlog CLI11 nlohmann_json GTest benchmark Boost; do
   hidden+=("-DCMAKE_DISABLE_FIND_PACKAGE_$package=ON")
 done
 log=$work/configure.log
@@ -19,8 +19,8 @@ cmake -S "$source" -B "$work/eigen-only" -G Ninja -DCMAKE_BUILD_TYPE=Release "${
   >"$log" 2>&1 || { cat "$log" >&2; fail "the configure with Eigen alone failed"; }
 # CMake wraps warnings: compare the text as one line.
 text=$(tr '\n' ' ' <"$log" | tr -s ' ')
-for part in IGMPC_BUILD_SCENARIO IGMPC_BUILD_REFINER IGMPC_BUILD_RUNTIME IGMPC_BUILD_TESTS \
-            IGMPC_BUILD_BENCH; do
+for part in IGMPC_BUILD_SCENARIO IGMPC_BUILD_REFINER IGMPC_BUILD_RUNTIME IGMPC_BUILD_VIEWER \
+            IGMPC_BUILD_TESTS IGMPC_BUILD_BENCH; do
   count=$(grep -o "igmpc: $part is OFF: " <<<"$text" | wc -l)
   [ "$count" = 1 ] || { cat "$log" >&2; fail "$count messages for $part, not one"; }
 done
@@ -30,6 +30,8 @@ grep -q "igmpc: IGMPC_BUILD_REFINER is OFF: not found: Ipopt, spdlog (Debian: co
   fail "refiner message"
 grep -q "igmpc: IGMPC_BUILD_RUNTIME is OFF: not found: fastrtps, fastcdr, nlohmann_json, CLI11, spdlog, the scenario part (IGMPC_BUILD_SCENARIO) (Debian: libfastrtps-dev" <<<"$text" ||
   fail "runtime message"
+grep -q "igmpc: IGMPC_BUILD_VIEWER is OFF: not found: Boost, the runtime part (IGMPC_BUILD_RUNTIME) (Debian: libboost-dev)" <<<"$text" ||
+  fail "viewer message"
 grep -q -- "-- igmpc 0.2.0: building core, report$" "$log" || { cat "$log" >&2; fail "parts summary"; }
 targets=$(ninja -C "$work/eigen-only" -t targets all)
 for target in libigmpc_core.a libigmpc_report.a; do
