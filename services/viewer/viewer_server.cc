@@ -225,6 +225,7 @@ struct ViewerServer::Impl {
   net::io_context io;
   tcp::acceptor acceptor{io};
   Hub hub;
+  int port = 0;  // as bound (options.port 0: the one the system chose)
   std::thread thread;
 
   void accept() {
@@ -245,6 +246,7 @@ ViewerServer::ViewerServer(const ViewerServerOptions& options) : impl_(std::make
     impl_->acceptor.set_option(net::socket_base::reuse_address(true));
     impl_->acceptor.bind(endpoint);
     impl_->acceptor.listen();
+    impl_->port = impl_->acceptor.local_endpoint().port();
   } catch (const std::exception& error) {
     throw std::runtime_error("igmpc-viewer: cannot listen on " + options.address + ":" +
                              std::to_string(options.port) + ": " + error.what());
@@ -264,7 +266,7 @@ ViewerServer::~ViewerServer() {
   impl_->thread.join();
 }
 
-int ViewerServer::port() const { return impl_->acceptor.local_endpoint().port(); }
+int ViewerServer::port() const { return impl_->port; }
 
 void ViewerServer::publishSnapshot(std::string snapshot) {
   Message message = std::make_shared<const std::string>(std::move(snapshot));

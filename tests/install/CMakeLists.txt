@@ -100,3 +100,16 @@ if(TARGET igmpc_runtime)
   set_tests_properties(Layering.TheRuntimeTargetCannotSeeTheFastDdsAdapter PROPERTIES
                        LABELS docs TIMEOUT 120)
 endif()
+if(TARGET igmpc_viewer)
+  # The viewer reads samples through the Transport only: no Fast DDS, no scenario files.
+  set(viewer_includes $<TARGET_PROPERTY:igmpc_viewer,INTERFACE_INCLUDE_DIRECTORIES>)
+  add_test(NAME Layering.TheViewerTargetCannotSeeTheFastDdsAdapter
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/include_folders_test.sh ${CMAKE_CXX_COMPILER}
+            ${work}/include_folders viewer
+            "${viewer_includes};${runtime_includes};${core_includes};${eigen_includes}"
+            visible:igmpc/viewer/mission_view.h visible:igmpc/viewer/viewer_subscription.h
+            hidden:igmpc/dds/fastdds_transport.h hidden:igmpc/scenario/scenario.h
+            hidden:services/viewer/viewer_server.h)
+  set_tests_properties(Layering.TheViewerTargetCannotSeeTheFastDdsAdapter PROPERTIES
+                       LABELS docs TIMEOUT 120)
+endif()
