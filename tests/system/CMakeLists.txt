@@ -42,7 +42,7 @@ target_link_libraries(igmpc-fault-injector PRIVATE igmpc_fault_injection igmpc::
 # A test that hangs is stopped after 240 s, 900 s under the sanitizers: there the fault tests run
 # several times slower (the 100-step past-lease mission about 300 s).
 function(igmpc_process_tests name label)
-  cmake_parse_arguments(PARSE_ARGV 2 arg "" "" "SOURCES;SERIAL")
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "" "SOURCES;SERIAL;PROPERTIES")
   list(JOIN arg_SERIAL ":" serial)
   add_executable(${name} ${arg_SOURCES} system_test_support.cc)
   target_compile_definitions(${name} PRIVATE
@@ -55,9 +55,9 @@ function(igmpc_process_tests name label)
   add_dependencies(${name}
     igmpc-simulator igmpc-agent igmpc-coordinator igmpc-fault-injector igmpc)
   if(IGMPC_SANITIZE)
-    set(properties LABELS ${label} TIMEOUT 900)
+    set(properties LABELS ${label} TIMEOUT 900 ${arg_PROPERTIES})
   else()
-    set(properties LABELS ${label} TIMEOUT 240)
+    set(properties LABELS ${label} TIMEOUT 240 ${arg_PROPERTIES})
   endif()
   if(arg_SERIAL)
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${serial}"
@@ -82,11 +82,13 @@ igmpc_process_tests(igmpc_fault_tests fault SOURCES fault_test.cc datagram_fault
 igmpc_process_tests(igmpc_security_tests security SOURCES security_test.cc)
 
 # igmpc-viewer attached to real missions: the npm Foxglove client (tests/viewer) receives every
-# step of a lockstep run, which equals the run without a viewer; headless Chromium watches the
-# page of a real-time launch-local.sh --view advance. Label "system".
-if(TARGET igmpc-viewer AND TARGET igmpc_viewer_foxglove_client)
-  igmpc_process_tests(igmpc_viewer_system_tests system SOURCES viewer_test.cc)
-  add_dependencies(igmpc_viewer_system_tests igmpc-viewer igmpc_viewer_foxglove_client)
+# step of a lockstep run, which equals the run without a viewer, and of a replay; headless
+# Chromium watches the page of a real-time launch-local.sh --view advance. Label "system"; they
+# need the fixture Viewer.NpmClientIsInstalled (tests/viewer).
+if(TARGET igmpc-viewer AND IGMPC_VIEWER_FOXGLOVE_CLIENT)
+  igmpc_process_tests(igmpc_viewer_system_tests system SOURCES viewer_test.cc
+    PROPERTIES FIXTURES_REQUIRED igmpc_viewer_npm_client)
+  add_dependencies(igmpc_viewer_system_tests igmpc-viewer)
   target_compile_definitions(igmpc_viewer_system_tests PRIVATE
     IGMPC_NODE="${IGMPC_NODE}" IGMPC_VIEWER_FOXGLOVE_CLIENT="${IGMPC_VIEWER_FOXGLOVE_CLIENT}")
 endif()
