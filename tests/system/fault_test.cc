@@ -516,15 +516,18 @@ TEST(Faults, HungAgentIsNoticedAndRejoinsWithWhatItSaw) {
   // Within a DDS lease of 30 s (announced every 2 s, so no peer drops it within 25 s). With the
   // profiles' 10 s (at most 8 s of hang) the 3 steps would not fit under AddressSanitizer, where
   // a step takes up to 5 s (0.25 s in Release).
-  expectHungAgentRejoins("fault-agent-hung", 2.5 * kLease, 25, kSteps, 30);
+  // 120 steps: with refinement's stall rule a Release step takes about 0.1 s, and the 40-step
+  // mission of the other fault tests ended within the 5 s of hang.
+  expectHungAgentRejoins("fault-agent-hung", 2.5 * kLease, 25, 120, 30);
 }
 
 // Hung past the DDS participant lease: every peer drops its participant. Once resumed, the agent
 // finds itself stalled past its lease and rejoins as a new participant (new shared-memory ports:
 // its peers may hold the old ones as broken), which every peer discovers.
 TEST(Faults, AgentHungPastTheDdsLeaseIsDiscoveredAgainAndRejoins) {
-  // A step takes about 0.25 s: the mission outlasts the hang by about 10 s.
-  expectHungAgentRejoins("fault-agent-hung-past-lease", kDdsLease + 3.0, 20, 100, kDdsLease);
+  // Once the victim is lost a Release step takes about 17 ms (refinement's stall rule; 0.25 s
+  // before it, when 100 steps were enough): 1500 steps outlast the 13 s of hang (63 s in all).
+  expectHungAgentRejoins("fault-agent-hung-past-lease", kDdsLease + 3.0, 20, 1500, kDdsLease);
 }
 
 TEST(Faults, RestartedCoordinatorRebuildsTheBeliefAndResumesPlanning) {

@@ -41,8 +41,7 @@ class NodeEndpoint {
   /// Ends the subscriptions first: no transport thread touches the inbox afterwards.
   ~NodeEndpoint();
 
-  /// Subscribes to the samples of `topic` that `filter` accepts (all by default).
-  void subscribe(Topic topic, const SampleFilter& filter = {});
+  void subscribe(Topic topic);
   void advertise(Topic topic) { transport_.advertise(topic); }
   void publish(const Sample& sample);
 

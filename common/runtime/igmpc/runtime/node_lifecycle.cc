@@ -17,12 +17,10 @@ NodeLifecycle::NodeLifecycle(NodeEndpoint& endpoint, PeerTable& peers, NodeLifec
       handle_(std::move(handle)),
       started_(Clock::now()) {}
 
-void NodeLifecycle::start(const std::vector<TopicSubscription>& subscribe,
+void NodeLifecycle::start(const std::vector<Topic>& subscribe,
                           const std::vector<Topic>& advertise) {
   started_ = Clock::now();
-  for (const TopicSubscription& subscription : subscribe) {
-    endpoint_.subscribe(subscription.topic, subscription.filter);
-  }
+  for (Topic topic : subscribe) endpoint_.subscribe(topic);
   endpoint_.subscribe(Topic::kHeartbeat);
   for (Topic topic : advertise) endpoint_.advertise(topic);
   heartbeat_.emplace(endpoint_.transport(),
