@@ -182,28 +182,17 @@ void expectBoundsHold(const GeolocationPrediction& problem, int decisions, int h
   const GeolocationPrediction::SearchTables tables = problem.searchTables(decisions, hold);
   ASSERT_TRUE(tables.valid());
   const int robots = problem.robotCount();
-  std::vector<int> counts;
-  int joints = 1;
-  for (int i = 0; i < robots; ++i) {
-    counts.push_back(static_cast<int>(problem.options(i).size()));
-    joints *= counts.back();
-  }
   // Returns the best leaf score below `node` (-infinity if none), checking the bound on the way.
   std::function<double(const GeolocationPrediction::Node&, int, const std::vector<int>&)> best;
   best = [&](const GeolocationPrediction::Node& node, int depth,
              const std::vector<int>& sequences) -> double {
     if (depth == decisions) return problem.score(node);
     double below = -std::numeric_limits<double>::infinity();
-    for (int joint = 0; joint < joints; ++joint) {
-      std::vector<int> next = sequences;
-      for (int i = robots - 1, rest = joint; i >= 0; --i) {
-        next[i] = sequences[i] * counts[i] + rest % counts[i];
-        rest /= counts[i];
-      }
-      GeolocationPrediction::Node child;
-      if (!tables.expand(node, depth, next, &child)) continue;
-      below = std::max(below, best(child, depth + 1, next));
-    }
+    testing::forEachChild(
+        problem, tables, node, depth, sequences,
+        [&](const GeolocationPrediction::Node& child, const std::vector<int>& next) {
+          below = std::max(below, best(child, depth + 1, next));
+        });
     if (depth > 0) {
       const double bound = tables.upperBound(node, depth, sequences);
       EXPECT_GE(bound, below) << "depth " << depth;

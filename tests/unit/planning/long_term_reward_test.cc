@@ -143,12 +143,6 @@ TEST(LongTermReward, BoundHoldsAtEveryNodeAndIsExactAtFullDepth) {
     const GeolocationPrediction::SearchTables tables = problem.searchTables(decisions, hold);
     ASSERT_TRUE(tables.valid());
     const int robots = problem.robotCount();
-    std::vector<int> counts;
-    int joints = 1;
-    for (int i = 0; i < robots; ++i) {
-      counts.push_back(static_cast<int>(problem.options(i).size()));
-      joints *= counts.back();
-    }
     auto reachBound = [&](const GeolocationPrediction::Node& node, int depth) {
       const double steps = static_cast<double>((decisions - depth) * hold);
       double total = 0.0;
@@ -173,16 +167,11 @@ TEST(LongTermReward, BoundHoldsAtEveryNodeAndIsExactAtFullDepth) {
         return problem.longTermReward(node);
       }
       double below = -std::numeric_limits<double>::infinity();
-      for (int joint = 0; joint < joints; ++joint) {
-        std::vector<int> next = sequences;
-        for (int i = robots - 1, rest = joint; i >= 0; --i) {
-          next[i] = sequences[i] * counts[i] + rest % counts[i];
-          rest /= counts[i];
-        }
-        GeolocationPrediction::Node child;
-        if (!tables.expand(node, depth, next, &child)) continue;
-        below = std::max(below, best(child, depth + 1, next));
-      }
+      testing::forEachChild(
+          problem, tables, node, depth, sequences,
+          [&](const GeolocationPrediction::Node& child, const std::vector<int>& next) {
+            below = std::max(below, best(child, depth + 1, next));
+          });
       EXPECT_GE(bound, below) << "depth " << depth;
       if (below == -std::numeric_limits<double>::infinity()) {
         EXPECT_EQ(bound, -std::numeric_limits<double>::infinity());

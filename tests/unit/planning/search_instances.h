@@ -113,6 +113,32 @@ inline GeolocationPrediction boxedInInstance(std::mt19937_64& random, int uavs, 
                                1.0, 3);
 }
 
+/// Calls `visit(child, sequences)` for every feasible child of `node` at `depth` through
+/// `tables`: one per joint option of the robots, each robot's option sequence extended by its
+/// option (the encoding SearchTables::expand takes).
+template <typename Visit>
+void forEachChild(const GeolocationPrediction& problem,
+                  const GeolocationPrediction::SearchTables& tables,
+                  const GeolocationPrediction::Node& node, int depth,
+                  const std::vector<int>& sequences, const Visit& visit) {
+  const int robots = problem.robotCount();
+  std::vector<int> counts;
+  int joints = 1;
+  for (int i = 0; i < robots; ++i) {
+    counts.push_back(static_cast<int>(problem.options(i).size()));
+    joints *= counts.back();
+  }
+  for (int joint = 0; joint < joints; ++joint) {
+    std::vector<int> next = sequences;
+    for (int i = robots - 1, rest = joint; i >= 0; --i) {
+      next[i] = sequences[i] * counts[i] + rest % counts[i];
+      rest /= counts[i];
+    }
+    GeolocationPrediction::Node child;
+    if (tables.expand(node, depth, next, &child)) visit(child, next);
+  }
+}
+
 inline TreeSearchOptions searchOptions(int decisions, int max_doublings, bool branch_and_bound,
                                        bool tables, int threads) {
   TreeSearchOptions options;
