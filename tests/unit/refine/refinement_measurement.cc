@@ -171,6 +171,13 @@ struct SpeedVariant {
   const char* label;
   const char* barrier_strategy;
   int stall_iterations;
+
+  igmpc::IpoptRefinerOptions options() const {
+    igmpc::IpoptRefinerOptions options;
+    options.barrier_strategy = barrier_strategy;
+    options.stall_iterations = stall_iterations;
+    return options;
+  }
 };
 
 constexpr SpeedVariant kSpeedVariants[] = {
@@ -189,10 +196,7 @@ int measureSpeed(int argc, char** argv) {
   const std::string only = argc > 5 ? argv[5] : "";
   for (const SpeedVariant& speed : kSpeedVariants) {
     if (std::string(speed.label).find(only) == std::string::npos) continue;
-    igmpc::IpoptRefinerOptions options;
-    options.barrier_strategy = speed.barrier_strategy;
-    options.stall_iterations = speed.stall_iterations;
-    randomInstances(count, options, speed.label);
+    randomInstances(count, speed.options(), speed.label);
   }
 #ifdef IGMPC_REFINE_MEASURE_SCENARIO
   if (argc > 3) {
@@ -205,9 +209,7 @@ int measureSpeed(int argc, char** argv) {
         argv[3], base.steps, seeds, "min eig");
     for (const SpeedVariant& speed : kSpeedVariants) {
       if (std::string(speed.label).find(only) == std::string::npos) continue;
-      igmpc::IpoptRefinerOptions options;
-      options.barrier_strategy = speed.barrier_strategy;
-      options.stall_iterations = speed.stall_iterations;
+      const igmpc::IpoptRefinerOptions options = speed.options();
       std::printf("%-28s", speed.label);
       double log_total = 0.0;
       std::vector<double> cpu, wall;
