@@ -38,8 +38,9 @@
 #                        one extra argument for those processes (repeatable)
 #   --view               geolocation: also start igmpc-viewer (read-only: the live web page and
 #                        Foxglove on one port, docs/viewer.md) and print its URL; the simulator
-#                        then waits 1 s (--start-delay) so the viewer hears the first step. The
-#                        viewer ends with the mission
+#                        holds step 0 until the viewer hears the whole mission (--wait-for-viewer,
+#                        igmpc-viewer --announce), so it shows every step. The viewer ends with
+#                        the mission. Not with --secure
 #   --view-port P        the viewer's TCP port (default 8765)
 #   --log-level L        trace, debug, info (default), warn, error
 #   --quiet              no summary table (and, in real time, no line per step on stderr)
@@ -225,9 +226,13 @@ if [ "$view" -eq 1 ]; then
     echo "launch-local: --view shows geolocation missions only; $name is $kind" >&2
     exit 2
   fi
+  if [ -n "$secure" ]; then
+    echo "launch-local: --view with --secure: the viewer has no DDS-Security identity (docs/viewer.md)" >&2
+    exit 2
+  fi
   [ -x "$bin/igmpc-viewer" ] || { echo "launch-local: $bin/igmpc-viewer missing: build first" >&2; exit 2; }
   "${core_prefix[@]}" "$bin/igmpc-viewer" "${common[@]}" --port "$view_port" --exit-when-done \
-    >"$out/viewer.log" 2>&1 &
+    --announce >"$out/viewer.log" 2>&1 &
   viewer_pid=$!
   url=""
   for _ in $(seq 1 100); do  # its first line, once it listens
@@ -240,7 +245,7 @@ if [ "$view" -eq 1 ]; then
     stop_all 1
   fi
   echo "launch-local: viewer at $url" >&2
-  simulator_args=(--start-delay 1 "${simulator_args[@]}")
+  simulator_args=(--wait-for-viewer "${simulator_args[@]}")
 fi
 start_process simulator "${core_prefix[@]}" "$bin/igmpc-simulator" "${common[@]}" \
   "${coordinator_flags[@]}" "${simulator_args[@]}"

@@ -151,10 +151,13 @@ void GeolocationSimulatorNode::awaitPeers() {
     needed.push_back({runtime::Role::kAgent, uav.id});
   }
   if (options_.expect_coordinator) needed.push_back({runtime::Role::kCoordinator});
-  runtime::StartupHandshake handshake(lifecycle_, peers_,
-                                      {.needed = needed,
-                                       .needs_connected = options_.expect_coordinator,
-                                       .rejoin_after_seconds = options_.rejoin_after_seconds});
+  // A viewer says it is connected once it hears every process and matched every writer it reads.
+  if (options_.wait_for_viewer) needed.push_back({runtime::Role::kViewer});
+  runtime::StartupHandshake handshake(
+      lifecycle_, peers_,
+      {.needed = needed,
+       .needs_connected = options_.expect_coordinator || options_.wait_for_viewer,
+       .rejoin_after_seconds = options_.rejoin_after_seconds});
   handshake.awaitEveryone(durationOf(options_.start_delay_seconds),
                           durationOf(options_.startup_timeout_seconds));
   for (const GeolocationUavConfig& uav : config_.uavs) {
@@ -164,6 +167,12 @@ void GeolocationSimulatorNode::awaitPeers() {
       log()->warn("simulator: agent {} does not hear the coordinator yet; starting anyway",
                   uav.id.value);
     }
+  }
+  if (options_.wait_for_viewer && !handshake.ready({runtime::Role::kViewer})) {
+    log()->warn("simulator: {}; starting anyway",
+                peers_.seen(runtime::Role::kViewer)
+                    ? "the viewer does not hear the whole mission yet"
+                    : "no viewer appeared (igmpc-viewer --announce)");
   }
   if (options_.expect_coordinator && !peers_.seen(runtime::Role::kCoordinator)) {
     log()->warn("simulator: the coordinator did not appear; agents fly on their fallback");

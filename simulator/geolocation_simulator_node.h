@@ -28,6 +28,9 @@ struct SimulatorNodeOptions {
   double start_delay_seconds = 0.0;
   /// Wait for the coordinator's heartbeat before step 0 (false: agents fly on their fallback).
   bool expect_coordinator = true;
+  /// Geolocation: before step 0 also wait (startup_timeout_seconds at most) for a viewer's
+  /// heartbeat that says it hears the mission (igmpc-viewer --announce), so it sees every step.
+  bool wait_for_viewer = false;
   /// Lockstep step deadline: advance without the commands still missing after this long [s].
   double command_timeout_seconds = 120.0;
   /// A peer whose last heartbeat is older than this is not live [s].

@@ -26,6 +26,10 @@ int main(int argc, char** argv) {
                  "Wait at least this long before step 0 [s], so processes outside the mission "
                  "can discover it first")
       ->capture_default_str();
+  app.add_flag("--wait-for-viewer", options.wait_for_viewer,
+               "Geolocation: before step 0 also wait (--startup-timeout at most) until a viewer "
+               "started with --announce hears every process of the mission, so it sees every "
+               "step");
   bool no_coordinator = false;
   app.add_flag("--no-coordinator", no_coordinator,
                "Do not wait for a coordinator (geolocation agents then fly on their fallback)");

@@ -23,6 +23,10 @@ SplamSimulatorNode::SplamSimulatorNode(const SplamMissionConfig& config,
   if (const std::string error = options_.validate(); !error.empty()) {
     throw InvalidArgument("SimulatorNodeOptions: " + error);
   }
+  if (options_.wait_for_viewer) {
+    throw InvalidArgument(
+        "SimulatorNodeOptions: wait_for_viewer: the viewer shows geolocation missions only");
+  }
 }
 
 bool SplamSimulatorNode::agentLive() const {

@@ -9,6 +9,7 @@ add_library(igmpc_viewer
   igmpc/viewer/foxglove_channels.cc
   igmpc/viewer/foxglove_protocol.cc
   igmpc/viewer/live_view_feed.cc
+  igmpc/viewer/viewer_announcement.cc
   igmpc/viewer/mission_view.cc
   igmpc/viewer/run_replay.cc
   igmpc/viewer/view_json.cc
@@ -18,4 +19,4 @@ add_library(igmpc::viewer ALIAS igmpc_viewer)
 target_include_directories(igmpc_viewer PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_link_libraries(igmpc_viewer
   PUBLIC igmpc::core igmpc::runtime nlohmann_json::nlohmann_json
-  PRIVATE $<BUILD_INTERFACE:igmpc_warnings>)
+  PRIVATE igmpc::logging $<BUILD_INTERFACE:igmpc_warnings>)

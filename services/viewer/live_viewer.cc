@@ -7,6 +7,7 @@
 #include "igmpc/runtime/inbox.h"
 #include "igmpc/runtime/stop_signal.h"
 #include "igmpc/viewer/live_view_feed.h"
+#include "igmpc/viewer/viewer_announcement.h"
 #include "igmpc/viewer/viewer_subscription.h"
 #include "services/viewer/view_publisher.h"
 
@@ -19,14 +20,19 @@ int runLiveViewer(const GeolocationMissionConfig& config, runtime::Transport& tr
   ViewPublisher publisher(view, server);
   runtime::Inbox inbox;
   const ViewerSubscription subscription(transport, inbox);
-  log()->info("viewer: watching {} ({} UAVs, {} steps) read-only", config.name, config.uavs.size(),
-              config.steps);
+  log()->info("viewer: watching {} ({} UAVs, {} steps) read-only{}", config.name,
+              config.uavs.size(), config.steps,
+              options.announce ? ", announced (its own heartbeat)" : "");
+  std::optional<ViewerAnnouncement> announcement;
+  if (options.announce)
+    announcement.emplace(transport, config.name, options.heartbeat_period_seconds);
   int last_logged_step = -1;
   while (!runtime::stopRequested()) {
     if (std::optional<runtime::Sample> sample =
             inbox.pop(Clock::now() + std::chrono::milliseconds(100))) {
       feed.apply(*sample, unixSecondsNow(), view);
     }
+    if (announcement) announcement->update(view);
     publisher.publish();
     if (view.latestPoseStep() != last_logged_step) {
       last_logged_step = view.latestPoseStep();

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // igmpc-viewer: the live view of a running geolocation fleet, or the replay of a run.json
-// (docs/viewer.md). Joins the DDS domain read-only: it publishes nothing.
+// (docs/viewer.md). Joins the DDS domain read-only: it publishes nothing but, with --announce,
+// its own heartbeat.
 #include <CLI/CLI.hpp>
 #include <iostream>
 
@@ -43,6 +44,12 @@ int main(int argc, char** argv) {
   app.add_flag("--exit-when-done", exit_when_done,
                "End after the mission's (or the replay's) last step instead of serving until "
                "SIGINT or SIGTERM");
+  viewer::LiveViewerOptions live_options;
+  app.add_flag("--announce", live_options.announce,
+               "Publish this viewer's heartbeat, which says when the viewer hears every process "
+               "of the mission and every writer it reads; a simulator started with "
+               "--wait-for-viewer holds step 0 until then, so the view has every step. Without "
+               "it the viewer writes nothing");
   if (const std::optional<int> code = runtime::parseCommandLine(app, argc, argv)) return *code;
 
   return runtime::runProcess(flags, [&] {
@@ -68,6 +75,7 @@ int main(int argc, char** argv) {
       throw InvalidArgument(scenario.source + ": the viewer shows geolocation missions only");
     }
     dds::FastDdsTransport transport(runtime::fastDdsOptions(flags, "igmpc-viewer"));
-    return viewer::runLiveViewer(*mission, transport, server, {exit_when_done});
+    live_options.exit_when_finished = exit_when_done;
+    return viewer::runLiveViewer(*mission, transport, server, live_options);
   });
 }

@@ -58,23 +58,30 @@ TEST(Viewer, FoxgloveClientReceivesEveryStepOfALockstepRunThatEqualsTheRunWithou
 
   ChildProcess viewer(binDir() + "/igmpc-viewer " + scenario_file + " --steps 20 --domain " +
                           std::to_string(testDomain()) + " --run-id " + run_id + " --port " + port +
-                          " --exit-when-done",
+                          " --exit-when-done --announce",
                       distributed + "/viewer.log");
   ASSERT_TRUE(waitUntil([&] { return logContains(distributed + "/viewer.log", "http://"); },
                         std::chrono::seconds(20)))
       << readText(distributed + "/viewer.log");
   ChildProcess client(std::string(IGMPC_NODE) + " " + IGMPC_VIEWER_FOXGLOVE_CLIENT +
-                          " ws://127.0.0.1:" + port + " 20 2 120",
+                          " ws://127.0.0.1:" + port + " 20 2 60",
                       distributed + "/foxglove-client.log");
   ASSERT_TRUE(
       waitUntil([&] { return logContains(distributed + "/foxglove-client.log", "subscribed"); },
                 std::chrono::seconds(30)))
       << readText(distributed + "/foxglove-client.log");
 
-  ASSERT_EQ(launchLocal(scenario_file, distributed, testDomain(), "--steps 20 --run-id " + run_id),
+  // The simulator holds step 0 until the viewer hears the whole mission (docs/viewer.md, "Seeing
+  // every step"): a 20-step lockstep mission lasts about 2 s, and under load discovery can take
+  // longer than that (CI once saw a viewer hear nothing of it).
+  ASSERT_EQ(launchLocal(scenario_file, distributed, testDomain(),
+                        "--steps 20 --run-id " + run_id + " --simulator-arg --wait-for-viewer"),
             0)
       << launchLog(distributed);
-  EXPECT_EQ(client.wait(std::chrono::seconds(60)), 0)
+  EXPECT_FALSE(logContains(distributed + "/simulator.log", "starting anyway"))
+      << readText(distributed + "/simulator.log");
+  // Its own timeout (60 s) ends it first: its last line lists the steps it missed.
+  EXPECT_EQ(client.wait(std::chrono::seconds(90)), 0)
       << readText(distributed + "/foxglove-client.log");
   EXPECT_TRUE(logContains(distributed + "/foxglove-client.log",
                           "every step 0..20 on /igmpc/uav_poses and /igmpc/target_estimates"))

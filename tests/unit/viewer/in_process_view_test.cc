@@ -3,6 +3,8 @@
 // ViewerSubscription attached as igmpc-viewer attaches it to Fast DDS.
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <map>
 #include <memory>
 #include <numeric>
 #include <thread>
@@ -14,6 +16,7 @@
 #include "igmpc/viewer/foxglove_channels.h"
 #include "igmpc/viewer/live_view_feed.h"
 #include "igmpc/viewer/view_json.h"
+#include "igmpc/viewer/viewer_announcement.h"
 #include "igmpc/viewer/viewer_subscription.h"
 #include "paper_mission.h"
 #include "services/coordinator/geolocation_coordinator_node.h"
@@ -23,9 +26,11 @@ namespace igmpc::viewer {
 namespace {
 
 /// Runs the mission's nodes over `transport`; returns the coordinator's record.
-MissionRecord runMission(const GeolocationMissionConfig& config, runtime::Transport& transport) {
+MissionRecord runMission(const GeolocationMissionConfig& config, runtime::Transport& transport,
+                         bool wait_for_viewer = false) {
   runtime::resetStop();
   runtime::SimulatorNodeOptions simulator_options;
+  simulator_options.wait_for_viewer = wait_for_viewer;
   simulator_options.startup_timeout_seconds = 10.0;
   simulator_options.finish_timeout_seconds = 5.0;
   simulator_options.heartbeat_period_seconds = 0.05;
@@ -117,6 +122,124 @@ TEST(InProcessView, EveryStepOfALockstepMissionIsSeenWithTheRecordsNumbers) {
     const std::vector<FoxgloveMessage> messages = stepMessages(view, k);
     EXPECT_EQ(messages.at(0).payload["uavs"].size(), config.uavs.size());
   }
+}
+
+/// What an announced viewer saw of a mission it joined before the start.
+struct AnnouncedView {
+  bool connected = false;
+  int poses_before_connected = 0;
+  std::vector<int> completed_steps;
+};
+
+/// The mission with an announced viewer on its own thread, as igmpc-viewer --announce runs it,
+/// which says it is connected only `hold` after it first hears everything (notYetHeard empty).
+AnnouncedView watchAnnounced(const GeolocationMissionConfig& config, bool wait_for_viewer,
+                             std::chrono::milliseconds hold) {
+  runtime::InProcessTransport transport;
+  runtime::Inbox inbox;
+  const ViewerSubscription subscription(transport, inbox);
+  std::atomic<bool> mission_over = false;
+  AnnouncedView seen;
+  std::thread viewer([&] {
+    ViewerAnnouncement announcement(transport, config.name, 0.05);
+    const LiveViewFeed feed(config);
+    MissionView view(missionLayout(config));
+    std::optional<Clock::time_point> heard_everything_at;
+    while (!mission_over) {
+      if (std::optional<runtime::Sample> sample =
+              inbox.pop(Clock::now() + std::chrono::milliseconds(20))) {
+        if (std::holds_alternative<runtime::UavPoseSample>(*sample) && !seen.connected) {
+          ++seen.poses_before_connected;
+        }
+        feed.apply(*sample, 0.0, view);
+      }
+      for (int step : view.takeCompletedSteps()) seen.completed_steps.push_back(step);
+      if (!heard_everything_at && notYetHeard(view, transport).empty()) {
+        heard_everything_at = Clock::now();
+      }
+      if (heard_everything_at && Clock::now() - *heard_everything_at >= hold) {
+        seen.connected = announcement.update(view);
+      }
+    }
+    while (std::optional<runtime::Sample> sample = inbox.pop(Clock::now())) {
+      feed.apply(*sample, 0.0, view);
+    }
+    for (int step : view.takeCompletedSteps()) seen.completed_steps.push_back(step);
+  });
+  runMission(config, transport, wait_for_viewer);
+  mission_over = true;
+  viewer.join();
+  return seen;
+}
+
+TEST(InProcessView, ASimulatorWaitingForTheViewerStartsOnceTheViewerHearsTheMission) {
+  const GeolocationMissionConfig config = test::paperMissionOf(5);
+  const AnnouncedView waited =
+      watchAnnounced(config, /*wait_for_viewer=*/true, std::chrono::milliseconds(500));
+  EXPECT_TRUE(waited.connected);
+  EXPECT_EQ(waited.poses_before_connected, 0) << "step 0 started before the viewer heard it all";
+  EXPECT_EQ(waited.completed_steps, (std::vector<int>{0, 1, 2, 3, 4, 5}));
+
+  // The control: without --wait-for-viewer the same viewer misses the start of the mission.
+  const AnnouncedView not_waited =
+      watchAnnounced(config, /*wait_for_viewer=*/false, std::chrono::milliseconds(500));
+  EXPECT_GT(not_waited.poses_before_connected, 0);
+}
+
+/// A transport whose readers have matched `matched` writers of each topic it names.
+class MatchedWritersTransport : public runtime::Transport {
+ public:
+  explicit MatchedWritersTransport(std::map<runtime::Topic, int> matched)
+      : matched_(std::move(matched)) {}
+  void advertise(runtime::Topic) override {}
+  void publish(const runtime::Sample&) override {}
+  runtime::SubscriptionId subscribe(runtime::Topic, runtime::SampleHandler) override { return 0; }
+  void unsubscribe(runtime::SubscriptionId) override {}
+  bool flush(std::chrono::milliseconds) override { return true; }
+  const runtime::DropCounters& drops() const override { return drops_; }
+  std::optional<int> matchedWriters(runtime::Topic topic) const override {
+    auto found = matched_.find(topic);
+    return found == matched_.end() ? std::optional<int>() : found->second;
+  }
+
+ private:
+  std::map<runtime::Topic, int> matched_;
+  runtime::DropCounters drops_;
+};
+
+TEST(ViewerAnnouncement, NotYetHeardNamesTheSilentProcessesAndTheUnmatchedWriters) {
+  const GeolocationMissionConfig config = test::paperMissionOf(5);
+  MissionView view(missionLayout(config));
+  const auto heartbeat = [&](runtime::Role role, std::optional<RobotId> robot) {
+    runtime::HeartbeatSample sample;
+    sample.role = role;
+    sample.robot = robot;
+    view.noteHeartbeat(sample, 0.0);
+  };
+  const runtime::InProcessTransport no_discovery;
+  EXPECT_EQ(notYetHeard(view, no_discovery), "simulator, coordinator, agent-0, agent-1");
+  heartbeat(runtime::Role::kSimulator, std::nullopt);
+  heartbeat(runtime::Role::kAgent, RobotId{1});
+  EXPECT_EQ(notYetHeard(view, no_discovery), "coordinator, agent-0");
+  heartbeat(runtime::Role::kCoordinator, std::nullopt);
+  heartbeat(runtime::Role::kAgent, RobotId{0});
+  EXPECT_EQ(notYetHeard(view, no_discovery), "");
+
+  // Every reader must also have matched every writer of its topic: one per agent for commands.
+  const MatchedWritersTransport one_agent({{runtime::Topic::kStepClock, 1},
+                                           {runtime::Topic::kUavPose, 1},
+                                           {runtime::Topic::kFusedEstimate, 1},
+                                           {runtime::Topic::kPlan, 0},
+                                           {runtime::Topic::kCommand, 1}});
+  const std::string missing = notYetHeard(view, one_agent);
+  EXPECT_NE(missing.find("(0 of 1 writers)"), std::string::npos) << missing;
+  EXPECT_NE(missing.find("(1 of 2 writers)"), std::string::npos) << missing;
+  const MatchedWritersTransport all({{runtime::Topic::kStepClock, 1},
+                                     {runtime::Topic::kUavPose, 1},
+                                     {runtime::Topic::kFusedEstimate, 1},
+                                     {runtime::Topic::kPlan, 1},
+                                     {runtime::Topic::kCommand, 2}});
+  EXPECT_EQ(notYetHeard(view, all), "");
 }
 
 }  // namespace

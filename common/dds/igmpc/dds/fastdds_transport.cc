@@ -21,6 +21,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdlib>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <set>
@@ -692,6 +693,21 @@ int FastDdsTransport::matchedReaders(runtime::Topic topic) const {
   fdds::PublicationMatchedStatus status;
   entry.writer->get_publication_matched_status(status);
   return status.current_count;
+}
+
+std::optional<int> FastDdsTransport::matchedWriters(runtime::Topic topic) const {
+  const std::lock_guard lock(impl_->mutex);
+  const Impl::TopicEntities& entry = impl_->topics[static_cast<int>(topic)];
+  if (entry.readers.empty()) return std::nullopt;
+  int fewest = std::numeric_limits<int>::max();
+  int in_partitions = 0;
+  for (const auto& [subscriber, reader] : entry.readers) {
+    fdds::SubscriptionMatchedStatus status;
+    reader->get_subscription_matched_status(status);
+    fewest = std::min(fewest, status.current_count);
+    in_partitions += status.current_count;
+  }
+  return impl_->partition.empty() ? fewest : in_partitions;
 }
 
 }  // namespace igmpc::dds

@@ -31,6 +31,9 @@ class FastDdsTransport final : public runtime::Transport {
   bool flush(std::chrono::milliseconds timeout) override;
   const runtime::DropCounters& drops() const override;
   runtime::DiscoveryCounts discoveryCounts() const override;
+  /// With partitions (DDS-Security) each reader matches the writers of its one partition: the
+  /// readers of one subscription count together there.
+  std::optional<int> matchedWriters(runtime::Topic topic) const override;
   /// A new DomainParticipant with the same QoS, writers, readers and handlers, made before the
   /// old one is deleted (so with new ports); the new writers write the durable keep-all history
   /// again. Also done by the transport itself when the process was stalled for longer than its

@@ -276,7 +276,7 @@ msg::Heartbeat toMsg(const runtime::HeartbeatSample& sample) {
 }
 
 runtime::HeartbeatSample fromMsg(const msg::Heartbeat& message) {
-  if (message.role() > msg::ROLE_COORDINATOR || message.state() > msg::NODE_STOPPING) {
+  if (message.role() > msg::ROLE_VIEWER || message.state() > msg::NODE_STOPPING) {
     throw runtime::InvalidSample(runtime::DropReason::kUnknownId,
                                  "heartbeat: unknown role or state");
   }

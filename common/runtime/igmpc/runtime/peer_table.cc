@@ -24,7 +24,8 @@ HeartbeatClaim PeerTable::record(const HeartbeatSample& heartbeat, Clock::time_p
   const auto [peer, first] =
       peers_.try_emplace({heartbeat.role, heartbeat.robot}, Peer{now, heartbeat});
   if (first) return HeartbeatClaim::kAccepted;
-  if (peer->second.heartbeat.instance != heartbeat.instance &&
+  // Viewers (igmpc-viewer --announce) watch; two of them are no rivals: the last one heard counts.
+  if (heartbeat.role != Role::kViewer && peer->second.heartbeat.instance != heartbeat.instance &&
       live(heartbeat.role, heartbeat.robot, now, liveliness_timeout_seconds_)) {
     return rivals_.insert(heartbeat.instance).second ? HeartbeatClaim::kNewRival
                                                      : HeartbeatClaim::kRival;

@@ -69,6 +69,8 @@ std::string publisherPartition(const Sample& sample) {
               return kSimulatorPartition;
             case Role::kCoordinator:
               return kCoordinatorPartition;
+            case Role::kViewer:  // not with DDS-Security (docs/viewer.md): no process reads it
+              return "viewer";
             case Role::kAgent:
               break;
           }

@@ -43,6 +43,8 @@ std::string_view roleName(Role role) {
       return "agent";
     case Role::kCoordinator:
       return "coordinator";
+    case Role::kViewer:
+      return "viewer";
   }
   return "unknown";
 }

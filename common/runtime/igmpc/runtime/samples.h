@@ -116,7 +116,9 @@ struct CommandSample {
   bool fallback = false;  ///< True if the agent's own greedy plan chose it.
 };
 
-enum class Role { kSimulator, kAgent, kCoordinator };
+/// kViewer: igmpc-viewer --announce, which writes only its heartbeat (a simulator started with
+/// --wait-for-viewer holds step 0 until that heartbeat says the viewer hears the mission).
+enum class Role { kSimulator, kAgent, kCoordinator, kViewer };
 enum class NodeState { kStarting, kRunning, kFinished, kStopping };
 std::string_view roleName(Role role);
 std::string_view nodeStateName(NodeState state);

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <optional>
 
 #include "igmpc/runtime/drop_counters.h"
 #include "igmpc/runtime/samples.h"
@@ -62,6 +63,11 @@ class Transport {
 
   /// What discovery did to this process since the start. All zero where there is none.
   virtual DiscoveryCounts discoveryCounts() const { return {}; }
+
+  /// Writers (of any process on the domain) that every reader of `topic` this process made has
+  /// matched: the fewest any of them has. None where there is no discovery (every sample is
+  /// delivered to every subscription at once) or the process reads no `topic`.
+  virtual std::optional<int> matchedWriters(Topic /*topic*/) const { return std::nullopt; }
 
   /// Leaves the domain and joins it again with the same writers and subscriptions, as a new
   /// participant (new ports) that every peer discovers (and, with security, authenticates)

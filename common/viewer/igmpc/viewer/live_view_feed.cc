@@ -79,7 +79,8 @@ void LiveViewFeed::apply(const runtime::Sample& sample, double now_seconds,
         } else if constexpr (std::is_same_v<Type, runtime::CommandSample>) {
           view.noteCommand(received.robot, received.step, received.fallback);
         } else if constexpr (std::is_same_v<Type, runtime::HeartbeatSample>) {
-          view.noteHeartbeat(received, now_seconds);
+          // Viewers (this one, with --announce) are not processes of the mission.
+          if (received.role != runtime::Role::kViewer) view.noteHeartbeat(received, now_seconds);
         } else if constexpr (std::is_same_v<Type, runtime::StepClockSample>) {
           view.noteStepClock(received);
         }

@@ -11,8 +11,9 @@ namespace igmpc::viewer {
 
 /// The viewer's only contact with the Transport: it subscribes to the topics a view reads and
 /// pushes every sample into an inbox, so the mission's threads only ever append to a queue.
-/// Read-only: it never advertises or publishes anything (no heartbeat either, so no process of
-/// the mission waits for the viewer or counts it as a peer). Unsubscribes on destruction.
+/// Read-only: it never advertises or publishes anything, so no process of the mission waits for
+/// the viewer or counts it as a peer (only a ViewerAnnouncement, asked for with --announce,
+/// writes a heartbeat). Unsubscribes on destruction.
 class ViewerSubscription {
  public:
   /// The topics a view reads: step clock, UAV poses, fused estimates, plans, commands,
