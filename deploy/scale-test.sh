@@ -95,6 +95,14 @@ array_percentiles() {
 }
 # "peak_rss_kib" of a process report, in MiB.
 peak_mib() { awk '/"peak_rss_kib"/ { gsub(/[^0-9]/, ""); printf "%.1f", $0 / 1024 }' "$1"; }
+# CPU time (user + system, every thread) of a process from its first step to its end
+# ("mission_cpu_seconds" of its report) per step of the run, in ms.
+cpu_ms_per_step() {
+  awk -v steps="$2" '
+    /"mission_cpu_seconds"/ { split($0, parts, ":"); gsub(/[ ,]/, "", parts[2]); sum = parts[2] + 0; found = 1 }
+    END { if (found && sum >= 0 && steps > 0) printf "%.2f", 1000 * sum / steps; else printf "nan" }
+  ' "$1"
+}
 reports=("$out"/simulator.json "$out"/coordinator.json "$out"/agent-*.json)
 read -r step_mean step_max step_count < <(array_stats "$out/simulator.json" step_wall_seconds)
 read -r plan_mean plan_max _ < <(array_stats "$out/coordinator.json" planning_wall_seconds)
@@ -113,4 +121,10 @@ printf 'messages         %d published, %d received (%s per step published; heart
 agent_peak=$(for report in "$out"/agent-*.json; do peak_mib "$report"; echo; done | sort -g | tail -1)
 printf 'peak memory      simulator %s MiB, coordinator %s MiB, largest agent %s MiB\n' \
   "$(peak_mib "$out/simulator.json")" "$(peak_mib "$out/coordinator.json")" "$agent_peak"
+read -r agent_cpu_mean agent_cpu_max < <(for report in "$out"/agent-*.json; do
+  cpu_ms_per_step "$report" "$step_count"; echo; done |
+  awk '{ sum += $1; if (NR == 1 || $1 > max) max = $1 } END { printf "%.2f %.2f", sum / NR, max }')
+printf 'cpu per step     simulator %s ms, coordinator %s ms, agents mean %s ms (max %s ms); user + system, from step 0 on\n' \
+  "$(cpu_ms_per_step "$out/simulator.json" "$step_count")" \
+  "$(cpu_ms_per_step "$out/coordinator.json" "$step_count")" "$agent_cpu_mean" "$agent_cpu_max"
 exit $status

@@ -17,7 +17,7 @@ add_library(igmpc_runtime
   igmpc/runtime/node_endpoint.cc
   igmpc/runtime/node_lifecycle.cc
   igmpc/runtime/node_report.cc
-  igmpc/runtime/peak_memory.cc
+  igmpc/runtime/resource_usage.cc
   igmpc/runtime/peer_table.cc
   igmpc/runtime/process_stall.cc
   igmpc/runtime/publisher_partition.cc

@@ -385,6 +385,12 @@ TEST(ScaleTest, EightUavsAndTwentyTargetsInLockstep) {
   EXPECT_NE(report.find(" p99 "), std::string::npos) << report;
   EXPECT_NE(report.find("peak memory      simulator "), std::string::npos) << report;
   EXPECT_GT(coordinator["peak_rss_kib"].get<long>(), 1024) << "at least 1 MiB resident";
+  // And every process's CPU time per step: the coordinator fused and planned, so it used some.
+  EXPECT_NE(report.find("cpu per step     simulator "), std::string::npos) << report;
+  EXPECT_GT(coordinator["cpu_seconds"]["user"].get<double>() +
+                coordinator["cpu_seconds"]["system"].get<double>(),
+            0.0);
+  EXPECT_EQ(report.find("nan ms"), std::string::npos) << report;
 }
 
 TEST(ScaleTest, SixteenUavsAndAHundredTargetsPlanEveryStepWithTheDefaultOptions) {

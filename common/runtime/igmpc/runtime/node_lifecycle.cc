@@ -82,13 +82,22 @@ bool NodeLifecycle::live(const PeerId& peer) const {
   return peers_.live(peer.role, peer.robot, Clock::now(), options_.liveliness_timeout_seconds);
 }
 
-void NodeLifecycle::step(int step) { heartbeat_->update(step, NodeState::kRunning); }
+void NodeLifecycle::step(int step) {
+  if (!at_first_step_) at_first_step_ = resourceUsage();
+  heartbeat_->update(step, NodeState::kRunning);
+}
 
 void NodeLifecycle::markConnected() { heartbeat_->markConnected(); }
 
 void NodeLifecycle::end(NodeReport& report, bool completed, const NodeEnding& ending) {
   report.completed = completed;
   report.stopped = stopRequested();
+  if (at_first_step_) {
+    const ResourceUsage now = resourceUsage();
+    report.mission_cpu_seconds = now.user_cpu_seconds + now.system_cpu_seconds -
+                                 at_first_step_->user_cpu_seconds -
+                                 at_first_step_->system_cpu_seconds;
+  }
   heartbeat_->update(report.steps_done, completed ? NodeState::kFinished : NodeState::kStopping);
   if (completed && !ending.linger_for.empty()) {
     const auto peersDone = [&] {

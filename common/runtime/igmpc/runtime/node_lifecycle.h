@@ -17,6 +17,7 @@
 #include "igmpc/runtime/node_endpoint.h"
 #include "igmpc/runtime/node_report.h"
 #include "igmpc/runtime/peer_table.h"
+#include "igmpc/runtime/resource_usage.h"
 #include "igmpc/runtime/samples.h"
 #include "igmpc/runtime/startup_rejoin.h"
 #include "igmpc/runtime/transport.h"
@@ -103,9 +104,10 @@ class NodeLifecycle {
   /// From now on the heartbeats say the process hears every peer it needs.
   void markConnected();
 
-  /// The end, the last call: sets report.completed to `completed` and report.stopped to
-  /// stopRequested(), the heartbeat says kFinished (completed) or kStopping, lingers as `ending`
-  /// says, then NodeReport::finish (flush, counts, drops, rivals) and the heartbeat stops.
+  /// The end, the last call: sets report.completed to `completed`, report.stopped to
+  /// stopRequested() and report.mission_cpu_seconds (from the first step() on), the heartbeat says
+  /// kFinished (completed) or kStopping, lingers as `ending` says, then NodeReport::finish (flush,
+  /// counts, drops, rivals) and the heartbeat stops.
   void end(NodeReport& report, bool completed, const NodeEnding& ending);
 
   /// What names the process in the log (NodeLifecycleOptions::name).
@@ -124,6 +126,7 @@ class NodeLifecycle {
   Clock::time_point started_;
   std::optional<HeartbeatSample> rival_;
   std::optional<HeartbeatSender> heartbeat_;
+  std::optional<ResourceUsage> at_first_step_;  // for NodeReport::mission_cpu_seconds
 };
 
 /// What a process waits for before its mission starts (StartupHandshake).

@@ -2,7 +2,7 @@
 #include "igmpc/runtime/node_report.h"
 
 #include "igmpc/report/text_file.h"
-#include "igmpc/runtime/peak_memory.h"
+#include "igmpc/runtime/resource_usage.h"
 
 namespace igmpc::runtime {
 namespace {
@@ -47,7 +47,10 @@ nlohmann::json nodeReportJson(const NodeReport& report) {
   json["steps_done"] = report.steps_done;
   json["completed"] = report.completed;
   json["stopped"] = report.stopped;
-  json["peak_rss_kib"] = runtime::peakResidentSetKib();
+  const ResourceUsage usage = resourceUsage();
+  json["peak_rss_kib"] = usage.peak_rss_kib;
+  json["cpu_seconds"] = {{"user", usage.user_cpu_seconds}, {"system", usage.system_cpu_seconds}};
+  json["mission_cpu_seconds"] = report.mission_cpu_seconds;
   json["rival_processes"] = report.rival_processes;
   json["messages"] = {{"published", topicCounts(report.counts.published)},
                       {"received", topicCounts(report.counts.received)},

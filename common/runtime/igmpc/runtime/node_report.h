@@ -18,6 +18,9 @@ struct NodeReport {
   int steps_done = 0;
   bool completed = false;  ///< The mission ran to its last step.
   bool stopped = false;    ///< Ended by SIGINT or SIGTERM.
+  /// CPU time (user + system, every thread) from the first step to the end of the mission [s];
+  /// -1 if it never stepped. Start-up and the wait for the peers at the end are not in it.
+  double mission_cpu_seconds = -1.0;
   /// Processes ignored because another live one held their role and robot.
   int rival_processes = 0;
   runtime::MessageCounts counts;
@@ -32,8 +35,9 @@ struct NodeReport {
 };
 
 /// The common fields as JSON (`steps_done`, `completed`, `stopped`, `peak_rss_kib`,
-/// `rival_processes`, `messages`, `drops`), from the counters' values; a node's writer adds its
-/// own fields and writes it with writeReportJson.
+/// `cpu_seconds` {`user`, `system`} of the whole process, `mission_cpu_seconds`,
+/// `rival_processes`, `messages`, `drops`), from the counters'
+/// values; a node's writer adds its own fields and writes it with writeReportJson.
 nlohmann::json nodeReportJson(const NodeReport& report);
 
 /// Writes a report atomically (writeTextFile), indented by 2.
