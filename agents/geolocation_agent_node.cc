@@ -10,6 +10,7 @@
 #include "igmpc/mission/geolocation_step.h"
 #include "igmpc/report/text_file.h"
 #include "igmpc/runtime/contribution_ledger.h"
+#include "igmpc/runtime/coordinator_choice.h"
 #include "igmpc/runtime/mission_ids.h"
 #include "igmpc/runtime/stop_signal.h"
 
@@ -89,7 +90,25 @@ GeolocationAgentNode::GeolocationAgentNode(const GeolocationMissionConfig& confi
 }
 
 bool GeolocationAgentNode::coordinatorLive() const {
-  return lifecycle_.live({runtime::Role::kCoordinator});
+  return lifecycle_.live({runtime::Role::kCoordinator}) ||
+         lifecycle_.live({runtime::Role::kStandbyCoordinator});
+}
+
+std::optional<runtime::PlanSample> GeolocationAgentNode::followedPlan(int k) const {
+  const auto of = [&](runtime::CoordinatorSlot slot) -> std::optional<runtime::PlanSample> {
+    const std::map<int, runtime::PlanSample>& plans = plans_[static_cast<int>(slot)];
+    const auto found = plans.find(k);
+    if (found == plans.end()) return std::nullopt;
+    return found->second;
+  };
+  if (const std::optional<runtime::CoordinatorSlot> followed =
+          runtime::followedCoordinator(peers_, Clock::now(), options_.liveliness_timeout_seconds)) {
+    return of(*followed);
+  }
+  if (std::optional<runtime::PlanSample> primary = of(runtime::CoordinatorSlot::kPrimary)) {
+    return primary;
+  }
+  return of(runtime::CoordinatorSlot::kStandby);
 }
 
 void GeolocationAgentNode::handle(const runtime::Sample& sample) {
@@ -107,12 +126,17 @@ void GeolocationAgentNode::handle(const runtime::Sample& sample) {
   } else if (const auto* plan = std::get_if<runtime::PlanSample>(&sample)) {
     if (plan->robot != own) return;
     if (plan->step < finished_plans_before_) {
-      ++report_.late_plans;
-      log()->warn("agent {}: the plan for step {} arrived after the agent fell back", own.value,
-                  plan->step);
+      // The other coordinator's plan of a step flown on a plan is no news.
+      if (fell_back_at_.erase(plan->step) > 0) {
+        ++report_.late_plans;
+        log()->warn("agent {}: the plan for step {} arrived after the agent fell back", own.value,
+                    plan->step);
+      }
       return;
     }
-    plans_[plan->step] = plan->rolls;
+    const runtime::CoordinatorSlot slot =
+        plan->standby ? runtime::CoordinatorSlot::kStandby : runtime::CoordinatorSlot::kPrimary;
+    plans_[static_cast<int>(slot)][plan->step] = *plan;
     latest_plan_step_ = std::max(latest_plan_step_, plan->step);
   }
 }
@@ -285,29 +309,37 @@ bool GeolocationAgentNode::awaitStepData(int* k) {
   return false;
 }
 
-bool GeolocationAgentNode::awaitPlan(int k) {
+std::optional<runtime::PlanSample> GeolocationAgentNode::awaitPlan(int k) {
   const Clock::time_point arrival = pose_arrivals_.at(k);
+  std::optional<runtime::PlanSample> plan;
   while (!runtime::stopRequested()) {
-    // Re-evaluated while waiting: the coordinator may appear or vanish meanwhile.
+    // Re-evaluated while waiting: a coordinator may appear, vanish or hang meanwhile.
     const Clock::time_point deadline = planDeadline(arrival);
-    if (lifecycle_.waitFor([&] { return plans_.contains(k); },
+    if (lifecycle_.waitFor([&] { return (plan = followedPlan(k)).has_value(); },
                            std::min(deadline, Clock::now() + std::chrono::milliseconds(200)))) {
-      return true;
+      return plan;
     }
-    if (Clock::now() >= planDeadline(arrival)) return false;
+    if (Clock::now() >= planDeadline(arrival)) return std::nullopt;
     // The simulator moved on (this process was hung): the step is gone, and its plan may
     // have been lost meanwhile. The next step rejoins.
-    if (clock_step_ > k) return false;
+    if (clock_step_ > k) return std::nullopt;
   }
-  return false;
+  return std::nullopt;
 }
 
-void GeolocationAgentNode::command(int k, bool have_plan, AgentStepRecord* record) {
-  const double roll = have_plan ? plans_.at(k).front() : fallbackRoll(k, record);
+void GeolocationAgentNode::command(int k, const std::optional<runtime::PlanSample>& plan,
+                                   AgentStepRecord* record) {
+  const double roll = plan ? plan->rolls.front() : fallbackRoll(k, record);
   record->roll = roll;
-  endpoint_.publish(runtime::CommandSample{options_.robot, k, roll, !have_plan});
+  record->standby_plan = plan && plan->standby;
+  report_.standby_plans += record->standby_plan ? 1 : 0;
+  if (!plan) fell_back_at_.insert(k);
+  endpoint_.publish(runtime::CommandSample{options_.robot, k, roll, !plan});
   // Forget what no later step needs.
-  plans_.erase(plans_.begin(), plans_.upper_bound(k));
+  for (std::map<int, runtime::PlanSample>& plans : plans_) {
+    plans.erase(plans.begin(), plans.upper_bound(k));
+  }
+  fell_back_at_.erase(fell_back_at_.begin(), fell_back_at_.lower_bound(k - 64));
   if (fused_.size() > 4) fused_.erase(fused_.begin(), fused_.lower_bound(k - 2));
   // Older poses and observations arrive as history after a restart; no later step needs them.
   poses_.erase(poses_.begin(), poses_.lower_bound(k));
@@ -337,11 +369,11 @@ AgentReport GeolocationAgentNode::run() {
       break;
     }
     // The plan of step k, or the fallback; none if the simulator moved on meanwhile.
-    const bool have_plan = awaitPlan(k);
+    const std::optional<runtime::PlanSample> plan = awaitPlan(k);
     if (runtime::stopRequested()) break;
     finished_plans_before_ = k + 1;
-    record.late = !have_plan && clock_step_ > k;
-    if (!record.late) command(k, have_plan, &record);
+    record.late = !plan && clock_step_ > k;
+    if (!record.late) command(k, plan, &record);
     report_.steps_done = k + 1;
   }
   // The coordinator must receive the last contributions before this writer goes away.
@@ -361,6 +393,7 @@ void writeAgentReport(const AgentReport& report, const std::string& path) {
   json["fallback_steps"] = report.fallback_steps;
   json["infeasible_fallbacks"] = report.infeasible_fallbacks;
   json["late_plans"] = report.late_plans;
+  json["standby_plans"] = report.standby_plans;
   json["joined_at_step"] = report.joined_at_step;
   json["rejoins"] = report.rejoins;
   json["skipped_steps"] = report.skipped_steps;
@@ -373,7 +406,8 @@ void writeAgentReport(const AgentReport& report, const std::string& path) {
                      {"fused_estimate", step.fused_estimate},
                      {"contributions", step.contributions},
                      {"detections", step.detections},
-                     {"late", step.late}});
+                     {"late", step.late},
+                     {"standby_plan", step.standby_plan}});
   }
   json["steps"] = steps;
   writeReportJson(path, json);

@@ -4,6 +4,7 @@
 #include <map>
 #include <optional>
 #include <random>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -58,6 +59,8 @@ struct AgentStepRecord {
   int detections = 0;
   /// Sent after the simulator had moved on (the agent was behind): no command for the step.
   bool late = false;
+  /// The plan flown was the standby coordinator's (followedCoordinator).
+  bool standby_plan = false;
 };
 
 /// What an agent did, written as agent-<id>.json.
@@ -66,6 +69,7 @@ struct AgentReport : NodeReport {
   int fallback_steps = 0;
   int infeasible_fallbacks = 0;  ///< Fallback commands that violate a constraint (none found).
   int late_plans = 0;            ///< Plans that arrived after the agent had fallen back.
+  int standby_plans = 0;         ///< Steps flown on the standby coordinator's plan.
   int joined_at_step = 0;        ///< The simulator's step when this process started (0: fresh).
   int rejoins = 0;               ///< Times it found itself behind the simulator and caught up.
   int skipped_steps = 0;         ///< Steps simulated while it was behind (nothing sent for them).
@@ -93,12 +97,17 @@ class GeolocationAgentNode {
   /// Waits for the pose (and observations) of step `*k`; catches up first when the simulator is
   /// past it, moving `*k` on. False at a stop request or once the simulator is gone.
   bool awaitStepData(int* k);
-  /// Waits for the coordinator's plan of step `k`: false at its deadline, at a stop request or
-  /// when the simulator moved past `k` meanwhile.
-  bool awaitPlan(int k);
+  /// Waits for the plan of step `k` of the coordinator it follows (followedCoordinator, looked
+  /// at again while it waits): none at its deadline, at a stop request or when the simulator
+  /// moved past `k` meanwhile.
+  std::optional<runtime::PlanSample> awaitPlan(int k);
+  /// The plan of step `k` of the coordinator followed now, if it arrived (with none followed:
+  /// the primary's, else the standby's).
+  std::optional<runtime::PlanSample> followedPlan(int k) const;
   /// Sends the command of step `k` (the plan's first roll, else the fallback's) and forgets
   /// what no later step needs.
-  void command(int k, bool have_plan, AgentStepRecord* record);
+  void command(int k, const std::optional<runtime::PlanSample>& plan, AgentStepRecord* record);
+  /// The primary or the standby coordinator is live.
   bool coordinatorLive() const;
   Clock::time_point planDeadline(Clock::time_point pose_arrival) const;
   void publishContributions(int step);
@@ -127,8 +136,9 @@ class GeolocationAgentNode {
   std::map<int, Clock::time_point> pose_arrivals_;
   std::map<int, std::vector<CameraObservation>> observations_;
   std::map<int, GeolocationBelief> fused_;
-  std::map<int, std::vector<double>> plans_;
-  int finished_plans_before_ = 0;  // plans for steps already commanded arrive late
+  std::map<int, runtime::PlanSample> plans_[2];  // per CoordinatorSlot: step -> plan
+  int finished_plans_before_ = 0;                // plans for steps already commanded arrive late
+  std::set<int> fell_back_at_;  // recent steps flown on the fallback (late plans' steps)
   /// The agent's own belief after the latest step it processed: the fused estimate it used plus
   /// its own contributions of the step.
   GeolocationBelief local_belief_;

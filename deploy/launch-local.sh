@@ -27,7 +27,7 @@
 #                        process with the PKI in DIR; a missing or empty DIR is first filled by
 #                        deploy/security/make-test-pki.sh for the scenario's robots
 #                        (docs/security.md)
-#   --external NAME      do not start process NAME (coordinator or agent-ID): it runs elsewhere
+#   --external NAME      do not start process NAME (coordinator, standby or agent-ID): it runs elsewhere
 #                        (on the robot, or under a fault test). The others still wait for it;
 #                        DIR/NAME.command holds the command line to start it with (repeatable)
 #   --core-netns NS      run the simulator and coordinator inside network namespace NS
@@ -36,6 +36,12 @@
 #   --agent-netns NS     run the agents inside network namespace NS
 #   --simulator-arg A, --coordinator-arg A, --agent-arg A
 #                        one extra argument for those processes (repeatable)
+#   --standby            geolocation: also start a hot standby coordinator (process "standby",
+#                        files in DIR/standby/): it fuses and plans every step, and the agents
+#                        follow it when the coordinator dies or hangs (docs/reliability.md). The
+#                        simulator waits for it before step 0. run.json is the standby's when
+#                        the coordinator's record is missing or not whole (that one is kept as
+#                        run-primary.json)
 #   --view               geolocation: also start igmpc-viewer (read-only: the live web page and
 #                        Foxglove on one port, docs/viewer.md) and print its URL; the simulator
 #                        holds step 0 until the viewer hears the whole mission (--wait-for-viewer,
@@ -61,6 +67,7 @@ domain=""
 run_id=""
 network="shm"
 coordinator=1
+standby=0
 bin="$root/build/bin"
 qos="$root/deploy/fastdds_profiles.xml"
 timeout=""
@@ -88,6 +95,7 @@ while [ $# -gt 0 ]; do
     --run-id) run_id="$2"; shift 2 ;;
     --network) network="$2"; shift 2 ;;
     --no-coordinator) coordinator=0; shift ;;
+    --standby) standby=1; shift ;;
     --refine) coordinator_args+=(--refine "$2"); shift 2 ;;
     --steps|--seed|--strategy|--horizon|--options) overrides+=("$1" "$2"); shift 2 ;;
     --timeout) timeout="$2"; shift 2 ;;
@@ -221,6 +229,13 @@ trap 'stop_all 143' TERM
 
 coordinator_flags=()
 [ "$coordinator" -eq 1 ] || coordinator_flags=(--no-coordinator)
+if [ "$standby" -eq 1 ]; then
+  if [ "$kind" != geolocation ] || [ "$coordinator" -eq 0 ]; then
+    echo "launch-local: --standby needs a geolocation mission with its coordinator" >&2
+    exit 2
+  fi
+  coordinator_flags+=(--expect-standby)
+fi
 if [ "$view" -eq 1 ]; then
   if [ "$kind" != geolocation ]; then
     echo "launch-local: --view shows geolocation missions only; $name is $kind" >&2
@@ -252,6 +267,15 @@ start_process simulator "${core_prefix[@]}" "$bin/igmpc-simulator" "${common[@]}
 if [ "$kind" = geolocation ] && [ "$coordinator" -eq 1 ]; then
   start_process coordinator "${coordinator_prefix[@]}" "$bin/igmpc-coordinator" "${common[@]}" \
     "${coordinator_args[@]}"
+  if [ "$standby" -eq 1 ]; then  # its own --out: its journal, report and record
+    mkdir -p "$out/standby"
+    standby_common=("${common[@]}")
+    for i in "${!standby_common[@]}"; do
+      [ "${standby_common[$i]}" != --out ] || standby_common[$((i + 1))]="$out/standby"
+    done
+    start_process standby "${coordinator_prefix[@]}" "$bin/igmpc-coordinator" \
+      "${standby_common[@]}" "${coordinator_args[@]}" --standby
+  fi
   # Real time: the coordinator's line per step (step, objective, fallbacks, late plans) on the
   # terminal as it comes, rather than silence until the end. tail ends with the coordinator.
   if [ "$mode" = realtime ] && [ "$quiet" -eq 0 ] && ! is_external coordinator; then
@@ -308,6 +332,18 @@ if [ -n "$viewer_pid" ]; then  # it ends by itself after the last step; not if t
 fi
 fastdds shm clean >/dev/null 2>&1
 
+# With a standby: the mission's record is the coordinator's when it is whole (every step
+# planned and recorded, not interrupted), else the standby's when that one is.
+record_is_whole() {
+  [ -f "$1" ] && ! grep -q -E '"(unplanned_steps|missing_steps)": *\[ *[0-9]|"interrupted": *true' "$1"
+}
+if [ "$standby" -eq 1 ] && ! record_is_whole "$out/run.json" &&
+   record_is_whole "$out/standby/run.json"; then
+  [ ! -f "$out/run.json" ] || mv "$out/run.json" "$out/run-primary.json"
+  cp "$out/standby/run.json" "$out/run.json"
+  echo "launch-local: run.json is the standby coordinator's (the coordinator's record is missing or not whole)" >&2
+fi
+
 # Every run directory with a record ends with its figures and report.html (as `igmpc report`;
 # a record with missing steps, after a restart without the journal, is reported with its gaps
 # marked). The report is an extra: if it fails, the launch says so and its status stays the
@@ -334,6 +370,8 @@ if [ "$quiet" -eq 0 ]; then
         summary="steps $(json_number "$out/simulator.json" steps_done), missing commands $(json_number "$out/simulator.json" missing_commands), fallback commands $(json_number "$out/simulator.json" fallback_commands)" ;;
       coordinator)
         summary="steps fused $(json_number "$out/coordinator.json" steps_fused), invalid samples $(json_number "$out/coordinator.json" invalid_samples), duplicates $(json_number "$out/coordinator.json" duplicates), gaps $(json_number "$out/coordinator.json" gaps)" ;;
+      standby)
+        summary="steps fused $(json_number "$out/standby/coordinator.json" steps_fused), invalid samples $(json_number "$out/standby/coordinator.json" invalid_samples), duplicates $(json_number "$out/standby/coordinator.json" duplicates), gaps $(json_number "$out/standby/coordinator.json" gaps)" ;;
       agent-*)
         summary="steps $(json_number "$out/$process.json" steps_done), fallback steps $(json_number "$out/$process.json" fallback_steps)" ;;
     esac

@@ -151,12 +151,14 @@ void GeolocationSimulatorNode::awaitPeers() {
     needed.push_back({runtime::Role::kAgent, uav.id});
   }
   if (options_.expect_coordinator) needed.push_back({runtime::Role::kCoordinator});
+  if (options_.expect_standby) needed.push_back({runtime::Role::kStandbyCoordinator});
   // A viewer says it is connected once it hears every process and matched every writer it reads.
   if (options_.wait_for_viewer) needed.push_back({runtime::Role::kViewer});
   runtime::StartupHandshake handshake(
       lifecycle_, peers_,
       {.needed = needed,
-       .needs_connected = options_.expect_coordinator || options_.wait_for_viewer,
+       .needs_connected =
+           options_.expect_coordinator || options_.expect_standby || options_.wait_for_viewer,
        .rejoin_after_seconds = options_.rejoin_after_seconds});
   handshake.awaitEveryone(durationOf(options_.start_delay_seconds),
                           durationOf(options_.startup_timeout_seconds));
@@ -167,6 +169,11 @@ void GeolocationSimulatorNode::awaitPeers() {
       log()->warn("simulator: agent {} does not hear the coordinator yet; starting anyway",
                   uav.id.value);
     }
+  }
+  if (options_.expect_standby && !handshake.ready({runtime::Role::kStandbyCoordinator})) {
+    log()->warn("simulator: the standby coordinator {}; starting anyway",
+                peers_.seen(runtime::Role::kStandbyCoordinator) ? "does not hear every agent yet"
+                                                                : "did not appear");
   }
   if (options_.wait_for_viewer && !handshake.ready({runtime::Role::kViewer})) {
     log()->warn("simulator: {}; starting anyway",
@@ -267,7 +274,8 @@ SimulatorReport GeolocationSimulatorNode::run() {
     log()->debug("simulator: step {} published", k + 1);
   }
   // Keep the transient-local samples available until every peer is done with them.
-  std::vector<runtime::PeerId> peers{{runtime::Role::kCoordinator}};
+  std::vector<runtime::PeerId> peers{{runtime::Role::kCoordinator},
+                                     {runtime::Role::kStandbyCoordinator}};
   for (const GeolocationUavConfig& uav : config_.uavs) {
     peers.push_back({runtime::Role::kAgent, uav.id});
   }

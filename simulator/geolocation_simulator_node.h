@@ -31,6 +31,9 @@ struct SimulatorNodeOptions {
   /// Geolocation: before step 0 also wait (startup_timeout_seconds at most) for a viewer's
   /// heartbeat that says it hears the mission (igmpc-viewer --announce), so it sees every step.
   bool wait_for_viewer = false;
+  /// Geolocation: before step 0 also wait for the standby coordinator (igmpc-coordinator
+  /// --standby), so it fuses and plans from the first step; at the end, linger for it too.
+  bool expect_standby = false;
   /// Lockstep step deadline: advance without the commands still missing after this long [s].
   double command_timeout_seconds = 120.0;
   /// A peer whose last heartbeat is older than this is not live [s].

@@ -30,6 +30,9 @@ int main(int argc, char** argv) {
                "Geolocation: before step 0 also wait (--startup-timeout at most) until a viewer "
                "started with --announce hears every process of the mission, so it sees every "
                "step");
+  app.add_flag("--expect-standby", options.expect_standby,
+               "Geolocation: before step 0 also wait for the standby coordinator "
+               "(igmpc-coordinator --standby), so it plans from the first step");
   bool no_coordinator = false;
   app.add_flag("--no-coordinator", no_coordinator,
                "Do not wait for a coordinator (geolocation agents then fly on their fallback)");

@@ -23,9 +23,10 @@ SplamSimulatorNode::SplamSimulatorNode(const SplamMissionConfig& config,
   if (const std::string error = options_.validate(); !error.empty()) {
     throw InvalidArgument("SimulatorNodeOptions: " + error);
   }
-  if (options_.wait_for_viewer) {
-    throw InvalidArgument(
-        "SimulatorNodeOptions: wait_for_viewer: the viewer shows geolocation missions only");
+  if (options_.wait_for_viewer || options_.expect_standby) {
+    throw InvalidArgument(std::string("SimulatorNodeOptions: ") +
+                          (options_.wait_for_viewer ? "wait_for_viewer" : "expect_standby") +
+                          ": geolocation missions only");
   }
 }
 

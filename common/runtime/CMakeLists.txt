@@ -8,6 +8,7 @@
 find_package(nlohmann_json 3 REQUIRED)
 add_library(igmpc_runtime
   igmpc/runtime/contribution_ledger.cc
+  igmpc/runtime/coordinator_choice.cc
   igmpc/runtime/drop_counters.cc
   igmpc/runtime/heartbeat_sender.cc
   igmpc/runtime/in_process_transport.cc

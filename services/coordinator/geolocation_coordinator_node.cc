@@ -51,8 +51,9 @@ GeolocationCoordinatorNode::GeolocationCoordinatorNode(const GeolocationMissionC
       endpoint_(transport, runtime::missionIds(config)),
       peers_(options.liveliness_timeout_seconds),
       lifecycle_(endpoint_, peers_,
-                 {.identity = {runtime::Role::kCoordinator},
-                  .name = "coordinator",
+                 {.identity = {options.standby ? runtime::Role::kStandbyCoordinator
+                                               : runtime::Role::kCoordinator},
+                  .name = options.standby ? "standby coordinator" : "coordinator",
                   .scenario = config.name,
                   .heartbeat_period_seconds = options.heartbeat_period_seconds,
                   .liveliness_timeout_seconds = options.liveliness_timeout_seconds,
@@ -317,7 +318,7 @@ void GeolocationCoordinatorNode::rebuild(int step, GeolocationFusionCentre& cent
 void GeolocationCoordinatorNode::publishPlans(int step, const GeolocationPlanningResult& result,
                                               const std::vector<double>& first_controls) {
   for (std::size_t i = 0; i < config_.uavs.size(); ++i) {
-    runtime::PlanSample plan{config_.uavs[i].id, step, {}};
+    runtime::PlanSample plan{config_.uavs[i].id, step, {}, options_.standby};
     for (const std::vector<double>& joint : result.plan.controls) plan.rolls.push_back(joint[i]);
     if (plan.rolls.empty()) plan.rolls.push_back(first_controls[i]);
     if (plan.rolls.size() > runtime::kMaxPlanSteps) plan.rolls.resize(runtime::kMaxPlanSteps);
@@ -394,7 +395,7 @@ bool GeolocationCoordinatorNode::planAndFuse(int k, std::vector<UavPose>* poses,
                                      true,       planningSummary(planned.result, planned.seconds),
                                      budget};
   advance(centre, record, received(next, centre.planner().config()));
-  endpoint_.publish(runtime::FusedEstimateSample{next, centre.belief()});
+  endpoint_.publish(runtime::FusedEstimateSample{next, centre.belief(), options_.standby});
   bool off_plan = false;
   for (std::size_t i = 0; i < next_poses.size() && i < planned.controls.size(); ++i) {
     off_plan = off_plan || next_poses[i].roll != planned.controls[i];
@@ -430,9 +431,10 @@ CoordinatorReport GeolocationCoordinatorNode::run() {
     endpoint_.validator().setOldestStep(topic, 1);
   }
   GeolocationFusionCentre centre(config_, refiner_);
-  log()->info("coordinator: {} in {} mode, strategy {}{}", config_.name,
+  log()->info("coordinator: {} in {} mode, strategy {}{}{}", config_.name,
               runtime::stepModeName(options_.mode), strategyName(config_.planner.strategy),
-              refiner_ != nullptr ? " with refinement" : "");
+              refiner_ != nullptr ? " with refinement" : "",
+              options_.standby ? ", as the standby" : "");
   for (const std::string& warning : startInsideZoneWarnings(config_)) {
     log()->warn("coordinator: {}", warning);
   }
@@ -443,7 +445,9 @@ CoordinatorReport GeolocationCoordinatorNode::run() {
   }
   std::vector<UavPose> poses = *receivedPoses(*first_step);  // stepObserved: all there
   if (*first_step == 0) centre.start(poses);  // after a restart, rebuild() recorded 0..first_step
-  endpoint_.publish(runtime::FusedEstimateSample{*first_step, centre.belief()});
+  // Agents follow the live coordinator that joined first (followedCoordinator).
+  lifecycle_.markJoined(*first_step);
+  endpoint_.publish(runtime::FusedEstimateSample{*first_step, centre.belief(), options_.standby});
   for (int k = *first_step; k < config_.steps; ++k) {
     if (!planAndFuse(k, &poses, centre)) break;
   }

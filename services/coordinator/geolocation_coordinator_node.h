@@ -48,6 +48,11 @@ struct CoordinatorNodeOptions {
   std::string journal_path;
   /// The mission's tag (runtime::missionTag), which names the journal's mission.
   std::uint64_t mission_tag = 0;
+  /// Run as the hot standby (role kStandbyCoordinator): fuse and plan every step as the primary
+  /// does, and publish plans and fused estimates marked standby, which agents follow when the
+  /// primary is dead or hung (followedCoordinator). Its record is the mission's if the primary's
+  /// is not complete.
+  bool standby = false;
 
   std::string validate() const;
 };

@@ -35,6 +35,10 @@ int main(int argc, char** argv) {
   app.add_option("--liveliness-timeout", options.liveliness_timeout_seconds,
                  "A process silent for this long is not live [s]")
       ->capture_default_str();
+  app.add_flag("--standby", options.standby,
+               "Run as the hot standby: fuse and plan every step as the coordinator does; agents "
+               "follow its plans when the coordinator is dead or hung (docs/reliability.md). Give "
+               "it its own --out");
   if (const std::optional<int> code = runtime::parseCommandLine(app, argc, argv)) return *code;
 
   return runtime::runProcess(flags, [&] {

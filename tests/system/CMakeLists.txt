@@ -19,6 +19,7 @@ add_executable(igmpc_runtime_tests
   datagram_fault_transport_test.cc
   in_process_runtime_test.cc
   node_lifecycle_test.cc
+  standby_coordinator_test.cc
   step_journal_test.cc
 )
 target_compile_definitions(igmpc_runtime_tests PRIVATE IGMPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -614,6 +614,91 @@ TEST(Faults, RestartedCoordinatorRebuildsTheBeliefAndResumesPlanning) {
             << " fallback steps\n";
 }
 
+/// What the agents of a mission with a standby coordinator flew: every step on a plan (no
+/// fallback), from `standby_from` on the standby's (the primary died or hung at that step or
+/// just before it), the run equal to the fault-free `reference`.
+void expectStandbyTookOver(const Mission& mission, const std::string& reference, int standby_from) {
+  for (int robot : {0, 1}) {
+    const nlohmann::json agent = mission.json("agent-" + std::to_string(robot) + ".json");
+    EXPECT_EQ(agent.at("fallback_steps").get<int>(), 0) << "robot " << robot;
+    int first_standby_step = -1;
+    for (const nlohmann::json& step : agent.at("steps")) {
+      const int k = step.at("step").get<int>();
+      if (k == kSteps) continue;  // the last step is observed, not flown
+      EXPECT_FALSE(step.at("fallback").get<bool>()) << "robot " << robot << " step " << k;
+      if (step.at("standby_plan").get<bool>() && first_standby_step < 0) first_standby_step = k;
+      // Once the standby took over, the agents stay with it.
+      if (first_standby_step >= 0) {
+        EXPECT_TRUE(step.at("standby_plan").get<bool>()) << "robot " << robot << " step " << k;
+      }
+    }
+    EXPECT_GE(first_standby_step, standby_from - 1) << "robot " << robot;
+    EXPECT_LE(first_standby_step, standby_from + 1) << "robot " << robot;
+  }
+  // The standby's record is the fault-free run's.
+  expectSameRun(reference, mission.dir + "/standby");
+}
+
+TEST(Faults, KilledCoordinatorIsReplacedByItsStandbyWithoutAGapAndRejoinsAsTheStandby) {
+  const std::string reference = freshRunDir("fault-standby-reference-kill");
+  ASSERT_EQ(runInProcess(scenario("geolocation_paper"), reference,
+                         "--refine ipopt --steps " + std::to_string(kSteps)),
+            0);
+  // Over UDP, as the coordinator restart (shared-memory zombie ports after a SIGKILL).
+  Mission mission("fault-standby-kill", "coordinator", kSteps, kLease, "--network udp --standby");
+  const std::string command = mission.command("coordinator");
+  auto first = std::make_unique<ChildProcess>(command, mission.dir + "/coordinator-first.log");
+  ASSERT_TRUE(waitUntil([&] { return lastFusedStep(mission.dir + "/coordinator-first.log") >= 10; },
+                        std::chrono::seconds(60)))
+      << launchLog(mission.dir);
+  first->signal(SIGKILL);
+  EXPECT_EQ(first->wait(std::chrono::seconds(10)), 128 + SIGKILL);
+  const int died_after = lastFusedStep(mission.dir + "/coordinator-first.log");
+  // The old primary comes back a few steps later: it rebuilds, and follows as the standby.
+  ASSERT_TRUE(
+      waitUntil([&] { return lastPublishedStep(mission.dir + "/agent-1.log") >= died_after + 5; },
+                std::chrono::seconds(60)))
+      << launchLog(mission.dir);
+  ChildProcess second(command, mission.dir + "/coordinator-second.log");
+  ASSERT_EQ(mission.launch.wait(std::chrono::seconds(150)), 0) << launchLog(mission.dir);
+  ASSERT_EQ(second.wait(std::chrono::seconds(30)), 0)
+      << readText(mission.dir + "/coordinator-second.log");
+
+  const nlohmann::json restarted = mission.json("coordinator.json");
+  EXPECT_TRUE(restarted.at("completed").get<bool>());
+  EXPECT_GE(restarted.at("rebuilt_at_step").get<int>(), died_after + 5);
+  const nlohmann::json standby = mission.json("standby/coordinator.json");
+  EXPECT_TRUE(standby.at("completed").get<bool>());
+  EXPECT_EQ(standby.at("duplicates").get<int>(), 0);
+  EXPECT_EQ(standby.at("gaps").get<int>(), 0);
+  EXPECT_EQ(standby.at("incomplete_fusions").get<int>(), 0);
+  expectStandbyTookOver(mission, reference, died_after);
+  std::cout << "[ measured ] coordinator killed after step " << died_after << ", restarted at step "
+            << restarted.at("rebuilt_at_step") << "; the standby planned on, 0 fallback steps\n";
+}
+
+TEST(Faults, HungCoordinatorIsReplacedByItsStandbyWithoutAGap) {
+  const std::string reference = freshRunDir("fault-standby-reference-hang");
+  ASSERT_EQ(runInProcess(scenario("geolocation_paper"), reference,
+                         "--refine ipopt --steps " + std::to_string(kSteps)),
+            0);
+  Mission mission("fault-standby-hang", "coordinator", kSteps, kLease, "--network udp --standby");
+  ChildProcess primary(mission.command("coordinator"), mission.dir + "/coordinator.log");
+  ASSERT_TRUE(waitUntil([&] { return lastFusedStep(mission.dir + "/coordinator.log") >= 10; },
+                        std::chrono::seconds(60)))
+      << launchLog(mission.dir);
+  primary.signal(SIGSTOP);
+  const int hung_after = lastFusedStep(mission.dir + "/coordinator.log");
+  ASSERT_EQ(mission.launch.wait(std::chrono::seconds(150)), 0) << launchLog(mission.dir);
+  primary.signal(SIGKILL);
+  primary.wait(std::chrono::seconds(10));
+  expectStandbyTookOver(mission, reference, hung_after);
+  // The hung primary wrote no record: launch-local.sh took the standby's as the mission's.
+  expectSameRun(reference, mission.dir);
+  std::cout << "[ measured ] coordinator hung after step " << hung_after
+            << "; the standby planned on, 0 fallback steps\n";
+}
+
 TEST(Faults, CoordinatorRestartedWithoutItsJournalMarksTheStepsItCannotRecover) {
   // A coordinator restarted elsewhere (its journal gone) long after it died: the durable topics
   // keep the last 64 poses and observations per UAV, so the first steps cannot be recovered.

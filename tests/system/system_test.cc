@@ -345,7 +345,7 @@ TEST(DockerCompose, ConfigValidatesWithOneServicePerProcess) {
   const std::string compose = sourceDir() + "/deploy/docker-compose.yml";
   EXPECT_EQ(run("docker-compose -f " + compose + " config -q"), 0);
   const std::string services = output("docker-compose -f " + compose + " config --services");
-  for (const char* service : {"simulator", "coordinator", "agent-0", "agent-1"}) {
+  for (const char* service : {"simulator", "coordinator", "standby", "agent-0", "agent-1"}) {
     EXPECT_NE(services.find(service), std::string::npos) << service << " in\n" << services;
   }
 }

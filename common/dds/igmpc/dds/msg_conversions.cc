@@ -197,6 +197,7 @@ msg::FusedEstimate toMsg(const runtime::FusedEstimateSample& sample) {
   requireAtMost(sample.belief.size(), wire::kMaxTargets, "fused estimate targets");
   msg::FusedEstimate message;
   message.step(sample.step);
+  message.standby(sample.standby);
   for (const TargetBelief& target : sample.belief.targets()) {
     msg::TargetEstimate estimate;
     estimate.target(target.id.value);
@@ -222,6 +223,7 @@ runtime::FusedEstimateSample fromMsg(const msg::FusedEstimate& message) {
   }
   runtime::FusedEstimateSample sample;
   sample.step = message.step();
+  sample.standby = message.standby();
   try {
     sample.belief = GeolocationBelief(std::move(targets));
   } catch (const InvalidArgument& error) {
@@ -237,6 +239,7 @@ msg::Plan toMsg(const runtime::PlanSample& sample) {
   message.robot(sample.robot.value);
   message.step(sample.step);
   message.rolls(sample.rolls);
+  message.standby(sample.standby);
   return message;
 }
 
@@ -246,7 +249,7 @@ runtime::PlanSample fromMsg(const msg::Plan& message) {
     throw runtime::InvalidSample(runtime::DropReason::kWrongSize,
                                  "plan rolls: expected at least one, got none");
   }
-  return {RobotId(message.robot()), message.step(), message.rolls()};
+  return {RobotId(message.robot()), message.step(), message.rolls(), message.standby()};
 }
 
 msg::Command toMsg(const runtime::CommandSample& sample) {
@@ -272,11 +275,12 @@ msg::Heartbeat toMsg(const runtime::HeartbeatSample& sample) {
   message.scenario(sample.scenario);
   message.connected(sample.connected);
   message.instance(sample.instance);
+  message.joined_at_step(sample.joined_at_step);
   return message;
 }
 
 runtime::HeartbeatSample fromMsg(const msg::Heartbeat& message) {
-  if (message.role() > msg::ROLE_VIEWER || message.state() > msg::NODE_STOPPING) {
+  if (message.role() > msg::ROLE_STANDBY_COORDINATOR || message.state() > msg::NODE_STOPPING) {
     throw runtime::InvalidSample(runtime::DropReason::kUnknownId,
                                  "heartbeat: unknown role or state");
   }
@@ -288,6 +292,7 @@ runtime::HeartbeatSample fromMsg(const msg::Heartbeat& message) {
   sample.scenario = message.scenario().to_string();
   sample.connected = message.connected();
   sample.instance = message.instance();
+  sample.joined_at_step = message.joined_at_step();
   return sample;
 }
 

@@ -48,6 +48,13 @@ void HeartbeatSender::markConnected() {
   sendLocked();
 }
 
+void HeartbeatSender::markJoined(int step) {
+  const std::lock_guard lock(mutex_);
+  if (heartbeat_.joined_at_step == step) return;
+  heartbeat_.joined_at_step = step;
+  sendLocked();
+}
+
 void HeartbeatSender::sendLocked() {
   try {
     transport_.publish(heartbeat_);

@@ -25,6 +25,8 @@ class HeartbeatSender {
   void update(int step, NodeState state);
   /// From now on the heartbeats say the process hears every peer it needs; sends one now.
   void markConnected();
+  /// From now on the heartbeats say the process joined the mission at `step`; sends one now.
+  void markJoined(int step);
 
  private:
   void sendLocked();

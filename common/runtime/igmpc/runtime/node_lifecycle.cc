@@ -89,6 +89,8 @@ void NodeLifecycle::step(int step) {
 
 void NodeLifecycle::markConnected() { heartbeat_->markConnected(); }
 
+void NodeLifecycle::markJoined(int step) { heartbeat_->markJoined(step); }
+
 void NodeLifecycle::end(NodeReport& report, bool completed, const NodeEnding& ending) {
   report.completed = completed;
   report.stopped = stopRequested();

@@ -103,6 +103,9 @@ class NodeLifecycle {
   void step(int step);
   /// From now on the heartbeats say the process hears every peer it needs.
   void markConnected();
+  /// From now on the heartbeats say the process joined the mission at `step` (a coordinator's,
+  /// for the agents' CoordinatorChoice).
+  void markJoined(int step);
 
   /// The end, the last call: sets report.completed to `completed`, report.stopped to
   /// stopRequested() and report.mission_cpu_seconds (from the first step() on), the heartbeat says

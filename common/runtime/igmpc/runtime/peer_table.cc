@@ -72,6 +72,13 @@ std::optional<Clock::time_point> PeerTable::lastHeard(Role role,
   return peer->second.last_seen;
 }
 
+std::optional<HeartbeatSample> PeerTable::lastHeartbeat(Role role,
+                                                        std::optional<RobotId> robot) const {
+  const auto peer = peers_.find(PeerId{role, robot});
+  if (peer == peers_.end()) return std::nullopt;
+  return peer->second.heartbeat;
+}
+
 int PeerTable::furthestRunningStep(Role except) const {
   int furthest = 0;
   for (const auto& [key, peer] : peers_) {

@@ -70,6 +70,9 @@ class PeerTable {
   bool connected(Role role, std::optional<RobotId> robot = std::nullopt) const;
   std::optional<Clock::time_point> lastHeard(Role role,
                                              std::optional<RobotId> robot = std::nullopt) const;
+  /// Its last heartbeat, if it was heard.
+  std::optional<HeartbeatSample> lastHeartbeat(Role role,
+                                               std::optional<RobotId> robot = std::nullopt) const;
   /// The furthest step any peer not of role `except` says, in its last heartbeat, that it is
   /// running; 0 if none is running. > 0 when a process starts into a mission under way.
   int furthestRunningStep(Role except) const;

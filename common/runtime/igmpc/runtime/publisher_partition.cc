@@ -68,6 +68,7 @@ std::string publisherPartition(const Sample& sample) {
             case Role::kSimulator:
               return kSimulatorPartition;
             case Role::kCoordinator:
+            case Role::kStandbyCoordinator:  // with the coordinator's identity and permissions
               return kCoordinatorPartition;
             case Role::kViewer:  // not with DDS-Security (docs/viewer.md): no process reads it
               return "viewer";

@@ -45,6 +45,8 @@ std::string_view roleName(Role role) {
       return "coordinator";
     case Role::kViewer:
       return "viewer";
+    case Role::kStandbyCoordinator:
+      return "standby coordinator";
   }
   return "unknown";
 }

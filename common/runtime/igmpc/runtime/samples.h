@@ -99,6 +99,7 @@ struct StepReportSample {
 struct FusedEstimateSample {
   int step = 0;
   GeolocationBelief belief;
+  bool standby = false;  ///< Sent by the standby coordinator.
 };
 
 /// One robot's rolls of the joint plan made at `step` [rad], for steps step, step + 1, ...
@@ -106,6 +107,7 @@ struct PlanSample {
   RobotId robot;
   int step = 0;
   std::vector<double> rolls;
+  bool standby = false;  ///< Sent by the standby coordinator.
 };
 
 /// The roll an agent commands for the step `step` -> `step + 1` [rad].
@@ -118,7 +120,9 @@ struct CommandSample {
 
 /// kViewer: igmpc-viewer --announce, which writes only its heartbeat (a simulator started with
 /// --wait-for-viewer holds step 0 until that heartbeat says the viewer hears the mission).
-enum class Role { kSimulator, kAgent, kCoordinator, kViewer };
+/// kStandbyCoordinator: igmpc-coordinator --standby, a second fusion centre and planner
+/// (docs/reliability.md, "A standby coordinator").
+enum class Role { kSimulator, kAgent, kCoordinator, kViewer, kStandbyCoordinator };
 enum class NodeState { kStarting, kRunning, kFinished, kStopping };
 std::string_view roleName(Role role);
 std::string_view nodeStateName(NodeState state);
@@ -138,6 +142,10 @@ struct HeartbeatSample {
   /// Drawn at random when the process starts (processInstance()): two processes claiming one
   /// role and robot (a second agent for a robot) have different instances.
   std::uint64_t instance = 0;
+  /// A coordinator's (either): the step it joined the mission at (0 from the start, later after
+  /// a restart), -1 until it has (while it rebuilds). Agents follow the live coordinator that
+  /// joined first, the primary before the standby on a tie (CoordinatorChoice).
+  int joined_at_step = -1;
 };
 
 /// True pose of the SPLAM robot (for the run record only).
