@@ -32,6 +32,7 @@ int runLiveViewer(const GeolocationMissionConfig& config, runtime::Transport& tr
             inbox.pop(Clock::now() + std::chrono::milliseconds(100))) {
       feed.apply(*sample, unixSecondsNow(), view);
     }
+    view.noteViewerDrops(transport.drops());
     if (announcement) announcement->update(view);
     publisher.publish();
     if (view.latestPoseStep() != last_logged_step) {

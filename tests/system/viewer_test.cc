@@ -27,11 +27,29 @@ bool logContains(const std::string& path, const std::string& text) {
 struct PageState {
   int step = -1;
   double uav_x = NAN, uav_y = NAN;  // UAV 0
+  // UAV 0's row of the UAV table; -1: not on the page.
+  int fallback_steps = -1, late_plans = -1, off_plan_steps = -1;
+  // The viewer's own drops; -1: not on the page.
+  int drops_total = -1, drops_invalid = -1, drops_foreign_mission = -1;
 };
 
 PageState pageState(const std::string& dom) {
   PageState state;
   std::smatch match;
+  const std::regex uav_0_row(
+      R"re(id="uav-row-0" data-fallback-steps="(\d+)" data-late-plans="(\d+)" data-off-plan-steps="(\d+)")re");
+  if (std::regex_search(dom, match, uav_0_row)) {
+    state.fallback_steps = std::stoi(match[1]);
+    state.late_plans = std::stoi(match[2]);
+    state.off_plan_steps = std::stoi(match[3]);
+  }
+  const std::regex drops(
+      R"re(id="viewer-drops" data-total="(\d+)" data-invalid="(\d+)" data-foreign-mission="(\d+)")re");
+  if (std::regex_search(dom, match, drops)) {
+    state.drops_total = std::stoi(match[1]);
+    state.drops_invalid = std::stoi(match[2]);
+    state.drops_foreign_mission = std::stoi(match[3]);
+  }
   if (std::regex_search(dom, match, std::regex(R"re(id="step" data-step="(-?\d+)")re"))) {
     state.step = std::stoi(match[1]);
   }
@@ -145,7 +163,19 @@ TEST(Viewer, PageOfARealTimeMissionShowsTheStepAndTheUavsAdvance) {
   ASSERT_TRUE(std::filesystem::exists(dir + "/viewer-second.png"));
   EXPECT_NE(readText(dir + "/viewer-first.png"), readText(dir + "/viewer-second.png"))
       << "the two screenshots are the same picture";
+  // The health the viewer can know: UAV 0's plan counts and the viewer's own drops, none of them
+  // invalid or of another mission (the test's DDS domain is its own).
+  EXPECT_GE(second.fallback_steps, 0) << "no fallback steps of UAV 0 on the page";
+  EXPECT_GE(second.late_plans, 0) << "no late plans of UAV 0 on the page";
+  EXPECT_GE(second.off_plan_steps, 0) << "no off-plan steps of UAV 0 on the page";
+  EXPECT_LE(second.late_plans, second.fallback_steps) << "a late plan is a fallback step";
+  EXPECT_EQ(second.drops_invalid, 0) << "the viewer's drops are not on the page, or some invalid";
+  EXPECT_EQ(second.drops_foreign_mission, 0);
+  EXPECT_GE(second.drops_total, 0);
   EXPECT_EQ(launch.wait(std::chrono::seconds(120)), 0) << launchLog(dir);
+  // What the page counted so far of UAV 0's fallbacks, its agent counted too.
+  const nlohmann::json agent = readJson(dir + "/agent-0.json");
+  EXPECT_LE(second.fallback_steps, agent.at("fallback_steps").get<int>()) << agent.dump();
 }
 
 }  // namespace

@@ -107,11 +107,17 @@ function drawObjective(snapshot) {
                         "stroke-width": 1.5 }, svg);
 }
 
+// `rows`: arrays of cells, or { cells, id, data } to give a row an id and data-* attributes.
 function fillTable(id, rows) {
   const body = document.querySelector(`#${id} tbody`);
   body.replaceChildren();
-  for (const cells of rows) {
+  for (const entry of rows) {
     const row = document.createElement("tr");
+    const cells = Array.isArray(entry) ? entry : entry.cells;
+    if (!Array.isArray(entry)) {
+      row.id = entry.id;
+      for (const [key, value] of Object.entries(entry.data)) row.dataset[key] = value;
+    }
     for (const cell of cells) {
       const td = document.createElement("td");
       td.textContent = cell;
@@ -135,9 +141,28 @@ function draw(snapshot) {
   fillTable("health", snapshot.health.processes.map((p) => [
     p.robot === null ? p.role : `${p.role} ${p.robot}`, p.state, p.step, p.connected ? "yes" : "no",
     `${p.age_seconds.toFixed(1)} s ago`]));
-  fillTable("uavs", snapshot.uavs.map((u) => [
-    u.robot, u.pose ? u.pose.x.toFixed(1) : "-", u.pose ? u.pose.y.toFixed(1) : "-", u.commands,
-    u.fallback_steps]));
+  fillTable("uavs", snapshot.uavs.map((u) => ({
+    id: "uav-row-" + u.robot,
+    data: { fallbackSteps: u.fallback_steps, latePlans: u.late_plans, offPlanSteps: u.off_plan_steps },
+    cells: [u.robot, u.pose ? u.pose.x.toFixed(1) : "-", u.pose ? u.pose.y.toFixed(1) : "-",
+            u.commands, u.fallback_steps, u.plans, u.late_plans, u.off_plan_steps],
+  })));
+  drawViewerDrops(snapshot.health.viewer_drops);
+}
+
+// The viewer's own drops: none in a replay (no transport), else totals and each non-zero count.
+function drawViewerDrops(drops) {
+  const line = document.getElementById("viewer-drops");
+  if (drops === null) {
+    line.textContent = "samples dropped: - (a replay)";
+    return;
+  }
+  line.dataset.total = drops.total;
+  line.dataset.invalid = drops.invalid;
+  line.dataset.foreignMission = drops.foreign_mission;
+  const details = drops.counts.map((c) => `${c.topic} ${c.reason} ${c.count}`).join(", ");
+  line.textContent = `samples dropped: ${drops.total} (of another mission ${drops.foreign_mission}, ` +
+      `invalid ${drops.invalid})` + (details ? `: ${details}` : "");
 }
 
 function connect() {

@@ -25,9 +25,16 @@
 namespace igmpc::viewer {
 namespace {
 
-/// Runs the mission's nodes over `transport`; returns the coordinator's record.
-MissionRecord runMission(const GeolocationMissionConfig& config, runtime::Transport& transport,
-                         bool wait_for_viewer = false) {
+/// What the mission's processes said of a run: the coordinator's record and every report.
+struct MissionRun {
+  MissionRecord record;
+  runtime::CoordinatorReport coordinator;
+  std::vector<runtime::AgentReport> agents;  ///< In scenario order.
+};
+
+/// Runs the mission's nodes over `transport`.
+MissionRun runMission(const GeolocationMissionConfig& config, runtime::Transport& transport,
+                      bool wait_for_viewer = false) {
   runtime::resetStop();
   runtime::SimulatorNodeOptions simulator_options;
   simulator_options.wait_for_viewer = wait_for_viewer;
@@ -45,23 +52,29 @@ MissionRecord runMission(const GeolocationMissionConfig& config, runtime::Transp
     options.heartbeat_period_seconds = 0.05;
     agents.push_back(std::make_unique<runtime::GeolocationAgentNode>(config, transport, options));
   }
+  MissionRun run;
+  run.agents.resize(agents.size());
   std::vector<std::thread> threads;
   threads.emplace_back([&] { simulator.run(); });
-  threads.emplace_back([&] { coordinator.run(); });
-  for (auto& agent : agents) threads.emplace_back([&] { agent->run(); });
+  threads.emplace_back([&] { run.coordinator = coordinator.run(); });
+  for (std::size_t i = 0; i < agents.size(); ++i) {
+    threads.emplace_back([&, i] { run.agents[i] = agents[i]->run(); });
+  }
   for (std::thread& thread : threads) thread.join();
-  return coordinator.record().value_or(MissionRecord{});
+  run.record = coordinator.record().value_or(MissionRecord{});
+  return run;
 }
 
 TEST(InProcessView, EveryStepOfALockstepMissionIsSeenWithTheRecordsNumbers) {
   const GeolocationMissionConfig config = test::paperMissionOf(20);
   runtime::InProcessTransport transport;
   runtime::Inbox inbox;
-  MissionRecord record;
+  MissionRun run;
   {
     const ViewerSubscription subscription(transport, inbox);
-    record = runMission(config, transport);
+    run = runMission(config, transport);
   }
+  const MissionRecord& record = run.record;
   ASSERT_EQ(record.steps, 20);
 
   const LiveViewFeed feed(config);
@@ -117,6 +130,23 @@ TEST(InProcessView, EveryStepOfALockstepMissionIsSeenWithTheRecordsNumbers) {
   }
   // Heartbeats of every process (simulator, coordinator, two agents).
   EXPECT_EQ(view.processes().size(), 2 + config.uavs.size());
+  // The counts of the health channel are the processes' own: the in-process transport loses
+  // nothing, so a plan late at an agent is one the viewer has.
+  view.noteViewerDrops(transport.drops());
+  const nlohmann::json health = healthJson(view, 0.0);
+  ASSERT_EQ(health["uavs"].size(), run.agents.size());
+  for (std::size_t i = 0; i < run.agents.size(); ++i) {
+    const runtime::AgentReport& agent = run.agents[i];
+    const nlohmann::json& uav = health["uavs"][i];
+    EXPECT_EQ(uav["robot"], agent.robot.value);
+    EXPECT_EQ(uav["commands"], agent.steps_done) << "one command a step";
+    EXPECT_EQ(uav["fallback_steps"], agent.fallback_steps);
+    EXPECT_EQ(uav["late_plans"], agent.late_plans);
+    EXPECT_EQ(uav["plans"], record.steps) << "a plan at every step 0..T-1";
+    // The coordinator counts a step off plan if any UAV was.
+    EXPECT_LE(uav["off_plan_steps"], run.coordinator.off_plan_steps);
+  }
+  EXPECT_EQ(health["viewer_drops"]["total"], 0) << health["viewer_drops"];
   // Every step's Foxglove messages carry every UAV's pose.
   for (int k = 0; k <= 20; ++k) {
     const std::vector<FoxgloveMessage> messages = stepMessages(view, k);

@@ -97,6 +97,85 @@ TEST(MissionView, HeartbeatsAndCommandsMakeTheHealthTable) {
   EXPECT_EQ(health["uavs"][1]["commands"], 2);
 }
 
+TEST(MissionView, LatePlansAreTheFallbackStepsWhosePlanTheViewerReceived) {
+  MissionView view(twoUavs());
+  // Robot 0: planned at steps 0, 1 and 2; fell back at 1 (its plan came too late) and at 2,
+  // whose plan arrives after the command; step 3's fallback has no plan at all.
+  view.setPlan(PlanView{RobotId(0), 0, {0.1}, {}});
+  view.setPlan(PlanView{RobotId(0), 1, {0.1}, {}});
+  view.noteCommand(RobotId(0), 0, false);
+  view.noteCommand(RobotId(0), 1, true);
+  view.noteCommand(RobotId(0), 2, true);
+  view.noteCommand(RobotId(0), 3, true);
+  EXPECT_EQ(view.latePlans(RobotId(0)), 1);
+  view.setPlan(PlanView{RobotId(0), 2, {0.1}, {}});
+  EXPECT_EQ(view.latePlans(RobotId(0)), 2) << "a plan that arrives after the command counts";
+  view.noteCommand(RobotId(0), 1, true);  // a duplicate sample of the same command
+  EXPECT_EQ(view.fallbackSteps(RobotId(0)), 3);
+  EXPECT_EQ(view.commands(RobotId(0)), 4);
+  EXPECT_EQ(view.plansReceived(RobotId(0)), 3);
+  EXPECT_EQ(view.latePlans(RobotId(1)), 0);
+  EXPECT_EQ(view.plansReceived(RobotId(1)), 0);
+
+  const nlohmann::json uav = healthJson(view, 0.0)["uavs"][0];
+  EXPECT_EQ(uav["robot"], 0);
+  EXPECT_EQ(uav["late_plans"], 2);
+  EXPECT_EQ(uav["fallback_steps"], 3);
+  EXPECT_EQ(uav["plans"], 3);
+  EXPECT_EQ(snapshotJson(view, 0.0)["uavs"][0]["late_plans"], 2);
+}
+
+TEST(MissionView, OffPlanStepsAreTheStepsWhoseNextPoseDidNotFlyThePlansFirstRoll) {
+  MissionView view(twoUavs());
+  const auto poseWithRoll = [](double roll) { return UavPose{0, 0, 100, 0, roll}; };
+  view.setPlan(PlanView{RobotId(0), 0, {0.5, 0.0}, {}});
+  view.setPlan(PlanView{RobotId(0), 1, {0.5}, {}});
+  view.setPlan(PlanView{RobotId(0), 2, {-0.5}, {}});
+  view.setPose(RobotId(0), 1, poseWithRoll(0.5));  // flew the plan of step 0
+  view.setPose(RobotId(0), 2, poseWithRoll(0.0));  // not the plan of step 1
+  EXPECT_EQ(view.offPlanSteps(RobotId(0)), 1) << "step 2's next pose is not known yet";
+  view.setPose(RobotId(0), 3, poseWithRoll(0.5));  // not the plan of step 2
+  EXPECT_EQ(view.offPlanSteps(RobotId(0)), 2);
+  EXPECT_EQ(view.offPlanSteps(RobotId(1)), 0);
+  EXPECT_EQ(healthJson(view, 0.0)["uavs"][0]["off_plan_steps"], 2);
+  // The plan in force at a step is the newest made then or before.
+  ASSERT_NE(view.planInForce(RobotId(0), 5), nullptr);
+  EXPECT_EQ(view.planInForce(RobotId(0), 5)->step, 2);
+  EXPECT_EQ(view.planInForce(RobotId(0), 1)->step, 1);
+  EXPECT_EQ(view.planInForce(RobotId(1), 5), nullptr);
+}
+
+TEST(ViewJson, HealthCarriesTheViewersOwnDropsAndNullWithoutThem) {
+  MissionView view(twoUavs());
+  EXPECT_TRUE(healthJson(view, 0.0)["viewer_drops"].is_null()) << "a replay has no transport";
+  runtime::DropCounters drops;
+  drops.record(runtime::Topic::kUavPose, runtime::DropReason::kForeignMission);
+  drops.record(runtime::Topic::kUavPose, runtime::DropReason::kForeignMission);
+  drops.record(runtime::Topic::kHeartbeat, runtime::DropReason::kForeignMission);
+  drops.record(runtime::Topic::kFusedEstimate, runtime::DropReason::kWrongSize);
+  view.noteViewerDrops(drops);
+  const std::uint64_t version = view.version();
+  view.noteViewerDrops(drops);
+  EXPECT_EQ(view.version(), version) << "the same counts are no change";
+
+  const nlohmann::json json = healthJson(view, 0.0)["viewer_drops"];
+  EXPECT_EQ(json["total"], 4);
+  EXPECT_EQ(json["foreign_mission"], 3);
+  EXPECT_EQ(json["invalid"], 1);
+  EXPECT_EQ(json["duplicate"], 0);
+  ASSERT_EQ(json["counts"].size(), 3u) << "only the non-zero counts";
+  const nlohmann::json expected_first = {
+      {"topic", "uav_pose"}, {"reason", "foreign_mission"}, {"count", 2}};
+  EXPECT_EQ(json["counts"][0], expected_first);
+  EXPECT_EQ(json["counts"][1]["reason"], "wrong_size");
+  EXPECT_EQ(snapshotJson(view, 0.0)["health"]["viewer_drops"], json);
+
+  drops.record(runtime::Topic::kPlan, runtime::DropReason::kNonFinite);
+  view.noteViewerDrops(drops);
+  EXPECT_NE(view.version(), version);
+  EXPECT_EQ(healthJson(view, 0.0)["viewer_drops"]["invalid"], 2);
+}
+
 TEST(ViewJson, EllipseIsNullWhereTheCovarianceIsUnknown) {
   MissionView view(twoUavs());
   view.setEstimate(estimateAt(0, false));

@@ -55,8 +55,21 @@ std::vector<FoxgloveChannelInfo> makeChannels() {
                                {"connected", {{"type", "boolean"}}},
                                {"age_seconds", number()},
                                {"heartbeats", integer()}});
-  const json uav_counts =
-      object({{"robot", integer()}, {"commands", integer()}, {"fallback_steps", integer()}});
+  const json uav_counts = object({{"robot", integer()},
+                                  {"commands", integer()},
+                                  {"fallback_steps", integer()},
+                                  {"plans", integer()},
+                                  {"late_plans", integer()},
+                                  {"off_plan_steps", integer()}});
+  const json drop_count = object(
+      {{"topic", {{"type", "string"}}}, {"reason", {{"type", "string"}}}, {"count", integer()}});
+  const json viewer_drops = {{"oneOf",
+                              {object({{"total", integer()},
+                                       {"invalid", integer()},
+                                       {"foreign_mission", integer()},
+                                       {"duplicate", integer()},
+                                       {"counts", arrayOf(drop_count)}}),
+                               {{"type", "null"}}}}};
   return {
       {FoxgloveChannel::kUavPoses, "/igmpc/uav_poses", "igmpc.UavPoses",
        stepped("igmpc.UavPoses", {{"step", integer()}, {"uavs", arrayOf(pose)}}).dump()},
@@ -73,7 +86,9 @@ std::vector<FoxgloveChannelInfo> makeChannels() {
       {FoxgloveChannel::kPlans, "/igmpc/plans", "igmpc.Plans",
        stepped("igmpc.Plans", {{"step", integer()}, {"plans", arrayOf(plan)}}).dump()},
       {FoxgloveChannel::kHealth, "/igmpc/health", "igmpc.Health",
-       stepped("igmpc.Health", {{"processes", arrayOf(process)}, {"uavs", arrayOf(uav_counts)}})
+       stepped("igmpc.Health", {{"processes", arrayOf(process)},
+                                {"uavs", arrayOf(uav_counts)},
+                                {"viewer_drops", viewer_drops}})
            .dump()},
   };
 }

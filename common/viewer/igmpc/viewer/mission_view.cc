@@ -8,6 +8,22 @@ namespace {
 
 const std::map<int, UavPose> kNoPoses;
 
+std::int64_t sizeOf(const std::map<RobotId, std::set<int>>& steps, RobotId robot) {
+  auto found = steps.find(robot);
+  return found == steps.end() ? 0 : static_cast<std::int64_t>(found->second.size());
+}
+
+bool sameCounts(const runtime::DropCounters& a, const runtime::DropCounters& b) {
+  for (int topic = 0; topic < runtime::kTopicCount; ++topic) {
+    for (int reason = 0; reason < runtime::kDropReasonCount; ++reason) {
+      const auto t = static_cast<runtime::Topic>(topic);
+      const auto r = static_cast<runtime::DropReason>(reason);
+      if (a.count(t, r) != b.count(t, r)) return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace
 
 MissionView::MissionView(MissionLayout layout) : layout_(std::move(layout)) {
@@ -39,10 +55,10 @@ void MissionView::setPlan(PlanView plan) {
   ++version_;
 }
 
-void MissionView::noteCommand(RobotId robot, int /*step*/, bool fallback) {
+void MissionView::noteCommand(RobotId robot, int step, bool fallback) {
   if (!poses_.contains(robot)) return;
-  ++commands_[robot];
-  if (fallback) ++fallbacks_[robot];
+  command_steps_[robot].insert(step);
+  if (fallback) fallback_steps_[robot].insert(step);
   ++version_;
 }
 
@@ -71,6 +87,12 @@ void MissionView::noteHeartbeat(const runtime::HeartbeatSample& heartbeat, doubl
 void MissionView::noteStepClock(const runtime::StepClockSample& clock) {
   if (clock.step < clock_.step) return;
   clock_ = StepClockView{clock.step, clock.finished, clock.real_time};
+  ++version_;
+}
+
+void MissionView::noteViewerDrops(const runtime::DropCounters& drops) {
+  if (viewer_drops_ && sameCounts(*viewer_drops_, drops)) return;
+  viewer_drops_ = drops;
   ++version_;
 }
 
@@ -142,14 +164,45 @@ std::vector<PlanView> MissionView::plansOfStep(int step) const {
   return plans;
 }
 
-std::int64_t MissionView::fallbackSteps(RobotId robot) const {
-  auto found = fallbacks_.find(robot);
-  return found == fallbacks_.end() ? 0 : found->second;
+const PlanView* MissionView::planInForce(RobotId robot, int step) const {
+  for (auto at = plans_by_step_.upper_bound(step); at != plans_by_step_.begin();) {
+    --at;
+    auto plan = at->second.find(robot);
+    if (plan != at->second.end()) return &plan->second;
+  }
+  return nullptr;
 }
 
-std::int64_t MissionView::commands(RobotId robot) const {
-  auto found = commands_.find(robot);
-  return found == commands_.end() ? 0 : found->second;
+std::int64_t MissionView::commands(RobotId robot) const { return sizeOf(command_steps_, robot); }
+
+std::int64_t MissionView::fallbackSteps(RobotId robot) const {
+  return sizeOf(fallback_steps_, robot);
+}
+
+std::int64_t MissionView::plansReceived(RobotId robot) const {
+  return std::count_if(plans_by_step_.begin(), plans_by_step_.end(),
+                       [&](const auto& at) { return at.second.contains(robot); });
+}
+
+std::int64_t MissionView::latePlans(RobotId robot) const {
+  auto fallbacks = fallback_steps_.find(robot);
+  if (fallbacks == fallback_steps_.end()) return 0;
+  return std::count_if(fallbacks->second.begin(), fallbacks->second.end(), [&](int step) {
+    auto plans = plans_by_step_.find(step);
+    return plans != plans_by_step_.end() && plans->second.contains(robot);
+  });
+}
+
+std::int64_t MissionView::offPlanSteps(RobotId robot) const {
+  std::int64_t off = 0;
+  for (const auto& [step, plans] : plans_by_step_) {
+    auto plan = plans.find(robot);
+    if (plan == plans.end() || plan->second.rolls.empty()) continue;
+    const std::optional<UavPose> next = pose(robot, step + 1);
+    // Exact: the roll goes from the plan through the agent's command to the simulator unchanged.
+    if (next && next->roll != plan->second.rolls.front()) ++off;
+  }
+  return off;
 }
 
 int MissionView::latestPoseStep() const {

@@ -13,6 +13,7 @@
 #include "igmpc/constraints/no_go_zone.h"
 #include "igmpc/core/ids.h"
 #include "igmpc/models/uav_model.h"
+#include "igmpc/runtime/drop_counters.h"
 #include "igmpc/runtime/samples.h"
 
 namespace igmpc::viewer {
@@ -85,11 +86,15 @@ class MissionView {
   void setEstimate(EstimateAtStep estimate);
   /// A UAV's newest plan (an older plan than the one held is ignored).
   void setPlan(PlanView plan);
-  /// An agent's command for `step`: counts its fallback steps.
+  /// An agent's command for `step`; `fallback`: the agent flew its own greedy roll, having no
+  /// plan of that step by its deadline (CommandSample::fallback).
   void noteCommand(RobotId robot, int step, bool fallback);
   /// A heartbeat heard at `now_seconds`.
   void noteHeartbeat(const runtime::HeartbeatSample& heartbeat, double now_seconds);
   void noteStepClock(const runtime::StepClockSample& clock);
+  /// The viewer's own drop counts (its Transport's: samples of another mission, malformed
+  /// ones). Changes version() only if a count changed.
+  void noteViewerDrops(const runtime::DropCounters& drops);
 
   /// The steps that became complete (every UAV's pose and the estimate known) since the last
   /// call, in increasing order: each step is returned once.
@@ -112,9 +117,24 @@ class MissionView {
   const std::map<RobotId, PlanView>& plans() const { return plans_; }
   /// The plans of every UAV made at `step`, when all are known (else empty).
   std::vector<PlanView> plansOfStep(int step) const;
-  /// Fallback commands per UAV.
-  std::int64_t fallbackSteps(RobotId robot) const;
+  /// The newest plan of `robot` made at `step` or before, if any: the plan it flies at `step`.
+  const PlanView* planInForce(RobotId robot, int step) const;
+  /// Steps of which the viewer received `robot`'s command.
   std::int64_t commands(RobotId robot) const;
+  /// Of those, the steps its agent flew its own greedy roll (no plan by its deadline).
+  std::int64_t fallbackSteps(RobotId robot) const;
+  /// Steps of which the viewer received `robot`'s plan.
+  std::int64_t plansReceived(RobotId robot) const;
+  /// Fallback steps of which the viewer received the plan: the coordinator made it, but it was
+  /// not at the agent by the agent's deadline (late there, or lost on the way).
+  std::int64_t latePlans(RobotId robot) const;
+  /// Steps k whose plan and next pose the viewer has, at which `robot` did not fly the plan's
+  /// first roll (the pose of k + 1 carries the roll flown from k): a fallback that chose another
+  /// roll, or a command the simulator did not have in time (it holds the roll). The
+  /// coordinator's off_plan_steps counts such a step once whichever UAV it was.
+  std::int64_t offPlanSteps(RobotId robot) const;
+  /// The viewer's own drop counts, if noted (a replay has none).
+  const std::optional<runtime::DropCounters>& viewerDrops() const { return viewer_drops_; }
   /// Every process heard, by role and robot.
   const std::vector<ProcessHealth>& processes() const { return processes_; }
   const StepClockView& stepClock() const { return clock_; }
@@ -130,8 +150,9 @@ class MissionView {
   std::map<int, EstimateAtStep> estimates_;
   std::map<RobotId, PlanView> plans_;
   std::map<int, std::map<RobotId, PlanView>> plans_by_step_;
-  std::map<RobotId, std::int64_t> fallbacks_;
-  std::map<RobotId, std::int64_t> commands_;
+  std::map<RobotId, std::set<int>> command_steps_;
+  std::map<RobotId, std::set<int>> fallback_steps_;
+  std::optional<runtime::DropCounters> viewer_drops_;
   std::vector<ProcessHealth> processes_;
   StepClockView clock_;
   std::set<int> touched_steps_;  // steps updated since the last takeCompletedSteps()

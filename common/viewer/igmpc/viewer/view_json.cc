@@ -52,6 +52,40 @@ json planJson(const PlanView& plan) {
   return {{"robot", plan.robot.value}, {"step", plan.step}, {"rolls", plan.rolls}, {"path", path}};
 }
 
+// What the viewer knows of a UAV's plans and commands (MissionView's counts).
+void addUavCounts(const MissionView& view, RobotId robot, json& uav) {
+  uav["commands"] = view.commands(robot);
+  uav["fallback_steps"] = view.fallbackSteps(robot);
+  uav["plans"] = view.plansReceived(robot);
+  uav["late_plans"] = view.latePlans(robot);
+  uav["off_plan_steps"] = view.offPlanSteps(robot);
+}
+
+// {"total", "invalid", "foreign_mission", "duplicate", "counts": [{"topic", "reason", "count"}]}
+// (only the non-zero counts), or null if the view has none (a replay).
+json viewerDropsJson(const std::optional<runtime::DropCounters>& drops) {
+  if (!drops) return nullptr;
+  json counts = json::array();
+  std::int64_t total = 0;
+  for (int topic = 0; topic < runtime::kTopicCount; ++topic) {
+    for (int reason = 0; reason < runtime::kDropReasonCount; ++reason) {
+      const auto t = static_cast<runtime::Topic>(topic);
+      const auto r = static_cast<runtime::DropReason>(reason);
+      const std::int64_t count = drops->count(t, r);
+      if (count == 0) continue;
+      total += count;
+      counts.push_back({{"topic", runtime::topicShortName(t)},
+                        {"reason", runtime::dropReasonName(r)},
+                        {"count", count}});
+    }
+  }
+  return {{"total", total},
+          {"invalid", drops->totalInvalid()},
+          {"foreign_mission", drops->total(runtime::DropReason::kForeignMission)},
+          {"duplicate", drops->total(runtime::DropReason::kDuplicate)},
+          {"counts", counts}};
+}
+
 json layoutJson(const MissionLayout& layout) {
   json uavs = json::array();
   for (RobotId robot : layout.uavs) uavs.push_back(robot.value);
@@ -82,12 +116,12 @@ json snapshotJson(const MissionView& view, double now_seconds) {
       pose["step"] = step;
     }
     auto plan = view.plans().find(robot);
-    uavs.push_back({{"robot", robot.value},
-                    {"pose", pose},
-                    {"path", path},
-                    {"plan", plan == view.plans().end() ? json(nullptr) : planJson(plan->second)},
-                    {"commands", view.commands(robot)},
-                    {"fallback_steps", view.fallbackSteps(robot)}});
+    json uav = {{"robot", robot.value},
+                {"pose", pose},
+                {"path", path},
+                {"plan", plan == view.plans().end() ? json(nullptr) : planJson(plan->second)}};
+    addUavCounts(view, robot, uav);
+    uavs.push_back(std::move(uav));
   }
   const EstimateAtStep* estimate = view.latestEstimate();
   json objective = json::array();
@@ -151,11 +185,13 @@ json healthJson(const MissionView& view, double now_seconds) {
   }
   json uavs = json::array();
   for (RobotId robot : view.layout().uavs) {
-    uavs.push_back({{"robot", robot.value},
-                    {"commands", view.commands(robot)},
-                    {"fallback_steps", view.fallbackSteps(robot)}});
+    json uav = {{"robot", robot.value}};
+    addUavCounts(view, robot, uav);
+    uavs.push_back(std::move(uav));
   }
-  return {{"processes", processes}, {"uavs", uavs}};
+  return {{"processes", processes},
+          {"uavs", uavs},
+          {"viewer_drops", viewerDropsJson(view.viewerDrops())}};
 }
 
 }  // namespace igmpc::viewer

@@ -29,7 +29,11 @@ nlohmann::json objectiveJson(const MissionView& view, int step);
 /// The plans made at `step` ({"step", "plans": [{"robot", "rolls", "path": [[x, y], ...]}]}).
 nlohmann::json plansJson(const MissionView& view, int step);
 /// Every process heard ({"processes": [{"role", "robot", "state", "step", "connected",
-/// "age_seconds", "heartbeats"}], "uavs": [{"robot", "commands", "fallback_steps"}]}).
+/// "age_seconds", "heartbeats"}]}), what the viewer knows of each UAV's plans ({"uavs":
+/// [{"robot", "commands", "fallback_steps", "plans", "late_plans", "off_plan_steps"}]}:
+/// MissionView's counts) and the viewer's own drops ({"viewer_drops": {"total", "invalid",
+/// "foreign_mission", "duplicate", "counts": [{"topic", "reason", "count"}]}}, non-zero counts
+/// only; null in a replay).
 nlohmann::json healthJson(const MissionView& view, double now_seconds);
 
 }  // namespace igmpc::viewer
