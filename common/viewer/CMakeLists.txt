@@ -8,6 +8,7 @@ add_library(igmpc_viewer
   igmpc/viewer/confidence_ellipse.cc
   igmpc/viewer/foxglove_channels.cc
   igmpc/viewer/foxglove_protocol.cc
+  igmpc/viewer/foxglove_scene.cc
   igmpc/viewer/live_view_feed.cc
   igmpc/viewer/viewer_announcement.cc
   igmpc/viewer/mission_view.cc

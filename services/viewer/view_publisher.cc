@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "services/viewer/view_publisher.h"
 
+#include <algorithm>
+
 #include "igmpc/viewer/foxglove_channels.h"
+#include "igmpc/viewer/foxglove_scene.h"
 #include "igmpc/viewer/view_json.h"
 
 namespace igmpc::viewer {
@@ -26,13 +29,21 @@ ViewPublisher::ViewPublisher(MissionView& view, ViewerServer& server,
 void ViewPublisher::publish(bool force_snapshot) {
   const std::uint64_t stamp = unixNanosecondsNow();
   for (int step : view_.takeCompletedSteps()) {
-    for (const FoxgloveMessage& message : stepMessages(view_, step)) {
+    for (const FoxgloveMessage& message : stepMessages(view_, step, stamp)) {
       server_.publishFoxglove(message.channel, message.payload.dump(), stamp);
     }
+    newest_step_published_ = std::max(newest_step_published_, step);
     ++steps_published_;
   }
+  bool plans_arrived = false;
   for (int step : view_.takeCompletedPlanSteps()) {
     server_.publishFoxglove(FoxgloveChannel::kPlans, plansJson(view_, step).dump(), stamp);
+    plans_arrived = true;
+  }
+  // The plans of a step come after its estimate: the 3D scene shows them without waiting a step.
+  if (plans_arrived && newest_step_published_ >= 0) {
+    server_.publishFoxglove(FoxgloveChannel::kScene,
+                            sceneUpdateJson(view_, newest_step_published_, stamp).dump(), stamp);
   }
   const Clock::time_point now = Clock::now();
   if (now - last_health_ >= std::chrono::seconds(1)) {

@@ -11,9 +11,9 @@
 namespace igmpc::viewer {
 
 /// Sends what changed in a view to the server, live and in replay alike: each completed step's
-/// Foxglove messages (poses, estimates, zones, objective) and each step's plans, never
-/// coalesced; the page's snapshot at most every `snapshot_period`; the health channel once a
-/// second.
+/// Foxglove messages (poses, estimates, zones, objective, 3D scene) and each step's plans,
+/// never coalesced, with the newest step's scene again when plans arrive; the page's snapshot at
+/// most every `snapshot_period`; the health channel once a second.
 class ViewPublisher {
  public:
   ViewPublisher(MissionView& view, ViewerServer& server,
@@ -33,6 +33,7 @@ class ViewPublisher {
   Clock::time_point last_snapshot_{};
   Clock::time_point last_health_{};
   std::int64_t steps_published_ = 0;
+  int newest_step_published_ = -1;
 };
 
 /// Seconds since the Unix epoch (the clock heartbeat ages are measured on).

@@ -101,8 +101,9 @@ TEST(Viewer, FoxgloveClientReceivesEveryStepOfALockstepRunThatEqualsTheRunWithou
   // Its own timeout (60 s) ends it first: its last line lists the steps it missed.
   EXPECT_EQ(client.wait(std::chrono::seconds(90)), 0)
       << readText(distributed + "/foxglove-client.log");
-  EXPECT_TRUE(logContains(distributed + "/foxglove-client.log",
-                          "every step 0..20 on /igmpc/uav_poses and /igmpc/target_estimates"))
+  EXPECT_TRUE(logContains(
+      distributed + "/foxglove-client.log",
+      "every step 0..20 on /igmpc/uav_poses and /igmpc/target_estimates and /igmpc/scene"))
       << readText(distributed + "/foxglove-client.log");
   EXPECT_EQ(viewer.wait(std::chrono::seconds(30)), 0) << readText(distributed + "/viewer.log");
   // Read-only: the mission with the viewer attached is the one without it.

@@ -5,6 +5,7 @@ if(IGMPC_UNIT_TESTS)
   add_executable(igmpc_viewer_tests
     confidence_ellipse_test.cc
     foxglove_protocol_test.cc
+    foxglove_scene_test.cc
     in_process_view_test.cc
     mission_view_test.cc
     run_replay_test.cc

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 #include <set>
 
@@ -33,6 +34,12 @@ TEST(FoxgloveProtocol, AdvertiseNamesEveryChannelWithAParsableJsonSchema) {
   }
   EXPECT_TRUE(topics.contains("/igmpc/uav_poses"));
   EXPECT_TRUE(topics.contains("/igmpc/target_estimates"));
+  // The 3D panel draws a channel by its schema name.
+  const auto scene =
+      std::find_if(advertise["channels"].begin(), advertise["channels"].end(),
+                   [](const json& channel) { return channel["topic"] == "/igmpc/scene"; });
+  ASSERT_NE(scene, advertise["channels"].end());
+  EXPECT_EQ((*scene)["schemaName"], "foxglove.SceneUpdate");
 }
 
 TEST(FoxgloveProtocol, ServerInfoHasTheFieldsTheSpecRequires) {

@@ -147,10 +147,15 @@ TEST(InProcessView, EveryStepOfALockstepMissionIsSeenWithTheRecordsNumbers) {
     EXPECT_LE(uav["off_plan_steps"], run.coordinator.off_plan_steps);
   }
   EXPECT_EQ(health["viewer_drops"]["total"], 0) << health["viewer_drops"];
-  // Every step's Foxglove messages carry every UAV's pose.
+  // Every step's Foxglove messages carry every UAV's pose, and its scene an entity per UAV and
+  // per target.
   for (int k = 0; k <= 20; ++k) {
-    const std::vector<FoxgloveMessage> messages = stepMessages(view, k);
+    const std::vector<FoxgloveMessage> messages = stepMessages(view, k, 0);
     EXPECT_EQ(messages.at(0).payload["uavs"].size(), config.uavs.size());
+    ASSERT_EQ(messages.back().channel, FoxgloveChannel::kScene);
+    EXPECT_EQ(messages.back().payload["entities"].size(),
+              config.uavs.size() + config.targets.size())
+        << "step " << k;
   }
 }
 

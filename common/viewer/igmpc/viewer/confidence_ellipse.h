@@ -2,6 +2,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <vector>
 
 namespace igmpc::viewer {
 
@@ -16,5 +17,11 @@ struct ConfidenceEllipse {
 /// kConfidence95Scale2d * sqrt(eigenvalue), the same scale the no-go zones use (no_go_zone.h).
 /// Negative eigenvalues (round-off) count as 0.
 ConfidenceEllipse confidenceEllipse95(const Eigen::Matrix2d& covariance);
+
+/// `count` points of `ellipse` around `centre` [m], evenly spaced in the ellipse's parameter,
+/// counter-clockwise from the end of its major axis (point 0) through the end of its minor axis
+/// (point count / 4 when count is a multiple of 4); the curve closes from the last to point 0.
+std::vector<Eigen::Vector2d> ellipsePoints(const ConfidenceEllipse& ellipse,
+                                           const Eigen::Vector2d& centre, int count);
 
 }  // namespace igmpc::viewer

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "igmpc/viewer/foxglove_channels.h"
 
+#include "igmpc/viewer/foxglove_scene.h"
 #include "igmpc/viewer/view_json.h"
 
 namespace igmpc::viewer {
@@ -90,6 +91,8 @@ std::vector<FoxgloveChannelInfo> makeChannels() {
                                 {"uavs", arrayOf(uav_counts)},
                                 {"viewer_drops", viewer_drops}})
            .dump()},
+      {FoxgloveChannel::kScene, "/igmpc/scene", std::string(kSceneUpdateSchemaName),
+       sceneUpdateSchema().dump()},
   };
 }
 
@@ -100,11 +103,13 @@ const std::vector<FoxgloveChannelInfo>& foxgloveChannels() {
   return channels;
 }
 
-std::vector<FoxgloveMessage> stepMessages(const MissionView& view, int step) {
+std::vector<FoxgloveMessage> stepMessages(const MissionView& view, int step,
+                                          std::uint64_t timestamp_ns) {
   return {{FoxgloveChannel::kUavPoses, uavPosesJson(view, step)},
           {FoxgloveChannel::kTargetEstimates, targetEstimatesJson(view, step)},
           {FoxgloveChannel::kNoGoZones, noGoZonesJson(view, step)},
-          {FoxgloveChannel::kObjective, objectiveJson(view, step)}};
+          {FoxgloveChannel::kObjective, objectiveJson(view, step)},
+          {FoxgloveChannel::kScene, sceneUpdateJson(view, step, timestamp_ns)}};
 }
 
 }  // namespace igmpc::viewer

@@ -19,6 +19,9 @@ enum class FoxgloveChannel : std::uint32_t {
   kObjective = 4,        ///< /igmpc/objective: objectiveJson, every step.
   kPlans = 5,            ///< /igmpc/plans: plansJson, every step a plan is made.
   kHealth = 6,           ///< /igmpc/health: healthJson, once a second.
+  /// /igmpc/scene: sceneUpdateJson (foxglove.SceneUpdate, for the 3D panel), every step, and
+  /// again when the plans of the newest step arrive.
+  kScene = 7,
 };
 
 /// One channel as the advertise message describes it.
@@ -39,7 +42,9 @@ struct FoxgloveMessage {
 };
 
 /// The messages of a step that has just completed (MissionView::takeCompletedSteps): poses,
-/// estimates, zones and objective of `step`.
-std::vector<FoxgloveMessage> stepMessages(const MissionView& view, int step);
+/// estimates, zones, objective and the 3D scene of `step` (its entities stamped `timestamp_ns`,
+/// nanoseconds since the Unix epoch).
+std::vector<FoxgloveMessage> stepMessages(const MissionView& view, int step,
+                                          std::uint64_t timestamp_ns);
 
 }  // namespace igmpc::viewer
