@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "igmpc/viewer/foxglove_channels.h"
 
+#include "igmpc/viewer/foxglove_scene.h"
 #include "igmpc/viewer/view_json.h"
 
 namespace igmpc::viewer {
@@ -55,8 +56,21 @@ std::vector<FoxgloveChannelInfo> makeChannels() {
                                {"connected", {{"type", "boolean"}}},
                                {"age_seconds", number()},
                                {"heartbeats", integer()}});
-  const json uav_counts =
-      object({{"robot", integer()}, {"commands", integer()}, {"fallback_steps", integer()}});
+  const json uav_counts = object({{"robot", integer()},
+                                  {"commands", integer()},
+                                  {"fallback_steps", integer()},
+                                  {"plans", integer()},
+                                  {"late_plans", integer()},
+                                  {"off_plan_steps", integer()}});
+  const json drop_count = object(
+      {{"topic", {{"type", "string"}}}, {"reason", {{"type", "string"}}}, {"count", integer()}});
+  const json viewer_drops = {{"oneOf",
+                              {object({{"total", integer()},
+                                       {"invalid", integer()},
+                                       {"foreign_mission", integer()},
+                                       {"duplicate", integer()},
+                                       {"counts", arrayOf(drop_count)}}),
+                               {{"type", "null"}}}}};
   return {
       {FoxgloveChannel::kUavPoses, "/igmpc/uav_poses", "igmpc.UavPoses",
        stepped("igmpc.UavPoses", {{"step", integer()}, {"uavs", arrayOf(pose)}}).dump()},
@@ -73,8 +87,12 @@ std::vector<FoxgloveChannelInfo> makeChannels() {
       {FoxgloveChannel::kPlans, "/igmpc/plans", "igmpc.Plans",
        stepped("igmpc.Plans", {{"step", integer()}, {"plans", arrayOf(plan)}}).dump()},
       {FoxgloveChannel::kHealth, "/igmpc/health", "igmpc.Health",
-       stepped("igmpc.Health", {{"processes", arrayOf(process)}, {"uavs", arrayOf(uav_counts)}})
+       stepped("igmpc.Health", {{"processes", arrayOf(process)},
+                                {"uavs", arrayOf(uav_counts)},
+                                {"viewer_drops", viewer_drops}})
            .dump()},
+      {FoxgloveChannel::kScene, "/igmpc/scene", std::string(kSceneUpdateSchemaName),
+       sceneUpdateSchema().dump()},
   };
 }
 
@@ -85,11 +103,13 @@ const std::vector<FoxgloveChannelInfo>& foxgloveChannels() {
   return channels;
 }
 
-std::vector<FoxgloveMessage> stepMessages(const MissionView& view, int step) {
+std::vector<FoxgloveMessage> stepMessages(const MissionView& view, int step,
+                                          std::uint64_t timestamp_ns) {
   return {{FoxgloveChannel::kUavPoses, uavPosesJson(view, step)},
           {FoxgloveChannel::kTargetEstimates, targetEstimatesJson(view, step)},
           {FoxgloveChannel::kNoGoZones, noGoZonesJson(view, step)},
-          {FoxgloveChannel::kObjective, objectiveJson(view, step)}};
+          {FoxgloveChannel::kObjective, objectiveJson(view, step)},
+          {FoxgloveChannel::kScene, sceneUpdateJson(view, step, timestamp_ns)}};
 }
 
 }  // namespace igmpc::viewer
