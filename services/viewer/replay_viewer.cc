@@ -28,6 +28,9 @@ int runReplayViewer(const RunReplay& replay, ViewerServer& server,
   while (server.listeners() == 0 && Clock::now() < wait_end && !runtime::stopRequested()) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
+  // A Foxglove client subscribes one message per channel: its later subscriptions (the 3D scene,
+  // say) arrive just after the first, which made it a listener. They get the first step too.
+  if (server.listeners() > 0) sleepUntil(Clock::now() + std::chrono::milliseconds(250));
   log()->info("viewer: replaying {} ({} steps) at {}x", replay.layout().scenario,
               replay.layout().steps, options.speed);
   const Clock::duration period = durationOf(replay.layout().step_seconds / options.speed);

@@ -28,8 +28,10 @@ ViewPublisher::ViewPublisher(MissionView& view, ViewerServer& server,
 
 void ViewPublisher::publish(bool force_snapshot) {
   const std::uint64_t stamp = unixNanosecondsNow();
+  // The scene is the costliest message (22 ms for 16 UAVs and 100 targets): only for a listener.
+  const bool scene = server_.subscribed(FoxgloveChannel::kScene);
   for (int step : view_.takeCompletedSteps()) {
-    for (const FoxgloveMessage& message : stepMessages(view_, step, stamp)) {
+    for (const FoxgloveMessage& message : stepMessages(view_, step, stamp, scene)) {
       server_.publishFoxglove(message.channel, message.payload.dump(), stamp);
     }
     newest_step_published_ = std::max(newest_step_published_, step);
@@ -41,7 +43,7 @@ void ViewPublisher::publish(bool force_snapshot) {
     plans_arrived = true;
   }
   // The plans of a step come after its estimate: the 3D scene shows them without waiting a step.
-  if (plans_arrived && newest_step_published_ >= 0) {
+  if (scene && plans_arrived && newest_step_published_ >= 0) {
     server_.publishFoxglove(FoxgloveChannel::kScene,
                             sceneUpdateJson(view_, newest_step_published_, stamp).dump(), stamp);
   }

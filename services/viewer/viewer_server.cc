@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "services/viewer/viewer_server.h"
 
+#include <array>
 #include <atomic>
 #include <boost/asio.hpp>
 #include <boost/beast/core.hpp>
@@ -35,6 +36,8 @@ struct Hub {
   std::set<std::shared_ptr<WebSocketSession>> sessions;
   std::atomic<int> clients{0};
   std::atomic<int> listeners{0};  // pages, and Foxglove clients with a subscription
+  /// Per FoxgloveChannel (its value): the Foxglove clients subscribed to it.
+  std::array<std::atomic<int>, 16> channel_subscribers{};
 };
 
 /// One WebSocket client: a page (updates of the snapshot) or a Foxglove client.
@@ -74,6 +77,7 @@ class WebSocketSession : public std::enable_shared_from_this<WebSocketSession> {
     closed_ = true;
     if (hub_.sessions.erase(shared_from_this()) > 0) --hub_.clients;
     setListening(false);
+    countSubscriptions(true);
     beast::error_code ignored;
     beast::get_lowest_layer(ws_).socket().close(ignored);
   }
@@ -108,6 +112,22 @@ class WebSocketSession : public std::enable_shared_from_this<WebSocketSession> {
     hub_.listeners += listening ? 1 : -1;
   }
 
+  // Keeps hub_.channel_subscribers in step with this client's subscriptions (none once closed).
+  void countSubscriptions(bool closed) {
+    for (std::uint32_t channel = 0; channel < hub_.channel_subscribers.size(); ++channel) {
+      const bool now =
+          !closed && !subscriptions_.subscribers(static_cast<FoxgloveChannel>(channel)).empty();
+      const bool before = counted_.contains(channel);
+      if (now == before) continue;
+      hub_.channel_subscribers[channel] += now ? 1 : -1;
+      if (now) {
+        counted_.insert(channel);
+      } else {
+        counted_.erase(channel);
+      }
+    }
+  }
+
   void read() {
     ws_.async_read(buffer_,
                    beast::bind_front_handler(&WebSocketSession::onRead, shared_from_this()));
@@ -126,6 +146,7 @@ class WebSocketSession : public std::enable_shared_from_this<WebSocketSession> {
         send(std::make_shared<const std::string>(foxgloveStatus(1, reply)), false);
       }
       setListening(subscriptions_.size() > 0);
+      countSubscriptions(false);
     }
     buffer_.consume(buffer_.size());
     read();
@@ -154,6 +175,7 @@ class WebSocketSession : public std::enable_shared_from_this<WebSocketSession> {
   FoxgloveSubscriptions subscriptions_;
   bool closed_ = false;
   bool listening_ = false;
+  std::set<std::uint32_t> counted_;  // channels this client counts in hub_.channel_subscribers
 };
 
 /// One HTTP request: a page file, the snapshot, or the upgrade to a WebSocket session.
@@ -298,5 +320,11 @@ void ViewerServer::publishFoxglove(FoxgloveChannel channel, std::string payload,
 int ViewerServer::clients() const { return impl_->hub.clients.load(); }
 
 int ViewerServer::listeners() const { return impl_->hub.listeners.load(); }
+
+bool ViewerServer::subscribed(FoxgloveChannel channel) const {
+  const auto index = static_cast<std::size_t>(channel);
+  return index < impl_->hub.channel_subscribers.size() &&
+         impl_->hub.channel_subscribers[index].load() > 0;
+}
 
 }  // namespace igmpc::viewer

@@ -45,6 +45,8 @@ class ViewerServer {
   int clients() const;
   /// Of those, the ones that receive updates: pages, and Foxglove clients with a subscription.
   int listeners() const;
+  /// A Foxglove client is subscribed to `channel` now.
+  bool subscribed(FoxgloveChannel channel) const;
 
  private:
   struct Impl;

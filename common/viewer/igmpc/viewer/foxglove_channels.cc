@@ -104,12 +104,15 @@ const std::vector<FoxgloveChannelInfo>& foxgloveChannels() {
 }
 
 std::vector<FoxgloveMessage> stepMessages(const MissionView& view, int step,
-                                          std::uint64_t timestamp_ns) {
-  return {{FoxgloveChannel::kUavPoses, uavPosesJson(view, step)},
-          {FoxgloveChannel::kTargetEstimates, targetEstimatesJson(view, step)},
-          {FoxgloveChannel::kNoGoZones, noGoZonesJson(view, step)},
-          {FoxgloveChannel::kObjective, objectiveJson(view, step)},
-          {FoxgloveChannel::kScene, sceneUpdateJson(view, step, timestamp_ns)}};
+                                          std::uint64_t timestamp_ns, bool scene) {
+  std::vector<FoxgloveMessage> messages{
+      {FoxgloveChannel::kUavPoses, uavPosesJson(view, step)},
+      {FoxgloveChannel::kTargetEstimates, targetEstimatesJson(view, step)},
+      {FoxgloveChannel::kNoGoZones, noGoZonesJson(view, step)},
+      {FoxgloveChannel::kObjective, objectiveJson(view, step)}};
+  if (scene)
+    messages.push_back({FoxgloveChannel::kScene, sceneUpdateJson(view, step, timestamp_ns)});
+  return messages;
 }
 
 }  // namespace igmpc::viewer

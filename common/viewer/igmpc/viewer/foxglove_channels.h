@@ -42,9 +42,9 @@ struct FoxgloveMessage {
 };
 
 /// The messages of a step that has just completed (MissionView::takeCompletedSteps): poses,
-/// estimates, zones, objective and the 3D scene of `step` (its entities stamped `timestamp_ns`,
-/// nanoseconds since the Unix epoch).
+/// estimates, zones, objective and, with `scene`, the 3D scene of `step` (its entities stamped
+/// `timestamp_ns`, nanoseconds since the Unix epoch; the costliest: built only when asked).
 std::vector<FoxgloveMessage> stepMessages(const MissionView& view, int step,
-                                          std::uint64_t timestamp_ns);
+                                          std::uint64_t timestamp_ns, bool scene = true);
 
 }  // namespace igmpc::viewer
