@@ -38,6 +38,7 @@ target_link_options(igmpc_core INTERFACE -fsanitize=fuzzer-no-link)
 set(IGMPC_FUZZ_SEEDS_DIR ${CMAKE_CURRENT_BINARY_DIR}/seeds)
 
 # --- scenario_loader_fuzzer: seeded with every scenario file of the repository -------------------
+# (scenarios/, the bad corpus, and seed_scenarios/: options no shipped scenario turns on)
 add_executable(scenario_loader_fuzzer scenario_loader_fuzzer.cc)
 target_compile_options(scenario_loader_fuzzer PRIVATE -fsanitize=fuzzer)
 target_link_options(scenario_loader_fuzzer PRIVATE -fsanitize=fuzzer)
@@ -45,6 +46,7 @@ target_link_libraries(scenario_loader_fuzzer PRIVATE igmpc::scenario igmpc_warni
 
 file(GLOB scenario_seed_files CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/scenarios/*.textproto
+  ${PROJECT_SOURCE_DIR}/tests/fuzz/seed_scenarios/*.textproto
   ${PROJECT_SOURCE_DIR}/tests/unit/scenario/bad/*.textproto)
 set(scenario_seeds_dir ${IGMPC_FUZZ_SEEDS_DIR}/scenario_loader)
 set(scenario_seed_commands "")
