@@ -614,6 +614,15 @@ TEST(Faults, RestartedCoordinatorRebuildsTheBeliefAndResumesPlanning) {
             << " fallback steps\n";
 }
 
+/// `igmpc run` of the mission the Mission class launches (Ipopt, kSteps) in folder `name`.
+std::string faultFreeRefinedRun(const std::string& name) {
+  const std::string dir = freshRunDir(name);
+  EXPECT_EQ(runInProcess(scenario("geolocation_paper"), dir,
+                         "--refine ipopt --steps " + std::to_string(kSteps)),
+            0);
+  return dir;
+}
+
 /// What the agents of a mission with a standby coordinator flew: every step on a plan (no
 /// fallback), from `standby_from` on the standby's (the primary died or hung at that step or
 /// just before it), the run equal to the fault-free `reference`.
@@ -640,10 +649,7 @@ void expectStandbyTookOver(const Mission& mission, const std::string& reference,
 }
 
 TEST(Faults, KilledCoordinatorIsReplacedByItsStandbyWithoutAGapAndRejoinsAsTheStandby) {
-  const std::string reference = freshRunDir("fault-standby-reference-kill");
-  ASSERT_EQ(runInProcess(scenario("geolocation_paper"), reference,
-                         "--refine ipopt --steps " + std::to_string(kSteps)),
-            0);
+  const std::string reference = faultFreeRefinedRun("fault-standby-reference-kill");
   // Over UDP, as the coordinator restart (shared-memory zombie ports after a SIGKILL).
   Mission mission("fault-standby-kill", "coordinator", kSteps, kLease, "--network udp --standby");
   const std::string command = mission.command("coordinator");
@@ -678,10 +684,7 @@ TEST(Faults, KilledCoordinatorIsReplacedByItsStandbyWithoutAGapAndRejoinsAsTheSt
 }
 
 TEST(Faults, HungCoordinatorIsReplacedByItsStandbyWithoutAGap) {
-  const std::string reference = freshRunDir("fault-standby-reference-hang");
-  ASSERT_EQ(runInProcess(scenario("geolocation_paper"), reference,
-                         "--refine ipopt --steps " + std::to_string(kSteps)),
-            0);
+  const std::string reference = faultFreeRefinedRun("fault-standby-reference-hang");
   Mission mission("fault-standby-hang", "coordinator", kSteps, kLease, "--network udp --standby");
   ChildProcess primary(mission.command("coordinator"), mission.dir + "/coordinator.log");
   ASSERT_TRUE(waitUntil([&] { return lastFusedStep(mission.dir + "/coordinator.log") >= 10; },
