@@ -34,6 +34,9 @@
 #   --coordinator-netns NS
 #                        run the coordinator inside NS instead (default: the --core-netns one)
 #   --agent-netns NS     run the agents inside network namespace NS
+#   --agent-netns-of ID NS
+#                        run agent ID inside NS instead (default: the --agent-netns one;
+#                        repeatable), as robots on hosts of their own
 #   --simulator-arg A, --coordinator-arg A, --agent-arg A
 #                        one extra argument for those processes (repeatable)
 #   --view               geolocation: also start igmpc-viewer (read-only: the live web page and
@@ -66,6 +69,7 @@ qos="$root/deploy/fastdds_profiles.xml"
 timeout=""
 core_netns=""
 agent_netns=""
+declare -A agent_netns_of=()  # robot id -> namespace
 coordinator_netns=""
 log_level="info"
 secure=""
@@ -97,6 +101,9 @@ while [ $# -gt 0 ]; do
     --external) external+=("$2"); shift 2 ;;
     --core-netns) core_netns="$2"; shift 2 ;;
     --agent-netns) agent_netns="$2"; shift 2 ;;
+    --agent-netns-of)
+      [ $# -ge 3 ] || { echo "launch-local: --agent-netns-of ID NS" >&2; exit 2; }
+      agent_netns_of[$2]="$3"; shift 3 ;;
     --coordinator-netns) coordinator_netns="$2"; shift 2 ;;
     --simulator-arg) simulator_args+=("$2"); shift 2 ;;
     --coordinator-arg) coordinator_args+=("$2"); shift 2 ;;
@@ -154,6 +161,12 @@ if ! robots_line=$("$bin/igmpc-simulator" "$scenario" "${overrides[@]}" --list-r
 fi
 read -r kind robots <<<"$robots_line"
 name=$(basename "$scenario"); name=${name%%.*}
+for robot in "${!agent_netns_of[@]}"; do
+  if [[ " $robots " != *" $robot "* ]]; then
+    echo "launch-local: --agent-netns-of $robot: no robot $robot in $name (robots: $robots)" >&2
+    exit 2
+  fi
+done
 [ -n "$out" ] || out="$root/runs/distributed-$name-$(date +%Y%m%d-%H%M%S)-$$"
 mkdir -p "$out" || { echo "launch-local: cannot create $out" >&2; exit 1; }
 out=$(cd "$out" && pwd)
@@ -261,7 +274,9 @@ if [ "$kind" = geolocation ] && [ "$coordinator" -eq 1 ]; then
   fi
 fi
 for robot in $robots; do
-  start_process "agent-$robot" "${agent_prefix[@]}" "$bin/igmpc-agent" "${common[@]}" \
+  prefix=("${agent_prefix[@]}")
+  [ -z "${agent_netns_of[$robot]:-}" ] || prefix=(ip netns exec "${agent_netns_of[$robot]}")
+  start_process "agent-$robot" "${prefix[@]}" "$bin/igmpc-agent" "${common[@]}" \
     --robot "$robot" "${agent_args[@]}"
 done
 {
