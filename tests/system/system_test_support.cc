@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -295,27 +296,47 @@ long NamespacePair::agentLinkBytes(const std::string& direction) const {
 }
 
 std::string NamespacePair::dropOutgoing(const std::string& ns, int percent) {
+  return system_test::dropOutgoing(ns, percent);
+}
+
+long NamespacePair::droppedPackets(const std::string& ns) {
+  return system_test::droppedPackets(ns);
+}
+
+std::string dropOutgoing(const std::string& ns, int percent, const std::string& device) {
   // meta random is uniform over 32 bits.
   const long long threshold = static_cast<long long>(percent / 100.0 * 4294967296.0);
+  const std::string match = device.empty() ? "" : "oifname \"" + device + "\" ";
+  const std::string rule = match + "meta random < " + std::to_string(threshold) + " counter drop";
+  // Declaring the table and chains again is harmless: the rules add up.
   const std::string command = "ip netns exec " + ns +
                               " nft -f - 2>&1 <<'EOF'\n"
                               "table inet igmpc_loss {\n"
                               "  chain output {\n"
                               "    type filter hook output priority 0; policy accept;\n"
-                              "    meta random < " +
-                              std::to_string(threshold) +
-                              " counter drop\n"
+                              "  }\n"
+                              "  chain forward {\n"
+                              "    type filter hook forward priority 0; policy accept;\n"
                               "  }\n"
                               "}\n"
-                              "EOF";
+                              "add rule inet igmpc_loss output " +
+                              rule + "\nadd rule inet igmpc_loss forward " + rule + "\nEOF";
   const std::string result = output(command);
   return result.empty() ? "" : "nft in " + ns + ": " + result;
 }
 
-long NamespacePair::droppedPackets(const std::string& ns) {
-  const std::string rules = output("ip netns exec " + ns + " nft list table inet igmpc_loss 2>&1");
-  const std::size_t at = rules.find("counter packets ");
-  return at == std::string::npos ? -1 : std::stol(rules.substr(at + 16));
+long droppedPackets(const std::string& ns, const std::string& device) {
+  std::istringstream rules(
+      output("ip netns exec " + ns + " nft list table inet igmpc_loss 2>/dev/null"));
+  const std::string match = device.empty() ? "" : "oifname \"" + device + "\" ";
+  long dropped = -1;
+  for (std::string line; std::getline(rules, line);) {
+    const std::size_t at = line.find("counter packets ");
+    if (at == std::string::npos || line.find(" drop") == std::string::npos) continue;
+    if (!match.empty() && line.find(match) == std::string::npos) continue;
+    dropped = std::max(dropped, 0L) + std::stol(line.substr(at + 16));
+  }
+  return dropped;
 }
 
 SwitchedNamespaces::SwitchedNamespaces(int count) {
@@ -384,6 +405,62 @@ std::string SwitchedNamespaces::heal(int from) const {
   const std::string result =
       output("ip netns exec " + names[from] + " nft delete table inet igmpc_cut 2>&1");
   return result.empty() ? "" : "nft in " + names[from] + ": " + result;
+}
+
+RoutedNamespaces::RoutedNamespaces(int leaf_count) {
+  removeStaleNamespaces();
+  const std::string id = std::to_string(::getpid());
+  router = "igmpc-router-" + id;
+  const std::string in_router = "ip -n " + router + " ";
+  std::vector<std::string> steps = {
+      "ip netns add " + router,
+      in_router + "link set lo up",
+      "ip netns exec " + router + " sysctl -qw net.ipv4.ip_forward=1",
+  };
+  for (int i = 0; i < leaf_count; ++i) {
+    const std::string ns = std::string("igmpc-leaf") + std::to_string(i) + "-" + id;
+    const std::string in_leaf = "ip -n " + ns + " ";
+    leaves.push_back(ns);
+    steps.push_back("ip netns add " + ns);
+    steps.push_back(in_leaf + "link add eth0 type veth peer name " + routerDevice(i) + " netns " +
+                    router);
+    steps.push_back(in_router + "addr add " + routerAddress(i) + "/24 dev " + routerDevice(i));
+    steps.push_back(in_router + "link set " + routerDevice(i) + " up");
+    steps.push_back(in_leaf + "addr add " + leafAddress(i) + "/24 dev eth0");
+    steps.push_back(in_leaf + "link set lo up");
+    steps.push_back(in_leaf + "link set eth0 up");
+    steps.push_back(in_leaf + "route add default via " + routerAddress(i));
+  }
+  for (const std::string& step : steps) {
+    if (run(step + " 2>&1") != 0) {
+      error = "failed: " + step;
+      return;
+    }
+  }
+}
+
+RoutedNamespaces::~RoutedNamespaces() {
+  for (const std::string& ns : leaves) run("ip netns del " + ns + " 2>/dev/null");
+  run("ip netns del " + router + " 2>/dev/null");
+}
+
+std::string RoutedNamespaces::dropOnLinks(int percent) const {
+  for (std::size_t i = 0; i < leaves.size(); ++i) {
+    const int leaf = static_cast<int>(i);
+    for (const std::string& error : {dropOutgoing(leaves[i], percent, "eth0"),
+                                     dropOutgoing(router, percent, routerDevice(leaf))}) {
+      if (!error.empty()) return error;
+    }
+  }
+  return "";
+}
+
+long RoutedNamespaces::droppedFromLeaf(int leaf) const {
+  return droppedPackets(leaves.at(static_cast<std::size_t>(leaf)), "eth0");
+}
+
+long RoutedNamespaces::droppedToLeaf(int leaf) const {
+  return droppedPackets(router, routerDevice(leaf));
 }
 
 }  // namespace igmpc::system_test

@@ -94,6 +94,15 @@ double unixSeconds();
 /// command line, or -1.
 int processRunning(const std::string& binary, const std::vector<std::string>& texts);
 
+/// Drops about `percent` % of the packets network namespace `ns` sends out of `device` (out of
+/// every device when empty, loopback too), those it sends itself and those it forwards: nftables
+/// rules in a table igmpc_loss, since this kernel has no netem. Each call adds its rules, with
+/// counters of their own. Empty on success, otherwise the error.
+std::string dropOutgoing(const std::string& ns, int percent, const std::string& device = "");
+/// Packets the dropOutgoing rules of `ns` for `device` (for every device when empty) dropped so
+/// far; -1 without such a rule.
+long droppedPackets(const std::string& ns, const std::string& device = "");
+
 /// Two network namespaces joined by a veth pair, with addresses only inside them; deleted on
 /// destruction (which also deletes the veth).
 class NamespacePair {
@@ -105,8 +114,7 @@ class NamespacePair {
 
   /// Bytes through the agents' end of the veth, "rx" or "tx".
   long agentLinkBytes(const std::string& direction) const;
-  /// Drops about `percent` % of every packet sent from `ns` (nftables: this kernel has no netem).
-  /// Empty on success, otherwise the error.
+  /// Drops about `percent` % of every packet sent from `ns` (the free dropOutgoing below).
   static std::string dropOutgoing(const std::string& ns, int percent);
   /// Packets dropOutgoing's rule dropped so far in `ns` (-1 without the rule).
   static long droppedPackets(const std::string& ns);
@@ -136,6 +144,41 @@ class SwitchedNamespaces {
 
  private:
   std::string switch_name_;
+};
+
+/// Hosts on networks of their own, joined by a router: a router namespace and `leaf_count` leaf
+/// namespaces, each leaf on a link (a veth) and a /24 of its own (leaf i is 10.215.<i+1>.2 on its
+/// eth0, the router 10.215.<i+1>.1 on r<i>). The router forwards IPv4 between the links and every
+/// leaf's default route goes through it; nothing routes multicast (no multicast route, no
+/// multicast routing in the router), so a leaf's multicast reaches the router and stops there,
+/// as between real networks without multicast routing. All deleted on destruction.
+class RoutedNamespaces {
+ public:
+  explicit RoutedNamespaces(int leaf_count);
+  ~RoutedNamespaces();
+  RoutedNamespaces(const RoutedNamespaces&) = delete;
+  RoutedNamespaces& operator=(const RoutedNamespaces&) = delete;
+
+  std::string leafAddress(int leaf) const { return subnet(leaf) + ".2"; }
+  /// The router's address on the link of `leaf`.
+  std::string routerAddress(int leaf) const { return subnet(leaf) + ".1"; }
+  /// The router's end of the link of `leaf` (the leaf's end is eth0).
+  std::string routerDevice(int leaf) const { return std::string("r") + std::to_string(leaf); }
+
+  /// Drops about `percent` % of the packets each way on every leaf's link: what the leaf sends
+  /// to the router (in the leaf) and what the router sends or forwards to the leaf (in the
+  /// router). Empty on success, otherwise the error.
+  std::string dropOnLinks(int percent) const;
+  /// Packets dropped so far on the link of `leaf`: from the leaf to the router, and back.
+  long droppedFromLeaf(int leaf) const;
+  long droppedToLeaf(int leaf) const;
+
+  std::string router;
+  std::vector<std::string> leaves;
+  std::string error;
+
+ private:
+  std::string subnet(int leaf) const { return std::string("10.215.") + std::to_string(leaf + 1); }
 };
 
 }  // namespace igmpc::system_test
