@@ -6,7 +6,8 @@
 #                        fault injection, docker-compose config). Label "system".
 #   igmpc_fault_tests:   processes killed, hung and restarted, packet loss in network
 #                        namespaces, datagrams delayed, duplicated and reordered
-#                        (docs/reliability.md). Label "fault".
+#                        (docs/reliability.md), a fleet on routed networks without multicast
+#                        meeting through two discovery servers (docs/runtime.md). Label "fault".
 #   igmpc_security_tests: the same with DDS-Security on (docs/security.md). Label "security".
 find_package(nlohmann_json 3 REQUIRED)
 
@@ -71,7 +72,8 @@ endfunction()
 
 igmpc_process_tests(igmpc_system_tests system SOURCES system_test.cc
   SERIAL LaunchLocal.InterruptLeavesNoProcessAndNoSharedMemoryFile)
-igmpc_process_tests(igmpc_fault_tests fault SOURCES fault_test.cc datagram_fault_test.cc
+igmpc_process_tests(igmpc_fault_tests fault
+  SOURCES fault_test.cc datagram_fault_test.cc routed_fleet_test.cc
   SERIAL Faults.AgentKilledAndRestartedCatchesUpAndNothingIsFusedTwice
          Faults.HungAgentIsNoticedAndRejoinsWithWhatItSaw
          Faults.AgentHungPastTheDdsLeaseIsDiscoveredAgainAndRejoins

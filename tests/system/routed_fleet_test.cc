@@ -1,0 +1,211 @@
+// SPDX-License-Identifier: Apache-2.0
+// A fleet across hosts and networks without multicast (issue 22): every process on a network of
+// its own, the networks joined by a router that does not route multicast, packets lost each way
+// on every link, and discovery only through two Fast DDS discovery servers. The lockstep mission
+// still computes every number of `igmpc run`, and a robot that joins after the first server died
+// meets the fleet through the second. docs/runtime.md, "A fleet across hosts and networks (no
+// multicast)", states what it proves and what it measured.
+#include <gtest/gtest.h>
+
+#include <signal.h>
+
+#include <cctype>
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "system_test_support.h"
+
+// (A namespace of its own: the unity build puts this file beside the other fault tests.)
+namespace igmpc::system_test::routed_fleet {
+namespace {
+
+constexpr int kLossPercent = 10;
+constexpr int kSteps = 12;
+constexpr int kServerPort = 11811;
+
+// Where the processes run: one leaf (a host on a network of its own) each. The issue puts a
+// standby coordinator on a second network, apart from the simulator and the coordinator; there
+// is no standby coordinator yet, so the coordinator itself runs on that second network, and the
+// simulator has the first to itself (with the second discovery server).
+constexpr int kCoreLeaf = 0;
+constexpr int kCoordinatorLeaf = 1;
+constexpr int kAgentLeaves[] = {2, 3};  // robot 0, robot 1
+constexpr int kLeaves = 4;
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+/// deploy/launch-local.sh for the paper mission on the leaves of `net` (UDP only), without its
+/// output's redirection.
+std::string fleetLaunch(const RoutedNamespaces& net, const std::string& dir, int timeout_seconds,
+                        const std::string& flags) {
+  std::string placement = " --core-netns " + net.leaves[kCoreLeaf] + " --coordinator-netns " +
+                          net.leaves[kCoordinatorLeaf];
+  for (int robot = 0; robot < 2; ++robot) {
+    placement +=
+        " --agent-netns-of " + std::to_string(robot) + " " + net.leaves[kAgentLeaves[robot]];
+  }
+  return sourceDir() + "/deploy/launch-local.sh " + scenario("geolocation_paper") + " --bin " +
+         binDir() + " --out " + dir + " --domain " + std::to_string(testDomain()) + " --steps " +
+         std::to_string(kSteps) + " --network udp --timeout " + std::to_string(timeout_seconds) +
+         placement + " " + flags;
+}
+
+/// The two discovery servers: server 0 on the router (the host in the middle), server 1 on the
+/// simulator's leaf; both on port kServerPort.
+struct DiscoveryServers {
+  std::vector<std::string> addresses;
+  std::vector<std::unique_ptr<ChildProcess>> processes;
+  std::string error;
+
+  /// ROS_DISCOVERY_SERVER as every client gets it: the servers in the order of their ids.
+  std::string clientEnvironment() const {
+    return "env ROS_DISCOVERY_SERVER='" + addresses[0] + ":" + std::to_string(kServerPort) + ";" +
+           addresses[1] + ":" + std::to_string(kServerPort) + "' ";
+  }
+};
+
+DiscoveryServers startServers(const RoutedNamespaces& net, const std::string& dir) {
+  DiscoveryServers servers;
+  const std::string namespaces[] = {net.router, net.leaves[kCoreLeaf]};
+  servers.addresses = {net.routerAddress(kCoreLeaf), net.leafAddress(kCoreLeaf)};
+  for (int id = 0; id < 2; ++id) {
+    const std::string log = dir + "/server-" + std::to_string(id) + ".log";
+    servers.processes.push_back(std::make_unique<ChildProcess>(
+        "ip netns exec " + namespaces[id] + " fast-discovery-server -i " + std::to_string(id) +
+            " -l " + servers.addresses[id] + " -p " + std::to_string(kServerPort),
+        log));
+    if (!waitUntil([&] { return readText(log).find("Server is running") != std::string::npos; },
+                   std::chrono::seconds(10))) {
+      servers.error = "discovery server " + std::to_string(id) + " did not start: " + readText(log);
+    }
+  }
+  return servers;
+}
+
+/// The simulator's wall time over the steps of the run in `dir` [s] (start-up and end aside).
+double stepSeconds(const std::string& dir) {
+  double seconds = 0.0;
+  for (const nlohmann::json& step : readJson(dir + "/simulator.json").at("step_wall_seconds")) {
+    seconds += step.get<double>();
+  }
+  return seconds;
+}
+
+std::string trimmed(std::string text) {
+  while (!text.empty() && std::isspace(static_cast<unsigned char>(text.back()))) text.pop_back();
+  return text;
+}
+
+TEST(RoutedFleet, MeetsOnlyThroughTheDiscoveryServersAndFliesTheInProcessRunThroughLoss) {
+  const std::string in_process = freshRunDir("routed-fleet-in-process");
+  const std::string multicast_only = freshRunDir("routed-fleet-multicast-only");
+  const std::string served = freshRunDir("routed-fleet-served");
+  ASSERT_EQ(
+      runInProcess(scenario("geolocation_paper"), in_process, "--steps " + std::to_string(kSteps)),
+      0);
+  const RoutedNamespaces net(kLeaves);
+  ASSERT_TRUE(net.error.empty()) << net.error;
+
+  // Fast DDS's default discovery (multicast), no loss, no server: the router carries unicast
+  // only, so no process meets another and launch-local stops them at its timeout.
+  EXPECT_EQ(run("env -u ROS_DISCOVERY_SERVER " + fleetLaunch(net, multicast_only, 20, "") + " >>" +
+                multicast_only + "/launch.log 2>&1"),
+            124)
+      << launchLog(multicast_only);
+  EXPECT_EQ(readJson(multicast_only + "/simulator.json")["steps_done"].get<int>(), 0)
+      << launchLog(multicast_only);
+  EXPECT_FALSE(std::filesystem::exists(multicast_only + "/run.json"));
+
+  const DiscoveryServers servers = startServers(net, served);
+  ASSERT_TRUE(servers.error.empty()) << servers.error;
+  const std::string error = net.dropOnLinks(kLossPercent);
+  ASSERT_TRUE(error.empty()) << error;
+  const auto start = std::chrono::steady_clock::now();
+  const int status = run(servers.clientEnvironment() + fleetLaunch(net, served, 150, "") + " >>" +
+                         served + "/launch.log 2>&1");
+  const double seconds = secondsSince(start);
+  ASSERT_EQ(status, 0) << launchLog(served);
+  expectSameRun(in_process, served);
+  const nlohmann::json coordinator = readJson(served + "/coordinator.json");
+  EXPECT_EQ(coordinator.at("duplicates"), 0);
+  EXPECT_EQ(coordinator.at("gaps"), 0);
+
+  // The loss was real on every link, each way (about 10% of some hundreds of packets).
+  std::cout << "[ measured ] served run through " << kLossPercent << "% loss: launch " << seconds
+            << " s, its " << kSteps << " steps " << stepSeconds(served)
+            << " s; packets dropped (from leaf, to leaf):";
+  for (int leaf = 0; leaf < kLeaves; ++leaf) {
+    EXPECT_GT(net.droppedFromLeaf(leaf), 10) << net.leaves[leaf];
+    EXPECT_GT(net.droppedToLeaf(leaf), 10) << net.leaves[leaf];
+    std::cout << " leaf " << leaf << " " << net.droppedFromLeaf(leaf) << " "
+              << net.droppedToLeaf(leaf) << ";";
+  }
+  std::cout << "\n";
+}
+
+TEST(RoutedFleet, RobotJoiningAfterTheFirstServerDiedMeetsTheFleetThroughTheSecond) {
+  const std::string in_process = freshRunDir("routed-fleet-late-in-process");
+  const std::string dir = freshRunDir("routed-fleet-late");
+  ASSERT_EQ(
+      runInProcess(scenario("geolocation_paper"), in_process, "--steps " + std::to_string(kSteps)),
+      0);
+  const RoutedNamespaces net(kLeaves);
+  ASSERT_TRUE(net.error.empty()) << net.error;
+  const DiscoveryServers servers = startServers(net, dir);
+  ASSERT_TRUE(servers.error.empty()) << servers.error;
+  const std::string error = net.dropOnLinks(kLossPercent);
+  ASSERT_TRUE(error.empty()) << error;
+
+  // Robot 1 runs apart (--external): the others start, meet through the servers (debug logs
+  // name every participant discovered) and wait for it.
+  const auto start = std::chrono::steady_clock::now();
+  ChildProcess launch(servers.clientEnvironment() +
+                          fleetLaunch(net, dir, 150, "--external agent-1 --log-level debug"),
+                      dir + "/launch.log");
+  const std::string simulator_log = dir + "/simulator.log";
+  ASSERT_TRUE(waitUntil(
+      [&] {
+        const std::string log = readText(simulator_log);
+        return log.find("discovered participant 'igmpc-coordinator'") != std::string::npos &&
+               log.find("discovered participant 'igmpc-agent-0'") != std::string::npos;
+      },
+      std::chrono::seconds(60)))
+      << readText(simulator_log);
+  const double met_seconds = secondsSince(start);
+  // The clients did use the first server before it died.
+  EXPECT_NE(
+      readText(simulator_log).find("discovered participant 'eProsima Default Server number 0'"),
+      std::string::npos);
+
+  // The first server's host fails; then robot 1 starts, on its own leaf, and can only meet the
+  // others through the second server (multicast does not cross the router, as the test above
+  // shows).
+  servers.processes[0]->signal(SIGKILL);
+  ASSERT_EQ(servers.processes[0]->wait(std::chrono::seconds(10)), 128 + SIGKILL);
+  const std::string command = trimmed(readText(dir + "/agent-1.command"));
+  ASSERT_NE(command.find(net.leaves[kAgentLeaves[1]]), std::string::npos) << command;
+  const auto joined = std::chrono::steady_clock::now();
+  ChildProcess agent(servers.clientEnvironment() + command, dir + "/agent-1.log");
+  ASSERT_EQ(launch.wait(std::chrono::seconds(150)), 0) << launchLog(dir);
+  EXPECT_EQ(agent.wait(std::chrono::seconds(30)), 0) << readText(dir + "/agent-1.log");
+  const double joined_seconds = secondsSince(joined);
+  expectSameRun(in_process, dir);
+  EXPECT_NE(readText(dir + "/agent-1.log").find("discovered participant 'igmpc-coordinator'"),
+            std::string::npos);
+  EXPECT_EQ(readText(dir + "/agent-1.log").find("'eProsima Default Server number 0'"),
+            std::string::npos);
+  std::cout << "[ measured ] three processes met in " << met_seconds << " s; the mission ended "
+            << joined_seconds << " s after robot 1 started with server 0 dead (its " << kSteps
+            << " steps " << stepSeconds(dir)
+            << " s); packets dropped on robot 1's link: " << net.droppedFromLeaf(kAgentLeaves[1])
+            << " from it, " << net.droppedToLeaf(kAgentLeaves[1]) << " to it\n";
+}
+
+}  // namespace
+}  // namespace igmpc::system_test::routed_fleet
