@@ -15,6 +15,8 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <thread>
+#include <utility>
 #include <vector>
 
 #include "system_test_support.h"
@@ -85,16 +87,31 @@ DiscoveryServers startServers(const RoutedNamespaces& net, const std::string& di
       servers.error = "discovery server " + std::to_string(id) + " did not start: " + readText(log);
     }
   }
+  // As in a deployment, the servers run before the robots start. Started the moment both servers
+  // said they run (10% loss), the simulator, the first client, often did not hear server 0 in 15 s
+  // (until its start-up rejoin; 4 of 5 runs), and with server 0 then killed it matched a robot
+  // that joined later only after that rejoin. A second later, every client heard both servers
+  // within about a second (18 of 18 runs). docs/runtime.md.
+  std::this_thread::sleep_for(std::chrono::seconds(1));
   return servers;
 }
 
 /// The simulator's wall time over the steps of the run in `dir` [s] (start-up and end aside).
 double stepSeconds(const std::string& dir) {
+  const nlohmann::json simulator = readJson(dir + "/simulator.json");
   double seconds = 0.0;
-  for (const nlohmann::json& step : readJson(dir + "/simulator.json").at("step_wall_seconds")) {
+  for (const nlohmann::json& step : simulator.at("step_wall_seconds"))
     seconds += step.get<double>();
-  }
   return seconds;
+}
+
+/// How often `text` holds `word`.
+int countOf(const std::string& text, const std::string& word) {
+  int count = 0;
+  for (std::size_t at = text.find(word); at != std::string::npos; at = text.find(word, at + 1)) {
+    ++count;
+  }
+  return count;
 }
 
 std::string trimmed(std::string text) {
@@ -162,26 +179,31 @@ TEST(RoutedFleet, RobotJoiningAfterTheFirstServerDiedMeetsTheFleetThroughTheSeco
   const std::string error = net.dropOnLinks(kLossPercent);
   ASSERT_TRUE(error.empty()) << error;
 
-  // Robot 1 runs apart (--external): the others start, meet through the servers (debug logs
-  // name every participant discovered) and wait for it.
+  // Robot 1 runs apart (--external): the others start, meet through the servers and wait for
+  // it. Their debug logs name every participant they discover: each has heard both servers and
+  // the other two before the first server is killed.
   const auto start = std::chrono::steady_clock::now();
   ChildProcess launch(servers.clientEnvironment() +
                           fleetLaunch(net, dir, 150, "--external agent-1 --log-level debug"),
                       dir + "/launch.log");
-  const std::string simulator_log = dir + "/simulator.log";
-  ASSERT_TRUE(waitUntil(
-      [&] {
-        const std::string log = readText(simulator_log);
-        return log.find("discovered participant 'igmpc-coordinator'") != std::string::npos &&
-               log.find("discovered participant 'igmpc-agent-0'") != std::string::npos;
-      },
-      std::chrono::seconds(60)))
-      << readText(simulator_log);
+  const std::vector<std::pair<std::string, std::vector<std::string>>> meetings = {
+      {"simulator", {"igmpc-coordinator", "igmpc-agent-0"}},
+      {"coordinator", {"igmpc-simulator", "igmpc-agent-0"}},
+      {"agent-0", {"igmpc-simulator", "igmpc-coordinator"}}};
+  const auto metEveryone = [&] {
+    for (const auto& [process, peers] : meetings) {
+      const std::string log = readText(dir + "/" + process + ".log");
+      std::vector<std::string> names = peers;
+      names.push_back("eProsima Default Server number 0");
+      names.push_back("eProsima Default Server number 1");
+      for (const std::string& name : names) {
+        if (log.find("discovered participant '" + name + "'") == std::string::npos) return false;
+      }
+    }
+    return true;
+  };
+  ASSERT_TRUE(waitUntil(metEveryone, std::chrono::seconds(60))) << readText(dir + "/simulator.log");
   const double met_seconds = secondsSince(start);
-  // The clients did use the first server before it died.
-  EXPECT_NE(
-      readText(simulator_log).find("discovered participant 'eProsima Default Server number 0'"),
-      std::string::npos);
 
   // The first server's host fails; then robot 1 starts, on its own leaf, and can only meet the
   // others through the second server (multicast does not cross the router, as the test above
@@ -200,6 +222,11 @@ TEST(RoutedFleet, RobotJoiningAfterTheFirstServerDiedMeetsTheFleetThroughTheSeco
             std::string::npos);
   EXPECT_EQ(readText(dir + "/agent-1.log").find("'eProsima Default Server number 0'"),
             std::string::npos);
+  // Through the second server alone the late robot was met without any process falling back on
+  // its start-up rejoin (after 15 s of not hearing a peer it needs).
+  for (const std::string process : {"simulator", "coordinator", "agent-0", "agent-1"}) {
+    EXPECT_EQ(countOf(readText(dir + "/" + process + ".log"), "rejoining"), 0) << process;
+  }
   std::cout << "[ measured ] three processes met in " << met_seconds << " s; the mission ended "
             << joined_seconds << " s after robot 1 started with server 0 dead (its " << kSteps
             << " steps " << stepSeconds(dir)
