@@ -345,9 +345,20 @@ TEST(DockerCompose, ConfigValidatesWithOneServicePerProcess) {
   const std::string compose = sourceDir() + "/deploy/docker-compose.yml";
   EXPECT_EQ(run("docker-compose -f " + compose + " config -q"), 0);
   const std::string services = output("docker-compose -f " + compose + " config --services");
-  for (const char* service : {"simulator", "coordinator", "agent-0", "agent-1"}) {
+  for (const char* service : {"discovery-server-0", "discovery-server-1", "simulator",
+                              "coordinator", "agent-0", "agent-1"}) {
     EXPECT_NE(services.find(service), std::string::npos) << service << " in\n" << services;
   }
+  // Every mission process is a client of both discovery servers, in the order of their ids.
+  const std::string config = output("docker-compose -f " + compose + " config");
+  const std::string client =
+      "ROS_DISCOVERY_SERVER: discovery-server-0:11811;discovery-server-1:11811";
+  int clients = 0;
+  for (std::size_t at = config.find(client); at != std::string::npos;
+       at = config.find(client, at + 1)) {
+    ++clients;
+  }
+  EXPECT_EQ(clients, 4) << config;
 }
 
 /// deploy/scale-test.sh with `uavs` UAVs and `targets` targets for `steps` steps (its default
