@@ -87,11 +87,11 @@ DiscoveryServers startServers(const RoutedNamespaces& net, const std::string& di
       servers.error = "discovery server " + std::to_string(id) + " did not start: " + readText(log);
     }
   }
-  // As in a deployment, the servers run before the robots start. Started the moment both servers
-  // said they run (10% loss), the simulator, the first client, often did not hear server 0 in 15 s
-  // (until its start-up rejoin; 4 of 5 runs), and with server 0 then killed it matched a robot
-  // that joined later only after that rejoin. A second later, every client heard both servers
-  // within about a second (18 of 18 runs). docs/runtime.md.
+  // As in a deployment, the servers run before the robots start. Started the moment both
+  // servers said they run (10% loss), the simulator often did not hear server 0 until its
+  // start-up rejoin at 15 s (8 of 10 runs), and with server 0 then killed it matched a robot that
+  // joined later only after that rejoin. A second later, every client heard both servers within
+  // 1.1 s (11 of 11 runs). docs/runtime.md, "A fleet across hosts and networks (no multicast)".
   std::this_thread::sleep_for(std::chrono::seconds(1));
   return servers;
 }
