@@ -91,7 +91,7 @@ DiscoveryServers startServers(const RoutedNamespaces& net, const std::string& di
   // servers said they run (10% loss), the simulator often did not hear server 0 until its
   // start-up rejoin at 15 s (8 of 10 runs), and with server 0 then killed it matched a robot that
   // joined later only after that rejoin. A second later, every client heard both servers within
-  // 1.1 s (11 of 11 runs). docs/runtime.md, "A fleet across hosts and networks (no multicast)".
+  // 1.1 s (14 of 14 runs). docs/runtime.md, "A fleet across hosts and networks (no multicast)".
   std::this_thread::sleep_for(std::chrono::seconds(1));
   return servers;
 }
