@@ -33,6 +33,7 @@
 #   --core-netns NS      run the simulator and coordinator inside network namespace NS
 #   --coordinator-netns NS
 #                        run the coordinator inside NS instead (default: the --core-netns one)
+#   --standby-netns NS   run the standby coordinator inside NS (default: the coordinator's)
 #   --agent-netns NS     run the agents inside network namespace NS
 #   --agent-netns-of ID NS
 #                        run agent ID inside NS instead (default: the --agent-netns one;
@@ -78,6 +79,7 @@ core_netns=""
 agent_netns=""
 declare -A agent_netns_of=()  # robot id -> namespace
 coordinator_netns=""
+standby_netns=""
 log_level="info"
 secure=""
 quiet=0
@@ -113,6 +115,7 @@ while [ $# -gt 0 ]; do
       [ $# -ge 3 ] || { echo "launch-local: --agent-netns-of ID NS" >&2; exit 2; }
       agent_netns_of[$2]="$3"; shift 3 ;;
     --coordinator-netns) coordinator_netns="$2"; shift 2 ;;
+    --standby-netns) standby_netns="$2"; shift 2 ;;
     --simulator-arg) simulator_args+=("$2"); shift 2 ;;
     --coordinator-arg) coordinator_args+=("$2"); shift 2 ;;
     --agent-arg) agent_args+=("$2"); shift 2 ;;
@@ -198,6 +201,8 @@ core_prefix=(); [ -z "$core_netns" ] || core_prefix=(ip netns exec "$core_netns"
 agent_prefix=(); [ -z "$agent_netns" ] || agent_prefix=(ip netns exec "$agent_netns")
 coordinator_prefix=("${core_prefix[@]}")
 [ -z "$coordinator_netns" ] || coordinator_prefix=(ip netns exec "$coordinator_netns")
+standby_prefix=("${coordinator_prefix[@]}")
+[ -z "$standby_netns" ] || standby_prefix=(ip netns exec "$standby_netns")
 
 pids=()
 names=()
@@ -286,7 +291,7 @@ if [ "$kind" = geolocation ] && [ "$coordinator" -eq 1 ]; then
     for i in "${!standby_common[@]}"; do
       [ "${standby_common[$i]}" != --out ] || standby_common[$((i + 1))]="$out/standby"
     done
-    start_process standby "${coordinator_prefix[@]}" "$bin/igmpc-coordinator" \
+    start_process standby "${standby_prefix[@]}" "$bin/igmpc-coordinator" \
       "${standby_common[@]}" "${coordinator_args[@]}" --standby
   fi
   # Real time: the coordinator's line per step (step, objective, fallbacks, late plans) on the

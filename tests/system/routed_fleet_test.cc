@@ -29,12 +29,11 @@ constexpr int kLossPercent = 10;
 constexpr int kSteps = 12;
 constexpr int kServerPort = 11811;
 
-// Where the processes run: one leaf (a host on a network of its own) each. The issue puts a
-// standby coordinator on a second network, apart from the simulator and the coordinator; there
-// is no standby coordinator yet, so the coordinator itself runs on that second network, and the
-// simulator has the first to itself (with the second discovery server).
+// Where the processes run: one leaf (a host on a network of its own) each. The simulator and the
+// coordinator on the first (with the second discovery server), the standby coordinator on the
+// second, an agent on each of the third and fourth.
 constexpr int kCoreLeaf = 0;
-constexpr int kCoordinatorLeaf = 1;
+constexpr int kStandbyLeaf = 1;
 constexpr int kAgentLeaves[] = {2, 3};  // robot 0, robot 1
 constexpr int kLeaves = 4;
 
@@ -46,8 +45,8 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 /// output's redirection.
 std::string fleetLaunch(const RoutedNamespaces& net, const std::string& dir, int timeout_seconds,
                         const std::string& flags) {
-  std::string placement = " --core-netns " + net.leaves[kCoreLeaf] + " --coordinator-netns " +
-                          net.leaves[kCoordinatorLeaf];
+  std::string placement = " --core-netns " + net.leaves[kCoreLeaf] + " --standby --standby-netns " +
+                          net.leaves[kStandbyLeaf];
   for (int robot = 0; robot < 2; ++robot) {
     placement +=
         " --agent-netns-of " + std::to_string(robot) + " " + net.leaves[kAgentLeaves[robot]];
@@ -149,6 +148,7 @@ TEST(RoutedFleet, MeetsOnlyThroughTheDiscoveryServersAndFliesTheInProcessRunThro
   const double seconds = secondsSince(start);
   ASSERT_EQ(status, 0) << launchLog(served);
   expectSameRun(in_process, served);
+  expectSameRun(in_process, served + "/standby");  // the standby, on its own network, too
   const nlohmann::json coordinator = readJson(served + "/coordinator.json");
   EXPECT_EQ(coordinator.at("duplicates"), 0);
   EXPECT_EQ(coordinator.at("gaps"), 0);
@@ -224,7 +224,7 @@ TEST(RoutedFleet, RobotJoiningAfterTheFirstServerDiedMeetsTheFleetThroughTheSeco
             std::string::npos);
   // Through the second server alone the late robot was met without any process falling back on
   // its start-up rejoin (after 15 s of not hearing a peer it needs).
-  for (const std::string process : {"simulator", "coordinator", "agent-0", "agent-1"}) {
+  for (const std::string process : {"simulator", "coordinator", "standby", "agent-0", "agent-1"}) {
     EXPECT_EQ(countOf(readText(dir + "/" + process + ".log"), "rejoining"), 0) << process;
   }
   std::cout << "[ measured ] three processes met in " << met_seconds << " s; the mission ended "
