@@ -164,7 +164,11 @@ class Mission {
 TEST(Faults, AgentKilledAndRestartedCatchesUpAndNothingIsFusedTwice) {
   // Over UDP: a process started after a SIGKILL over shared memory can find its peers' ports
   // reset by the dead one's zombie port (Fast DDS 2.9.1; docs/reliability.md, known problems).
-  Mission mission("fault-agent-restart", "agent-" + kVictimName, kSteps, kLease, "--network udp");
+  // 120 steps: without the killed agent each step waits for nobody, and with refinement's stall
+  // rule 40 steps ended before the restarted agent had joined (it joined at the last step).
+  constexpr int kRestartSteps = 120;
+  Mission mission("fault-agent-restart", "agent-" + kVictimName, kRestartSteps, kLease,
+                  "--network udp");
   const std::string command = mission.command("agent-" + kVictimName);
   auto first =
       std::make_unique<ChildProcess>(command, mission.dir + "/agent-" + kVictimName + "-first.log");
@@ -191,7 +195,7 @@ TEST(Faults, AgentKilledAndRestartedCatchesUpAndNothingIsFusedTwice) {
   const nlohmann::json coordinator = mission.json("coordinator.json");
   const nlohmann::json agent = mission.json("agent-" + kVictimName + ".json");
   EXPECT_TRUE(coordinator.at("completed").get<bool>());
-  EXPECT_EQ(coordinator.at("steps_fused").get<int>(), kSteps);
+  EXPECT_EQ(coordinator.at("steps_fused").get<int>(), kRestartSteps);
   EXPECT_TRUE(agent.at("completed").get<bool>());
   EXPECT_GE(agent.at("joined_at_step").get<int>(), died_after + 6);
   // Nothing fused twice, nothing lost: what both lives published is exactly what was fused.
@@ -624,25 +628,24 @@ std::string faultFreeRefinedRun(const std::string& name) {
 }
 
 /// What the agents of a mission with a standby coordinator flew: every step on a plan (no
-/// fallback), from `standby_from` on the standby's (the primary died or hung at that step or
-/// just before it), the run equal to the fault-free `reference`.
+/// fallback), after `standby_from` + 1 on the standby's (the primary died or hung at
+/// `standby_from` or just after it), the run equal to the fault-free `reference`. Before, either
+/// coordinator's: the standby's when its plan came first while the primary's heartbeat had not
+/// yet said it joined (in lockstep the same plan).
 void expectStandbyTookOver(const Mission& mission, const std::string& reference, int standby_from) {
   for (int robot : {0, 1}) {
     const nlohmann::json agent = mission.json("agent-" + std::to_string(robot) + ".json");
     EXPECT_EQ(agent.at("fallback_steps").get<int>(), 0) << "robot " << robot;
-    int first_standby_step = -1;
     for (const nlohmann::json& step : agent.at("steps")) {
       const int k = step.at("step").get<int>();
       if (k == kSteps) continue;  // the last step is observed, not flown
       EXPECT_FALSE(step.at("fallback").get<bool>()) << "robot " << robot << " step " << k;
-      if (step.at("standby_plan").get<bool>() && first_standby_step < 0) first_standby_step = k;
       // Once the standby took over, the agents stay with it.
-      if (first_standby_step >= 0) {
+      if (k > standby_from + 1) {
         EXPECT_TRUE(step.at("standby_plan").get<bool>()) << "robot " << robot << " step " << k;
       }
     }
-    EXPECT_GE(first_standby_step, standby_from - 1) << "robot " << robot;
-    EXPECT_LE(first_standby_step, standby_from + 1) << "robot " << robot;
+    EXPECT_GE(agent.at("standby_plans").get<int>(), kSteps - standby_from - 2) << "robot " << robot;
   }
   // The standby's record is the fault-free run's.
   expectSameRun(reference, mission.dir + "/standby");

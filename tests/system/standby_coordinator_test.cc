@@ -147,8 +147,15 @@ TEST(StandbyCoordinator, APrimaryFallenSilentIsReplacedWithoutAFallbackStepOrACh
   for (const AgentReport& agent : agent_reports) {
     EXPECT_TRUE(agent.completed);
     EXPECT_EQ(agent.fallback_steps, 0) << "robot " << agent.robot.value;
-    // Steps 0..kMuteAfter - 1 on the primary's plans, the rest on the standby's.
-    EXPECT_EQ(agent.standby_plans, kSteps - kMuteAfter) << "robot " << agent.robot.value;
+    // From kMuteAfter on, the standby's plans. (Before, the primary's, but for a step whose
+    // standby plan came while the primary's heartbeat had not yet said it joined: the standby
+    // was then the one coordinator joined, and in lockstep its plan is the same.)
+    for (const AgentStepRecord& step : agent.steps) {
+      if (step.step >= kMuteAfter && step.step < kSteps) {
+        EXPECT_TRUE(step.standby_plan) << "robot " << agent.robot.value << " step " << step.step;
+      }
+    }
+    EXPECT_GE(agent.standby_plans, kSteps - kMuteAfter) << "robot " << agent.robot.value;
     EXPECT_EQ(agent.late_plans, 0);
   }
   ASSERT_TRUE(standby.record());
