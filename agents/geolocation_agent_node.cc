@@ -348,11 +348,14 @@ void GeolocationAgentNode::command(int k, const std::optional<runtime::PlanSampl
 }
 
 AgentReport GeolocationAgentNode::run() {
-  lifecycle_.start(
-      {runtime::Topic::kStepClock, runtime::Topic::kUavPose, runtime::Topic::kCameraObservations,
-       runtime::Topic::kFusedEstimate, runtime::Topic::kPlan},
-      {runtime::Topic::kContribution, runtime::Topic::kDetection, runtime::Topic::kStepReport,
-       runtime::Topic::kCommand});
+  const runtime::SampleFilter own = runtime::onlyRobot(options_.robot);  // linear in the team
+  lifecycle_.start({runtime::Topic::kStepClock,
+                    {runtime::Topic::kUavPose, own},
+                    {runtime::Topic::kCameraObservations, own},
+                    runtime::Topic::kFusedEstimate,
+                    {runtime::Topic::kPlan, own}},
+                   {runtime::Topic::kContribution, runtime::Topic::kDetection,
+                    runtime::Topic::kStepReport, runtime::Topic::kCommand});
   log()->info("agent {}: {} in {} mode", options_.robot.value, config_.name,
               runtime::stepModeName(options_.mode));
   join();

@@ -98,7 +98,7 @@ if(TARGET igmpc_dds)
   # The headers that include Fast DDS or the generated types are the adapter's own.
   igmpc_install_headers(${IGMPC_SOURCE_HEADERS}/dds/igmpc/dds igmpc/dds
                         EXCLUDE datagram_fault_transport.h fastdds_factory.h msg_conversions.h
-                                wire_types.h fault_injector.h)
+                                wire_types.h fault_injector.h robot_content_filter.h)
 
   add_library(igmpc_nodes INTERFACE)
   add_library(igmpc::nodes ALIAS igmpc_nodes)

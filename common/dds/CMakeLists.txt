@@ -43,6 +43,7 @@ add_library(igmpc_dds
   igmpc/dds/fastdds_options.cc
   igmpc/dds/fastdds_transport.cc
   igmpc/dds/msg_conversions.cc
+  igmpc/dds/robot_content_filter.cc
   ${CMAKE_CURRENT_BINARY_DIR}/default_profiles.cc
 )
 add_library(igmpc::dds ALIAS igmpc_dds)

@@ -23,6 +23,7 @@ add_library(igmpc_runtime
   igmpc/runtime/process_stall.cc
   igmpc/runtime/publisher_partition.cc
   igmpc/runtime/sample_validator.cc
+  igmpc/runtime/sample_filter.cc
   igmpc/runtime/samples.cc
   igmpc/runtime/startup_rejoin.cc
   igmpc/runtime/step_journal.cc

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <limits>
 #include <mutex>
+#include <set>
 #include <stdexcept>
 #include <thread>
 
@@ -534,6 +535,75 @@ TEST(FastDdsTransport, RejoinWritesTheDurableKeepAllHistoryAgain) {
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   EXPECT_EQ(contributions.samples().size(), 2u);
   EXPECT_TRUE(plans.samples().empty());
+}
+
+// A robot filter reads through a content-filtered topic: a reader of robot 1's plans and poses
+// gets robot 1's only, an unfiltered reader of the same process every robot's, and the filter
+// survives a rejoin (new participant, new content-filtered topics). The in-process transport
+// filters the same way, and a robot filter on a topic that names no robot is refused.
+TEST(FastDdsTransport, ARobotFilterDeliversOnlyThatRobotsSamples) {
+  const FastDdsOptions options = loopbackOptions();
+  FastDdsTransport sender(options);
+  FastDdsTransport receiver(options);
+  Collector own_plans, own_poses, all_plans;
+  receiver.subscribe(Topic::kPlan, onlyRobot(RobotId(1)), own_plans.handler());
+  receiver.subscribe(Topic::kUavPose, onlyRobot(RobotId(1)), own_poses.handler());
+  receiver.subscribe(Topic::kPlan, all_plans.handler());
+  EXPECT_THROW(receiver.subscribe(Topic::kStepClock, onlyRobot(RobotId(1)), all_plans.handler()),
+               InvalidArgument);
+  sender.advertise(Topic::kPlan);
+  sender.advertise(Topic::kUavPose);
+  auto publishStep = [&](int step) {
+    for (int robot = 0; robot < 3; ++robot) {
+      sender.publish(PlanSample{RobotId(robot), step, {0.1 * robot}});
+      UavPose pose;
+      pose.x = robot;
+      sender.publish(UavPoseSample{RobotId(robot), step, pose});
+    }
+  };
+  // Until the readers match, samples may be lost: publish step 0 until all three plans arrive.
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (all_plans.samples().size() < 3 && std::chrono::steady_clock::now() < until) {
+    publishStep(0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  ASSERT_GE(all_plans.samples().size(), 3u);
+  receiver.rejoin();
+  const std::size_t before = all_plans.samples().size();
+  const auto again = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (all_plans.samples().size() < before + 3 && std::chrono::steady_clock::now() < again) {
+    publishStep(1);
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  std::set<int> robots_seen;
+  for (const Sample& sample : all_plans.samples()) {
+    robots_seen.insert(std::get<PlanSample>(sample).robot.value);
+  }
+  EXPECT_EQ(robots_seen, (std::set<int>{0, 1, 2}));
+  ASSERT_FALSE(own_plans.samples().empty());
+  ASSERT_FALSE(own_poses.samples().empty());
+  std::set<int> own_steps;
+  for (const Sample& sample : own_plans.samples()) {
+    EXPECT_EQ(std::get<PlanSample>(sample).robot, RobotId(1));
+    own_steps.insert(std::get<PlanSample>(sample).step);
+  }
+  EXPECT_TRUE(own_steps.count(1)) << "the filter is lost after the rejoin";
+  for (const Sample& sample : own_poses.samples()) {
+    EXPECT_EQ(std::get<UavPoseSample>(sample).robot, RobotId(1));
+    EXPECT_EQ(std::get<UavPoseSample>(sample).pose.x, 1.0);
+  }
+
+  InProcessTransport local;
+  Collector local_own, local_all;
+  local.subscribe(Topic::kCommand, onlyRobot(RobotId(2)), local_own.handler());
+  local.subscribe(Topic::kCommand, local_all.handler());
+  for (int robot = 0; robot < 3; ++robot) local.publish(CommandSample{RobotId(robot), 0, 0.0});
+  EXPECT_EQ(local_all.samples().size(), 3u);
+  ASSERT_EQ(local_own.samples().size(), 1u);
+  EXPECT_EQ(std::get<CommandSample>(local_own.samples().front()).robot, RobotId(2));
+  EXPECT_THROW(local.subscribe(Topic::kFusedEstimate, onlyRobot(RobotId(0)), local_all.handler()),
+               InvalidArgument);
 }
 
 TEST(FastDdsTransport, RejoinedParticipantKeepsItsWritersAndSubscriptions) {

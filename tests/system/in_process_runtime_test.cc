@@ -60,6 +60,7 @@ AgentNodeOptions agentFor(RobotId robot) {
 /// would.
 class DuplicatingTransport final : public runtime::Transport {
  public:
+  using runtime::Transport::subscribe;
   void advertise(runtime::Topic topic) override { inner_.advertise(topic); }
   void publish(const runtime::Sample& sample) override {
     inner_.publish(sample);

@@ -73,6 +73,7 @@ class FallingSilentTransport final : public Transport {
  public:
   FallingSilentTransport(Transport& inner, int mute_after)
       : inner_(inner), mute_after_(mute_after) {}
+  using Transport::subscribe;
   void advertise(Topic topic) override { inner_.advertise(topic); }
   void publish(const Sample& sample) override {
     if (silent_) return;

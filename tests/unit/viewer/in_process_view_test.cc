@@ -226,6 +226,7 @@ class MatchedWritersTransport : public runtime::Transport {
  public:
   explicit MatchedWritersTransport(std::map<runtime::Topic, int> matched)
       : matched_(std::move(matched)) {}
+  using Transport::subscribe;
   void advertise(runtime::Topic) override {}
   void publish(const runtime::Sample&) override {}
   runtime::SubscriptionId subscribe(runtime::Topic, runtime::SampleHandler) override { return 0; }

@@ -12,6 +12,7 @@
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/ContentFilteredTopic.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 
@@ -36,6 +37,7 @@
 #include "igmpc/dds/datagram_fault_transport.h"
 #include "igmpc/dds/fastdds_factory.h"
 #include "igmpc/dds/msg_conversions.h"
+#include "igmpc/dds/robot_content_filter.h"
 #include "igmpc/dds/wire_types.h"
 #include "igmpc/logging.h"
 #include "igmpc/report/text_escaping.h"
@@ -70,11 +72,16 @@ void writeSample(fdds::DataWriter* writer, runtime::Topic topic, const SampleTyp
 // (one per partition) share `handler_mutex`, so its handler never runs twice at once.
 class SubscriptionListener : public fdds::DataReaderListener {
  public:
-  SubscriptionListener(std::shared_ptr<std::mutex> handler_mutex, std::string partition)
-      : handler_mutex_(std::move(handler_mutex)), partition_(std::move(partition)) {}
+  SubscriptionListener(std::shared_ptr<std::mutex> handler_mutex, std::string partition,
+                       runtime::SampleFilter filter)
+      : handler_mutex_(std::move(handler_mutex)),
+        partition_(std::move(partition)),
+        filter_(filter) {}
 
   /// The partition its reader subscribes to; empty: the default one.
   const std::string& partition() const { return partition_; }
+  /// Which samples its reader takes (a robot's: through a content-filtered topic).
+  const runtime::SampleFilter& filter() const { return filter_; }
 
   /// When this returns the handler is not running and never runs again.
   void disable() {
@@ -85,6 +92,7 @@ class SubscriptionListener : public fdds::DataReaderListener {
  protected:
   std::shared_ptr<std::mutex> handler_mutex_;
   std::string partition_;
+  runtime::SampleFilter filter_;
   bool enabled_ = true;
 };
 
@@ -97,8 +105,8 @@ class ReaderListener final : public SubscriptionListener {
   /// `mission`: the tag of this process's mission; samples of any other are dropped.
   ReaderListener(runtime::Topic topic, runtime::SampleHandler handler, runtime::DropCounters* drops,
                  std::string partition, std::shared_ptr<std::mutex> handler_mutex,
-                 std::uint64_t mission)
-      : SubscriptionListener(std::move(handler_mutex), std::move(partition)),
+                 std::uint64_t mission, runtime::SampleFilter filter)
+      : SubscriptionListener(std::move(handler_mutex), std::move(partition), filter),
         topic_(topic),
         handler_(std::move(handler)),
         drops_(drops),
@@ -148,6 +156,9 @@ class ReaderListener final : public SubscriptionListener {
       return;
     }
     runtime::Sample received(std::move(sample));
+    // A writer that does not know the robot filter sends everything; Fast DDS then filters at
+    // the reader, but check anyway.
+    if (!filter_.accepts(received)) return;
     if (!partition_.empty()) {
       if (const std::string publisher = runtime::publisherPartition(received);
           publisher != partition_) {
@@ -247,6 +258,8 @@ struct FastDdsTransport::Impl {
     std::unique_ptr<WriterListener> writer_listener;
     std::vector<std::pair<fdds::Subscriber*, fdds::DataReader*>> readers;
     std::vector<std::unique_ptr<SubscriptionListener>> reader_listeners;
+    // The content-filtered topics of `topic` in this participant, by robot.
+    std::map<int, fdds::ContentFilteredTopic*> robot_filtered;
   };
 
   fdds::DomainParticipant* participant = nullptr;
@@ -345,13 +358,34 @@ struct FastDdsTransport::Impl {
     return found;
   }
 
-  // A reader of `topic` for `listener`, in the listener's partition. Caller holds `mutex`.
+  // What a reader with `filter` reads: the topic, or its content-filtered topic of one robot
+  // ("robot = <id>", kRobotFilterClass: the first member of every such wire type), made on first
+  // use. Caller holds `mutex`.
+  fdds::TopicDescription* readable(TopicEntities& entry, runtime::Topic topic,
+                                   const runtime::SampleFilter& filter) {
+    if (filter.acceptsEverything()) return entry.topic;
+    fdds::ContentFilteredTopic*& found = entry.robot_filtered[filter.robot->value];
+    if (found != nullptr) return found;
+    const std::string robot = std::to_string(filter.robot->value);
+    found = participant->create_contentfilteredtopic(
+        std::string(runtime::topicName(topic)) + "/robot-" + robot, entry.topic, "robot = %0",
+        {robot}, kRobotFilterClass);
+    if (found == nullptr) {
+      throw std::runtime_error("FastDdsTransport: cannot filter " +
+                               std::string(runtime::topicName(topic)) + " on robot " + robot);
+    }
+    return found;
+  }
+
+  // A reader of `topic` for `listener`, in the listener's partition and through its filter.
+  // Caller holds `mutex`.
   template <typename SampleType>
   void createReader(runtime::Topic topic, SubscriptionListener* listener) {
     TopicEntities& entry = entities<SampleType>(topic);
     fdds::Subscriber* in = subscriberFor(listener->partition());
     fdds::DataReader* reader = in->create_datareader_with_profile(
-        entry.topic, std::string(runtime::topicName(topic)), listener,
+        readable(entry, topic, listener->filter()), std::string(runtime::topicName(topic)),
+        listener,
         fdds::StatusMask::data_available()
             << fdds::StatusMask::requested_incompatible_qos() << fdds::StatusMask::sample_lost());
     if (reader == nullptr) {
@@ -388,6 +422,14 @@ struct FastDdsTransport::Impl {
       throw std::runtime_error("FastDdsTransport: cannot create a participant in domain " +
                                std::to_string(domain_id) +
                                (secure ? " (security on: see the fastdds errors above)" : ""));
+    }
+    // Every participant knows the robot filter, so writers evaluate it for their readers.
+    if (participant->register_content_filter_factory(kRobotFilterClass,
+                                                     &RobotContentFilterFactory::instance()) !=
+        ReturnCode_t::RETCODE_OK) {
+      factory->delete_participant(participant);
+      participant = nullptr;
+      throw std::runtime_error("FastDdsTransport: cannot register the robot content filter");
     }
     fdds::PublisherQos publisher_qos = fdds::PUBLISHER_QOS_DEFAULT;
     if (!partition.empty()) publisher_qos.partition().push_back(partition.c_str());
@@ -430,6 +472,7 @@ struct FastDdsTransport::Impl {
       }
       entry.topic = nullptr;
       entry.writer = nullptr;
+      entry.robot_filtered.clear();
     }
     participant = nullptr;
     publisher = nullptr;
@@ -537,6 +580,13 @@ void FastDdsTransport::publish(const runtime::Sample& sample) {
 
 runtime::SubscriptionId FastDdsTransport::subscribe(runtime::Topic topic,
                                                     runtime::SampleHandler handler) {
+  return subscribe(topic, runtime::SampleFilter{}, std::move(handler));
+}
+
+runtime::SubscriptionId FastDdsTransport::subscribe(runtime::Topic topic,
+                                                    const runtime::SampleFilter& filter,
+                                                    runtime::SampleHandler handler) {
+  checkFilter(topic, filter);
   const std::lock_guard lock(impl_->mutex);
   const runtime::SubscriptionId id = impl_->next_subscription++;
   withSampleType(topic, [&](auto type) {
@@ -552,7 +602,7 @@ runtime::SubscriptionId FastDdsTransport::subscribe(runtime::Topic topic,
     const auto handler_mutex = std::make_shared<std::mutex>();
     for (const std::string& partition : partitions) {
       auto listener = std::make_unique<ReaderListener<Message, SampleType>>(
-          topic, handler, &impl_->drops, partition, handler_mutex, impl_->mission);
+          topic, handler, &impl_->drops, partition, handler_mutex, impl_->mission, filter);
       impl_->createReader<SampleType>(topic, listener.get());
       listeners.push_back(listener.get());
       entry.reader_listeners.push_back(std::move(listener));

@@ -27,6 +27,10 @@ class FastDdsTransport final : public runtime::Transport {
   /// Throws std::runtime_error if the middleware refuses the write.
   void publish(const runtime::Sample& sample) override;
   runtime::SubscriptionId subscribe(runtime::Topic topic, runtime::SampleHandler handler) override;
+  /// A filter on a robot reads through a content-filtered topic ("robot = <id>"), which Fast DDS
+  /// evaluates at the writer where it can, so the other robots' samples are not delivered.
+  runtime::SubscriptionId subscribe(runtime::Topic topic, const runtime::SampleFilter& filter,
+                                    runtime::SampleHandler handler) override;
   void unsubscribe(runtime::SubscriptionId subscription) override;
   bool flush(std::chrono::milliseconds timeout) override;
   const runtime::DropCounters& drops() const override;

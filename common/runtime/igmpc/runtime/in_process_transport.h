@@ -22,6 +22,7 @@ class InProcessTransport final : public Transport {
 
   void advertise(Topic) override {}
   void publish(const Sample& sample) override;
+  using Transport::subscribe;  // and, filtering before the handler, with a SampleFilter
   SubscriptionId subscribe(Topic topic, SampleHandler handler) override;
   void unsubscribe(SubscriptionId subscription) override;
   bool flush(std::chrono::milliseconds) override { return true; }

@@ -28,8 +28,8 @@ NodeEndpoint::~NodeEndpoint() {
   for (SubscriptionId subscription : subscriptions_) transport_.unsubscribe(subscription);
 }
 
-void NodeEndpoint::subscribe(Topic topic) {
-  subscriptions_.push_back(transport_.subscribe(topic, inbox_.handler()));
+void NodeEndpoint::subscribe(Topic topic, const SampleFilter& filter) {
+  subscriptions_.push_back(transport_.subscribe(topic, filter, inbox_.handler()));
 }
 
 void NodeEndpoint::publish(const Sample& sample) {

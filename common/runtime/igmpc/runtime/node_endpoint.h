@@ -41,7 +41,8 @@ class NodeEndpoint {
   /// Ends the subscriptions first: no transport thread touches the inbox afterwards.
   ~NodeEndpoint();
 
-  void subscribe(Topic topic);
+  /// Subscribes to the samples of `topic` that `filter` accepts (all by default).
+  void subscribe(Topic topic, const SampleFilter& filter = {});
   void advertise(Topic topic) { transport_.advertise(topic); }
   void publish(const Sample& sample);
 

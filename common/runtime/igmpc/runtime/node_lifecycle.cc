@@ -17,10 +17,12 @@ NodeLifecycle::NodeLifecycle(NodeEndpoint& endpoint, PeerTable& peers, NodeLifec
       handle_(std::move(handle)),
       started_(Clock::now()) {}
 
-void NodeLifecycle::start(const std::vector<Topic>& subscribe,
+void NodeLifecycle::start(const std::vector<TopicSubscription>& subscribe,
                           const std::vector<Topic>& advertise) {
   started_ = Clock::now();
-  for (Topic topic : subscribe) endpoint_.subscribe(topic);
+  for (const TopicSubscription& subscription : subscribe) {
+    endpoint_.subscribe(subscription.topic, subscription.filter);
+  }
   endpoint_.subscribe(Topic::kHeartbeat);
   for (Topic topic : advertise) endpoint_.advertise(topic);
   heartbeat_.emplace(endpoint_.transport(),

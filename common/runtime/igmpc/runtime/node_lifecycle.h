@@ -77,7 +77,7 @@ class NodeLifecycle {
 
   /// Subscribes to `subscribe` and to the heartbeats, advertises `advertise`, starts the
   /// heartbeat (first_state, step 0) and the time simulatorGone() counts from.
-  void start(const std::vector<Topic>& subscribe, const std::vector<Topic>& advertise);
+  void start(const std::vector<TopicSubscription>& subscribe, const std::vector<Topic>& advertise);
 
   /// Handles every sample already received, without waiting.
   void drain();

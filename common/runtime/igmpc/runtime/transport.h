@@ -5,8 +5,11 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <string>
 
+#include "igmpc/core/error.h"
 #include "igmpc/runtime/drop_counters.h"
+#include "igmpc/runtime/sample_filter.h"
 #include "igmpc/runtime/samples.h"
 
 namespace igmpc::runtime {
@@ -49,6 +52,17 @@ class Transport {
   /// Delivers every later sample of `topic` (and, where the topic keeps history, earlier ones)
   /// to `handler`. Samples that fail the wire checks (sizes) are dropped and counted first.
   virtual SubscriptionId subscribe(Topic topic, SampleHandler handler) = 0;
+  /// The same, for the samples `filter` accepts only. Throws InvalidArgument if `filter` names a
+  /// robot and the samples of `topic` name none. The middleware filters where it can
+  /// (FastDdsTransport: a content-filtered topic); this default filters before the handler, so
+  /// the handler never sees another robot's sample either way.
+  virtual SubscriptionId subscribe(Topic topic, const SampleFilter& filter, SampleHandler handler) {
+    checkFilter(topic, filter);
+    if (filter.acceptsEverything()) return subscribe(topic, std::move(handler));
+    return subscribe(topic, [filter, handler = std::move(handler)](const Sample& sample) {
+      if (filter.accepts(sample)) handler(sample);
+    });
+  }
 
   /// Ends a subscription: when this returns, its handler is not running and never runs again,
   /// so whatever the handler uses may be destroyed.
@@ -76,6 +90,15 @@ class Transport {
   /// reports) is written again by the new writers, so a peer that joins later still reads all of
   /// it; what else was published before is not sent again. No-op where there is no discovery.
   virtual void rejoin() {}
+
+ protected:
+  /// Throws InvalidArgument if `filter` names a robot and the samples of `topic` name none.
+  static void checkFilter(Topic topic, const SampleFilter& filter) {
+    if (filter.robot && !topicNamesRobots(topic)) {
+      throw InvalidArgument("Transport: a robot filter on " + std::string(topicName(topic)) +
+                            ", whose samples name no robot");
+    }
+  }
 };
 
 }  // namespace igmpc::runtime
