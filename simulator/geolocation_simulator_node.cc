@@ -263,7 +263,19 @@ SimulatorReport GeolocationSimulatorNode::run() {
   publishStep(observations, first_step == config_.steps);
   report_.steps_done = first_step;
   for (int k = first_step; k < config_.steps && !runtime::stopRequested(); ++k) {
-    lifecycle_.waitFor([&] { return ticker.lockstep() && commandsComplete(k); }, ticker.tick(k));
+    // An expected standby coordinator joins at step 0 (its heartbeat says so) before step 1, or
+    // a starved one would join at step 1 and its record would lack the plan of step 0.
+    const auto standbyJoined = [&] {
+      if (k > 0 || !options_.expect_standby ||
+          !lifecycle_.live({runtime::Role::kStandbyCoordinator})) {
+        return true;
+      }
+      const std::optional<runtime::HeartbeatSample> standby =
+          peers_.lastHeartbeat(runtime::Role::kStandbyCoordinator);
+      return standby && standby->joined_at_step >= 0;
+    };
+    lifecycle_.waitFor([&] { return ticker.lockstep() && commandsComplete(k) && standbyJoined(); },
+                       ticker.tick(k));
     if (runtime::stopRequested()) break;
     simulator_.advance(rollsOf(k));
     observations = simulator_.observe();

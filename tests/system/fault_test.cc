@@ -166,7 +166,7 @@ TEST(Faults, AgentKilledAndRestartedCatchesUpAndNothingIsFusedTwice) {
   // reset by the dead one's zombie port (Fast DDS 2.9.1; docs/reliability.md, known problems).
   // 120 steps: without the killed agent each step waits for nobody, and with refinement's stall
   // rule 40 steps ended before the restarted agent had joined (it joined at the last step).
-  constexpr int kRestartSteps = 120;
+  constexpr int kRestartSteps = IGMPC_HAS_ADDRESS_SANITIZER ? kSteps : 120;
   Mission mission("fault-agent-restart", "agent-" + kVictimName, kRestartSteps, kLease,
                   "--network udp");
   const std::string command = mission.command("agent-" + kVictimName);
@@ -520,9 +520,11 @@ TEST(Faults, HungAgentIsNoticedAndRejoinsWithWhatItSaw) {
   // Within a DDS lease of 30 s (announced every 2 s, so no peer drops it within 25 s). With the
   // profiles' 10 s (at most 8 s of hang) the 3 steps would not fit under AddressSanitizer, where
   // a step takes up to 5 s (0.25 s in Release).
-  // 120 steps: with refinement's stall rule a Release step takes about 0.1 s, and the 40-step
-  // mission of the other fault tests ended within the 5 s of hang.
-  expectHungAgentRejoins("fault-agent-hung", 2.5 * kLease, 25, 120, 30);
+  // 600 steps in Release: once the victim is lost a step takes about 17 ms (refinement's stall
+  // rule), and 120 steps ended during the 5 s of hang in a suite run (115 missing commands).
+  // Under AddressSanitizer a step takes 2-3 s: 40 are plenty.
+  expectHungAgentRejoins("fault-agent-hung", 2.5 * kLease, 25,
+                         IGMPC_HAS_ADDRESS_SANITIZER ? 40 : 600, 30);
 }
 
 // Hung past the DDS participant lease: every peer drops its participant. Once resumed, the agent
@@ -531,7 +533,8 @@ TEST(Faults, HungAgentIsNoticedAndRejoinsWithWhatItSaw) {
 TEST(Faults, AgentHungPastTheDdsLeaseIsDiscoveredAgainAndRejoins) {
   // Once the victim is lost a Release step takes about 17 ms (refinement's stall rule; 0.25 s
   // before it, when 100 steps were enough): 1500 steps outlast the 13 s of hang (63 s in all).
-  expectHungAgentRejoins("fault-agent-hung-past-lease", kDdsLease + 3.0, 20, 1500, kDdsLease);
+  expectHungAgentRejoins("fault-agent-hung-past-lease", kDdsLease + 3.0, 20,
+                         IGMPC_HAS_ADDRESS_SANITIZER ? 100 : 1500, kDdsLease);
 }
 
 TEST(Faults, RestartedCoordinatorRebuildsTheBeliefAndResumesPlanning) {
