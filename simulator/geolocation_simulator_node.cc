@@ -8,6 +8,7 @@
 #include "igmpc/core/error.h"
 #include "igmpc/logging.h"
 #include "igmpc/report/text_file.h"
+#include "igmpc/runtime/coordinator_choice.h"
 #include "igmpc/runtime/mission_ids.h"
 #include "igmpc/runtime/step_ticker.h"
 #include "igmpc/runtime/stop_signal.h"
@@ -266,13 +267,9 @@ SimulatorReport GeolocationSimulatorNode::run() {
     // An expected standby coordinator joins at step 0 (its heartbeat says so) before step 1, or
     // a starved one would join at step 1 and its record would lack the plan of step 0.
     const auto standbyJoined = [&] {
-      if (k > 0 || !options_.expect_standby ||
-          !lifecycle_.live({runtime::Role::kStandbyCoordinator})) {
-        return true;
-      }
-      const std::optional<runtime::HeartbeatSample> standby =
-          peers_.lastHeartbeat(runtime::Role::kStandbyCoordinator);
-      return standby && standby->joined_at_step >= 0;
+      return k > 0 || !options_.expect_standby ||
+             !lifecycle_.live({runtime::Role::kStandbyCoordinator}) ||
+             runtime::joinedAtStep(peers_, runtime::Role::kStandbyCoordinator).has_value();
     };
     lifecycle_.waitFor([&] { return ticker.lockstep() && commandsComplete(k) && standbyJoined(); },
                        ticker.tick(k));

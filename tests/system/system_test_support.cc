@@ -251,6 +251,15 @@ void removeStaleNamespaces() {
   }
 }
 
+/// Runs the `ip` commands that set up a fixture's namespaces, in order, up to the first that
+/// fails: empty, or "failed: " and that command.
+std::string runSetup(const std::vector<std::string>& steps) {
+  for (const std::string& step : steps) {
+    if (run(step + " 2>&1") != 0) return "failed: " + step;
+  }
+  return {};
+}
+
 }  // namespace
 
 NamespacePair::NamespacePair() {
@@ -260,7 +269,7 @@ NamespacePair::NamespacePair() {
   agents = "igmpc-agents-" + id;
   core_link = "igc" + id;
   agent_link = "iga" + id;
-  const std::string steps[] = {
+  const std::vector<std::string> steps = {
       "ip netns add " + core,
       "ip netns add " + agents,
       "ip link add " + core_link + " type veth peer name " + agent_link,
@@ -276,12 +285,7 @@ NamespacePair::NamespacePair() {
       "ip -n " + core + " route add 224.0.0.0/4 dev " + core_link,
       "ip -n " + agents + " route add 224.0.0.0/4 dev " + agent_link,
   };
-  for (const std::string& step : steps) {
-    if (run(step + " 2>&1") != 0) {
-      error = "failed: " + step;
-      return;
-    }
-  }
+  error = runSetup(steps);
 }
 
 NamespacePair::~NamespacePair() {
@@ -366,12 +370,7 @@ SwitchedNamespaces::SwitchedNamespaces(int count) {
     // Discovery is multicast: route it over the switch.
     steps.push_back(in_ns + "route add 224.0.0.0/4 dev eth0");
   }
-  for (const std::string& step : steps) {
-    if (run(step + " 2>&1") != 0) {
-      error = "failed: " + step;
-      return;
-    }
-  }
+  error = runSetup(steps);
 }
 
 SwitchedNamespaces::~SwitchedNamespaces() {
@@ -431,12 +430,7 @@ RoutedNamespaces::RoutedNamespaces(int leaf_count) {
     steps.push_back(in_leaf + "link set eth0 up");
     steps.push_back(in_leaf + "route add default via " + routerAddress(i));
   }
-  for (const std::string& step : steps) {
-    if (run(step + " 2>&1") != 0) {
-      error = "failed: " + step;
-      return;
-    }
-  }
+  error = runSetup(steps);
 }
 
 RoutedNamespaces::~RoutedNamespaces() {

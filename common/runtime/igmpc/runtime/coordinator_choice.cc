@@ -9,6 +9,12 @@ Role roleOf(CoordinatorSlot slot) {
   return slot == CoordinatorSlot::kPrimary ? Role::kCoordinator : Role::kStandbyCoordinator;
 }
 
+std::optional<int> joinedAtStep(const PeerTable& peers, Role role) {
+  const std::optional<HeartbeatSample> heartbeat = peers.lastHeartbeat(role);
+  if (!heartbeat || heartbeat->joined_at_step < 0) return std::nullopt;
+  return heartbeat->joined_at_step;
+}
+
 std::optional<CoordinatorSlot> followedCoordinator(const PeerTable& peers, Clock::time_point now,
                                                    double timeout_seconds) {
   std::optional<CoordinatorSlot> followed;
@@ -16,12 +22,12 @@ std::optional<CoordinatorSlot> followedCoordinator(const PeerTable& peers, Clock
   for (CoordinatorSlot slot : {CoordinatorSlot::kPrimary, CoordinatorSlot::kStandby}) {
     const Role role = roleOf(slot);
     if (!peers.live(role, std::nullopt, now, timeout_seconds)) continue;
-    const std::optional<HeartbeatSample> heartbeat = peers.lastHeartbeat(role);
-    if (!heartbeat || heartbeat->joined_at_step < 0) continue;
+    const std::optional<int> joined_at = joinedAtStep(peers, role);
+    if (!joined_at) continue;
     // Strictly earlier: on a tie the primary, looked at first, stays.
-    if (!followed || heartbeat->joined_at_step < followed_joined_at) {
+    if (!followed || *joined_at < followed_joined_at) {
       followed = slot;
-      followed_joined_at = heartbeat->joined_at_step;
+      followed_joined_at = *joined_at;
     }
   }
   return followed;

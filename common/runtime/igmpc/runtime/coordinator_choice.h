@@ -16,6 +16,10 @@ enum class CoordinatorSlot { kPrimary, kStandby };
 /// The role a coordinator in `slot` heartbeats as.
 Role roleOf(CoordinatorSlot slot);
 
+/// The step the coordinator of `role` says in its last heartbeat it joined the mission at; none
+/// if it was not heard or has not joined yet (still rebuilding).
+std::optional<int> joinedAtStep(const PeerTable& peers, Role role);
+
 /// The coordinator whose plans an agent follows at `now` (docs/reliability.md, "A standby
 /// coordinator"): of the coordinators that are live (heard within `timeout_seconds`, not
 /// finished or stopping) and have joined the mission (HeartbeatSample::joined_at_step >= 0),

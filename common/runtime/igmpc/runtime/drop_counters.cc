@@ -87,4 +87,15 @@ void DropCounters::add(const DropCounters& other) {
   }
 }
 
+bool DropCounters::operator==(const DropCounters& other) const {
+  if (&other == this) return true;
+  decltype(counts_) theirs;
+  {
+    const std::lock_guard lock(other.mutex_);
+    theirs = other.counts_;
+  }
+  const std::lock_guard lock(mutex_);
+  return counts_ == theirs;
+}
+
 }  // namespace igmpc::runtime

@@ -45,6 +45,8 @@ class DropCounters {
   std::int64_t totalInvalid() const;
   /// Adds another set of counts (for the report of a process with several sources).
   void add(const DropCounters& other);
+  /// Every count equal.
+  bool operator==(const DropCounters& other) const;
 
  private:
   mutable std::mutex mutex_;

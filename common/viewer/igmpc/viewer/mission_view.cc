@@ -13,17 +13,6 @@ std::int64_t sizeOf(const std::map<RobotId, std::set<int>>& steps, RobotId robot
   return found == steps.end() ? 0 : static_cast<std::int64_t>(found->second.size());
 }
 
-bool sameCounts(const runtime::DropCounters& a, const runtime::DropCounters& b) {
-  for (int topic = 0; topic < runtime::kTopicCount; ++topic) {
-    for (int reason = 0; reason < runtime::kDropReasonCount; ++reason) {
-      const auto t = static_cast<runtime::Topic>(topic);
-      const auto r = static_cast<runtime::DropReason>(reason);
-      if (a.count(t, r) != b.count(t, r)) return false;
-    }
-  }
-  return true;
-}
-
 }  // namespace
 
 MissionView::MissionView(MissionLayout layout) : layout_(std::move(layout)) {
@@ -91,7 +80,7 @@ void MissionView::noteStepClock(const runtime::StepClockSample& clock) {
 }
 
 void MissionView::noteViewerDrops(const runtime::DropCounters& drops) {
-  if (viewer_drops_ && sameCounts(*viewer_drops_, drops)) return;
+  if (viewer_drops_ && *viewer_drops_ == drops) return;
   viewer_drops_ = drops;
   ++version_;
 }
