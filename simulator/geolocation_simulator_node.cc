@@ -25,6 +25,7 @@ std::vector<double> poseNumbers(const UavPose& pose) {
 std::string SimulatorNodeOptions::validate() const {
   if (!(startup_timeout_seconds >= 0.0)) return "startup_timeout_seconds: must be >= 0";
   if (!(start_delay_seconds >= 0.0)) return "start_delay_seconds: must be >= 0";
+  if (!(min_step_seconds >= 0.0)) return "min_step_seconds: must be >= 0";
   if (!(command_timeout_seconds > 0.0)) return "command_timeout_seconds: must be > 0";
   if (std::string error =
           runtime::checkLivenessTimings(heartbeat_period_seconds, liveliness_timeout_seconds);
@@ -271,8 +272,12 @@ SimulatorReport GeolocationSimulatorNode::run() {
              !lifecycle_.live({runtime::Role::kStandbyCoordinator}) ||
              runtime::joinedAtStep(peers_, runtime::Role::kStandbyCoordinator).has_value();
     };
+    const Clock::time_point step_start = Clock::now();
     lifecycle_.waitFor([&] { return ticker.lockstep() && commandsComplete(k) && standbyJoined(); },
                        ticker.tick(k));
+    if (options_.min_step_seconds > 0.0) {  // heartbeats are still handled meanwhile
+      lifecycle_.waitFor([] { return false; }, step_start + durationOf(options_.min_step_seconds));
+    }
     if (runtime::stopRequested()) break;
     simulator_.advance(rollsOf(k));
     observations = simulator_.observe();

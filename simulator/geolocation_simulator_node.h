@@ -26,6 +26,9 @@ struct SimulatorNodeOptions {
   /// Before step 0, wait at least this long [s]: time for processes outside the mission (a
   /// monitor, a recorder) to discover the others and match their transient-local topics.
   double start_delay_seconds = 0.0;
+  /// Lockstep: every step lasts at least this long [s] (0: as long as its commands take), so a
+  /// mission is not over before a process stopped for a few seconds comes back.
+  double min_step_seconds = 0.0;
   /// Wait for the coordinator's heartbeat before step 0 (false: agents fly on their fallback).
   bool expect_coordinator = true;
   /// Geolocation: before step 0 also wait (startup_timeout_seconds at most) for a viewer's

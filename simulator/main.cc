@@ -33,6 +33,11 @@ int main(int argc, char** argv) {
   app.add_flag("--expect-standby", options.expect_standby,
                "Geolocation: before step 0 also wait for the standby coordinator "
                "(igmpc-coordinator --standby), so it plans from the first step");
+  app.add_option("--min-step-seconds", options.min_step_seconds,
+                 "Lockstep: every step lasts at least this long [s] (0: as long as the commands "
+                 "take); the fault tests pace missions with it")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   bool no_coordinator = false;
   app.add_flag("--no-coordinator", no_coordinator,
                "Do not wait for a coordinator (geolocation agents then fly on their fallback)");

@@ -413,9 +413,12 @@ std::string profilesWithLease(const std::string& name, int lease) {
 /// `dds_lease`: every process's DDS participant lease [s].
 void expectHungAgentRejoins(const std::string& name, double min_hang, int max_hang, int steps,
                             int dds_lease) {
+  // Paced (20 Hz at most): otherwise, once the victim is lost, a step can take 5 ms, and a
+  // mission of any length the tests can afford ended during the hang (1495 steps in 8 s).
   Mission mission(
       name, "", steps, kLease,
-      dds_lease == kDdsLease ? "" : "--qos " + profilesWithLease(name + "-qos", dds_lease));
+      "--simulator-arg --min-step-seconds --simulator-arg 0.05 " +
+          (dds_lease == kDdsLease ? "" : "--qos " + profilesWithLease(name + "-qos", dds_lease)));
   ASSERT_TRUE(waitUntil([&] { return lastFusedStep(mission.dir + "/coordinator.log") >= 3; },
                         std::chrono::seconds(60)))
       << launchLog(mission.dir);
@@ -517,24 +520,20 @@ void expectHungAgentRejoins(const std::string& name, double min_hang, int max_ha
 
 // Hung for at least 2.5 liveliness timeouts, well within the DDS participant lease.
 TEST(Faults, HungAgentIsNoticedAndRejoinsWithWhatItSaw) {
-  // Within a DDS lease of 30 s (announced every 2 s, so no peer drops it within 25 s). With the
-  // profiles' 10 s (at most 8 s of hang) the 3 steps would not fit under AddressSanitizer, where
-  // a step takes up to 5 s (0.25 s in Release).
-  // 600 steps in Release: once the victim is lost a step takes about 17 ms (refinement's stall
-  // rule), and 120 steps ended during the 5 s of hang in a suite run (115 missing commands).
-  // Under AddressSanitizer a step takes 2-3 s: 40 are plenty.
+  // Within a DDS lease of 30 s (announced every 2 s, so no peer drops it within 25 s). 200
+  // steps of at least 50 ms: the hang (5 s) skips about 100. Under AddressSanitizer a step takes
+  // 2-3 s: 40 are plenty.
   expectHungAgentRejoins("fault-agent-hung", 2.5 * kLease, 25,
-                         IGMPC_HAS_ADDRESS_SANITIZER ? 40 : 600, 30);
+                         IGMPC_HAS_ADDRESS_SANITIZER ? 40 : 200, 30);
 }
 
 // Hung past the DDS participant lease: every peer drops its participant. Once resumed, the agent
 // finds itself stalled past its lease and rejoins as a new participant (new shared-memory ports:
 // its peers may hold the old ones as broken), which every peer discovers.
 TEST(Faults, AgentHungPastTheDdsLeaseIsDiscoveredAgainAndRejoins) {
-  // Once the victim is lost a Release step takes about 17 ms (refinement's stall rule; 0.25 s
-  // before it, when 100 steps were enough): 1500 steps outlast the 13 s of hang (63 s in all).
+  // 500 steps of at least 50 ms: the hang (13 s) skips about 260.
   expectHungAgentRejoins("fault-agent-hung-past-lease", kDdsLease + 3.0, 20,
-                         IGMPC_HAS_ADDRESS_SANITIZER ? 100 : 1500, kDdsLease);
+                         IGMPC_HAS_ADDRESS_SANITIZER ? 100 : 500, kDdsLease);
 }
 
 TEST(Faults, RestartedCoordinatorRebuildsTheBeliefAndResumesPlanning) {
